@@ -1,0 +1,122 @@
+"""The `irb140` command line: one subcommand per job (`info`, and later layers' commands).
+
+Bad arguments exit with code 2 and one line on stderr, as argparse does, without the
+usage block.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Callable, Sequence
+
+import numpy as np
+
+__all__ = ["main", "build_parser"]
+
+
+class _Parser(argparse.ArgumentParser):
+    """An ArgumentParser whose errors are a single line: `irb140 <cmd>: error: ...`."""
+
+    def error(self, message: str) -> None:  # type: ignore[override]
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def _info(args: argparse.Namespace) -> int:
+    from .robot import ASSUMPTIONS, FACTS, Dynamics, RobotParams, build_model
+
+    params = RobotParams.nominal()
+    if args.payload:
+        params = params.with_payload(args.payload)
+    model = build_model(params)
+    link3 = params.link3_with_payload()
+    stretched = np.array([0.0, np.pi / 2, -np.pi / 2])
+    gravity_nm = Dynamics(params).gravity(stretched)
+    report = {
+        "dh_a_d_alpha_offset": params.dh.round(6).tolist(),
+        "q_min_rad": params.q_min_rad.tolist(),
+        "q_max_rad": params.q_max_rad.tolist(),
+        "qd_max_rad_s": params.qd_max_rad_s.tolist(),
+        "tau_max_nm": params.tau_max_nm.tolist(),
+        "coulomb_nm": params.coulomb_nm.tolist(),
+        "viscous_nm_s_rad": params.viscous_nm_s_rad.tolist(),
+        "armature_kg_m2": params.armature_kg_m2.tolist(),
+        "link_masses_kg": [round(b.mass_kg, 4) for b in params.body_inertials()],
+        "link3_lumped_mass_kg": round(link3.mass_kg, 4),
+        "link3_lumped_com_m": link3.com_m.round(5).tolist(),
+        "payload_kg": params.payload.mass_kg,
+        "moving_mass_kg": round(params.moving_mass_kg, 4),
+        "stretched_pose_rad": stretched.round(4).tolist(),
+        "gravity_torque_stretched_nm": gravity_nm.round(3).tolist(),
+        "physics_timestep_s": model.opt.timestep,
+        "facts": FACTS,
+        "assumptions": ASSUMPTIONS,
+    }
+    if args.json:
+        print(json.dumps(report, indent=2))
+        return 0
+    width = max(len(k) for k in report)
+    print("ABB IRB 140, axes 1-3 (wrist locked at zero)")
+    for key, value in report.items():
+        if key in ("facts", "assumptions"):
+            continue
+        print(f"  {key:<{width}}  {value}")
+    print("Facts (source):")
+    for key, source in FACTS.items():
+        print(f"  {key}: {source}")
+    print("Assumptions (configurable in RobotParams):")
+    for key, reason in ASSUMPTIONS.items():
+        print(f"  {key}: {reason}")
+    return 0
+
+
+def _add_info(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "info", help="print the robot's parameters, facts and assumptions"
+    )
+    parser.add_argument(
+        "--payload",
+        type=_non_negative_float,
+        default=0.0,
+        metavar="KG",
+        help="payload at the flange [kg] (default 0)",
+    )
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.set_defaults(handler=_info)
+
+
+def _non_negative_float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not np.isfinite(value) or value < 0:
+        raise argparse.ArgumentTypeError(f"expected a finite number >= 0, got {text!r}")
+    return value
+
+
+_COMMANDS: list[Callable] = [_add_info]
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="irb140", description=__doc__.splitlines()[0])
+    subparsers = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    for add in _COMMANDS:
+        add(subparsers)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.handler(args)
+    except (
+        ValueError
+    ) as error:  # bad values that argparse could not see (e.g. a circle out of reach)
+        print(f"irb140 {args.command}: error: {error}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

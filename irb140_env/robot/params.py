@@ -1,0 +1,384 @@
+"""Robot parameters of the ABB IRB 140, axes 1-3, with the wrist locked at zero.
+
+`RobotParams.nominal()` gives the project's nominal robot. Which numbers are facts
+(ABB's product specification, the paper's Table I) and which are the project's
+assumptions is recorded per field in `FACTS` and `ASSUMPTIONS` and printed by
+`irb140 info`.
+
+Frames: every link frame sits at its joint and is parallel to the base frame at the
+zero pose (x forward, z up). Joint 1 turns about +z, joints 2 and 3 about +y, so that
+positive q2 tilts the arm forward and positive q3 turns the forearm down (ABB signs).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+__all__ = ["LinkInertial", "Payload", "RobotParams", "lump_inertials", "FACTS", "ASSUMPTIONS"]
+
+GRAVITY_M_S2 = 9.81
+
+# Standard DH rows (a [m], d [m], alpha [rad], offset [rad]) for axes 1-6; theta_i = q_i + offset_i.
+# Source: ABB IRB 140 product specification dimensions (DESIGN.md, "Robot facts").
+_DH_TABLE = (
+    (0.070, 0.352, -np.pi / 2, 0.0),
+    (0.360, 0.0, 0.0, -np.pi / 2),
+    (0.0, 0.0, -np.pi / 2, 0.0),
+    (0.0, 0.380, np.pi / 2, 0.0),
+    (0.0, 0.0, -np.pi / 2, 0.0),
+    (0.0, 0.065, 0.0, np.pi),
+)
+
+# Mesh-volume estimates (uniform density, 98 kg in all) from a public ROS description of
+# the IRB 140: mass [kg], COM in the link frame [m], (Ixx, Iyy, Izz, Ixy, Ixz, Iyz) about
+# the COM [kg m^2]. No identified values are public (DESIGN.md).
+_ROS_LINKS = (
+    (34.56, (0.0281, 0.0438, 0.2634), (0.5087, 0.4612, 0.4567, -0.0014, -0.0524, -0.0688)),
+    (15.99, (-0.0097, -0.0924, 0.1983), (0.3286, 0.2775, 0.0948, 0.0010, -0.0038, 0.0379)),
+    (16.9793, (0.0196, 0.0725, -0.0057), (0.0682, 0.1990, 0.1823, 0.0063, 0.004, 0.0007)),
+    (3.7398, (0.0726, -0.0012, -0.0014), (0.0073, 0.0153, 0.0172, 0.0004, -0.0001, 0.0)),
+    (0.3039, (-0.0014, 0.0006, -0.0002), (0.001, 0.002, 0.001, 0.0, 0.0, 0.0)),
+    (0.0549, (-0.013, 0.0, 0.0), (1e-5, 1e-5, 1e-5, 0.0, 0.0, 0.0)),
+)
+# Joint origins j1..j6 in the base frame at the zero pose [m] (same ROS description).
+_J2 = np.array([0.07, 0.0, 0.352])
+_J3 = _J2 + np.array([0.0, -0.065, 0.360])
+_J4 = _J3 + np.array([0.239, 0.065, 0.0])
+_J5 = _J4 + np.array([0.141, 0.0, 0.0])
+_J6 = _J5 + np.array([0.065, 0.0, 0.0])
+_JOINT_ORIGINS = (np.zeros(3), _J2, _J3, _J4, _J5, _J6)
+
+FACTS: dict[str, str] = {
+    "dh": "ABB IRB 140 product specification dimensions (standard DH, ABB signs)",
+    "q_min_rad / q_max_rad": "ABB product specification = the paper's Table I",
+    "qd_max_rad_s": "ABB product specification = the paper's Table I",
+    "total robot mass 98 kg": "ABB product specification",
+    "max payload 6 kg": "ABB product specification",
+}
+ASSUMPTIONS: dict[str, str] = {
+    "links (mass, COM, inertia)": "mesh-volume estimates at uniform density from a public "
+    "ROS description (no identified values are public); links 4-6 lumped into link 3",
+    "tau_max_nm": "not public; axis 1 from the +-250 N m base torque in ABB's foundation "
+    "loads, axes 2-3 chosen so that the paper's 0.915 s lap is feasible with a 6 kg payload",
+    "coulomb_nm / viscous_nm_s_rad": "not public; small values of the order seen on "
+    "comparable arms, for the simulated plant (the controllers know them only if asked)",
+    "armature_kg_m2": "not public; reflected rotor inertia of a small servo through ~100:1 gearing",
+    "payload": "none by default; the flange frame's z axis points along the forearm",
+}
+
+
+def _as_vector(name: str, value: Any, size: int) -> np.ndarray:
+    array = np.array(value, dtype=float)
+    if array.shape != (size,):
+        raise ValueError(f"{name} must have shape ({size},), got {array.shape}: {value!r}")
+    if not np.all(np.isfinite(array)):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    array.flags.writeable = False
+    return array
+
+
+def _inertia_matrix(name: str, value: Any) -> np.ndarray:
+    array = np.array(value, dtype=float)
+    if array.shape == (6,):
+        ixx, iyy, izz, ixy, ixz, iyz = array
+        array = np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
+    if array.shape != (3, 3):
+        raise ValueError(f"{name} must be a 3x3 matrix or (Ixx, Iyy, Izz, Ixy, Ixz, Iyz)")
+    if not np.all(np.isfinite(array)) or not np.allclose(array, array.T, rtol=0, atol=1e-12):
+        raise ValueError(f"{name} must be finite and symmetric, got {array.tolist()}")
+    array.flags.writeable = False
+    return array
+
+
+@dataclass(frozen=True, eq=False)
+class LinkInertial:
+    """Mass properties of one rigid link.
+
+    Attributes:
+        mass_kg: mass [kg], > 0.
+        com_m: centre of mass in the link frame, shape (3,) [m].
+        inertia_kg_m2: inertia tensor about the COM in link-frame axes, shape (3, 3)
+            [kg m^2]; (Ixx, Iyy, Izz, Ixy, Ixz, Iyz) is accepted too. Positive definite
+            and physically realisable (each principal moment at most the sum of the others).
+    """
+
+    mass_kg: float
+    com_m: np.ndarray
+    inertia_kg_m2: np.ndarray
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "mass_kg", float(self.mass_kg))
+        object.__setattr__(self, "com_m", _as_vector("com_m", self.com_m, 3))
+        object.__setattr__(
+            self, "inertia_kg_m2", _inertia_matrix("inertia_kg_m2", self.inertia_kg_m2)
+        )
+        if not np.isfinite(self.mass_kg) or self.mass_kg <= 0:
+            raise ValueError(f"mass_kg must be positive, got {self.mass_kg}")
+        moments = np.linalg.eigvalsh(self.inertia_kg_m2)
+        if moments[0] <= 0:
+            raise ValueError(
+                f"inertia_kg_m2 must be positive definite, got principal moments {moments.tolist()}"
+            )
+        if moments[2] > moments[0] + moments[1] + 1e-12:
+            raise ValueError(
+                "inertia_kg_m2 violates the triangle inequality of a rigid body "
+                f"(principal moments {moments.tolist()})"
+            )
+
+    def moved(self, offset_m: np.ndarray) -> LinkInertial:
+        """The same body expressed in a frame whose origin is at -offset_m (COM + offset)."""
+        return LinkInertial(self.mass_kg, self.com_m + np.asarray(offset_m), self.inertia_kg_m2)
+
+    def scaled(self, mass_factor: float = 1.0, com_factor: float = 1.0) -> LinkInertial:
+        """A copy with mass (and, at constant density and shape, inertia) times
+        `mass_factor` and the COM vector times `com_factor`."""
+        if mass_factor <= 0:
+            raise ValueError(f"mass_factor must be positive, got {mass_factor}")
+        return LinkInertial(
+            self.mass_kg * mass_factor, self.com_m * com_factor, self.inertia_kg_m2 * mass_factor
+        )
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, LinkInertial):
+            return NotImplemented
+        return (
+            self.mass_kg == other.mass_kg
+            and np.array_equal(self.com_m, other.com_m)
+            and np.array_equal(self.inertia_kg_m2, other.inertia_kg_m2)
+        )
+
+    __hash__ = None  # type: ignore[assignment]
+
+
+def lump_inertials(bodies: list[LinkInertial | Payload]) -> LinkInertial:
+    """One rigid body equivalent to several expressed in the same frame (parallel axes).
+
+    Each body needs `mass_kg`, `com_m` (3,) and `inertia_kg_m2` (3, 3) about its COM; a
+    point mass (zero inertia, e.g. a `Payload`) is allowed as long as the sum is valid."""
+    masses = np.array([b.mass_kg for b in bodies])
+    coms = np.array([b.com_m for b in bodies])
+    total = masses.sum()
+    com = masses @ coms / total
+    inertia = np.zeros((3, 3))
+    for body in bodies:
+        r = body.com_m - com
+        inertia += body.inertia_kg_m2 + body.mass_kg * (r @ r * np.eye(3) - np.outer(r, r))
+    return LinkInertial(total, com, inertia)
+
+
+@dataclass(frozen=True, eq=False)
+class Payload:
+    """A payload rigidly fixed to the flange.
+
+    Attributes:
+        mass_kg: mass [kg], >= 0 (ABB's rated maximum is 6 kg).
+        com_m: centre of mass in the flange frame (z along the tool axis), shape (3,) [m].
+        inertia_kg_m2: inertia about its COM in flange axes, shape (3, 3) [kg m^2]
+            (default zero: a point mass).
+    """
+
+    mass_kg: float = 0.0
+    com_m: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    inertia_kg_m2: np.ndarray = field(default_factory=lambda: np.zeros((3, 3)))
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "mass_kg", float(self.mass_kg))
+        object.__setattr__(self, "com_m", _as_vector("payload com_m", self.com_m, 3))
+        object.__setattr__(
+            self, "inertia_kg_m2", _inertia_matrix("payload inertia_kg_m2", self.inertia_kg_m2)
+        )
+        if not np.isfinite(self.mass_kg) or self.mass_kg < 0:
+            raise ValueError(f"payload mass_kg must be >= 0, got {self.mass_kg}")
+        if np.linalg.eigvalsh(self.inertia_kg_m2)[0] < -1e-12:
+            raise ValueError("payload inertia_kg_m2 must be positive semi-definite")
+
+
+@dataclass(frozen=True, eq=False)
+class RobotParams:
+    """Everything the kinematics, dynamics and MuJoCo model of the arm depend on.
+
+    Vectors are per axis (1, 2, 3). Use `nominal()` for the project's robot and
+    `replace(...)`, `with_link_scaled(...)`, `with_payload(...)` for modified copies.
+
+    Attributes:
+        dh: standard DH table of axes 1-6, shape (6, 4): a [m], d [m], alpha [rad],
+            offset [rad] (theta_i = q_i + offset_i).
+        q_min_rad, q_max_rad: joint position limits, shape (3,) [rad].
+        qd_max_rad_s: joint speed limits, shape (3,) [rad/s].
+        tau_max_nm: joint torque limits, shape (3,) [N m].
+        links: mass properties of links 1, 2 and 3 (link 3 with links 4-6 lumped in).
+        link_origins_m: origin of link frame i in the frame of link i-1 at the zero pose,
+            shape (3, 3) [m] (link 1 relative to the base).
+        flange_m: flange position in the link-3 frame, shape (3,) [m].
+        payload: payload at the flange.
+        coulomb_nm: Coulomb friction torques, shape (3,) [N m].
+        viscous_nm_s_rad: viscous friction coefficients, shape (3,) [N m s/rad].
+        armature_kg_m2: reflected motor inertia per axis, shape (3,) [kg m^2].
+        gravity_m_s2: magnitude of gravity along -z [m/s^2].
+    """
+
+    dh: np.ndarray
+    q_min_rad: np.ndarray
+    q_max_rad: np.ndarray
+    qd_max_rad_s: np.ndarray
+    tau_max_nm: np.ndarray
+    links: tuple[LinkInertial, LinkInertial, LinkInertial]
+    link_origins_m: np.ndarray
+    flange_m: np.ndarray
+    payload: Payload = field(default_factory=Payload)
+    coulomb_nm: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    viscous_nm_s_rad: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    armature_kg_m2: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    gravity_m_s2: float = GRAVITY_M_S2
+
+    def __post_init__(self) -> None:
+        dh = np.array(self.dh, dtype=float)
+        if dh.shape != (6, 4) or not np.all(np.isfinite(dh)):
+            raise ValueError(f"dh must be a finite (6, 4) table, got shape {dh.shape}")
+        dh.flags.writeable = False
+        object.__setattr__(self, "dh", dh)
+        for name in (
+            "q_min_rad",
+            "q_max_rad",
+            "qd_max_rad_s",
+            "tau_max_nm",
+            "flange_m",
+            "coulomb_nm",
+            "viscous_nm_s_rad",
+            "armature_kg_m2",
+        ):
+            object.__setattr__(self, name, _as_vector(name, getattr(self, name), 3))
+        origins = np.array(self.link_origins_m, dtype=float)
+        if origins.shape != (3, 3):
+            raise ValueError(f"link_origins_m must have shape (3, 3), got {origins.shape}")
+        origins.flags.writeable = False
+        object.__setattr__(self, "link_origins_m", origins)
+        links = tuple(self.links)
+        if len(links) != 3 or not all(isinstance(link, LinkInertial) for link in links):
+            raise ValueError("links must be three LinkInertial objects (links 1, 2, 3)")
+        object.__setattr__(self, "links", links)
+        if not isinstance(self.payload, Payload):
+            raise ValueError(f"payload must be a Payload, got {type(self.payload).__name__}")
+        bad = np.flatnonzero(self.q_min_rad >= self.q_max_rad)
+        if bad.size:
+            i = bad[0]
+            raise ValueError(
+                f"q_min_rad[{i}] = {self.q_min_rad[i]} must be below "
+                f"q_max_rad[{i}] = {self.q_max_rad[i]}"
+            )
+        for name in ("qd_max_rad_s", "tau_max_nm"):
+            value = getattr(self, name)
+            if np.any(value <= 0):
+                raise ValueError(f"{name} must be positive, got {value.tolist()}")
+        for name in ("coulomb_nm", "viscous_nm_s_rad", "armature_kg_m2"):
+            value = getattr(self, name)
+            if np.any(value < 0):
+                raise ValueError(f"{name} must be >= 0, got {value.tolist()}")
+        if not np.isfinite(self.gravity_m_s2) or self.gravity_m_s2 < 0:
+            raise ValueError(f"gravity_m_s2 must be >= 0, got {self.gravity_m_s2}")
+
+    # ----------------------------------------------------------------------------- factories
+    @classmethod
+    def nominal(cls) -> RobotParams:
+        """The project's nominal IRB 140 (no payload); see FACTS and ASSUMPTIONS."""
+        ros = [LinkInertial(m, com, inertia) for m, com, inertia in _ROS_LINKS]
+        j3 = _JOINT_ORIGINS[2]
+        # Links 3-6 in the link-3 frame (all frames are parallel at the zero pose).
+        forearm = lump_inertials([ros[i].moved(_JOINT_ORIGINS[i] - j3) for i in range(2, 6)])
+        return cls(
+            dh=np.array(_DH_TABLE),
+            q_min_rad=np.array([-3.1415, -1.5708, -4.0143]),
+            q_max_rad=np.array([3.1415, 1.9199, 0.8727]),
+            qd_max_rad_s=np.array([3.4907, 3.4907, 4.5379]),
+            tau_max_nm=np.array([250.0, 400.0, 120.0]),
+            links=(ros[0], ros[1], forearm),
+            link_origins_m=np.array([np.zeros(3), _J2, _J3 - _J2]),
+            flange_m=_J6 - j3,
+            coulomb_nm=np.array([4.0, 4.0, 2.0]),
+            viscous_nm_s_rad=np.array([2.0, 2.0, 1.0]),
+            armature_kg_m2=np.array([0.3, 0.3, 0.1]),
+        )
+
+    def replace(self, **changes: Any) -> RobotParams:
+        """A validated copy with the given fields replaced (dataclasses.replace)."""
+        unknown = set(changes) - {f.name for f in dataclasses.fields(self)}
+        if unknown:
+            choices = ", ".join(f.name for f in dataclasses.fields(self))
+            raise ValueError(
+                f"unknown RobotParams field(s) {sorted(unknown)}; choose from {choices}"
+            )
+        return dataclasses.replace(self, **changes)
+
+    def with_link_scaled(
+        self, link: int, mass_factor: float = 1.0, com_factor: float = 1.0
+    ) -> RobotParams:
+        """A copy with link `link` (1, 2 or 3) scaled: mass and inertia times `mass_factor`,
+        COM vector (in the link frame) times `com_factor`."""
+        if link not in (1, 2, 3):
+            raise ValueError(f"link must be 1, 2 or 3, got {link!r}")
+        links = list(self.links)
+        links[link - 1] = links[link - 1].scaled(mass_factor, com_factor)
+        return self.replace(links=tuple(links))
+
+    def with_payload(
+        self, mass_kg: float, com_m: Any = (0.0, 0.0, 0.0), inertia_kg_m2: Any = None
+    ) -> RobotParams:
+        """A copy carrying a payload at the flange (COM in flange axes, z along the tool)."""
+        inertia = np.zeros((3, 3)) if inertia_kg_m2 is None else inertia_kg_m2
+        return self.replace(payload=Payload(mass_kg, com_m, inertia))
+
+    # ---------------------------------------------------------------------------- derived
+    @property
+    def flange_rotation(self) -> np.ndarray:
+        """Rotation from flange axes to link-3 axes (constant: the wrist is locked at zero),
+        shape (3, 3). The flange z axis is the forearm direction (+x at the zero pose)."""
+        from .kinematics import dh_frames  # local import: kinematics imports this module
+
+        frames = dh_frames(np.zeros(3), self.dh)
+        return frames[..., 6, :3, :3]
+
+    def link3_with_payload(self) -> LinkInertial:
+        """Link 3 (forearm and wrist) with the payload lumped in, in the link-3 frame."""
+        if self.payload.mass_kg == 0:
+            return self.links[2]
+        rotation = self.flange_rotation
+        in_link3 = Payload(
+            self.payload.mass_kg,
+            self.flange_m + rotation @ self.payload.com_m,
+            rotation @ self.payload.inertia_kg_m2 @ rotation.T,
+        )
+        return lump_inertials([self.links[2], in_link3])
+
+    def body_inertials(self) -> tuple[LinkInertial, LinkInertial, LinkInertial]:
+        """The three moving rigid bodies as simulated (payload lumped into link 3)."""
+        return (self.links[0], self.links[1], self.link3_with_payload())
+
+    @property
+    def moving_mass_kg(self) -> float:
+        """Total mass of links 1-3 and the payload [kg]."""
+        return float(sum(b.mass_kg for b in self.body_inertials()))
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, RobotParams):
+            return NotImplemented
+        for f in dataclasses.fields(self):
+            a, b = getattr(self, f.name), getattr(other, f.name)
+            if isinstance(a, np.ndarray):
+                if not np.array_equal(a, b):
+                    return False
+            elif f.name == "payload":
+                if not (
+                    a.mass_kg == b.mass_kg
+                    and np.array_equal(a.com_m, b.com_m)
+                    and np.array_equal(a.inertia_kg_m2, b.inertia_kg_m2)
+                ):
+                    return False
+            elif a != b:
+                return False
+        return True
+
+    __hash__ = None  # type: ignore[assignment]
