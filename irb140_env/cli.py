@@ -96,7 +96,13 @@ def _non_negative_float(text: str) -> float:
     return value
 
 
-_COMMANDS: list[Callable] = [_add_info]
+def _add_plan(subparsers) -> None:
+    from .planning.cli_plan import add_parser
+
+    add_parser(subparsers)
+
+
+_COMMANDS: list[Callable] = [_add_info, _add_plan]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -25,8 +25,8 @@ class FeasibilityReport:
     Attributes:
         samples: number of θ samples checked.
         velocity_ratio: max |q̇_i| / q̇_i,max per joint.
-        torque_ratio: max |τ_i| / τ_i,max per joint, nominal robot (with friction).
-        torque_ratio_payload: the same with the payload.
+        torque_ratio: max |τ_i| / τ_i,max per joint for the robot checked (with friction).
+        torque_ratio_payload: the same with `payload_kg` added at the flange.
         payload_kg: payload of `torque_ratio_payload` [kg].
         max_acceleration_rad_s2: max |q̈_i| per joint [rad/s²].
     """
@@ -50,9 +50,12 @@ class FeasibilityReport:
     def max_torque_ratio_payload(self) -> float:
         return float(self.torque_ratio_payload.max())
 
-    def feasible(self, tolerance: float = 1e-3) -> bool:
-        """All ratios ≤ 1 + tolerance, with and without the payload."""
-        worst = max(self.max_velocity_ratio, self.max_torque_ratio, self.max_torque_ratio_payload)
+    def feasible(self, tolerance: float = 1e-3, with_payload: bool = False) -> bool:
+        """Speed and torque ratios ≤ 1 + tolerance for the robot checked (and, if
+        `with_payload`, also with the payload)."""
+        worst = max(self.max_velocity_ratio, self.max_torque_ratio)
+        if with_payload:
+            worst = max(worst, self.max_torque_ratio_payload)
         return worst <= 1 + tolerance
 
     def to_dict(self) -> dict:
@@ -75,8 +78,9 @@ def feasibility_report(
 
     Args:
         profile: any velocity profile.
-        params: robot whose speed and torque limits and dynamics are used.
-        payload_kg: payload for the second torque check [kg] (ABB's rated 6 kg).
+        params: robot whose speed and torque limits and dynamics are used (nominal if None;
+            pass the robot the profile was planned for, payload included).
+        payload_kg: payload added for the second torque check [kg] (ABB's rated 6 kg).
         refine: resampling factor over the profile's own grid (>= 1).
     """
     if refine < 1:
@@ -98,7 +102,9 @@ def feasibility_report(
         samples=theta.size,
         velocity_ratio=velocity_ratio,
         torque_ratio=torque_ratio(params),
-        torque_ratio_payload=torque_ratio(params.with_payload(payload_kg)),
+        torque_ratio_payload=torque_ratio(
+            params.with_payload(params.payload.mass_kg + payload_kg) if payload_kg else params
+        ),
         payload_kg=payload_kg,
         max_acceleration_rad_s2=np.abs(qdd).max(axis=0),
     )

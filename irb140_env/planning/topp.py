@@ -182,21 +182,31 @@ def topp_on_grid(
 
     def returns_to_itself(speed: float) -> bool:
         controllable = algorithm.compute_controllable_sets(speed, speed)
-        return not np.isnan(controllable).any() and controllable[0, 1] >= speed**2 * (1 - 1e-9)
+        if np.isnan(controllable).any():
+            return False
+        lowest, highest = controllable[0]
+        return lowest <= speed**2 * (1 + 1e-9) and speed**2 * (1 - 1e-9) <= highest
 
-    low, high = 0.0, float(velocity_bound(joint_path, np.array([-np.pi]))[0])
-    if returns_to_itself(high):
-        low = high
-    else:
-        for _ in range(60):  # relative bracket 2^-60: far below the grid's own error
-            middle = 0.5 * (low + high)
-            low, high = (middle, high) if returns_to_itself(middle) else (low, middle)
-            if high - low < 1e-10 * high:
-                break
-    if low <= 0:
+    # Speeds v that return to themselves over a lap form an interval: scan down from the
+    # speed bound for one, then bisect its upper end (the periodic optimum).
+    top = float(velocity_bound(joint_path, np.array([-np.pi]))[0])
+    candidates = top * np.linspace(1.0, 0.0, 65)[:-1]
+    feasible = [v for v in candidates if returns_to_itself(v)][:1]
+    if not feasible:
         raise RuntimeError("no periodic profile satisfies the limits along this path")
-    _, speed, _ = algorithm.compute_parameterization(low, low)
-    if speed is None or np.isnan(speed).any():
+    low = feasible[0]
+    high = min(top, low + top / 64) if low < top else top
+    while high - low > 1e-10 * high:
+        middle = 0.5 * (low + high)
+        low, high = (middle, high) if returns_to_itself(middle) else (low, middle)
+    # At the very edge of the controllable interval toppra's forward pass can fail on
+    # rounding; back off by at most ~0.7 % (each try quadruples the step from 1e-7).
+    for attempt in range(7):
+        start = low * (1 - (1e-7 * 4**attempt if attempt else 0.0))
+        _, speed, _ = algorithm.compute_parameterization(start, start)
+        if speed is not None and not np.isnan(speed).any():
+            break
+    else:
         raise RuntimeError("toppra failed to parameterise the path")
     speed = np.asarray(speed, dtype=float)
     speed[-1] = speed[0]

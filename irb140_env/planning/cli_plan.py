@@ -1,0 +1,154 @@
+"""`irb140 plan`: plan a velocity profile along a circle and report its feasibility."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+
+import numpy as np
+
+from ..robot.params import RobotParams
+from .feasibility import feasibility_report
+from .joint_path import JointPath
+from .paths import Circle
+from .planners import PLANNERS, plan
+from .topp import CONSTRAINTS
+
+__all__ = ["add_parser"]
+
+
+def _fraction(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not (np.isfinite(value) and 0 < value <= 1):
+        raise argparse.ArgumentTypeError(f"expected a fraction in (0, 1], got {text!r}")
+    return value
+
+
+def _finite(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not np.isfinite(value):
+        raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}")
+    return value
+
+
+def add_parser(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "plan",
+        help="plan the velocity profile along a circle and check its feasibility",
+        description="Plan theta_dot = h(theta) along a horizontal circle of the flange and "
+        "report its lap time and its worst speed and torque ratios (resampled 10x finer).",
+    )
+    parser.add_argument(
+        "--planner",
+        choices=PLANNERS,
+        default="topp",
+        help="velocity-bound (eq. 10), bezier (the paper's) or topp (time-optimal; default)",
+    )
+    parser.add_argument(
+        "--constraints",
+        choices=CONSTRAINTS,
+        default=None,
+        help="limits the planner respects (topp default: velocity+torque)",
+    )
+    parser.add_argument(
+        "--radius", type=_finite, default=0.2, metavar="R", help="circle radius [m] (default 0.2)"
+    )
+    parser.add_argument(
+        "--center",
+        type=_finite,
+        nargs=3,
+        default=(0.65, 0.0, 0.3),
+        metavar=("X", "Y", "Z"),
+        help="circle centre [m] (default 0.65 0 0.3)",
+    )
+    parser.add_argument(
+        "--payload",
+        type=_finite,
+        default=0.0,
+        metavar="KG",
+        help="payload the topp planner assumes [kg] (default 0)",
+    )
+    parser.add_argument(
+        "--torque-margin",
+        type=_fraction,
+        default=None,
+        metavar="F",
+        help="fraction of the torque limits topp plans against (default 0.9)",
+    )
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.add_argument(
+        "--plot",
+        metavar="DIR",
+        default=None,
+        help="write Figs. 3-5 (all planners) as PNGs into DIR",
+    )
+    parser.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    circle = Circle(args.radius, args.center)
+    joint_path = JointPath(circle)
+    start = time.perf_counter()
+    profile = plan(
+        args.planner,
+        joint_path,
+        args.constraints,
+        payload_kg=args.payload,
+        torque_margin=args.torque_margin,
+    )
+    compute_time_s = time.perf_counter() - start
+    planned_robot = RobotParams.nominal().with_payload(args.payload)
+    report = feasibility_report(profile, planned_robot, payload_kg=6.0 - min(args.payload, 6.0))
+    result = {
+        "planner": args.planner,
+        "constraints": getattr(profile, "constraints", "velocity"),
+        "circle": {"radius_m": circle.radius_m, "center_m": circle.center_m.tolist()},
+        "payload_kg": args.payload,
+        "torque_margin": getattr(profile, "torque_margin", None),
+        "period_s": profile.period_s,
+        "grid_points": int(profile.grid_theta.size - 1),
+        "max_velocity_ratio": report.max_velocity_ratio,
+        "max_torque_ratio": report.max_torque_ratio,
+        "max_torque_ratio_6kg": report.max_torque_ratio_payload,  # with 6 kg in all
+        "velocity_ratio": report.velocity_ratio.tolist(),
+        "torque_ratio": report.torque_ratio.tolist(),
+        "torque_ratio_6kg": report.torque_ratio_payload.tolist(),
+        "max_acceleration_rad_s2": report.max_acceleration_rad_s2.tolist(),
+        "feasible": report.feasible(),
+        "compute_time_s": compute_time_s,
+    }
+    if args.plot:
+        from .plots import plot_planning
+
+        others = [plan(name, joint_path) for name in PLANNERS if name != args.planner]
+        result["figures"] = [
+            str(p) for p in plot_planning(joint_path, [profile, *others], args.plot)
+        ]
+    if args.json:
+        print(json.dumps(result, indent=2))
+        return 0
+    print(f"{args.planner} along {circle!r} ({result['constraints']} limits)")
+    print(
+        f"  lap time              {profile.period_s:.4f} s   (computed in "
+        f"{compute_time_s:.2f} s on {result['grid_points']} grid segments)"
+    )
+    print(f"  max speed ratio       {np.round(report.velocity_ratio, 4).tolist()}")
+    print(
+        f"  max torque ratio      {np.round(report.torque_ratio, 4).tolist()} "
+        f"({args.payload:g} kg payload, as planned)"
+    )
+    print(
+        f"{'':24}{np.round(report.torque_ratio_payload, 4).tolist()} (6 kg payload)"
+    )
+    print(f"  max |q''| [rad/s^2]   {np.round(report.max_acceleration_rad_s2, 1).tolist()}")
+    print(f"  feasible              {result['feasible']}")
+    for path in result.get("figures", []):
+        print(f"  wrote {path}")
+    return 0
