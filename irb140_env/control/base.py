@@ -8,6 +8,7 @@ job, applied (and counted) where the torque meets the plant.
 
 from __future__ import annotations
 
+import math
 from abc import ABC, abstractmethod
 
 import numpy as np
@@ -26,17 +27,23 @@ def check_gains(kp: float | np.ndarray, kd: float | np.ndarray) -> tuple[np.ndar
     Raises:
         ValueError: a gain that is negative, not finite or of the wrong shape.
     """
-    out = []
-    for name, gain in (("kp", kp), ("kd", kd)):
-        array = np.asarray(gain, dtype=float)
-        if array.ndim == 0:
-            array = np.full(3, float(array))
-        if array.shape != (3,):
-            raise ValueError(f"{name} must be a scalar or 3 values (diagonal), got {gain!r}")
-        if not (np.isfinite(array).all() and (array >= 0.0).all()):
-            raise ValueError(f"{name} must be finite and >= 0, got {array.tolist()}")
-        out.append(array)
-    return out[0], out[1]
+    return _gain("kp", kp), _gain("kd", kd)
+
+
+def _gain(name: str, gain: float | np.ndarray) -> np.ndarray:
+    if isinstance(gain, int | float):  # the common case, kept fast (once per control step)
+        if not (gain >= 0.0 and math.isfinite(gain)):
+            raise ValueError(f"{name} must be finite and >= 0, got {gain!r}")
+        return np.full(3, float(gain))
+    array = np.asarray(gain, dtype=float)
+    if array.ndim == 0:
+        array = np.full(3, float(array))
+    if array.shape != (3,):
+        raise ValueError(f"{name} must be a scalar or 3 values (diagonal), got {gain!r}")
+    low = array.min()
+    if not (low >= 0.0 and math.isfinite(array.max())):
+        raise ValueError(f"{name} must be finite and >= 0, got {array.tolist()}")
+    return array
 
 
 class Controller(ABC):

@@ -108,12 +108,20 @@ class ModelEstimator:
         force that MuJoCo's inverse dynamics adds to M q̈ + C q̇ + G to move at (q, q̇, q̈),
         i.e. −(passive damping + frictionloss constraint force). Moves the estimator to
         q: call `set_position` again before using the other products."""
+        damping, constraint = self.friction_parts(q, qd, qdd)
+        return damping + constraint
+
+    def friction_parts(
+        self, q: np.ndarray, qd: np.ndarray, qdd: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """`friction` split into (viscous damping, Coulomb frictionloss) [N m], each (3,)
+        (the second also holds joint-limit forces, if a limit is reached)."""
         data = self.data
         data.qpos[:] = q
         data.qvel[:] = qd
         data.qacc[:] = qdd
         mujoco.mj_inverse(self.model, data)
-        return -(data.qfrc_passive + data.qfrc_constraint)
+        return -data.qfrc_passive, -data.qfrc_constraint
 
     def mass_matrix(self) -> np.ndarray:
         """M̂(q) [kg m²], shape (3, 3), armature included."""

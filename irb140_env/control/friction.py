@@ -86,21 +86,34 @@ class CoulombViscous(FrictionCompensation):
 
 class SimulatorFriction(FrictionCompensation):
     """The estimator model's own friction (MuJoCo damping + frictionloss), averaged over
-    the hold interval at `samples_per_ms` evenly spaced points of the predicted motion
-    q(τ) = q + τ q̇ + ½ τ² q̈*, q̇(τ) = q̇ + τ q̈* (the sign flip of the soft Coulomb
-    term can fall anywhere inside the interval).
+    the hold interval along the predicted motion q(τ) = q + τ q̇ + ½ τ² q̈*,
+    q̇(τ) = q̇ + τ q̈*.
+
+    The damping is linear in q̇(τ), hence in τ, and a saturated frictionloss force is
+    constant, so when the Coulomb parts at both ends of the interval agree the mean is the
+    mean of the ends, exactly. Otherwise (a sign flip inside the interval, a few times
+    a lap) the mean is taken by the midpoint rule on `samples_per_ms` points per ms.
 
     Args:
-        samples_per_ms: sample points per millisecond of hold (>= 1; one point at least).
+        samples_per_ms: sample points per millisecond of hold when a flip is inside
+            (>= 1; one point at least).
     """
 
-    def __init__(self, samples_per_ms: int = 2) -> None:
+    def __init__(self, samples_per_ms: int = 4) -> None:
         if int(samples_per_ms) != samples_per_ms or samples_per_ms < 1:
             raise ValueError(f"samples_per_ms must be an integer >= 1, got {samples_per_ms!r}")
         self.samples_per_ms = int(samples_per_ms)
 
     def torque(self, estimator, q, qd, reference, hold_s):
         qdd = reference.qdd
+        if hold_s == 0.0:
+            return estimator.friction(q, qd, qdd)
+        damping0, coulomb0 = estimator.friction_parts(q, qd, qdd)
+        damping0, coulomb0 = damping0.copy(), coulomb0.copy()
+        end_q = q + hold_s * qd + (0.5 * hold_s * hold_s) * qdd
+        damping1, coulomb1 = estimator.friction_parts(end_q, qd + hold_s * qdd, qdd)
+        if np.abs(coulomb1 - coulomb0).max() < 1e-9:
+            return 0.5 * (damping0 + damping1) + coulomb0
         n = max(1, math.ceil(hold_s * 1000.0 * self.samples_per_ms - 1e-9))
         total = np.zeros(3)
         for j in range(n):

@@ -42,6 +42,7 @@ class OrbitalRedesign(LawController):
             tracking.estimator,
             tracking.friction,
             tracking.hold_s,
+            tracking.delay_s,
         )
         self.tracking = tracking
         self.path = path or tracking.path_reference.joint_path.path

@@ -15,6 +15,8 @@ acceleration replaced by its mean over the interval, ā = (q̇*(s + T) − q̇*(
 s is the reference time of the measured state (`clock`). The mean, not the midpoint
 value, matters for a time-optimal profile, whose θ̈ jumps by up to ~200 rad/s² at its
 switching points: a midpoint sample would put the whole jump on the wrong side.
+A known actuation delay `delay_s` (e.g. one sample) shifts that interval to
+[t + delay, t + delay + T], and the prediction horizon to delay + T/2.
 """
 
 from __future__ import annotations
@@ -43,6 +45,8 @@ class LawController(Controller):
         friction: optional model-based friction compensation, added to the law's torque.
         hold_s: the zero-order-hold interval T [s] to compensate (the control period), or
             0 for the plain continuous-time law.
+        delay_s: known delay [s] between the measurement and the start of the hold
+            (only used with a hold).
     """
 
     def __init__(
@@ -52,14 +56,18 @@ class LawController(Controller):
         estimator: ModelEstimator | None = None,
         friction: FrictionCompensation | None = None,
         hold_s: float = 0.0,
+        delay_s: float = 0.0,
     ) -> None:
         if not (np.isfinite(hold_s) and hold_s >= 0):
             raise ValueError(f"hold_s must be >= 0, got {hold_s}")
+        if not (np.isfinite(delay_s) and delay_s >= 0):
+            raise ValueError(f"delay_s must be >= 0, got {delay_s}")
         self.law = law
         self.path_reference = reference
         self.estimator = estimator or ModelEstimator()
         self.friction = friction
         self.hold_s = float(hold_s)
+        self.delay_s = float(delay_s)
         self.last_reference: ReferenceState | None = None
 
     @abstractmethod
@@ -81,15 +89,15 @@ class LawController(Controller):
         hold = self.hold_s
         if hold > 0.0:
             path_reference = self.path_reference
-            s = self.clock(q, qd, time_s)
+            s = self.clock(q, qd, time_s) + self.delay_s
             mean_qdd = (
                 path_reference.velocity_at_time(s + hold) - path_reference.velocity_at_time(s)
             ) / hold
-            half = 0.5 * hold
-            q = q + half * qd + (0.5 * half * half) * mean_qdd
-            qd = qd + half * mean_qdd
+            ahead = self.delay_s + 0.5 * hold
+            q = q + ahead * qd + (0.5 * ahead * ahead) * mean_qdd
+            qd = qd + ahead * mean_qdd
             estimator.set_position(q)
-            reference = self.reference(q, qd, time_s + half)._replace(qdd=mean_qdd)
+            reference = self.reference(q, qd, time_s + ahead)._replace(qdd=mean_qdd)
         else:
             reference = self.reference(q, qd, time_s)
         self.last_reference = reference
@@ -103,8 +111,10 @@ class TrackingController(LawController):
     """Time-based tracking: e = q − q*(t), ė = q̇ − q̇*(t), Q* = Q*(t) (eq. 12).
     With the PD+ law this is eq. (11). Arguments as `LawController`."""
 
-    def __init__(self, law, reference, estimator=None, friction=None, hold_s=0.0) -> None:
-        super().__init__(law, reference, estimator, friction, hold_s)
+    def __init__(
+        self, law, reference, estimator=None, friction=None, hold_s=0.0, delay_s=0.0
+    ) -> None:
+        super().__init__(law, reference, estimator, friction, hold_s, delay_s)
         self.name = law.name
 
     def reference(self, q, qd, time_s):
@@ -119,9 +129,12 @@ def pd_plus(
     estimator: ModelEstimator | None = None,
     friction: FrictionCompensation | None = None,
     hold_s: float = 0.0,
+    delay_s: float = 0.0,
 ) -> TrackingController:
     """PD+ (eq. 11), time-based, along `profile`."""
-    return TrackingController(PDPlusLaw(), _as_reference(profile), estimator, friction, hold_s)
+    return TrackingController(
+        PDPlusLaw(), _as_reference(profile), estimator, friction, hold_s, delay_s
+    )
 
 
 def computed_torque(
@@ -129,10 +142,11 @@ def computed_torque(
     estimator: ModelEstimator | None = None,
     friction: FrictionCompensation | None = None,
     hold_s: float = 0.0,
+    delay_s: float = 0.0,
 ) -> TrackingController:
     """Computed torque (inverse-dynamics PD), time-based, along `profile`."""
     return TrackingController(
-        ComputedTorqueLaw(), _as_reference(profile), estimator, friction, hold_s
+        ComputedTorqueLaw(), _as_reference(profile), estimator, friction, hold_s, delay_s
     )
 
 

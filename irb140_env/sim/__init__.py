@@ -1,0 +1,42 @@
+"""Simulation layer: the closed loop on the MuJoCo plant, its log and metrics, and the
+paper's scenarios."""
+
+from .log import SimulationLog
+from .loop import DEFAULT_CONTROL_PERIOD_S, ClosedLoop, LoopConfig, Push
+from .measurement import Measurement, MeasurementConfig
+from .metrics import Metrics, compute_metrics
+from .runner import SimulationResult, simulate
+from .scenarios import (
+    CONTROLLERS,
+    SCENARIOS,
+    SWEEP_VARIATIONS,
+    Experiment,
+    Scenario,
+    make_controller,
+    make_reference,
+    make_scenario,
+    run_experiment,
+)
+
+__all__ = [
+    "CONTROLLERS",
+    "DEFAULT_CONTROL_PERIOD_S",
+    "SCENARIOS",
+    "SWEEP_VARIATIONS",
+    "ClosedLoop",
+    "Experiment",
+    "LoopConfig",
+    "Measurement",
+    "MeasurementConfig",
+    "Metrics",
+    "Push",
+    "Scenario",
+    "SimulationLog",
+    "SimulationResult",
+    "compute_metrics",
+    "make_controller",
+    "make_reference",
+    "make_scenario",
+    "run_experiment",
+    "simulate",
+]
