@@ -102,7 +102,13 @@ def _add_plan(subparsers) -> None:
     add_parser(subparsers)
 
 
-_COMMANDS: list[Callable] = [_add_info, _add_plan]
+def _add_simulate(subparsers) -> None:
+    from .sim.cli_simulate import add_parser
+
+    add_parser(subparsers)
+
+
+_COMMANDS: list[Callable] = [_add_info, _add_plan, _add_simulate]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,0 +1,198 @@
+"""`irb140 simulate`: one closed-loop run of a paper scenario, its metrics and figures."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import time
+
+from ..control.friction import FRICTION_MODELS
+from ..planning.planners import PLANNERS
+from .loop import DEFAULT_CONTROL_PERIOD_S, LoopConfig
+from .measurement import MeasurementConfig
+from .scenarios import CONTROLLERS, SCENARIOS, Experiment, make_reference, run_experiment
+
+__all__ = ["add_parser"]
+
+
+def _number(low: float | None = None, strict: bool = False, what: str = "a number"):
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}") from None
+        if not math.isfinite(value) or (
+            low is not None and (value <= low if strict else value < low)
+        ):
+            raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}")
+        return value
+
+    return parse
+
+
+_gain = _number(0.0, what="a gain >= 0")
+_positive = _number(0.0, strict=True, what="a number > 0")
+
+
+def _gains(values: list[float], name: str) -> float | tuple[float, float, float]:
+    if len(values) == 1:
+        return values[0]
+    if len(values) == 3:
+        return tuple(values)
+    raise ValueError(f"--{name} takes 1 or 3 values, got {len(values)}")
+
+
+def add_parser(subparsers) -> None:
+    """Register `simulate` on the `irb140` subparsers."""
+    parser = subparsers.add_parser(
+        "simulate",
+        help="run PD+ or orbital PD+ on the simulated robot and report the path error",
+        description="Closed loop on the MuJoCo plant: a controller at the control period "
+        "(zero-order hold), physics at 1 ms (RK4), one of the paper's scenarios.",
+    )
+    parser.add_argument("--controller", choices=CONTROLLERS, default="orbital")
+    parser.add_argument("--scenario", choices=SCENARIOS, default="nominal")
+    parser.add_argument(
+        "--planner", choices=PLANNERS, default="topp", help="velocity profile (default topp)"
+    )
+    parser.add_argument(
+        "--laps", type=_positive, default=3.0, metavar="N", help="planned laps (default 3)"
+    )
+    parser.add_argument(
+        "--kp",
+        type=_gain,
+        nargs="+",
+        default=[250.0],
+        metavar="KP",
+        help="Kp, one value or three (diagonal; default the paper's 250)",
+    )
+    parser.add_argument(
+        "--kd",
+        type=_gain,
+        nargs="+",
+        default=[50.0],
+        metavar="KD",
+        help="Kd, one value or three (diagonal; default the paper's 50)",
+    )
+    parser.add_argument(
+        "--control-period",
+        type=_positive,
+        default=DEFAULT_CONTROL_PERIOD_S,
+        metavar="S",
+        help="control period [s], a multiple of the physics step (default 0.004)",
+    )
+    parser.add_argument(
+        "--physics-step",
+        type=_positive,
+        default=0.001,
+        metavar="S",
+        help="physics step [s], <= 0.001 (default 0.001)",
+    )
+    parser.add_argument(
+        "--integrator",
+        choices=("rk4", "implicitfast", "euler"),
+        default="rk4",
+        help="plant integrator (default rk4)",
+    )
+    parser.add_argument(
+        "--variation",
+        type=_number(what="a percentage"),
+        default=10.0,
+        metavar="PCT",
+        help="link3-mass / link3-com plant change [%%] (default +10)",
+    )
+    parser.add_argument(
+        "--friction",
+        choices=FRICTION_MODELS,
+        default="simulator",
+        help="friction compensation (default simulator: the plant's own model)",
+    )
+    parser.add_argument(
+        "--no-hold-compensation",
+        action="store_true",
+        help="evaluate the law at the sample instead of over the hold interval",
+    )
+    parser.add_argument(
+        "--encoder-noise",
+        type=_gain,
+        default=0.0,
+        metavar="RAD",
+        help="encoder noise standard deviation [rad] (default 0)",
+    )
+    parser.add_argument(
+        "--velocity-filter",
+        type=_positive,
+        default=None,
+        metavar="HZ",
+        help="estimate q̇ by finite differences through a low-pass at HZ (default: true q̇)",
+    )
+    parser.add_argument(
+        "--delay", action="store_true", help="one-sample delay between measurement and torque"
+    )
+    parser.add_argument("--json", action="store_true", help="print one JSON object")
+    parser.add_argument("--plot", metavar="DIR", help="write task/joint/error figures to DIR")
+    parser.set_defaults(handler=_simulate)
+
+
+def _simulate(args: argparse.Namespace) -> int:
+    loop = LoopConfig(
+        control_period_s=args.control_period,
+        physics_timestep_s=args.physics_step,
+        integrator=args.integrator,
+        measurement=MeasurementConfig(
+            encoder_noise_rad=args.encoder_noise,
+            velocity_filter_hz=args.velocity_filter,
+            delay_steps=1 if args.delay else 0,
+        ),
+    )
+    experiment = Experiment(
+        controller=args.controller,
+        scenario=args.scenario,
+        laps=args.laps,
+        kp=_gains(args.kp, "kp"),
+        kd=_gains(args.kd, "kd"),
+        friction=args.friction,
+        hold_compensation=not args.no_hold_compensation,
+        variation=args.variation / 100.0,
+        loop=loop,
+    )
+    reference = make_reference(args.planner)
+    start = time.perf_counter()
+    result = run_experiment(experiment, reference)
+    wall_s = time.perf_counter() - start
+    metrics = result.metrics
+    report = {
+        "controller": args.controller,
+        "scenario": args.scenario,
+        "planner": args.planner,
+        "period_s": args.control_period,
+        "physics_timestep_s": args.physics_step,
+        "laps": args.laps,
+        "kp": experiment.kp,
+        "kd": experiment.kd,
+        "friction": args.friction,
+        "hold_compensation": experiment.hold_compensation,
+        "variation_pct": args.variation if args.scenario.startswith("link3") else 0.0,
+        **metrics.to_dict(),
+        "real_time_factor": metrics.simulated_s / wall_s if wall_s > 0 else None,
+    }
+    if args.plot:
+        stem = f"{args.controller}_{args.scenario}"
+        title = f"{args.controller}, {args.scenario}, T = {args.control_period * 1e3:g} ms"
+        from .plots import plot_run
+
+        report["figures"] = [str(p) for p in plot_run(result.log, args.plot, stem, title)]
+    if args.json:
+        print(json.dumps(report, indent=2))
+        return 0
+    print(f"{args.controller} on {args.scenario} ({args.planner}, T = {args.control_period} s)")
+    for key, value in report.items():
+        if key in ("controller", "scenario", "planner"):
+            continue
+        if isinstance(value, float):
+            value = f"{value:.6g}"
+        elif isinstance(value, list) and value and isinstance(value[0], float):
+            value = "[" + ", ".join(f"{v:.4g}" for v in value) + "]"
+        print(f"  {key:<24} {value}")
+    return 0
