@@ -11,7 +11,9 @@ Definitions (all over the sampled control instants):
 - achieved lap period: 2π / mean θ̇ over steady state, θ = Pr(q) [s];
 - torque: RMS per joint over steady state, peak |τ| per joint over the run [N m], and the
   fraction of control steps in which a joint saturated;
-- push recovery: the time from the end of a push until the path error stays below 1 mm.
+- push recovery: the time from the end of a push until the path error stays below 1 mm;
+- joint speed ratio: max over the run of |q̇_i| / q̇_i,max (> 1: a speed limit exceeded;
+  the orbital re-design does not hold the clock, so model errors change its lap time).
 
 A metric that cannot be computed (no steady-state sample, a run that stopped early) is
 None, never NaN.
@@ -49,6 +51,7 @@ class Metrics:
     torque_saturation: float
     push_recovery_s: float | None
     path_error_max_run_mm: float | None
+    joint_speed_ratio_max: float | None
     simulated_s: float
     laps_completed: float
     stopped_reason: str | None
@@ -79,8 +82,10 @@ def compute_metrics(
     planned_lap_period_s: float,
     push: Push | None = None,
     stopped_reason: str | None = None,
+    qd_max_rad_s: np.ndarray | None = None,
 ) -> Metrics:
-    """The metrics of `log` for a profile whose lap takes `planned_lap_period_s`."""
+    """The metrics of `log` for a profile whose lap takes `planned_lap_period_s`
+    (`qd_max_rad_s`, (3,): the speed limits of the joint speed ratio; None leaves it out)."""
     t = log.time_s
     error_mm = log.path_error_mm
     sync = log.sync_error_norm
@@ -121,6 +126,11 @@ def compute_metrics(
         torque_saturation=float(log.saturated.mean()) if steps else 0.0,
         push_recovery_s=recovery,
         path_error_max_run_mm=_none_if_bad(error_mm.max()),
+        joint_speed_ratio_max=(
+            None
+            if qd_max_rad_s is None
+            else _none_if_bad(np.max(np.abs(log.qd) / np.asarray(qd_max_rad_s)))
+        ),
         simulated_s=float(t[-1]),
         laps_completed=float(t[-1] / planned_lap_period_s),
         stopped_reason=stopped_reason,

@@ -94,5 +94,7 @@ def simulate(
         reference_flange_m=forward_kinematics(ref_q, reference.joint_path.params),
     )
     reason = loop.stopped_reason
-    metrics = compute_metrics(log, reference.period_s, loop.config.push, reason)
+    metrics = compute_metrics(
+        log, reference.period_s, loop.config.push, reason, loop.plant_params.qd_max_rad_s
+    )
     return SimulationResult(log, metrics, reason)

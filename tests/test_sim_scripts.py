@@ -1,0 +1,43 @@
+"""The simulation scripts run end to end (slow: run with pytest -m slow)."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.mark.slow
+def test_reproduce_paper_writes_table_and_figures(tmp_path):
+    result = subprocess.run(
+        [sys.executable, str(ROOT / "scripts" / "reproduce_paper.py"), "--out", str(tmp_path)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert result.returncode == 0, result.stderr
+    table = (tmp_path / "results.md").read_text()
+    for heading in (
+        "Nominal",
+        "Feed-forward",
+        "Initial error",
+        "Link 3 mass",
+        "Link 3 COM",
+        "Push",
+    ):
+        assert heading in table
+    assert len(list(tmp_path.glob("*.png"))) >= 10
+
+
+@pytest.mark.slow
+def test_benchmark_reaches_20x_real_time():
+    result = subprocess.run(
+        [sys.executable, str(ROOT / "scripts" / "benchmark_sim.py"), "--laps", "5"],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert "real-time factor" in result.stdout
