@@ -212,3 +212,15 @@ def test_bad_input_raises_value_error(reference):
         run_experiment(Experiment("orbital", "nominal", 1, kp=-1.0), reference)
     with pytest.raises(ValueError, match="delay_steps"):
         MeasurementConfig(delay_steps=2)
+
+
+def test_non_finite_torque_stops_the_loop(reference):
+    ctrl = make_controller("orbital", reference, 0.004)
+    assert np.isnan(ctrl.compute(np.full(3, np.nan), np.zeros(3), 0.0, 250.0, 50.0)).all()
+    loop = ClosedLoop(ctrl, reference.joint_path.path)
+    start = reference.at_time(0.0)
+    loop.reset(start.q, start.qd)
+    assert loop.step(250.0, 50.0)
+    assert not loop.step(250.0, 50.0, np.array([np.nan, 0.0, 0.0]))
+    assert "non-finite controller torque" in loop.stopped_reason
+    assert not loop.step(250.0, 50.0)  # stays stopped

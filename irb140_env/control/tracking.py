@@ -84,6 +84,8 @@ class LawController(Controller):
         kp, kd = check_gains(kp, kd)
         q = q_measured = np.asarray(q, dtype=float)
         qd = qd_measured = np.asarray(qd, dtype=float)
+        if not (np.isfinite(q).all() and np.isfinite(qd).all()):
+            return np.full(3, np.nan)  # the caller decides what a lost state means
         estimator = self.estimator
         estimator.set_position(q)
         hold = self.hold_s

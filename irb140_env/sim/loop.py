@@ -274,6 +274,9 @@ class ClosedLoop:
         data = self.data
         if not (np.isfinite(data.qpos).all() and np.isfinite(data.qvel).all()):
             return self._stop(f"non-finite state at t = {self.time_s:.4f} s")
+        if data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number:
+            # MuJoCo resets the state to the zero pose when the acceleration blows up.
+            return self._stop(f"MuJoCo reported a bad acceleration at t = {self.time_s:.4f} s")
         speed = float(np.abs(data.qvel).max())
         if speed > self.config.max_speed_rad_s:
             return self._stop(
