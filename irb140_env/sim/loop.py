@@ -121,7 +121,8 @@ class ClosedLoop:
         config: loop configuration.
 
     Attributes (after `reset`): time_s, q, qd (true state), flange_m, last_torque_nm,
-    last_saturated, last_measurement ((q_m, q̇_m) the controller last saw), limiter
+    last_saturated, measured ((q_m, q̇_m): the sensors' sample of the current state, which
+    the next step's controller uses), limiter
     (saturation counts), stopped_reason (None while running).
     """
 
@@ -148,7 +149,7 @@ class ClosedLoop:
         self.stopped_reason: str | None = None
         self.time_s = 0.0
         self._pending: np.ndarray | None = None
-        self.last_measurement = (np.zeros(3), np.zeros(3))
+        self.measured = (np.zeros(3), np.zeros(3))
         self.last_torque_nm = np.zeros(3)
         self.last_saturated = False
 
@@ -212,8 +213,7 @@ class ClosedLoop:
         self.measurement = Measurement(
             self.config.measurement, self.period_s, np.random.default_rng(self.config.seed)
         )
-        self._first_measurement = self.measurement.reset(q0, qd0)
-        self.last_measurement = self._first_measurement
+        self.measured = self.measurement.reset(q0, qd0)
         self._pending = None
         self.last_torque_nm = np.zeros(3)
         self.last_saturated = False
@@ -234,12 +234,7 @@ class ClosedLoop:
         if self.stopped_reason is not None:
             return False
         data = self.data
-        if self._first_measurement is not None:
-            q_m, qd_m = self._first_measurement
-            self._first_measurement = None
-        else:
-            q_m, qd_m = self.measurement(data.qpos, data.qvel)
-        self.last_measurement = (q_m, qd_m)
+        q_m, qd_m = self.measured
         tau = self.controller.compute(q_m, qd_m, self.time_s, kp, kd)
         if residual_nm is not None:
             residual = np.asarray(residual_nm, dtype=float)
@@ -258,7 +253,10 @@ class ClosedLoop:
             self._apply_push(push)
         mujoco.mj_step(self.model, data, nstep=self._substeps)
         self.time_s += self.period_s
-        return self._check()
+        running = self._check()
+        if running:  # sample the new state now: the next step and an observer share it
+            self.measured = self.measurement(data.qpos, data.qvel)
+        return running
 
     def _apply_push(self, push: Push) -> None:
         data = self.data

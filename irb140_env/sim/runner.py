@@ -33,6 +33,7 @@ def simulate(
     laps: float,
     kp: float | np.ndarray,
     kd: float | np.ndarray,
+    start_time_s: float = 0.0,
 ) -> SimulationResult:
     """Reset `loop` to (q0, q̇0) at t = 0 and run it for `laps` planned laps with constant
     gains. A divergent run ends early with its reason in the result; it never raises
@@ -44,6 +45,8 @@ def simulate(
         q0, qd0: initial state [rad, rad/s], (3,).
         laps: number of planned laps to simulate, > 0.
         kp, kd: gains passed to the controller at every step.
+        start_time_s: the clock at the start [s]: a time-based controller's reference
+            starts at θ*(start_time_s) (log times stay relative to the start).
     """
     if not (math.isfinite(laps) and laps > 0):
         raise ValueError(f"laps must be > 0, got {laps}")
@@ -54,7 +57,7 @@ def simulate(
     flange = np.empty((steps + 1, 3))
     torque = np.empty((steps, 3))
     saturated = np.zeros(steps, dtype=bool)
-    loop.reset(q0, qd0)
+    loop.reset(q0, qd0, start_time_s)
     data = loop.data
     site = loop._site
     q[0], qd[0], flange[0] = data.qpos, data.qvel, data.site_xpos[site]
@@ -79,7 +82,7 @@ def simulate(
         taken = n - 1
     path = loop.path
     theta = np.unwrap(path.project(flange))
-    ref_q = reference.profile.trajectory(time_s)[0]
+    ref_q = reference.profile.trajectory(time_s + start_time_s)[0]
     log = SimulationLog(
         time_s=time_s,
         q=q,

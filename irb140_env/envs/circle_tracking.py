@@ -1,0 +1,425 @@
+"""Gymnasium environment: the IRB 140 driving the paper's circle at the time-optimal speed
+under orbital PD+ (or PD+), with actions that schedule its gains and/or add torques."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import gymnasium as gym
+import mujoco
+import numpy as np
+from gymnasium import spaces
+from gymnasium.utils import EzPickle
+
+from ..control.base import PAPER_KD, PAPER_KP
+from ..planning.planners import PLANNERS
+from ..robot.params import RobotParams
+from ..sim.loop import DEFAULT_CONTROL_PERIOD_S, ClosedLoop, LoopConfig
+from ..sim.measurement import MeasurementConfig
+from ..sim.scenarios import CONTROLLERS, make_controller, make_reference
+from .randomization import Randomization, make_randomization
+
+__all__ = ["CircleTrackingEnv", "ACTION_MODES", "INITS"]
+
+BASE_CONTROLLERS = CONTROLLERS  # orbital PD+, PD+ and the two computed-torque variants
+ACTION_MODES = ("gains", "residual", "gains+residual")
+INITS = ("orbit", "perturbed")
+_Y_SCALE_RAD = 5e-3
+_YD_SCALE_RAD_S = 5e-2
+
+
+class CircleTrackingEnv(gym.Env, EzPickle):
+    r"""
+    ## Description
+
+    The ABB IRB 140 (axes 1-3, MuJoCo) drives its flange around the circle of Pchelkin et
+    al. (r = 0.2 m, centre (0.65, 0, 0.3) m) along the time-optimal velocity profile
+    (`topp`: joint speed and torque limits, lap ≈ 0.85 s). A base controller runs inside
+    `step()`: orbital PD+ (eq. 16) by default, or PD+ (eq. 11), with M̂, Ĉ, Ĝ from the
+    nominal robot while the plant's parameters are randomised at every reset. The agent
+    schedules the base controller's gains and/or adds residual joint torques. With the
+    zero action the environment is exactly the closed loop of `irb140 simulate`.
+
+    One step is one control period of `control_period_s` = 0.004 s (`dt`), the IRC5's
+    sample time; the physics runs at 1 ms inside (zero-order hold of the torque).
+
+    ## Action Space
+
+    `Box(-1, 1, (n,), float32)`; values outside [-1, 1] are clipped; NaN or inf raise
+    `ValueError`. The zero action is the base controller unchanged.
+
+    | mode | index | meaning | scaling |
+    |---|---|---|---|
+    | `"gains"` | 0-2 | Kp multiplier, joints 1-3 | `gain_range ** a` (1/4x ... 4x by default) |
+    | `"gains"` | 3-5 | Kd multiplier, joints 1-3 | `gain_range ** a` |
+    | `"residual"` | 0-2 | residual torque, joints 1-3 | `a * residual_fraction * tau_max` (±20 %) |
+    | `"gains+residual"` | 0-5, 6-8 | both of the above | |
+
+    ## Observation Space
+
+    `Box(-inf, inf, (14 + n,), float32)`, all scaled to order one:
+
+    | index | observation | unit / scale |
+    |---|---|---|
+    | 0, 1 | sin θ, cos θ with θ = Pr(q) the projected path position (eq. 6) | - |
+    | 2 | reference path speed h(θ) / max h | - |
+    | 3-5 | sync error y = q − Φ(θ) (eq. 14) | rad / 5e-3 |
+    | 6-8 | ẏ = q̇ − Φ′(θ) h(θ) | rad/s / 5e-2 |
+    | 9-11 | joint position, (q − centre of range) / half range | - |
+    | 12-14 | joint velocity q̇ / q̇_max | - |
+    | 15 ... | the previous (clipped) action | - |
+
+    Positions and velocities are the measured ones (encoder noise and velocity estimate
+    as randomised). Total size 15 + n: 21 (gains), 18 (residual), 24 (gains+residual).
+
+    ## Rewards
+
+    `reward = path + effort + gain_change + termination`, each term in `info`:
+
+    - `reward_path` = −path_error_mm / `path_error_scale_mm` (true flange, after the step);
+    - `reward_effort` = −`effort_weight` · mean(a²);
+    - `reward_gain_change` = −`gain_change_weight` · mean((a_gains − a_gains,prev)²);
+    - `reward_termination` = on termination, −(remaining steps) · `path_error_limit_mm` /
+      `path_error_scale_mm`: ending early never pays.
+
+    ## Starting State
+
+    At every reset a plant is drawn from `randomization`; the path position θ0 is uniform
+    over the lap. `init="orbit"`: q = Φ(θ0), q̇ = Φ′(θ0)h(θ0) exactly on the orbit;
+    `init="perturbed"`: plus a uniform joint error in ±`init_error_rad` and a velocity
+    error in ±10 × that [rad/s].
+
+    ## Episode End
+
+    - Truncation after `laps` laps of the planned period (TimeLimit-style, `truncated`).
+    - Termination (`terminated`, with `info["termination_reason"]`): path error above
+      `path_error_limit_mm` ("path_error"), a joint at its position limit ("joint_limit"),
+      or a divergent simulation ("diverged: ...").
+
+    ## Arguments
+
+    | argument | default | meaning |
+    |---|---|---|
+    | `base_controller` | `"orbital"` | `"orbital"` (eq. 16), `"pdplus"` (eq. 11), |
+    |   |   | `"computed-torque"`, `"orbital-computed-torque"` |
+    | `action_mode` | `"gains"` | `"gains"`, `"residual"` or `"gains+residual"` |
+    | `randomization` | `"paper"` | `"none"`, `"paper"`, `"wide"`, a dict or a `Randomization` |
+    | `init` | `"orbit"` | `"orbit"` or `"perturbed"` |
+    | `init_error_rad` | 0.01 | joint error bound for `init="perturbed"` [rad] |
+    | `laps` | 3 | episode length in laps |
+    | `planner` | `"topp"` | velocity profile: `"topp"`, `"bezier"`, `"velocity-bound"` |
+    | `kp`, `kd` | 250, 50 | the base gains (the paper's) |
+    | `gain_range` | 4.0 | gain multipliers span [1/gain_range, gain_range] |
+    | `residual_fraction` | 0.2 | residual torque bound, fraction of the torque limits |
+    | `path_error_scale_mm` | 1.0 | reward scale of the path error [mm] |
+    | `effort_weight` | 0.01 | weight of the action penalty |
+    | `gain_change_weight` | 0.01 | weight of the gain-change penalty |
+    | `path_error_limit_mm` | 100.0 | termination bound [mm] (orbital PD+, paper gains: <= 35 mm |
+    |   |   | on the worst "paper" robot) |
+    | `control_period_s` | 0.004 | control period = `dt` [s] |
+    | `render_mode` | None | `"rgb_array"` or `"human"` |
+    | `width`, `height` | 480, 360 | image size for `"rgb_array"` |
+
+    ## Version History
+
+    - v0: initial release (irb140-env 0.1).
+    """
+
+    metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 50}
+
+    def __init__(
+        self,
+        base_controller: str = "orbital",
+        action_mode: str = "gains",
+        randomization: str | dict | Randomization = "paper",
+        init: str = "orbit",
+        init_error_rad: float = 0.01,
+        laps: int = 3,
+        planner: str = "topp",
+        kp: float = PAPER_KP,
+        kd: float = PAPER_KD,
+        gain_range: float = 4.0,
+        residual_fraction: float = 0.2,
+        path_error_scale_mm: float = 1.0,
+        effort_weight: float = 0.01,
+        gain_change_weight: float = 0.01,
+        path_error_limit_mm: float = 100.0,
+        control_period_s: float = DEFAULT_CONTROL_PERIOD_S,
+        render_mode: str | None = None,
+        width: int = 480,
+        height: int = 360,
+    ) -> None:
+        EzPickle.__init__(
+            self,
+            base_controller,
+            action_mode,
+            randomization,
+            init,
+            init_error_rad,
+            laps,
+            planner,
+            kp,
+            kd,
+            gain_range,
+            residual_fraction,
+            path_error_scale_mm,
+            effort_weight,
+            gain_change_weight,
+            path_error_limit_mm,
+            control_period_s,
+            render_mode,
+            width,
+            height,
+        )
+        _choice("base_controller", base_controller, BASE_CONTROLLERS)
+        _choice("action_mode", action_mode, ACTION_MODES)
+        _choice("init", init, INITS)
+        _choice("planner", planner, PLANNERS)
+        if render_mode is not None:
+            _choice("render_mode", render_mode, self.metadata["render_modes"])
+        if int(laps) != laps or laps < 1:
+            raise ValueError(f"laps must be a positive integer, got {laps!r}")
+        for name, value in (
+            ("init_error_rad", init_error_rad),
+            ("kp", kp),
+            ("kd", kd),
+            ("effort_weight", effort_weight),
+            ("gain_change_weight", gain_change_weight),
+        ):
+            if not (np.isfinite(value) and value >= 0):
+                raise ValueError(f"{name} must be finite and >= 0, got {value!r}")
+        for name, value in (
+            ("path_error_scale_mm", path_error_scale_mm),
+            ("path_error_limit_mm", path_error_limit_mm),
+        ):
+            if not (np.isfinite(value) and value > 0):
+                raise ValueError(f"{name} must be > 0, got {value!r}")
+        if not (np.isfinite(gain_range) and gain_range >= 1):
+            raise ValueError(f"gain_range must be >= 1, got {gain_range!r}")
+        if not (np.isfinite(residual_fraction) and 0 <= residual_fraction <= 1):
+            raise ValueError(f"residual_fraction must be in [0, 1], got {residual_fraction!r}")
+
+        self.base_controller = base_controller
+        self.action_mode = action_mode
+        self.randomization = make_randomization(randomization)
+        self.init = init
+        self.init_error_rad = float(init_error_rad)
+        self.laps = int(laps)
+        self.kp = np.full(3, float(kp))
+        self.kd = np.full(3, float(kd))
+        self.gain_range = float(gain_range)
+        self.residual_fraction = float(residual_fraction)
+        self.path_error_scale_mm = float(path_error_scale_mm)
+        self.effort_weight = float(effort_weight)
+        self.gain_change_weight = float(gain_change_weight)
+        self.path_error_limit_mm = float(path_error_limit_mm)
+        self.render_mode = render_mode
+        self._width, self._height = int(width), int(height)
+
+        self.nominal = RobotParams.nominal()
+        # The same reference, controller and loop as `irb140 simulate` (run_experiment).
+        self.reference = make_reference(planner, self.nominal)
+        self.profile = self.reference.profile
+        self.circle = self.reference.joint_path.path
+        config = LoopConfig(control_period_s=control_period_s)
+        self.controller = make_controller(
+            base_controller, self.reference, hold_s=config.control_period_s, friction="simulator"
+        )
+        self.loop = ClosedLoop(self.controller, self.circle, self.nominal, config)
+        self.dt = self.loop.period_s
+        self.max_steps = int(math.ceil(self.laps * self.profile.period_s / self.dt - 1e-9))
+        theta = np.linspace(-np.pi, np.pi, 2001)
+        self._speed_scale = float(self.profile.speed(theta).max())
+        self._q_centre = 0.5 * (self.nominal.q_max_rad + self.nominal.q_min_rad)
+        self._q_half = 0.5 * (self.nominal.q_max_rad - self.nominal.q_min_rad)
+
+        self._uses_gains = action_mode in ("gains", "gains+residual")
+        self._uses_residual = action_mode in ("residual", "gains+residual")
+        n_action = 6 * self._uses_gains + 3 * self._uses_residual
+        self.action_space = spaces.Box(-1.0, 1.0, (n_action,), dtype=np.float32)
+        self.observation_space = spaces.Box(-np.inf, np.inf, (15 + n_action,), dtype=np.float32)
+        self._previous_action = np.zeros(n_action)
+        self._observation = np.zeros(15 + n_action, dtype=np.float32)
+        self.plant_params = self.nominal
+        self.sensors = MeasurementConfig()
+        self._steps = 0
+        self._renderer = None
+        self._viewer = None
+
+    # ------------------------------------------------------------------------ gym API
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        super().reset(seed=seed)
+        rng = self.np_random
+        self.plant_params, self.sensors = self.randomization.sample(rng, self.nominal)
+        sensor_seed = int(rng.integers(2**31))
+        self.loop.set_plant(self.plant_params, self.sensors, sensor_seed)
+        theta0 = float(rng.uniform(-np.pi, np.pi))
+        time0 = float(self.profile.time_in_lap(np.array(theta0)))
+        reference = self.reference.at_theta(theta0)
+        q0, qd0 = reference.q.copy(), reference.qd.copy()
+        if self.init == "perturbed":
+            q0 += rng.uniform(-1, 1, 3) * self.init_error_rad
+            qd0 += rng.uniform(-1, 1, 3) * 10 * self.init_error_rad
+        self.loop.reset(q0, qd0, time0)
+        self._steps = 0
+        self._previous_action[:] = 0.0
+        info = self._info(0.0)
+        info.update(
+            plant_params=self.plant_params,
+            sensors=self.sensors,
+            sensor_seed=sensor_seed,
+            theta0=theta0,
+            time0_s=time0,
+            q0=q0,
+            qd0=qd0,
+        )
+        return self._observe(), info
+
+    def step(self, action):
+        action = np.asarray(action, dtype=np.float64)
+        if action.shape != self.action_space.shape:
+            raise ValueError(
+                f"action must have shape {self.action_space.shape}, got {action.shape}"
+            )
+        if not np.isfinite(action).all():
+            raise ValueError(f"action must be finite, got {action.tolist()}")
+        action = np.clip(action, -1.0, 1.0)
+        kp, kd, residual = self.kp, self.kd, None
+        gain_change = 0.0
+        if self._uses_gains:
+            scale = self.gain_range ** action[:6]
+            kp, kd = self.kp * scale[:3], self.kd * scale[3:]
+            gain_change = float(np.mean((action[:6] - self._previous_action[:6]) ** 2))
+        if self._uses_residual:
+            residual = (action[-3:] * self.residual_fraction) * self.plant_params.tau_max_nm
+        running = self.loop.step(kp, kd, residual)
+        self._steps += 1
+        self._previous_action[:] = action
+
+        path_error_mm = float(self.circle.distance(self.loop.data.site_xpos[0])) * 1e3
+        reason = None
+        if not running:
+            reason = f"diverged: {self.loop.stopped_reason}"
+        elif not np.isfinite(path_error_mm) or path_error_mm > self.path_error_limit_mm:
+            reason = "path_error"
+        elif self._at_joint_limit():
+            reason = "joint_limit"
+        terminated = reason is not None
+        truncated = not terminated and self._steps >= self.max_steps
+        if not np.isfinite(path_error_mm):
+            path_error_mm = 1e3 * self.loop.config.max_path_error_m
+        rewards = {
+            "reward_path": -path_error_mm / self.path_error_scale_mm,
+            "reward_effort": -self.effort_weight * float(np.mean(action**2)),
+            "reward_gain_change": -self.gain_change_weight * gain_change,
+            "reward_termination": (
+                -(self.max_steps - self._steps)
+                * self.path_error_limit_mm
+                / self.path_error_scale_mm
+                if terminated
+                else 0.0
+            ),
+        }
+        reward = float(sum(rewards.values()))
+        info = self._info(path_error_mm)
+        info.update(rewards)
+        info["kp"], info["kd"] = kp, kd
+        if terminated:
+            info["termination_reason"] = reason
+        observation = self._observe()
+        if not np.isfinite(observation).all():  # diverged state: report, never return NaN
+            observation = np.nan_to_num(observation, nan=0.0, posinf=1e3, neginf=-1e3)
+        if self.render_mode == "human":
+            self.render()
+        return observation, reward, terminated, truncated, info
+
+    # ----------------------------------------------------------------------- helpers
+    def _at_joint_limit(self) -> bool:
+        q = self.loop.data.qpos
+        return bool(((q <= self.plant_params.q_min_rad) | (q >= self.plant_params.q_max_rad)).any())
+
+    def _theta(self) -> float:
+        return float(self.circle.project(self.loop.data.site_xpos[0]))
+
+    def _observe(self) -> np.ndarray:
+        q_m, qd_m = self.loop.measured
+        theta = float(self.circle.project(self.loop.measured_flange(q_m)))
+        reference = self.reference.at_theta(theta)
+        obs = self._observation
+        obs[0], obs[1] = math.sin(theta), math.cos(theta)
+        obs[2] = float(self.profile.speed(np.array(theta))) / self._speed_scale
+        obs[3:6] = (q_m - reference.q) / _Y_SCALE_RAD
+        obs[6:9] = (qd_m - reference.qd) / _YD_SCALE_RAD_S
+        obs[9:12] = (q_m - self._q_centre) / self._q_half
+        obs[12:15] = qd_m / self.nominal.qd_max_rad_s
+        obs[15:] = self._previous_action
+        return obs.copy()
+
+    def _info(self, path_error_mm: float) -> dict[str, Any]:
+        q = self.loop.data.qpos
+        theta = self._theta()
+        sync = q - self.reference.at_theta(theta).q
+        return {
+            "path_error_mm": path_error_mm,
+            "sync_error": float(np.linalg.norm(sync)),
+            "theta": theta,
+            "lap": int(self.loop.time_s // self.profile.period_s),
+            "time_s": self.loop.time_s,
+            "torque_nm": self.loop.last_torque_nm.copy(),
+            "torque_saturation": bool(self.loop.last_saturated),
+        }
+
+    # ----------------------------------------------------------------------- render
+    def render(self):
+        if self.render_mode is None:
+            gym.logger.warn("render() called without a render_mode; pass render_mode=...")
+            return None
+        if self.render_mode == "rgb_array":
+            if self._renderer is None:
+                self._renderer = mujoco.Renderer(self.loop.model, self._height, self._width)
+                self._camera = mujoco.MjvCamera()
+                self._camera.lookat[:] = (0.45, 0.0, 0.45)
+                self._camera.distance, self._camera.azimuth, self._camera.elevation = 2.0, 135, -25
+            self._renderer.update_scene(self.loop.data, self._camera)
+            self._draw_circle(self._renderer.scene)
+            return self._renderer.render()
+        from mujoco import viewer
+
+        if self._viewer is None:
+            self._viewer = viewer.launch_passive(self.loop.model, self.loop.data)
+        with self._viewer.lock():
+            self._viewer.user_scn.ngeom = 0
+            self._draw_circle(self._viewer.user_scn)
+        self._viewer.sync()
+        return None
+
+    def _draw_circle(self, scene: mujoco.MjvScene, segments: int = 72) -> None:
+        points = self.circle.position(np.linspace(-np.pi, np.pi, segments + 1))
+        for start, end in zip(points[:-1], points[1:], strict=True):
+            if scene.ngeom >= scene.maxgeom:
+                break
+            geom = scene.geoms[scene.ngeom]
+            mujoco.mjv_initGeom(
+                geom,
+                mujoco.mjtGeom.mjGEOM_CAPSULE,
+                np.zeros(3),
+                np.zeros(3),
+                np.zeros(9),
+                np.array([0.1, 0.8, 0.2, 1.0], dtype=np.float32),
+            )
+            mujoco.mjv_connector(geom, mujoco.mjtGeom.mjGEOM_CAPSULE, 0.004, start, end)
+            scene.ngeom += 1
+
+    def close(self) -> None:
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
+        if self._viewer is not None:
+            self._viewer.close()
+            self._viewer = None
+
+
+def _choice(name: str, value: Any, choices) -> None:
+    if value not in choices:
+        raise ValueError(f"unknown {name} {value!r}; choose from {list(choices)}")
