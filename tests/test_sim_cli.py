@@ -25,7 +25,9 @@ def test_simulate_json_has_the_issue_keys(capsys):
     assert main(["simulate", "--controller", "pdplus", "--laps", "1.5", "--json"]) == 0
     report = json.loads(capsys.readouterr().out)
     assert REQUIRED_KEYS <= set(report)
-    assert report["controller"] == "pdplus" and report["period_s"] == 0.004
+    assert report["controller"] == "pdplus" and report["control_period_s"] == 0.004
+    # PD+ holds the clock: the achieved lap is the planned one (to one control period).
+    assert abs(report["period_s"] - report["planned_lap_period_s"]) < 0.004
     assert report["path_error_max_mm"] < 0.5
     assert report["stopped_reason"] is None
 

@@ -14,6 +14,7 @@ from gymnasium.utils import EzPickle
 
 from ..control.base import PAPER_KD, PAPER_KP
 from ..planning.planners import PLANNERS
+from ..robot.kinematics import flange_position_fast
 from ..robot.params import RobotParams
 from ..sim.loop import DEFAULT_CONTROL_PERIOD_S, ClosedLoop, LoopConfig
 from ..sim.measurement import MeasurementConfig
@@ -227,6 +228,8 @@ class CircleTrackingEnv(gym.Env, EzPickle):
             base_controller, self.reference, hold_s=config.control_period_s, friction="simulator"
         )
         self.loop = ClosedLoop(self.controller, self.circle, self.nominal, config)
+        self._center = tuple(float(c) for c in self.circle.center_m)
+        self._scalar_profile = self.reference.scalar_profile
         self.dt = self.loop.period_s
         self.max_steps = int(math.ceil(self.laps * self.profile.period_s / self.dt - 1e-9))
         theta = np.linspace(-np.pi, np.pi, 2001)
@@ -290,14 +293,19 @@ class CircleTrackingEnv(gym.Env, EzPickle):
         if self._uses_gains:
             scale = self.gain_range ** action[:6]
             kp, kd = self.kp * scale[:3], self.kd * scale[3:]
-            gain_change = float(np.mean((action[:6] - self._previous_action[:6]) ** 2))
+            change = action[:6] - self._previous_action[:6]
+            gain_change = float(change @ change) / 6
         if self._uses_residual:
             residual = (action[-3:] * self.residual_fraction) * self.plant_params.tau_max_nm
         running = self.loop.step(kp, kd, residual)
         self._steps += 1
         self._previous_action[:] = action
 
-        path_error_mm = float(self.circle.distance(self.loop.data.site_xpos[0])) * 1e3
+        x, y, z = self.loop.data.site_xpos[0]
+        path_error_mm = 1e3 * math.hypot(
+            math.hypot(x - self._center[0], y - self._center[1]) - self.circle.radius_m,
+            z - self._center[2],
+        )
         reason = None
         if not running:
             reason = f"diverged: {self.loop.stopped_reason}"
@@ -311,7 +319,7 @@ class CircleTrackingEnv(gym.Env, EzPickle):
             path_error_mm = 1e3 * self.loop.config.max_path_error_m
         rewards = {
             "reward_path": -path_error_mm / self.path_error_scale_mm,
-            "reward_effort": -self.effort_weight * float(np.mean(action**2)),
+            "reward_effort": -self.effort_weight * float(action @ action) / action.size,
             "reward_gain_change": -self.gain_change_weight * gain_change,
             "reward_termination": (
                 -(self.max_steps - self._steps)
@@ -324,7 +332,7 @@ class CircleTrackingEnv(gym.Env, EzPickle):
         reward = float(sum(rewards.values()))
         info = self._info(path_error_mm)
         info.update(rewards)
-        info["kp"], info["kd"] = kp, kd
+        info["kp"], info["kd"] = kp.copy(), kd.copy()
         if terminated:
             info["termination_reason"] = reason
         observation = self._observe()
@@ -339,30 +347,31 @@ class CircleTrackingEnv(gym.Env, EzPickle):
         q = self.loop.data.qpos
         return bool(((q <= self.plant_params.q_min_rad) | (q >= self.plant_params.q_max_rad)).any())
 
-    def _theta(self) -> float:
-        return float(self.circle.project(self.loop.data.site_xpos[0]))
-
     def _observe(self) -> np.ndarray:
         q_m, qd_m = self.loop.measured
-        theta = float(self.circle.project(self.loop.measured_flange(q_m)))
-        reference = self.reference.at_theta(theta)
+        x, y, _ = flange_position_fast(q_m, self.nominal)
+        theta = math.atan2(y - self._center[1], x - self._center[0])  # Pr, eq. (6)
+        phi, dphi, _ = self.reference.path(theta)
+        h, _ = self._scalar_profile.speed_and_acceleration(theta)
         obs = self._observation
         obs[0], obs[1] = math.sin(theta), math.cos(theta)
-        obs[2] = float(self.profile.speed(np.array(theta))) / self._speed_scale
-        obs[3:6] = (q_m - reference.q) / _Y_SCALE_RAD
-        obs[6:9] = (qd_m - reference.qd) / _YD_SCALE_RAD_S
+        obs[2] = h / self._speed_scale
+        obs[3:6] = (q_m - phi) / _Y_SCALE_RAD
+        obs[6:9] = (qd_m - dphi * h) / _YD_SCALE_RAD_S
         obs[9:12] = (q_m - self._q_centre) / self._q_half
         obs[12:15] = qd_m / self.nominal.qd_max_rad_s
         obs[15:] = self._previous_action
         return obs.copy()
 
     def _info(self, path_error_mm: float) -> dict[str, Any]:
-        q = self.loop.data.qpos
-        theta = self._theta()
-        sync = q - self.reference.at_theta(theta).q
+        data = self.loop.data
+        theta = math.atan2(
+            data.site_xpos[0, 1] - self._center[1], data.site_xpos[0, 0] - self._center[0]
+        )
+        sync = data.qpos - self.reference.path(theta)[0]
         return {
             "path_error_mm": path_error_mm,
-            "sync_error": float(np.linalg.norm(sync)),
+            "sync_error": math.sqrt(float(sync @ sync)),
             "theta": theta,
             "lap": int(self.loop.time_s // self.profile.period_s),
             "time_s": self.loop.time_s,

@@ -9,6 +9,7 @@ arm, the upper arm (length a2) leans forward by q2 from vertical and the forearm
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -20,6 +21,7 @@ __all__ = [
     "ArmGeometry",
     "dh_frames",
     "forward_kinematics",
+    "flange_position_fast",
     "wrist_center",
     "jacobian",
     "jacobian_derivative",
@@ -113,6 +115,23 @@ def forward_kinematics(q: np.ndarray, params: RobotParams | None = None) -> np.n
     geometry = _geometry(params)
     q1, *_, radial, height = _planar(q, geometry, geometry.forearm_to_flange_m)
     return np.stack([np.cos(q1) * radial, np.sin(q1) * radial, height], axis=-1)
+
+
+def flange_position_fast(q, params: RobotParams | None = None) -> tuple[float, float, float]:
+    """`forward_kinematics` for one q (3 floats), in scalar math: the per-step hot paths
+    (projection θ = Pr(q) at every control step) cannot afford numpy's per-call overhead.
+    Returns (x, y, z) [m]."""
+    geometry = _geometry(params)
+    q1, q2, q3 = float(q[0]), float(q[1]), float(q[2])
+    q23 = q2 + q3
+    forearm = geometry.forearm_to_flange_m
+    radial = (
+        geometry.shoulder_offset_m + geometry.upper_arm_m * math.sin(q2) + forearm * math.cos(q23)
+    )
+    height = (
+        geometry.shoulder_height_m + geometry.upper_arm_m * math.cos(q2) - forearm * math.sin(q23)
+    )
+    return math.cos(q1) * radial, math.sin(q1) * radial, height
 
 
 def wrist_center(q: np.ndarray, params: RobotParams | None = None) -> np.ndarray:

@@ -166,7 +166,8 @@ def _simulate(args: argparse.Namespace) -> int:
         "controller": args.controller,
         "scenario": args.scenario,
         "planner": args.planner,
-        "period_s": args.control_period,
+        "period_s": metrics.lap_period_s,  # the achieved lap period (planned: see below)
+        "control_period_s": args.control_period,
         "physics_timestep_s": args.physics_step,
         "laps": args.laps,
         "kp": experiment.kp,
