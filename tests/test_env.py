@@ -249,3 +249,20 @@ def test_irb140_env_never_imports_torch():
     )
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert result.stdout.split() == ["False", "False"], result.stderr
+
+
+def test_user_dict_of_ranges_and_perturbed_start():
+    environment = CircleTrackingEnv(
+        randomization={"payload_kg": (2.0, 4.0), "link_mass_scale": (0.95, 1.05)},
+        init="perturbed", init_error_rad=0.01,
+    )
+    obs, info = environment.reset(seed=2)
+    params = info["plant_params"]
+    assert 2.0 <= params.payload.mass_kg <= 4.0
+    nominal = RobotParams.nominal()
+    for link, reference in zip(params.links, nominal.links, strict=True):
+        assert 0.95 - 1e-12 <= link.mass_kg / reference.mass_kg <= 1.05 + 1e-12
+    # Off the orbit: the sync error of up to 0.01 rad per joint shows in the observation
+    # (scaled by 5e-3 rad), and the true start differs from the orbit point.
+    assert np.abs(obs[3:6]).max() > 0.1 and np.abs(obs[3:6]).max() <= 2.0 + 1e-6
+    assert info["sync_error"] > 1e-4
