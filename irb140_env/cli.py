@@ -13,6 +13,8 @@ from collections.abc import Callable, Sequence
 
 import numpy as np
 
+from .argtypes import number
+
 __all__ = ["main", "build_parser"]
 
 
@@ -86,14 +88,7 @@ def _add_info(subparsers) -> None:
     parser.set_defaults(handler=_info)
 
 
-def _non_negative_float(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
-    if not np.isfinite(value) or value < 0:
-        raise argparse.ArgumentTypeError(f"expected a finite number >= 0, got {text!r}")
-    return value
+_non_negative_float = number(0.0, what="a finite number >= 0")
 
 
 def _add_plan(subparsers) -> None:
@@ -108,7 +103,32 @@ def _add_simulate(subparsers) -> None:
     add_parser(subparsers)
 
 
-_COMMANDS: list[Callable] = [_add_info, _add_plan, _add_simulate]
+def _add_train(subparsers) -> None:
+    from agents.commands import add_train_parser
+
+    add_train_parser(subparsers)
+
+
+def _add_evaluate(subparsers) -> None:
+    from agents.commands import add_evaluate_parser
+
+    add_evaluate_parser(subparsers)
+
+
+def _add_demo(subparsers) -> None:
+    from agents.commands import add_demo_parser
+
+    add_demo_parser(subparsers)
+
+
+_COMMANDS: list[Callable] = [
+    _add_info,
+    _add_plan,
+    _add_simulate,
+    _add_train,
+    _add_evaluate,
+    _add_demo,
+]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -8,6 +8,7 @@ import time
 
 import numpy as np
 
+from ..argtypes import number
 from ..robot.params import RobotParams
 from .feasibility import feasibility_report
 from .joint_path import JointPath
@@ -18,24 +19,8 @@ from .topp import CONSTRAINTS
 __all__ = ["add_parser"]
 
 
-def _fraction(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
-    if not (np.isfinite(value) and 0 < value <= 1):
-        raise argparse.ArgumentTypeError(f"expected a fraction in (0, 1], got {text!r}")
-    return value
-
-
-def _finite(text: str) -> float:
-    try:
-        value = float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
-    if not np.isfinite(value):
-        raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}")
-    return value
+_fraction = number(0.0, 1.0, strict_low=True, what="a fraction in (0, 1]")
+_finite = number()
 
 
 def add_parser(subparsers) -> None:
@@ -144,9 +129,7 @@ def run(args: argparse.Namespace) -> int:
         f"  max torque ratio      {np.round(report.torque_ratio, 4).tolist()} "
         f"({args.payload:g} kg payload, as planned)"
     )
-    print(
-        f"{'':24}{np.round(report.torque_ratio_payload, 4).tolist()} (6 kg payload)"
-    )
+    print(f"{'':24}{np.round(report.torque_ratio_payload, 4).tolist()} (6 kg payload)")
     print(f"  max |q''| [rad/s^2]   {np.round(report.max_acceleration_rad_s2, 1).tolist()}")
     print(f"  feasible              {result['feasible']}")
     for path in result.get("figures", []):

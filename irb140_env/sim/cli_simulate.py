@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import time
 
+from ..argtypes import number
 from ..control.friction import FRICTION_MODELS
 from ..planning.planners import PLANNERS
 from .loop import DEFAULT_CONTROL_PERIOD_S, LoopConfig
@@ -16,23 +16,8 @@ from .scenarios import CONTROLLERS, SCENARIOS, Experiment, make_reference, run_e
 __all__ = ["add_parser"]
 
 
-def _number(low: float | None = None, strict: bool = False, what: str = "a number"):
-    def parse(text: str) -> float:
-        try:
-            value = float(text)
-        except ValueError:
-            raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}") from None
-        if not math.isfinite(value) or (
-            low is not None and (value <= low if strict else value < low)
-        ):
-            raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}")
-        return value
-
-    return parse
-
-
-_gain = _number(0.0, what="a gain >= 0")
-_positive = _number(0.0, strict=True, what="a number > 0")
+_gain = number(0.0, what="a gain >= 0")
+_positive = number(0.0, strict_low=True, what="a number > 0")
 
 
 def _gains(values: list[float], name: str) -> float | tuple[float, float, float]:
@@ -97,7 +82,7 @@ def add_parser(subparsers) -> None:
     )
     parser.add_argument(
         "--variation",
-        type=_number(what="a percentage"),
+        type=number(what="a percentage"),
         default=10.0,
         metavar="PCT",
         help="link3-mass / link3-com plant change [%%] (default +10)",
