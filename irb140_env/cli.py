@@ -103,7 +103,32 @@ def _add_simulate(subparsers) -> None:
     add_parser(subparsers)
 
 
-_COMMANDS: list[Callable] = [_add_info, _add_plan, _add_simulate]
+def _add_train(subparsers) -> None:
+    from agents.commands import add_train_parser
+
+    add_train_parser(subparsers)
+
+
+def _add_evaluate(subparsers) -> None:
+    from agents.commands import add_evaluate_parser
+
+    add_evaluate_parser(subparsers)
+
+
+def _add_demo(subparsers) -> None:
+    from agents.commands import add_demo_parser
+
+    add_demo_parser(subparsers)
+
+
+_COMMANDS: list[Callable] = [
+    _add_info,
+    _add_plan,
+    _add_simulate,
+    _add_train,
+    _add_evaluate,
+    _add_demo,
+]
 
 
 def build_parser() -> argparse.ArgumentParser:

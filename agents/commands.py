@@ -1,0 +1,201 @@
+"""The `irb140 train`, `irb140 evaluate` and `irb140 demo` subcommands.
+
+Importing this module imports neither torch nor Stable-Baselines3: the handlers do.
+Bad input exits with code 2 and one line (a `ValueError` caught by `irb140_env.cli`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+__all__ = ["add_train_parser", "add_evaluate_parser", "add_demo_parser"]
+
+RANDOMIZATIONS = ("none", "paper", "wide")
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 1, got {text!r}")
+    return value
+
+
+def _non_negative_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 0, got {text!r}")
+    return value
+
+
+# ----------------------------------------------------------------------------- train
+def add_train_parser(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "train",
+        help="train a PPO / SAC / TD3 agent from a YAML config",
+        description="Train an agent from configs/<name>.yaml: vectorised envs, VecNormalize, "
+        "TensorBoard logs (OUT/tb), periodic evaluation on fixed unseen robots, checkpoints; "
+        "writes model.zip, vecnormalize.pkl, config.yaml, learning_curve.png and the "
+        "bundle agent.zip into OUT.",
+    )
+    parser.add_argument("--config", required=True, metavar="YAML", help="training config")
+    parser.add_argument(
+        "--timesteps",
+        type=_positive_int,
+        default=None,
+        metavar="N",
+        help="total env steps (default: the config's)",
+    )
+    parser.add_argument(
+        "--seed",
+        type=_non_negative_int,
+        default=None,
+        metavar="S",
+        help="training seed (default: the config's)",
+    )
+    parser.add_argument(
+        "--out", default=None, metavar="DIR", help="output folder (default runs/<config name>)"
+    )
+    parser.add_argument(
+        "--resume",
+        default=None,
+        metavar="CHECKPOINT",
+        help="continue from a checkpoint zip (OUT/checkpoints/...)",
+    )
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    parser.set_defaults(handler=_train)
+
+
+def _train(args: argparse.Namespace) -> int:
+    from .config import load_config
+
+    config = load_config(args.config)
+    if args.resume is not None and not Path(args.resume).is_file():
+        raise ValueError(f"checkpoint not found: {args.resume}")
+    out = Path(args.out) if args.out else Path("runs") / Path(args.config).stem
+    from .train import train
+
+    summary = train(
+        config,
+        out,
+        timesteps=args.timesteps,
+        seed=args.seed,
+        resume=args.resume,
+        progress_bar=not args.no_progress,
+    )
+    print(json.dumps(summary, indent=2))
+    print(f"wrote {out}/model.zip, vecnormalize.pkl, config.yaml, learning_curve.png, agent.zip")
+    return 0
+
+
+# -------------------------------------------------------------------------- evaluate
+def add_evaluate_parser(subparsers) -> None:
+    from .baselines import BASELINES
+
+    parser = subparsers.add_parser(
+        "evaluate",
+        help="evaluate policies on the same seeded randomised robots",
+        description="Evaluate each --policy on the robots reset(seed=S+i), i < N. SPEC: "
+        f"{', '.join(BASELINES)}, pretrained:gains, pretrained:residual, or a path to a "
+        "trained agent (training folder, agent.zip bundle or SB3 model zip).",
+    )
+    parser.add_argument(
+        "--policy",
+        action="append",
+        required=True,
+        metavar="SPEC",
+        help="a policy (repeat for several)",
+    )
+    parser.add_argument(
+        "--episodes",
+        type=_positive_int,
+        default=50,
+        metavar="N",
+        help="robots (episodes) per policy (default 50)",
+    )
+    parser.add_argument(
+        "--randomization",
+        choices=RANDOMIZATIONS,
+        default="paper",
+        help="robot randomisation preset (default paper)",
+    )
+    parser.add_argument(
+        "--seed",
+        type=_non_negative_int,
+        default=100_000,
+        metavar="S",
+        help="first robot seed (default 100000, disjoint from training)",
+    )
+    parser.add_argument("--laps", type=_positive_int, default=3, help="laps per episode")
+    parser.add_argument("--json", default=None, metavar="FILE", help="write the report here")
+    parser.add_argument(
+        "--plot",
+        default=None,
+        metavar="DIR",
+        help="write the path-error distribution and example traces here",
+    )
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    parser.set_defaults(handler=_evaluate)
+
+
+def _evaluate(args: argparse.Namespace) -> int:
+    from .evaluate import format_table, plot_evaluation, run_evaluation, write_json
+
+    report, per_policy = run_evaluation(
+        args.policy,
+        args.episodes,
+        args.randomization,
+        args.seed,
+        laps=args.laps,
+        progress=not args.no_progress,
+    )
+    print(format_table(report))
+    if args.json:
+        write_json(report, args.json)
+        print(f"wrote {args.json}")
+    if args.plot:
+        for path in plot_evaluation(report, per_policy, args.plot):
+            print(f"wrote {path}")
+    return 0
+
+
+# ------------------------------------------------------------------------------ demo
+def add_demo_parser(subparsers) -> None:
+    parser = subparsers.add_parser(
+        "demo",
+        help="plan the time-optimal lap, compare PD+, orbital PD+ and the shipped agents",
+        description="Plan the time-optimal lap (and the paper's Bezier and the eq. (10) bound), "
+        "evaluate PD+, orbital PD+, computed torque, best-fixed-gains and the shipped agents "
+        "on a small randomised set of unseen robots, print the table and write the figures.",
+    )
+    parser.add_argument(
+        "--out",
+        default="demo_out",
+        metavar="DIR",
+        help="folder for the figures and report (default demo_out)",
+    )
+    parser.add_argument(
+        "--episodes",
+        type=_positive_int,
+        default=10,
+        metavar="N",
+        help="robots per policy (default 10)",
+    )
+    parser.add_argument("--randomization", choices=RANDOMIZATIONS, default="paper")
+    parser.add_argument("--seed", type=_non_negative_int, default=100_000, metavar="S")
+    parser.add_argument("--no-progress", action="store_true", help="no progress bar")
+    parser.set_defaults(handler=_demo)
+
+
+def _demo(args: argparse.Namespace) -> int:
+    from .demo import run_demo
+
+    run_demo(args.out, args.episodes, args.randomization, args.seed, progress=not args.no_progress)
+    return 0

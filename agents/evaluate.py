@@ -1,0 +1,185 @@
+"""`irb140 evaluate`: several policies on the same seeded robots, a table, JSON, plots."""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .evaluation import EpisodeMetrics, evaluate_policy
+from .policies import resolve_policy
+
+__all__ = ["run_evaluation", "format_table", "plot_evaluation"]
+
+TABLE_COLUMNS = (
+    ("policy", "policy", "{}"),
+    ("path_error_rms_mm_mean", "RMS path [mm]", "{:.3f}"),
+    ("path_error_rms_mm_std", "± std", "{:.3f}"),
+    ("path_error_max_mm_worst", "max [mm]", "{:.2f}"),
+    ("sync_error_rms_mean", "sync [rad]", "{:.2e}"),
+    ("torque_rms_mean", "τ RMS [N m]", "{:.1f}"),
+    ("torque_max_ratio_worst", "max|τ|/τmax", "{:.2f}"),
+    ("torque_saturation_mean", "sat.", "{:.3f}"),
+    ("termination_rate", "term.", "{:.2f}"),
+    ("improvement_vs_orbital", "vs orbital", "{:+.1%}"),
+)
+
+
+def run_evaluation(
+    specs: Sequence[str],
+    episodes: int,
+    randomization: str = "paper",
+    seed: int = 100_000,
+    laps: int = 3,
+    traces: int = 1,
+    progress: bool = True,
+) -> tuple[dict[str, Any], dict[str, list[EpisodeMetrics]]]:
+    """Evaluate every SPEC on the robots `reset(seed=seed + i)`, i < episodes.
+
+    `improvement_vs_orbital` = 1 − mean RMS path error / orbital PD+'s on the same robots
+    (orbital PD+ is evaluated too if it is not among the specs; it is then not listed).
+
+    Raises:
+        ValueError: an unknown policy or a bad model file (resolved before any episode).
+    """
+    if episodes < 1:
+        raise ValueError(f"--episodes must be >= 1, got {episodes}")
+    specs = list(dict.fromkeys(specs))
+    policies = [resolve_policy(spec) for spec in specs]
+    extra_orbital = "orbital" not in specs
+    if extra_orbital:
+        policies.append(resolve_policy("orbital"))
+    seeds = [seed + i for i in range(episodes)]
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=episodes * len(policies), desc="evaluate", unit="ep", leave=False)
+    entries, per_policy = [], {}
+    try:
+        for policy in policies:
+            if bar is not None:
+                bar.set_postfix_str(policy.name)
+            summary, metrics = evaluate_policy(
+                policy,
+                seeds,
+                randomization=randomization,
+                laps=laps,
+                record_traces=traces,
+                progress=None if bar is None else (lambda: bar.update(1)),
+            )
+            summary["env"] = {k: v for k, v in policy.env_kwargs.items() if k != "randomization"}
+            entries.append(summary)
+            per_policy[policy.name] = metrics
+    finally:
+        if bar is not None:
+            bar.close()
+    orbital = next(e for e in entries if e["policy"] == "orbital")["path_error_rms_mm_mean"]
+    for entry in entries:
+        entry["improvement_vs_orbital"] = 1.0 - entry["path_error_rms_mm_mean"] / orbital
+    if extra_orbital:
+        entries = [e for e in entries if e["policy"] != "orbital"]
+        per_policy.pop("orbital")
+    report = {
+        "episodes": episodes,
+        "randomization": randomization,
+        "seed": seed,
+        "seeds": [seeds[0], seeds[-1]],
+        "laps": laps,
+        "orbital_path_error_rms_mm_mean": orbital,
+        "policies": entries,
+    }
+    return report, per_policy
+
+
+def format_table(report: dict[str, Any]) -> str:
+    header = [title for _, title, _ in TABLE_COLUMNS]
+    rows = [
+        [fmt.format(entry[key]) for key, _, fmt in TABLE_COLUMNS] for entry in report["policies"]
+    ]
+    widths = [max(len(h), *(len(r[i]) for r in rows)) for i, h in enumerate(header)]
+    lines = [
+        f"{report['episodes']} robots, randomization={report['randomization']!r}, seeds "
+        f"{report['seeds'][0]}..{report['seeds'][1]}, {report['laps']} laps each",
+        "  ".join(
+            h.ljust(w) if i == 0 else h.rjust(w)
+            for i, (h, w) in enumerate(zip(header, widths, strict=True))
+        ),
+    ]
+    for row in rows:
+        lines.append(
+            "  ".join(
+                c.ljust(w) if i == 0 else c.rjust(w)
+                for i, (c, w) in enumerate(zip(row, widths, strict=True))
+            )
+        )
+    return "\n".join(lines)
+
+
+def plot_evaluation(
+    report: dict[str, Any], per_policy: dict[str, list[EpisodeMetrics]], folder: str | Path
+) -> list[Path]:
+    """path_error_distribution.png (RMS path error per robot, per policy) and
+    example_traces.png (the first robot: path error over time and the flange's x-y
+    trace with its radial deviation magnified)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    names = list(per_policy)
+    fig, ax = plt.subplots(figsize=(1.6 + 1.3 * len(names), 3.8))
+    data = [[e.path_error_rms_mm for e in per_policy[n]] for n in names]
+    ax.boxplot(data, showmeans=True)
+    ax.set_xticks(range(1, len(names) + 1), names, rotation=20, ha="right")
+    ax.set_yscale("log")
+    ax.set(
+        ylabel="RMS path error per robot [mm]",
+        title=f"{report['episodes']} robots, randomization={report['randomization']}",
+    )
+    ax.grid(True, which="both", alpha=0.3)
+    fig.tight_layout()
+    paths = [folder / "path_error_distribution.png"]
+    fig.savefig(paths[0], dpi=90)
+    plt.close(fig)
+
+    from irb140_env.planning.paths import Circle
+
+    circle = Circle()
+    r, (x0, y0, _) = circle.radius_m, circle.center_m
+    fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(11, 4.2))
+    magnify = 5.0
+    theta = np.linspace(-np.pi, np.pi, 400)
+    ax2.plot(x0 + r * np.cos(theta), y0 + r * np.sin(theta), "k--", lw=1, label="desired circle")
+    for name in names:
+        episode = per_policy[name][0]
+        if episode.trace_m is None:
+            continue
+        t = np.arange(1, len(episode.trace_m) + 1) * 0.004
+        error_mm = np.array([circle.distance(p) for p in episode.trace_m]) * 1e3
+        ax1.plot(t, error_mm, lw=1, label=name)
+        dx, dy = episode.trace_m[:, 0] - x0, episode.trace_m[:, 1] - y0
+        radius = np.hypot(dx, dy)
+        scale = (r + magnify * (radius - r)) / np.maximum(radius, 1e-9)
+        ax2.plot(x0 + dx * scale, y0 + dy * scale, lw=1, label=name)
+    ax1.set(xlabel="time [s]", ylabel="path error [mm]", title=f"robot seed {report['seeds'][0]}")
+    ax1.set_yscale("log")
+    ax1.grid(True, alpha=0.3)
+    ax1.legend(fontsize=7)
+    ax2.set(xlabel="x [m]", ylabel="y [m]", title=f"flange, radial error x{magnify:g}")
+    ax2.set_aspect("equal")
+    ax2.legend(fontsize=7, loc="upper right")
+    fig.tight_layout()
+    paths.append(folder / "example_traces.png")
+    fig.savefig(paths[1], dpi=90)
+    plt.close(fig)
+    return paths
+
+
+def write_json(report: dict[str, Any], path: str | Path) -> None:
+    Path(path).write_text(json.dumps(report, indent=2))

@@ -1,0 +1,260 @@
+"""Build Stable-Baselines3 agents and vectorised envs from a `TrainConfig`, and load
+trained agents back as policies.
+
+A trained agent is stored either as a training folder (`model.zip`, `vecnormalize.pkl`,
+`config.yaml`), as a bare SB3 `model.zip` with its `vecnormalize.pkl` alongside, or as a
+bundle zip (`agent.zip`: those three files plus the learning curve), the format of the
+shipped agents in `agents/pretrained/`.
+"""
+
+from __future__ import annotations
+
+import io
+import pickle
+import zipfile
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .config import TrainConfig
+
+__all__ = [
+    "make_vec_env",
+    "build_model",
+    "algorithm_class",
+    "TrainedPolicy",
+    "load_trained",
+    "BUNDLE_MEMBERS",
+]
+
+BUNDLE_MEMBERS = ("model.zip", "vecnormalize.pkl", "config.yaml")
+
+
+def algorithm_class(name: str):
+    from stable_baselines3 import PPO, SAC, TD3
+
+    return {"PPO": PPO, "SAC": SAC, "TD3": TD3}[name.upper()]
+
+
+def _make_env_thunk(env_id: str, env_kwargs: dict[str, Any], seed: int, monitor_dir: str | None):
+    def thunk():
+        import gymnasium as gym
+        from stable_baselines3.common.monitor import Monitor
+
+        import irb140_env  # noqa: F401  (registers the ids in a fresh subprocess)
+
+        env = gym.make(env_id, **env_kwargs)
+        file = None if monitor_dir is None else str(Path(monitor_dir) / f"env{seed}")
+        env = Monitor(env, file, info_keywords=())
+        env.reset(seed=seed)
+        env.action_space.seed(seed)
+        return env
+
+    return thunk
+
+
+def make_vec_env(
+    config: TrainConfig,
+    seed: int | None = None,
+    monitor_dir: str | None = None,
+    n_envs: int | None = None,
+    vec_env: str | None = None,
+):
+    """The training VecEnv: `n_envs` Monitor-wrapped envs seeded seed, seed + 1, ..., in
+    subprocesses (`vec_env: subproc`) or in this process (`dummy`). No normalisation."""
+    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv
+
+    seed = config.seed if seed is None else seed
+    n_envs = config.n_envs if n_envs is None else n_envs
+    thunks = [
+        _make_env_thunk(config.env_id, config.env_kwargs, seed + i, monitor_dir)
+        for i in range(n_envs)
+    ]
+    kind = vec_env or config.vec_env
+    if kind == "subproc" and n_envs > 1:
+        return SubprocVecEnv(thunks, start_method="fork")
+    return DummyVecEnv(thunks)
+
+
+def build_model(
+    config: TrainConfig,
+    env,
+    seed: int | None = None,
+    tensorboard_log: str | None = None,
+    verbose: int = 0,
+):
+    """A fresh PPO / SAC / TD3 on `env` with the config's hyperparameters.
+
+    For TD3 a `action_noise_std` hyperparameter (fraction of the action range) becomes a
+    `NormalActionNoise`.
+    """
+    cls = algorithm_class(config.algorithm)
+    hyper = dict(config.hyperparameters)
+    if "action_noise_std" in hyper:
+        from stable_baselines3.common.noise import NormalActionNoise
+
+        n = env.action_space.shape[0]
+        std = float(hyper.pop("action_noise_std"))
+        hyper["action_noise"] = NormalActionNoise(np.zeros(n), std * np.ones(n))
+    policy_kwargs = dict(config.policy_kwargs)
+    if "activation_fn" in policy_kwargs and isinstance(policy_kwargs["activation_fn"], str):
+        import torch
+
+        policy_kwargs["activation_fn"] = getattr(torch.nn, policy_kwargs["activation_fn"])
+    return cls(
+        config.policy,
+        env,
+        seed=config.seed if seed is None else seed,
+        policy_kwargs=policy_kwargs or None,
+        tensorboard_log=tensorboard_log,
+        verbose=verbose,
+        device="cpu",
+        **hyper,
+    )
+
+
+class TrainedPolicy:
+    """A trained SB3 model with its observation normalisation, as a policy.
+
+    `predict` normalises the raw env observation with the training's running statistics
+    (frozen) and calls the model's deterministic `predict`.
+    """
+
+    def __init__(
+        self, name: str, model, obs_rms: Any, clip_obs: float, epsilon: float, config: TrainConfig
+    ) -> None:
+        self.name = name
+        self.model = model
+        self.obs_rms = obs_rms
+        self.clip_obs = float(clip_obs)
+        self.epsilon = float(epsilon)
+        self.config = config
+        env_kwargs = dict(config.env_kwargs)
+        env_kwargs.pop("render_mode", None)
+        self.env_kwargs = env_kwargs
+
+    def normalize(self, observation: np.ndarray) -> np.ndarray:
+        if self.obs_rms is None:
+            return observation
+        return np.clip(
+            (observation - self.obs_rms.mean) / np.sqrt(self.obs_rms.var + self.epsilon),
+            -self.clip_obs,
+            self.clip_obs,
+        ).astype(np.float32)
+
+    def predict(self, observation, state=None, episode_start=None, deterministic=True):
+        observation = np.asarray(observation, dtype=np.float32)
+        return self.model.predict(
+            self.normalize(observation),
+            state=state,
+            episode_start=episode_start,
+            deterministic=deterministic,
+        )
+
+
+def _read_members(path: Path) -> dict[str, bytes]:
+    """The model, normalisation and config bytes of a folder, bundle or bare model."""
+    if path.is_dir():
+        files = {name: path / name for name in BUNDLE_MEMBERS}
+        if not files["model.zip"].is_file():
+            raise ValueError(f"{path}: no model.zip in this folder")
+        return {name: f.read_bytes() for name, f in files.items() if f.is_file()}
+    if not path.is_file():
+        raise ValueError(f"model file not found: {path}")
+    try:
+        with zipfile.ZipFile(path) as archive:
+            names = set(archive.namelist())
+            if "model.zip" in names:  # a bundle
+                return {n: archive.read(n) for n in BUNDLE_MEMBERS if n in names}
+            if "data" not in names:
+                raise ValueError(
+                    f"{path}: neither an agent bundle (model.zip inside) nor an SB3 model"
+                )
+    except zipfile.BadZipFile:
+        raise ValueError(f"{path}: not a valid zip file (corrupted or wrong format)") from None
+    members = {"model.zip": path.read_bytes()}
+    for name, candidates in (
+        ("vecnormalize.pkl", ["vecnormalize.pkl", path.stem + "_vecnormalize.pkl"]),
+        ("config.yaml", ["config.yaml"]),
+    ):
+        for candidate in candidates:
+            if (path.parent / candidate).is_file():
+                members[name] = (path.parent / candidate).read_bytes()
+                break
+    # checkpoints: rl_model_N_steps.zip + rl_model_vecnormalize_N_steps.pkl
+    if "vecnormalize.pkl" not in members and "_steps" in path.stem:
+        prefix, _, rest = path.stem.rpartition("_")
+        head, _, steps = prefix.rpartition("_")
+        candidate = path.parent / f"{head}_vecnormalize_{steps}_steps.pkl"
+        if candidate.is_file():
+            members["vecnormalize.pkl"] = candidate.read_bytes()
+    if "config.yaml" not in members and (path.parent.parent / "config.yaml").is_file():
+        members["config.yaml"] = (path.parent.parent / "config.yaml").read_bytes()
+    return members
+
+
+def load_trained(
+    path: str | Path, name: str | None = None, expect_env_kwargs: dict[str, Any] | None = None
+) -> TrainedPolicy:
+    """Load a trained agent (folder, bundle zip or SB3 model zip) as a `TrainedPolicy`.
+
+    Raises:
+        ValueError: a missing file, a corrupted zip, a missing config, or a model whose
+            action or observation space does not match the env its config describes;
+            the message names the file.
+    """
+    import yaml
+
+    path = Path(path)
+    members = _read_members(path)
+    if "config.yaml" not in members:
+        raise ValueError(f"{path}: no config.yaml with it (needed to rebuild its env)")
+    try:
+        config = TrainConfig.from_dict(yaml.safe_load(members["config.yaml"]), source=str(path))
+    except yaml.YAMLError:
+        raise ValueError(f"{path}: its config.yaml is not valid YAML") from None
+    if expect_env_kwargs:
+        config.env_kwargs.update(expect_env_kwargs)
+    cls = algorithm_class(config.algorithm)
+    try:
+        model = cls.load(io.BytesIO(members["model.zip"]), device="cpu")
+    except Exception as error:  # SB3 raises many kinds on a damaged archive
+        raise ValueError(
+            f"{path}: cannot load the {config.algorithm} model ({error.__class__.__name__}: "
+            f"{str(error).splitlines()[0] if str(error) else ''}); corrupted or another algorithm"
+        ) from None
+    obs_rms, clip_obs, epsilon = None, 10.0, 1e-8
+    if "vecnormalize.pkl" in members:
+        try:
+            vecnorm = pickle.loads(members["vecnormalize.pkl"])
+        except Exception:
+            raise ValueError(f"{path}: its vecnormalize.pkl is corrupted") from None
+        if getattr(vecnorm, "norm_obs", True):
+            obs_rms = vecnorm.obs_rms
+        clip_obs, epsilon = vecnorm.clip_obs, vecnorm.epsilon
+    elif config.normalize and config.normalize.get("norm_obs", True):
+        raise ValueError(f"{path}: trained with VecNormalize but no vecnormalize.pkl found")
+    policy = TrainedPolicy(name or str(path), model, obs_rms, clip_obs, epsilon, config)
+    _check_spaces(policy, path)
+    return policy
+
+
+def _check_spaces(policy: TrainedPolicy, path: Path) -> None:
+    from irb140_env.envs.circle_tracking import CircleTrackingEnv
+
+    env = CircleTrackingEnv(**{**policy.env_kwargs, "randomization": "none"})
+    model = policy.model
+    if model.action_space.shape != env.action_space.shape:
+        raise ValueError(
+            f"{path}: model acts with shape {model.action_space.shape} but its env "
+            f"(action_mode={env.action_mode!r}) expects {env.action_space.shape}"
+        )
+    if model.observation_space.shape != env.observation_space.shape:
+        raise ValueError(
+            f"{path}: model observes shape {model.observation_space.shape} but its env "
+            f"expects {env.observation_space.shape}"
+        )
+    if policy.obs_rms is not None and np.shape(policy.obs_rms.mean) != env.observation_space.shape:
+        raise ValueError(f"{path}: normalisation statistics do not match the observation size")
+    env.close()

@@ -1,0 +1,47 @@
+"""Resolve a policy SPEC (as given to `irb140 evaluate --policy`) to a policy object.
+
+SPEC is an analytic baseline (`orbital`, `pdplus`, `computed-torque`,
+`best-fixed-gains`), a shipped agent (`pretrained:gains`, `pretrained:residual`), or a
+path to a trained agent (training folder, bundle zip or SB3 model zip).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from .baselines import BASELINES, make_baseline
+
+__all__ = ["PRETRAINED", "PRETRAINED_DIR", "SPEC_CHOICES", "resolve_policy"]
+
+PRETRAINED_DIR = Path(__file__).resolve().parent / "pretrained"
+PRETRAINED = {"gains": PRETRAINED_DIR / "gains.zip", "residual": PRETRAINED_DIR / "residual.zip"}
+SPEC_CHOICES = [*BASELINES, *(f"pretrained:{name}" for name in PRETRAINED), "PATH"]
+
+
+def resolve_policy(spec: str):
+    """The policy for `spec`.
+
+    Raises:
+        ValueError: an unknown name (listing the choices), a missing or corrupted file, or
+            a model that does not fit its env.
+    """
+    if spec in BASELINES:
+        return make_baseline(spec)
+    from .factory import load_trained  # torch and SB3 only for trained agents
+
+    if spec.startswith("pretrained:"):
+        name = spec.split(":", 1)[1]
+        if name not in PRETRAINED:
+            raise ValueError(
+                f"unknown pretrained agent {name!r}; choose from "
+                f"{[f'pretrained:{n}' for n in PRETRAINED]}"
+            )
+        return load_trained(PRETRAINED[name], name=spec)
+    path = Path(spec)
+    if not path.exists() and path.suffix not in (".zip", "") and "/" not in spec:
+        raise ValueError(f"unknown policy {spec!r}; choose from {SPEC_CHOICES}")
+    if not path.exists():
+        if path.suffix == ".zip" or "/" in spec or path.is_absolute():
+            raise ValueError(f"model file not found: {spec}")
+        raise ValueError(f"unknown policy {spec!r}; choose from {SPEC_CHOICES}")
+    return load_trained(path, name=spec)
