@@ -123,6 +123,7 @@ def summarize(name: str, episodes: Sequence[EpisodeMetrics]) -> dict[str, Any]:
         "torque_max_ratio_worst": float(max(e.torque_max_ratio for e in episodes)),
         "torque_saturation_mean": float(np.mean([e.torque_saturation for e in episodes])),
         "termination_rate": float(np.mean([e.terminated for e in episodes])),
+        "path_error_rms_mm_per_episode": [round(float(v), 6) for v in rms],
         "termination_reasons": sorted(
             {e.termination_reason for e in episodes if e.termination_reason}
         ),

@@ -131,6 +131,7 @@ def plot_learning_curve(out: Path, title: str) -> Path:
         if rows:
             x = [float(r["timesteps"]) for r in rows]
             ax2.plot(x, [float(r["path_error_rms_mm_mean"]) for r in rows], "o-")
+            ax2.set_yscale("log")
     ax2.set(
         xlabel="env steps",
         ylabel="mean RMS path error [mm]",

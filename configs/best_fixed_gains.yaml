@@ -1,6 +1,6 @@
 # best-fixed-gains: constant orbital PD+ gain exponents a (multiplier gain_range**a)
 # minimising the mean RMS path error on the training robots (reset seeds listed).
-# Regenerate: python -m agents.baselines --search
+# Regenerate: python -m agents.baselines --search --robots 8 --levels 9 --rounds 2
 action:
 - 1.0
 - 1.0
@@ -28,9 +28,9 @@ search:
   - 5
   - 6
   - 7
-  levels: 5
-  refine_rounds: 1
-  evaluated_points: 49
-  wall_time_s: 159.3
+  levels: 9
+  refine_rounds: 2
+  evaluated_points: 153
+  wall_time_s: 314.6
 env_kwargs: {}
 randomization: paper
