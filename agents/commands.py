@@ -10,29 +10,15 @@ import argparse
 import json
 from pathlib import Path
 
+from irb140_env.argtypes import integer
+
 __all__ = ["add_train_parser", "add_evaluate_parser", "add_demo_parser"]
 
 RANDOMIZATIONS = ("none", "paper", "wide")
 
 
-def _positive_int(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"expected an integer >= 1, got {text!r}")
-    return value
-
-
-def _non_negative_int(text: str) -> int:
-    try:
-        value = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected an integer, got {text!r}") from None
-    if value < 0:
-        raise argparse.ArgumentTypeError(f"expected an integer >= 0, got {text!r}")
-    return value
+_positive_int = integer(1, what="an integer >= 1")
+_non_negative_int = integer(0, what="an integer >= 0")
 
 
 # ----------------------------------------------------------------------------- train

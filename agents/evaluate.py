@@ -23,6 +23,7 @@ TABLE_COLUMNS = (
     ("torque_rms_mean", "τ RMS [N m]", "{:.1f}"),
     ("torque_max_ratio_worst", "max|τ|/τmax", "{:.2f}"),
     ("torque_saturation_mean", "sat.", "{:.3f}"),
+    ("path_speed_ratio_mean", "speed/plan", "{:.3f}"),
     ("termination_rate", "term.", "{:.2f}"),
     ("improvement_vs_orbital", "vs orbital", "{:+.1%}"),
 )

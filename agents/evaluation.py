@@ -41,6 +41,9 @@ class EpisodeMetrics:
     torque_rms_nm: float
     torque_max_ratio: float  # max_t,i |tau_i| / tau_max_i (plant limits); <= 1 within limits
     torque_saturation: float  # fraction of steps with a saturated torque
+    # Progress along the circle over the planned progress in the same time: 1 = the
+    # time-optimal speed; < 1 means accuracy bought by driving slower.
+    path_speed_ratio: float
     terminated: bool
     termination_reason: str | None
     trace_m: np.ndarray | None = field(default=None, repr=False)  # flange xyz (steps, 3)
@@ -71,6 +74,8 @@ def make_env(env_kwargs: dict[str, Any], cache: bool = True):
 def run_episode(env, policy: Policy, seed: int, record_trace: bool = False) -> EpisodeMetrics:
     """Run one deterministic episode on the robot drawn by `reset(seed=seed)`."""
     observation, info = env.reset(seed=int(seed))
+    theta_previous = float(info["theta"])
+    progress_rad = 0.0
     tau_max = np.asarray(info["plant_params"].tau_max_nm, dtype=float)
     path, sync, torque_sq, ratio, saturated, trace = [], [], [], 0.0, 0, []
     state, start = None, np.ones(1, dtype=bool)
@@ -83,6 +88,8 @@ def run_episode(env, policy: Policy, seed: int, record_trace: bool = False) -> E
         observation, _, terminated, truncated, info = env.step(np.asarray(action).reshape(-1))
         path.append(info["path_error_mm"])
         sync.append(info["sync_error"])
+        progress_rad += (info["theta"] - theta_previous + np.pi) % (2 * np.pi) - np.pi
+        theta_previous = info["theta"]
         torque = np.asarray(info["torque_nm"], dtype=float)
         torque_sq.append(float(np.mean(torque**2)))
         ratio = max(ratio, float(np.max(np.abs(torque) / tau_max)))
@@ -93,6 +100,7 @@ def run_episode(env, policy: Policy, seed: int, record_trace: bool = False) -> E
             reason = info.get("termination_reason") if terminated else None
             break
     path_a = np.asarray(path)
+    planned_rad = 2 * np.pi * len(path) * env.dt / env.profile.period_s
     return EpisodeMetrics(
         seed=int(seed),
         steps=len(path),
@@ -102,6 +110,7 @@ def run_episode(env, policy: Policy, seed: int, record_trace: bool = False) -> E
         torque_rms_nm=float(np.sqrt(np.mean(torque_sq))),
         torque_max_ratio=ratio,
         torque_saturation=saturated / len(path),
+        path_speed_ratio=float(progress_rad / planned_rad),
         terminated=bool(terminated),
         termination_reason=reason,
         trace_m=np.asarray(trace) if record_trace else None,
@@ -122,6 +131,8 @@ def summarize(name: str, episodes: Sequence[EpisodeMetrics]) -> dict[str, Any]:
         "torque_rms_mean": float(np.mean([e.torque_rms_nm for e in episodes])),
         "torque_max_ratio_worst": float(max(e.torque_max_ratio for e in episodes)),
         "torque_saturation_mean": float(np.mean([e.torque_saturation for e in episodes])),
+        "path_speed_ratio_mean": float(np.mean([e.path_speed_ratio for e in episodes])),
+        "path_speed_ratio_min": float(min(e.path_speed_ratio for e in episodes)),
         "termination_rate": float(np.mean([e.terminated for e in episodes])),
         "path_error_rms_mm_per_episode": [round(float(v), 6) for v in rms],
         "termination_reasons": sorted(
