@@ -43,7 +43,13 @@ class ClosedPath(ABC):
     def check_reachable(self, params: RobotParams | None = None, samples: int = 3601) -> None:
         """Raise ValueError naming the first θ whose point is out of reach or needs a joint
         angle outside the limits (checked at `samples` points over the lap)."""
-        for theta in np.linspace(-np.pi, np.pi, samples):
+        thetas = np.linspace(-np.pi, np.pi, samples)
+        try:
+            inverse_kinematics(self.position(thetas), params)  # the whole lap at once
+            return
+        except ValueError:
+            pass
+        for theta in thetas:  # some point fails: find and name the first one
             try:
                 inverse_kinematics(self.position(theta), params)
             except ValueError as error:

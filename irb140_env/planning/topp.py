@@ -191,10 +191,9 @@ def topp_on_grid(
     # speed bound for one, then bisect its upper end (the periodic optimum).
     top = float(velocity_bound(joint_path, np.array([-np.pi]))[0])
     candidates = top * np.linspace(1.0, 0.0, 65)[:-1]
-    feasible = [v for v in candidates if returns_to_itself(v)][:1]
-    if not feasible:
+    low = next((v for v in candidates if returns_to_itself(v)), None)
+    if low is None:
         raise RuntimeError("no periodic profile satisfies the limits along this path")
-    low = feasible[0]
     high = min(top, low + top / 64) if low < top else top
     while high - low > 1e-10 * high:
         middle = 0.5 * (low + high)
