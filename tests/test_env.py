@@ -254,7 +254,8 @@ def test_irb140_env_never_imports_torch():
 def test_user_dict_of_ranges_and_perturbed_start():
     environment = CircleTrackingEnv(
         randomization={"payload_kg": (2.0, 4.0), "link_mass_scale": (0.95, 1.05)},
-        init="perturbed", init_error_rad=0.01,
+        init="perturbed",
+        init_error_rad=0.01,
     )
     obs, info = environment.reset(seed=2)
     params = info["plant_params"]
