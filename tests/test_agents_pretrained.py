@@ -39,7 +39,9 @@ def test_shipped_agents_beat_orbital_on_a_few_unseen_robots():
     for entry in report["policies"]:
         assert entry["improvement_vs_orbital"] > 0.30, entry["policy"]
         assert entry["termination_rate"] == 0.0
-        assert entry["torque_max_ratio_worst"] <= 1.0 + 1e-9
+        # The applied torque is clipped at the limits, so "within the limits" means the
+        # policy never asked for more: no saturated step on these `paper` robots.
+        assert entry["torque_saturation_mean"] == 0.0
 
 
 @pytest.mark.slow
@@ -54,4 +56,5 @@ def test_acceptance_50_unseen_robots(randomization):
     for entry in report["policies"][1:]:
         assert entry["improvement_vs_orbital"] >= 0.30, entry
         assert entry["termination_rate"] <= orbital["termination_rate"]
-        assert entry["torque_max_ratio_worst"] <= 1.0 + 1e-9
+        if randomization == "paper":  # on `wide` every policy, orbital too, saturates
+            assert entry["torque_saturation_mean"] == 0.0
