@@ -161,6 +161,10 @@ def test_model_limits_and_step():
     assert model.opt.timestep <= 1e-3 and model.nu == 3 and model.nv == 3
     np.testing.assert_array_equal(model.actuator_forcerange[:, 1], params.tau_max_nm)
     np.testing.assert_array_equal(model.dof_frictionloss, params.coulomb_nm)
+    # Radians, not MjSpec's default degrees.
+    np.testing.assert_allclose(
+        model.jnt_range, np.column_stack([params.q_min_rad, params.q_max_rad])
+    )
     with pytest.raises(ValueError, match="timestep_s"):
         build_model(timestep_s=0.004)
     with pytest.raises(ValueError, match="integrator"):
