@@ -301,11 +301,7 @@ class CircleTrackingEnv(gym.Env, EzPickle):
         self._steps += 1
         self._previous_action[:] = action
 
-        x, y, z = self.loop.data.site_xpos[0]
-        path_error_mm = 1e3 * math.hypot(
-            math.hypot(x - self._center[0], y - self._center[1]) - self.circle.radius_m,
-            z - self._center[2],
-        )
+        path_error_mm = 1e3 * self.loop.path_error_m  # computed once, by the loop
         reason = None
         if not running:
             reason = f"diverged: {self.loop.stopped_reason}"

@@ -7,6 +7,7 @@ import json
 import time
 
 from ..argtypes import number
+from ..control.base import PAPER_KD, PAPER_KP
 from ..control.friction import FRICTION_MODELS
 from ..planning.planners import PLANNERS
 from .loop import DEFAULT_CONTROL_PERIOD_S, LoopConfig
@@ -48,7 +49,7 @@ def add_parser(subparsers) -> None:
         "--kp",
         type=_gain,
         nargs="+",
-        default=[250.0],
+        default=[PAPER_KP],
         metavar="KP",
         help="Kp, one value or three (diagonal; default the paper's 250)",
     )
@@ -56,7 +57,7 @@ def add_parser(subparsers) -> None:
         "--kd",
         type=_gain,
         nargs="+",
-        default=[50.0],
+        default=[PAPER_KD],
         metavar="KD",
         help="Kd, one value or three (diagonal; default the paper's 50)",
     )

@@ -121,7 +121,8 @@ class ClosedLoop:
         config: loop configuration.
 
     Attributes (after `reset`): time_s, q, qd (true state), flange_m, last_torque_nm,
-    last_saturated, measured ((q_m, q̇_m): the sensors' sample of the current state, which
+    last_saturated, path_error_m (true flange to path after the last step [m], NaN for
+    a non-finite state), measured ((q_m, q̇_m): the sensors' sample of the current state, which
     the next step's controller uses), limiter
     (saturation counts), stopped_reason (None while running).
     """
@@ -214,6 +215,7 @@ class ClosedLoop:
             self.config.measurement, self.period_s, np.random.default_rng(self.config.seed)
         )
         self.measured = self.measurement.reset(q0, qd0)
+        self.path_error_m = float(self.path.distance(self.data.site_xpos[self._site]))
         self._pending = None
         self.last_torque_nm = np.zeros(3)
         self.last_saturated = False
@@ -271,7 +273,9 @@ class ClosedLoop:
     def _check(self) -> bool:
         data = self.data
         if not (np.isfinite(data.qpos).all() and np.isfinite(data.qvel).all()):
+            self.path_error_m = math.nan
             return self._stop(f"non-finite state at t = {self.time_s:.4f} s")
+        error = self.path_error_m = float(self.path.distance(data.site_xpos[self._site]))
         if data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number:
             # MuJoCo resets the state to the zero pose when the acceleration blows up.
             return self._stop(f"MuJoCo reported a bad acceleration at t = {self.time_s:.4f} s")
@@ -281,7 +285,6 @@ class ClosedLoop:
                 f"joint speed {speed:.1f} rad/s above {self.config.max_speed_rad_s} rad/s "
                 f"at t = {self.time_s:.4f} s"
             )
-        error = float(self.path.distance(data.site_xpos[self._site]))
         if error > self.config.max_path_error_m:
             return self._stop(
                 f"path error {error * 1e3:.0f} mm above {self.config.max_path_error_m * 1e3:.0f}"
