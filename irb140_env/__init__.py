@@ -2,15 +2,26 @@
 for the ABB IRB 140 (axes 1-3) simulated in MuJoCo.
 
 Importing the package registers the environments (Gymnasium >= 1.0 reads no entry
-points), so `gym.make("irb140_env:IRB140/CircleTracking-v0")` works in a fresh
-interpreter: Gymnasium imports `irb140_env` for the part before the colon. Every id has
-`max_episode_steps` = 639 (3 laps at the default 4 ms step); `irb140_env.make` fits the
-TimeLimit to other `laps` or control periods.
+points), so `gym.make("irb140_env:IRB140/CircleTracking-v1")` works in a fresh
+interpreter: Gymnasium imports `irb140_env` for the part before the colon. Two versions
+are registered: v1 (the realistic plant, `CircleTrackingEnvV1`) and v0 (unchanged,
+`CircleTrackingEnv`), each with its Gains / Residual / GainsResidual variants. Every id
+has `max_episode_steps` = 639 (3 laps at the default 4 ms step); `irb140_env.make` fits
+the TimeLimit to other `laps` or control periods.
 """
 
 from gymnasium.envs.registration import register, registry
 
-from .making import ENV_IDS, PACKAGE_PREFIX, importable_id, make, make_vec_env
+from .making import (
+    ENTRY_POINTS,
+    ENV_IDS,
+    LATEST_ENV_ID,
+    PACKAGE_PREFIX,
+    env_version,
+    importable_id,
+    make,
+    make_vec_env,
+)
 
 # The one version source: pyproject.toml reads it ([tool.setuptools.dynamic]).
 __version__ = "0.1.0"
@@ -18,24 +29,26 @@ __version__ = "0.1.0"
 __all__ = [
     "DEFAULT_MAX_EPISODE_STEPS",
     "ENV_IDS",
+    "LATEST_ENV_ID",
     "PACKAGE_PREFIX",
+    "env_version",
     "__version__",
     "importable_id",
     "make",
     "make_vec_env",
 ]
 
-_ENTRY = "irb140_env.envs.circle_tracking:CircleTrackingEnv"
-_VECTOR_ENTRY = "irb140_env.envs.vector:CircleTrackingVectorEnv"
 # = irb140_env.envs.circle_tracking.DEFAULT_MAX_EPISODE_STEPS (tested), written out here
-# so that importing the package does not import MuJoCo and plan the lap.
+# so that importing the package does not import MuJoCo and plan the lap. v0 and v1 alike:
+# 3 laps of the same planned lap at the same 4 ms step.
 DEFAULT_MAX_EPISODE_STEPS = 639
 for _env_id, _kwargs in ENV_IDS.items():
     if _env_id not in registry:
+        _entry, _vector_entry = ENTRY_POINTS[env_version(_env_id)]
         register(
             id=_env_id,
-            entry_point=_ENTRY,
-            vector_entry_point=_VECTOR_ENTRY,
+            entry_point=_entry,
+            vector_entry_point=_vector_entry,
             kwargs=_kwargs,
             max_episode_steps=DEFAULT_MAX_EPISODE_STEPS,
         )

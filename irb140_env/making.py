@@ -24,15 +24,40 @@ from typing import Any
 
 import gymnasium as gym
 
-__all__ = ["ENV_IDS", "PACKAGE_PREFIX", "importable_id", "make", "make_vec_env"]
+__all__ = [
+    "ENTRY_POINTS",
+    "ENV_IDS",
+    "LATEST_ENV_ID",
+    "PACKAGE_PREFIX",
+    "env_version",
+    "importable_id",
+    "make",
+    "make_vec_env",
+]
 
 PACKAGE_PREFIX = "irb140_env:"
-# id -> registered kwargs (the action mode of each variant)
+# id -> registered kwargs (the action mode of each variant), for each benchmark version
 ENV_IDS: dict[str, dict[str, Any]] = {
-    "IRB140/CircleTracking-v0": {},
-    "IRB140/CircleTrackingGains-v0": {"action_mode": "gains"},
-    "IRB140/CircleTrackingResidual-v0": {"action_mode": "residual"},
-    "IRB140/CircleTrackingGainsResidual-v0": {"action_mode": "gains+residual"},
+    f"IRB140/CircleTracking{variant}-v{version}": kwargs
+    for version in (0, 1)
+    for variant, kwargs in (
+        ("", {}),
+        ("Gains", {"action_mode": "gains"}),
+        ("Residual", {"action_mode": "residual"}),
+        ("GainsResidual", {"action_mode": "gains+residual"}),
+    )
+}
+LATEST_ENV_ID = "IRB140/CircleTracking-v1"
+# Per version: (entry_point, vector_entry_point) of its ids.
+ENTRY_POINTS: dict[int, tuple[str, str]] = {
+    0: (
+        "irb140_env.envs.circle_tracking:CircleTrackingEnv",
+        "irb140_env.envs.vector:CircleTrackingVectorEnv",
+    ),
+    1: (
+        "irb140_env.envs.circle_tracking_v1:CircleTrackingEnvV1",
+        "irb140_env.envs.vector:CircleTrackingVectorEnvV1",
+    ),
 }
 VECTORIZATION_MODES = ("async", "sync", "vector_entry_point")
 
@@ -47,6 +72,15 @@ def importable_id(env_id: str) -> str:
     if bare not in ENV_IDS:
         raise ValueError(f"unknown env id {env_id!r}; choose from {list(ENV_IDS)}")
     return PACKAGE_PREFIX + bare
+
+
+def env_version(env_id: str) -> int:
+    """The benchmark version (0, 1) of one of `ENV_IDS` (with or without the prefix).
+
+    Raises:
+        ValueError: not one of this package's ids (lists them).
+    """
+    return int(importable_id(env_id).rsplit("-v", 1)[1])
 
 
 def make(env_id: str = "IRB140/CircleTracking-v0", **kwargs: Any) -> gym.Env:

@@ -1,14 +1,24 @@
 """Gymnasium environments (registered in `irb140_env/__init__.py`) and randomisation."""
 
 from .circle_tracking import ACTION_MODES, BASE_CONTROLLERS, INITS, CircleTrackingEnv
-from .randomization import PRESETS, Randomization, make_randomization
+from .circle_tracking_v1 import CircleTrackingEnvV1
+from .randomization import (
+    EVALUATION_ONLY_PRESETS,
+    PRESETS,
+    PRESETS_V1,
+    Randomization,
+    make_randomization,
+)
 
 __all__ = [
     "ACTION_MODES",
     "BASE_CONTROLLERS",
     "INITS",
+    "EVALUATION_ONLY_PRESETS",
     "PRESETS",
+    "PRESETS_V1",
     "CircleTrackingEnv",
+    "CircleTrackingEnvV1",
     "Randomization",
     "make_randomization",
 ]

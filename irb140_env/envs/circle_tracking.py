@@ -16,6 +16,7 @@ from gymnasium.error import ResetNeeded
 from gymnasium.utils import EzPickle
 
 from ..control.base import PAPER_KD, PAPER_KP
+from ..control.reference import PathReference
 from ..planning.planners import PLANNERS
 from ..robot.kinematics import arm_geometry
 from ..robot.model import PLANTS
@@ -23,9 +24,26 @@ from ..robot.params import RobotParams
 from ..sim.loop import DEFAULT_CONTROL_PERIOD_S, ClosedLoop, LoopConfig
 from ..sim.measurement import DELAY_STEPS, MeasurementConfig
 from ..sim.scenarios import CONTROLLERS, make_loop_controller, make_reference
-from .episode import actions_to_commands, draw_start, observations, rewards
-from .randomization import Randomization, make_randomization
-from .validation import check_action, check_choice, check_integer, check_real
+from .episode import (
+    Progress,
+    actions_to_commands,
+    draw_start,
+    observations,
+    rewards,
+    rewards_v1,
+    total_reward,
+)
+from .gain_scale import gain_multipliers
+from .randomization import PRESETS, Randomization, make_randomization
+from .speed import scaled_profile
+from .validation import (
+    check_action,
+    check_choice,
+    check_gain_range,
+    check_gains,
+    check_integer,
+    check_real,
+)
 
 __all__ = [
     "CircleTrackingEnv",
@@ -170,6 +188,10 @@ class CircleTrackingEnv(gym.Env, EzPickle):
 
     # render_fps of the default 4 ms step; each instance sets round(1 / dt).
     metadata = {"render_modes": ["rgb_array", "human"], "render_fps": 250}
+    version = 0
+    """The benchmark version this class implements (`CircleTrackingEnvV1`: 1)."""
+    presets: dict[str, Randomization] = PRESETS
+    """The randomization presets the names of this version resolve to."""
 
     def __init__(
         self,
@@ -229,9 +251,10 @@ class CircleTrackingEnv(gym.Env, EzPickle):
             speed_limits,
             delay_steps,
         )
-        checked = _check_arguments(
+        self._build(
             base_controller=base_controller,
             action_mode=action_mode,
+            randomization=randomization,
             init=init,
             init_error_rad=init_error_rad,
             laps=laps,
@@ -256,16 +279,24 @@ class CircleTrackingEnv(gym.Env, EzPickle):
             speed_limits=speed_limits,
             delay_steps=delay_steps,
         )
+
+    def _build(self, **args: Any) -> None:
+        """Everything the constructor does after EzPickle: the arguments of this version
+        checked, the reference, controller, loop, spaces. v1 adds `speed_scale`,
+        `lag_scale_mm` and `termination_penalty` to v0's arguments."""
+        checked = _check_arguments(self.version, **args)
         control_period_s = checked["control_period_s"]
+        render_mode, planner = args["render_mode"], args["planner"]
+        delay_steps, base_controller = args["delay_steps"], args["base_controller"]
+        action_mode, plant, speed_limits = args["action_mode"], args["plant"], args["speed_limits"]
 
         self.base_controller = base_controller
         self.action_mode = action_mode
-        self.randomization = make_randomization(randomization)
-        self.init = init
+        self.randomization = make_randomization(args["randomization"], self.presets)
+        self.init = args["init"]
         self.init_error_rad = checked["init_error_rad"]
         self.laps = checked["laps"]
-        self.kp = np.full(3, checked["kp"])
-        self.kd = np.full(3, checked["kd"])
+        self.kp, self.kd = checked["kp"], checked["kd"]
         self.gain_range = checked["gain_range"]
         self.residual_fraction = checked["residual_fraction"]
         self.path_error_scale_mm = checked["path_error_scale_mm"]
@@ -277,7 +308,18 @@ class CircleTrackingEnv(gym.Env, EzPickle):
 
         self.nominal = RobotParams.nominal()
         # The same reference, controller and loop as `irb140 simulate` (run_experiment).
-        self.reference = make_reference(planner, self.nominal)
+        # `plan`: the planned motion (episode length, v1's lag); `reference`: what the
+        # base controller follows, the plan at v1's `speed_scale` x its path speed.
+        self.plan = make_reference(planner, self.nominal)
+        self.reference = self.plan
+        if self.version >= 1:
+            self.speed_scale = checked["speed_scale"]
+            self.lag_scale_mm = checked["lag_scale_mm"]
+            self.termination_penalty = checked["termination_penalty"]
+            if self.speed_scale != 1.0:
+                self.reference = PathReference(
+                    scaled_profile(self.plan.profile, self.speed_scale), self.plan.segments
+                )
         self.profile = self.reference.profile
         self.circle = self.reference.joint_path.path
         if delay_steps is not None:
@@ -293,21 +335,27 @@ class CircleTrackingEnv(gym.Env, EzPickle):
         self._geometry = arm_geometry(self.nominal)
         self.dt = self.loop.period_s
         self._init_episode_length()
-        self._init_rendering(camera_id, camera_name, default_camera_config, render_shadows)
+        self._init_rendering(
+            args["camera_id"],
+            args["camera_name"],
+            args["default_camera_config"],
+            args["render_shadows"],
+        )
         if render_mode is not None:
             _check_image_size(self._width, self._height, self.loop.model)
         theta = np.linspace(-np.pi, np.pi, 2001)
-        self._speed_scale = float(self.profile.speed(theta).max())
+        self._speed_scale = float(self.plan.profile.speed(theta).max())
         self._q_centre = 0.5 * (self.nominal.q_max_rad + self.nominal.q_min_rad)
         self._q_half = 0.5 * (self.nominal.q_max_rad - self.nominal.q_min_rad)
 
         self._uses_gains = action_mode in ("gains", "gains+residual")
         self._uses_residual = action_mode in ("residual", "gains+residual")
         n_action = 6 * self._uses_gains + 3 * self._uses_residual
+        n_obs = 15 + (self.version >= 1) + n_action  # v1: the lag behind the plan
         self.action_space = spaces.Box(-1.0, 1.0, (n_action,), dtype=np.float32)
-        self.observation_space = spaces.Box(-np.inf, np.inf, (15 + n_action,), dtype=np.float32)
+        self.observation_space = spaces.Box(-np.inf, np.inf, (n_obs,), dtype=np.float32)
         self._previous_action = np.zeros(n_action)
-        self._observation = np.zeros(15 + n_action, dtype=np.float32)
+        self._progress = Progress(self, 1) if self.version >= 1 else None
         self.plant_params = self.nominal
         self.sensors = MeasurementConfig()
         self._steps = 0
@@ -324,6 +372,8 @@ class CircleTrackingEnv(gym.Env, EzPickle):
         self._steps = 0
         self._reset_done = True
         self._previous_action[:] = 0.0
+        if self._progress is not None:
+            self._progress.reset(0, start["theta0"], self.loop.q)
         return self._observe(), {**self._info(0.0), **start}
 
     def step(self, action):
@@ -342,6 +392,8 @@ class CircleTrackingEnv(gym.Env, EzPickle):
         truncated = False  # Gymnasium's TimeLimit truncates (see _init_episode_length)
         if self._steps == self.max_steps + 1:
             self._warn_past_episode_end()
+        if self._progress is not None:
+            self._progress.update(self.loop.q[None], np.array([self._steps]), np.array([True]))
         reward, terms = self._reward(action, gain_change[0], path_error_mm, terminated)
         info = {**self._info(path_error_mm), **terms, "kp": kp[0], "kd": kd[0]}
         if terminated:
@@ -353,6 +405,13 @@ class CircleTrackingEnv(gym.Env, EzPickle):
     # ----------------------------------------------------------------------- helpers
     def _clip_action(self, action) -> np.ndarray:
         return np.clip(check_action(action, self.action_space.shape), -1.0, 1.0)
+
+    def gain_multipliers(self, actions: np.ndarray) -> np.ndarray:
+        """The gain multipliers of clipped gain actions (..., 6) (v0: `gain_range ** a`;
+        v1: the log scale of `gain_scale.gain_multipliers` over `gain_range`)."""
+        if self.version == 0:
+            return self.gain_range**actions
+        return gain_multipliers(actions, *self.gain_range)
 
     def controller_for(self, delay_steps: int):
         """The controller `irb140 simulate` builds for sensors with `delay_steps` (0 or 1;
@@ -384,24 +443,34 @@ class CircleTrackingEnv(gym.Env, EzPickle):
     ) -> tuple[float, dict[str, float]]:
         if not np.isfinite(path_error_mm):
             path_error_mm = 1e3 * self.loop.config.max_path_error_m
-        terms = rewards(
-            self,
-            action[None],
-            np.array([gain_change]),
-            np.array([path_error_mm]),
-            np.array([terminated]),
-            np.array([min(self._steps, self.max_steps)]),  # no bonus past the end
-            self.max_steps,
-        )
-        terms = {key: float(value[0]) for key, value in terms.items()}
-        return float(sum(terms.values())), terms
+        if self.version == 0:
+            terms = rewards(
+                self,
+                action[None],
+                np.array([gain_change]),
+                np.array([path_error_mm]),
+                np.array([terminated]),
+                np.array([min(self._steps, self.max_steps)]),  # no bonus past the end
+                self.max_steps,
+            )
+        else:
+            terms = rewards_v1(
+                self,
+                action[None],
+                np.array([gain_change]),
+                np.array([path_error_mm]),
+                self._progress.lag_mm,
+                np.array([terminated]),
+            )
+        reward = float(total_reward(self, terms)[0])
+        return reward, {key: float(value[0]) for key, value in terms.items()}
 
     # ---------------------------------------------------------------- episode length
     def _init_episode_length(self) -> None:
         """`max_steps`: the episode in steps, ceil(laps x lap period / dt), for the
         TimeLimit that truncates it; and `metadata["render_fps"]` = round(1 / dt), so that
         a recorded video plays in real time."""
-        self.max_steps = int(math.ceil(self.laps * self.profile.period_s / self.dt - 1e-9))
+        self.max_steps = int(math.ceil(self.laps * self.plan.profile.period_s / self.dt - 1e-9))
         self.metadata = {**type(self).metadata, "render_fps": round(1.0 / self.dt)}
         self._warned_past_end = False
 
@@ -418,7 +487,8 @@ class CircleTrackingEnv(gym.Env, EzPickle):
 
     def _observe(self) -> np.ndarray:
         q_m, qd_m = self.loop.measured
-        return observations(self, q_m[None], qd_m[None], self._previous_action[None])[0]
+        lag = None if self._progress is None else self._progress.lag_mm
+        return observations(self, q_m[None], qd_m[None], self._previous_action[None], lag)[0]
 
     def _info(self, path_error_mm: float) -> dict[str, Any]:
         data = self.loop.data
@@ -427,7 +497,9 @@ class CircleTrackingEnv(gym.Env, EzPickle):
             float(data.site_xpos[0, 0] - self._center[0]),
         )
         sync = self.loop.q - self.reference.path(theta)[0]
+        info = {} if self._progress is None else {"lag_mm": float(self._progress.lag_mm[0])}
         return {
+            **info,
             "path_error_mm": path_error_mm,
             "sync_error": math.sqrt(float(sync @ sync)),
             "theta": theta,
@@ -581,9 +653,10 @@ MAX_CONTROL_PERIOD_S = 0.1
 """25 x the IRC5's 4 ms, an eighth of the lap: a step longer than that only costs time."""
 
 
-def _check_arguments(**args: Any) -> dict[str, Any]:
-    """The constructor's arguments checked (see the class docstring for what each means):
-    the numbers as floats / ints. Raises ValueError naming the first bad argument."""
+def _check_arguments(version: int, **args: Any) -> dict[str, Any]:
+    """The constructor's arguments of env `version` checked (see the class docstrings
+    for what each means): the numbers as floats / ints, kp and kd as (3,) arrays, v1's
+    gain_range as (low, high). Raises ValueError naming the first bad argument."""
     check_choice("base_controller", args["base_controller"], BASE_CONTROLLERS)
     check_choice("action_mode", args["action_mode"], ACTION_MODES)
     check_choice("init", args["init"], INITS)
@@ -593,9 +666,11 @@ def _check_arguments(**args: Any) -> dict[str, Any]:
     checked = {
         "laps": check_integer("laps", args["laps"], low=1),
         "init_error_rad": check_real("init_error_rad", args["init_error_rad"], 0.0, unit="rad"),
-        "kp": check_real("kp", args["kp"], 0.0, unit="N m/rad"),
-        "kd": check_real("kd", args["kd"], 0.0, unit="N m s/rad"),
-        "gain_range": check_real("gain_range", args["gain_range"], 1.0),
+        "kp": check_gains("kp", args["kp"], unit="N m/rad"),
+        "kd": check_gains("kd", args["kd"], unit="N m s/rad"),
+        "gain_range": check_real("gain_range", args["gain_range"], 1.0)
+        if version == 0
+        else check_gain_range(args["gain_range"]),
         "residual_fraction": check_real("residual_fraction", args["residual_fraction"], 0.0, 1.0),
         "effort_weight": check_real("effort_weight", args["effort_weight"], 0.0),
         "gain_change_weight": check_real("gain_change_weight", args["gain_change_weight"], 0.0),
@@ -634,11 +709,35 @@ def _check_arguments(**args: Any) -> dict[str, Any]:
         )
     if not isinstance(args["render_shadows"], bool | np.bool_):
         raise ValueError(f"render_shadows must be True or False, got {args['render_shadows']!r}")
+    high = checked["gain_range"] if version == 0 else checked["gain_range"][1]
     for gain in ("kp", "kd"):
-        largest = checked[gain] * checked["gain_range"]
+        base = float(checked[gain].max())
+        largest = base * high
         if largest > MAX_GAIN:
+            factor = "gain_range" if version == 0 else "gain_range[1]"
             raise ValueError(
-                f"{gain} * gain_range must be <= {MAX_GAIN:g}, got {checked[gain]:g} * "
-                f"{checked['gain_range']:g} = {largest:g}"
+                f"{gain} * {factor} must be <= {MAX_GAIN:g}, got {base:g} * {high:g} = {largest:g}"
             )
+    if version >= 1:
+        checked.update(_check_v1_arguments(checked, **args))
     return checked
+
+
+def _check_v1_arguments(checked: dict[str, Any], **args: Any) -> dict[str, Any]:
+    """v1's own arguments (see `CircleTrackingEnvV1`)."""
+    v1 = {
+        "speed_scale": check_real("speed_scale", args["speed_scale"], 0.0, 1.0, strict_low=True),
+        "lag_scale_mm": check_real(
+            "lag_scale_mm", args["lag_scale_mm"], 0.0, strict_low=True, unit="mm"
+        ),
+        "termination_penalty": check_real("termination_penalty", args["termination_penalty"], 0.0),
+    }
+    # The effort and gain-change penalties scale the tracking quality by
+    # 1 - effort - gain_change, which must stay >= 0 (a step's reward is never negative).
+    total = checked["effort_weight"] + checked["gain_change_weight"]
+    if total > 1.0:
+        raise ValueError(
+            f"effort_weight + gain_change_weight must be <= 1 in v1, got "
+            f"{checked['effort_weight']:g} + {checked['gain_change_weight']:g} = {total:g}"
+        )
+    return v1

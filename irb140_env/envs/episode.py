@@ -17,17 +17,33 @@ from ..control import kernel
 if TYPE_CHECKING:
     from .circle_tracking import CircleTrackingEnv
 
-__all__ = ["draw_start", "actions_to_commands", "observations", "rewards", "Y_SCALE_RAD"]
+__all__ = [
+    "draw_start",
+    "actions_to_commands",
+    "observations",
+    "rewards",
+    "rewards_v1",
+    "total_reward",
+    "Progress",
+    "Y_SCALE_RAD",
+    "LAG_SCALE_MM",
+]
 
 Y_SCALE_RAD = 5e-3
 YD_SCALE_RAD_S = 5e-2
+LAG_SCALE_MM = 100.0
+"""Observation scale of v1's lag behind the plan [mm]: the zero-action lag after 3 laps on
+the flexible plant (~150 mm) is of this order."""
+_TWO_PI = 2.0 * np.pi
 
 
 def draw_start(env: CircleTrackingEnv, rng: np.random.Generator) -> dict[str, Any]:
     """One episode's robot and start from `rng`, in a fixed order of draws: plant and
     sensors, the sensor-noise seed, θ0, then (init="perturbed") the joint and velocity
     errors."""
-    plant_params, sensors = env.randomization.sample(rng, env.nominal)
+    plant_params, sensors = env.randomization.sample(
+        rng, env.nominal, extended=True if env.version >= 1 else None
+    )
     if env.delay_steps is not None:
         sensors = dataclasses.replace(sensors, delay_steps=env.delay_steps)
     sensor_seed = int(rng.integers(2**31))
@@ -59,7 +75,7 @@ def actions_to_commands(
     n = actions.shape[0]
     gain_change = np.zeros(n)
     if env._uses_gains:
-        scale = env.gain_range ** actions[:, :6]
+        scale = env.gain_multipliers(actions[:, :6])
         kp, kd = env.kp * scale[:, :3], env.kd * scale[:, 3:]
         change = actions[:, :6] - previous[:, :6]
         gain_change = np.einsum("ij,ij->i", change, change) / 6
@@ -72,10 +88,15 @@ def actions_to_commands(
 
 
 def observations(
-    env: CircleTrackingEnv, q_m: np.ndarray, qd_m: np.ndarray, previous: np.ndarray
+    env: CircleTrackingEnv,
+    q_m: np.ndarray,
+    qd_m: np.ndarray,
+    previous: np.ndarray,
+    lag_mm: np.ndarray | None = None,
 ) -> np.ndarray:
-    """The observations (N, 15 + n) float32 of the measured states q_m, q̇_m (N, 3) and
-    the previous actions (N, n) (see the env's docstring); never NaN."""
+    """The observations (N, 15 + n) float32 (v1: (N, 16 + n), with the lag behind the
+    plan `lag_mm` (N,) [mm] at index 15) of the measured states q_m, q̇_m (N, 3) and the
+    previous actions (N, n) (see the env's docstring); never NaN."""
     n = q_m.shape[0]
     path = np.empty((n, 8))
     coef, theta_knots, _, b, accel, _ = env.reference.kernel_arrays
@@ -88,7 +109,11 @@ def observations(
     obs[:, 6:9] = (qd_m - path[:, 5:8] * h) / YD_SCALE_RAD_S
     obs[:, 9:12] = (q_m - env._q_centre) / env._q_half
     obs[:, 12:15] = qd_m / env.nominal.qd_max_rad_s
-    obs[:, 15:] = previous
+    if lag_mm is None:
+        obs[:, 15:] = previous
+    else:
+        obs[:, 15] = lag_mm / LAG_SCALE_MM
+        obs[:, 16:] = previous
     obs = obs.astype(np.float32)
     if not np.isfinite(obs).all():  # diverged state: report, never return NaN
         obs = np.nan_to_num(obs, nan=0.0, posinf=1e3, neginf=-1e3)
@@ -118,3 +143,97 @@ def rewards(
         "reward_gain_change": -env.gain_change_weight * gain_change,
         "reward_termination": termination,
     }
+
+
+def rewards_v1(
+    env: CircleTrackingEnv,
+    actions: np.ndarray,
+    gain_change: np.ndarray,
+    path_error_mm: np.ndarray,
+    lag_mm: np.ndarray,
+    terminated: np.ndarray,
+) -> dict[str, np.ndarray]:
+    """The v1 reward terms (each (N,); see `CircleTrackingEnvV1`): the path and lag
+    qualities in (0, 1], the effort and gain-change penalties in [-weight, 0], the
+    termination penalty; path_error_mm, lag_mm (N,) finite. `total_reward` combines
+    them: quality path x lag x (1 + effort + gain_change) + termination."""
+    return {
+        "reward_path": 1.0 / (1.0 + path_error_mm / env.path_error_scale_mm),
+        "reward_lag": 1.0 / (1.0 + np.abs(lag_mm) / env.lag_scale_mm),
+        "reward_effort": -env.effort_weight
+        * np.einsum("ij,ij->i", actions, actions)
+        / actions.shape[1],
+        # gain_change: the mean squared change of the gain actions, in [0, 2**2]
+        "reward_gain_change": -env.gain_change_weight * gain_change / 4.0,
+        "reward_termination": np.where(terminated, -env.termination_penalty, 0.0),
+    }
+
+
+def total_reward(env: CircleTrackingEnv, terms: dict[str, np.ndarray]) -> np.ndarray:
+    """The reward (N,) from its terms: v0 their sum, in the order of `rewards`; v1
+    path x lag x (1 + effort + gain_change) + termination."""
+    if env.version == 0:
+        reward = terms["reward_path"] + terms["reward_effort"] + terms["reward_gain_change"]
+        return reward + terms["reward_termination"]
+    quality = terms["reward_path"] * terms["reward_lag"]
+    calm = 1.0 + terms["reward_effort"] + terms["reward_gain_change"]
+    return quality * calm + terms["reward_termination"]
+
+
+class Progress:
+    """How far N robots have come along the path since their episodes began, against
+    the plan: the lag behind the planned (unscaled) progress, as an arc length [mm].
+
+    The actual progress is the unwrapped change of θ = Pr(q) of the true links (a step
+    moves θ by < 0.03 rad, far below π, so unwrapping is exact); the planned progress
+    is θ*(t0 + k dt) − θ*(t0) of the plan's profile, t0 the plan's time at the start θ0,
+    k the steps taken. lag = radius x (planned − actual): positive behind the plan.
+    """
+
+    def __init__(self, env: CircleTrackingEnv, n: int) -> None:
+        self._env = env
+        self._arrays = env.plan.profile_arrays
+        theta_knots, speed, b, accel, times = self._arrays
+        self._theta_args = (theta_knots, speed, accel, times)
+        self._radius_mm = 1e3 * env.circle.radius_m
+        self.theta = np.zeros(n)  # Pr(q) after the last step, wrapped
+        self.progress_rad = np.zeros(n)  # actual, since θ0
+        self._theta0 = np.zeros(n)
+        self._time0_s = np.zeros(n)
+        self.lag_mm = np.zeros(n)
+
+    def reset(self, i: int, theta0: float, q: np.ndarray) -> None:
+        """Robot i starts an episode at plan position θ0 [rad] with links at q (3,)."""
+        theta = self._positions(q[None])[0]
+        self._theta0[i] = theta0
+        self._time0_s[i] = kernel.time_at_theta(*self._arrays, float(theta0))
+        self.theta[i] = theta
+        self.progress_rad[i] = _wrap(theta - theta0)
+        self.lag_mm[i] = -self._radius_mm * self.progress_rad[i]
+
+    def update(self, q: np.ndarray, steps: np.ndarray, rows: np.ndarray) -> np.ndarray:
+        """After a step of the robots `rows` (bool (N,)) with links at q (N, 3) and
+        `steps` (N,) steps taken in their episodes: the lag (N,) [mm]."""
+        theta = self._positions(q)
+        dt = self._env.dt
+        for i in np.flatnonzero(rows & np.isfinite(theta)):  # a diverged state keeps its lag
+            self.progress_rad[i] += _wrap(theta[i] - self.theta[i])
+            self.theta[i] = theta[i]
+            start = self._time0_s[i]
+            planned = kernel.theta_at(*self._theta_args, start + steps[i] * dt) - kernel.theta_at(
+                *self._theta_args, start
+            )
+            self.lag_mm[i] = self._radius_mm * (planned - self.progress_rad[i])
+        return self.lag_mm.copy()
+
+    def _positions(self, q: np.ndarray) -> np.ndarray:
+        env = self._env
+        out = np.empty((q.shape[0], 8))
+        coef, theta_knots, _, b, accel, _ = env.reference.kernel_arrays
+        kernel.observe(env._geometry, env._center, coef, theta_knots, b, accel, q, out)
+        return out[:, 0]
+
+
+def _wrap(angle: np.ndarray | float) -> np.ndarray | float:
+    """An angle difference into [−π, π)."""
+    return (angle + np.pi) % _TWO_PI - np.pi

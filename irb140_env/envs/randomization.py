@@ -4,7 +4,7 @@ A `Randomization` holds one (low, high) range per quantity; `sample(rng)` draws 
 (`RobotParams`) and a sensor model (`MeasurementConfig`) uniformly within them. Scales
 multiply the nominal value; the controller keeps the nominal estimates throughout.
 
-Presets:
+Presets of `CircleTracking-v0` (`PRESETS`):
 
 | preset | what varies |
 |---|---|
@@ -13,6 +13,36 @@ Presets:
 | "wide" | every link's mass and COM ×[0.8, 1.2], payload 0–6 kg, Coulomb and viscous |
 |        | friction ×[0.5, 1.5], armature ×[0.8, 1.2], encoder noise σ ∈ [0, 2e-5] rad, |
 |        | a one-sample control delay with probability 0.5 |
+
+Presets of `CircleTracking-v1` (`PRESETS_V1`; the same names may mean other ranges: each
+env version resolves names in its own table). Every v1 preset has the v1 sensors: a
+computational delay of at least one sample (the IRC5 applies the torque computed from
+a sample one period later), and, on the flexible plant, the quantised motor-side
+encoders (17 bits per motor turn through 100:1).
+
+| preset | what varies |
+|---|---|
+| "nominal" | nothing: the nominal robot; delay 1 sample, no noise |
+| "paper" | link-3 mass and COM, each ×[0.9, 1.1]; delay 1 sample |
+| "wide" | every link's mass and COM ×[0.8, 1.2], payload 0–6 kg (COM at the flange), |
+|        | Coulomb and viscous friction ×[0.5, 1.5], armature ×[0.8, 1.2], encoder |
+|        | noise σ ∈ [0, 2e-5] rad; delay 1 sample |
+| "industrial" | payload 0–6 kg with its COM at (x, y, z) ∈ [−0.03, 0.03]² × [0, 0.10] m |
+|              | in the flange frame (z along the tool), link masses ×[0.85, 1.15], gear |
+|              | stiffness ×[0.7, 1.3], Coulomb and viscous friction ×[0.5, 1.5], delay 1–2 |
+|              | samples, encoder noise σ ∈ [0, 2e-5] rad |
+| "held-out" | outside every training range: payload 6–9 kg with its COM at (x, y) ∈ |
+|            | [−0.06, 0.06]², z ∈ [0.10, 0.20] m, gear stiffness ×[0.5, 0.7], Coulomb |
+|            | and viscous friction ×[1.5, 2.0]; link masses ×[0.85, 1.15], delay 1–2 |
+|            | samples, noise σ ∈ [0, 2e-5] rad as "industrial". For evaluation only |
+|            | (`EVALUATION_ONLY_PRESETS`) |
+
+Streams: `sample` draws a fixed number of uniforms, whatever the ranges, so that one
+generator state gives the same robot (and the draws after it the same start) under
+every preset of a version: 18 for the v0 fields (`DRAWS_V0`), and 7 more for the v1
+fields (gear stiffness, payload COM, delay range: `DRAWS_V1` = 25 in all) when
+`extended` (always in `CircleTracking-v1`; in v0 only for a `Randomization` that sets a
+v1 field, so that every v0 robot is drawn exactly as before).
 """
 
 from __future__ import annotations
@@ -24,13 +54,29 @@ from typing import Any
 import numpy as np
 
 from ..robot.params import RobotParams
-from ..sim.measurement import MeasurementConfig
-from .validation import check_real
+from ..sim.measurement import DELAY_STEPS, MeasurementConfig
+from .validation import check_integer, check_real
 
-__all__ = ["Randomization", "PRESETS", "make_randomization"]
+__all__ = [
+    "Randomization",
+    "PRESETS",
+    "PRESETS_V1",
+    "EVALUATION_ONLY_PRESETS",
+    "DRAWS_V0",
+    "DRAWS_V1",
+    "make_randomization",
+]
 
 Range = tuple[float, float]
 _ONE: Range = (1.0, 1.0)
+_ORIGIN: tuple[Range, Range, Range] = ((0.0, 0.0),) * 3
+DRAWS_V0 = 18
+"""Uniform draws per robot of the v0 fields (links 2 x 3, payload, friction and armature
+3 x 3, noise, delay)."""
+DRAWS_V1 = DRAWS_V0 + 7
+"""... and of the v1 fields after them (gear stiffness 3, payload COM 3, delay range)."""
+MAX_PAYLOAD_COM_M = 1.0
+"""Bound on |payload COM| per axis [m]: more than twice the forearm's reach."""
 
 
 @dataclass(frozen=True)
@@ -47,6 +93,13 @@ class Randomization:
         delay_probability: probability of a one-sample control delay in an episode.
         velocity_filter_hz: cut-off of the differentiated-encoder velocity [Hz], or None
             for the true velocity (not randomised).
+        gear_stiffness_scale: factor on the nominal gear stiffness, one draw per joint
+            (the flexible plant's; the gear damping keeps its nominal value). v1 field.
+        payload_com_m: per flange axis x, y, z, the range of the payload's COM in the
+            flange frame [m] (z along the tool axis; a point mass). v1 field.
+        delay_steps: (low, high) computational delay in control samples, an integer drawn
+            uniformly from low..high (each in 0..2), or None for `delay_probability`'s
+            rule; not together with a non-zero `delay_probability`. v1 field.
     """
 
     link_mass_scale: tuple[Range, Range, Range] = (_ONE, _ONE, _ONE)
@@ -58,16 +111,25 @@ class Randomization:
     encoder_noise_rad: Range = (0.0, 0.0)
     delay_probability: float = 0.0
     velocity_filter_hz: float | None = None
+    gear_stiffness_scale: Range = _ONE
+    payload_com_m: tuple[Range, Range, Range] = _ORIGIN
+    delay_steps: tuple[int, int] | None = None
 
     def __post_init__(self) -> None:
         # Checked and normalised to tuples of floats (a YAML config gives lists).
-        for name in ("link_mass_scale", "link_com_scale"):
+        for name in ("link_mass_scale", "link_com_scale", "payload_com_m"):
             ranges = getattr(self, name)
             items = _items(ranges)
             if items is None or len(items) != 3:
-                raise ValueError(f"{name} needs one (low, high) range per link, got {ranges!r}")
+                what = "flange axis (x, y, z)" if name == "payload_com_m" else "link"
+                raise ValueError(f"{name} needs one (low, high) range per {what}, got {ranges!r}")
             low_bound = 1e-3 if "mass" in name else None
-            checked = tuple(_check_range(name, r, low_bound=low_bound) for r in items)
+            if name == "payload_com_m":
+                checked = tuple(
+                    _check_range(name, r, -MAX_PAYLOAD_COM_M, MAX_PAYLOAD_COM_M) for r in items
+                )
+            else:
+                checked = tuple(_check_range(name, r, low_bound=low_bound) for r in items)
             object.__setattr__(self, name, checked)
         for name, low_bound in (
             ("payload_kg", 0.0),
@@ -77,6 +139,14 @@ class Randomization:
             ("encoder_noise_rad", 0.0),
         ):
             object.__setattr__(self, name, _check_range(name, getattr(self, name), low_bound))
+        # A stiffness of zero would uncouple motor and link; 1e-3 of nominal is the floor.
+        object.__setattr__(
+            self,
+            "gear_stiffness_scale",
+            _check_range("gear_stiffness_scale", self.gear_stiffness_scale, 1e-3),
+        )
+        if self.delay_steps is not None:
+            object.__setattr__(self, "delay_steps", _check_delay_range(self.delay_steps))
         object.__setattr__(
             self,
             "delay_probability",
@@ -87,6 +157,20 @@ class Randomization:
                 "velocity_filter_hz", self.velocity_filter_hz, 0.0, strict_low=True, unit="Hz"
             )
             object.__setattr__(self, "velocity_filter_hz", hz)
+        if self.delay_steps is not None and self.delay_probability > 0:
+            raise ValueError(
+                f"give delay_steps {self.delay_steps!r} or delay_probability "
+                f"{self.delay_probability!r}, not both"
+            )
+
+    @property
+    def extended(self) -> bool:
+        """Whether a v1 field (gear stiffness, payload COM, delay range) is set."""
+        return (
+            self.gear_stiffness_scale != _ONE
+            or self.payload_com_m != _ORIGIN
+            or self.delay_steps is not None
+        )
 
     @classmethod
     def from_dict(cls, ranges: dict[str, Any]) -> Randomization:
@@ -110,12 +194,24 @@ class Randomization:
         return cls(**values)
 
     def sample(
-        self, rng: np.random.Generator, nominal: RobotParams | None = None
+        self,
+        rng: np.random.Generator,
+        nominal: RobotParams | None = None,
+        extended: bool | None = None,
     ) -> tuple[RobotParams, MeasurementConfig]:
         """Draw a plant and a sensor model. The number of draws is fixed, so that the same
-        generator state gives the same robot whatever the ranges."""
+        generator state gives the same robot whatever the ranges: `DRAWS_V0` uniforms,
+        then, when `extended` (None: `self.extended`), `DRAWS_V1 - DRAWS_V0` more for the
+        v1 fields (see the module docstring).
+
+        Raises:
+            ValueError: `extended=False` for a `Randomization` that sets a v1 field.
+        """
         nominal = nominal or RobotParams.nominal()
-        draws = rng.uniform(size=18)
+        extended = self.extended if extended is None else bool(extended)
+        if self.extended and not extended:
+            raise ValueError("this Randomization sets a v1 field: sample it with extended=True")
+        draws = rng.uniform(size=DRAWS_V1 if extended else DRAWS_V0)
         take = iter(draws)
 
         def uniform(value_range: Range) -> float:
@@ -139,8 +235,20 @@ class Randomization:
             viscous_nm_s_rad=nominal.viscous_nm_s_rad * viscous,
             armature_kg_m2=nominal.armature_kg_m2 * armature,
         )
+        com = np.zeros(3)
+        if extended:
+            stiffness = np.array([uniform(self.gear_stiffness_scale) for _ in range(3)])
+            com = np.array([uniform(axis) for axis in self.payload_com_m])
+            delay_draw = next(take)
+            if self.gear_stiffness_scale != _ONE:
+                params = params.replace(
+                    gear_stiffness_nm_rad=nominal.gear_stiffness_nm_rad * stiffness
+                )
+            if self.delay_steps is not None:
+                low, high = self.delay_steps
+                delay = min(low + int(delay_draw * (high - low + 1)), high)
         if payload > 0:
-            params = params.with_payload(payload)
+            params = params.with_payload(payload, com)
         sensors = MeasurementConfig(
             encoder_noise_rad=noise, velocity_filter_hz=self.velocity_filter_hz, delay_steps=delay
         )
@@ -154,14 +262,32 @@ def _items(value: Any) -> list | None:
     return None
 
 
-def _check_range(name: str, value_range: Any, low_bound: float | None = None) -> Range:
-    """(low, high) as floats, finite, low <= high, low >= low_bound."""
+def _check_range(
+    name: str, value_range: Any, low_bound: float | None = None, high_bound: float | None = None
+) -> Range:
+    """(low, high) as floats, finite, low <= high, within [low_bound, high_bound]."""
     items = _items(value_range)
     if items is None or len(items) != 2:
         raise ValueError(f"{name} must be a (low, high) pair of numbers, got {value_range!r}")
-    low, high = (check_real(f"{name} (a (low, high) pair)", v, low_bound) for v in items)
+    low, high = (
+        check_real(f"{name} (a (low, high) pair)", v, low_bound, high_bound) for v in items
+    )
     if low > high:
         raise ValueError(f"{name} must satisfy low <= high, got {value_range!r}")
+    return low, high
+
+
+def _check_delay_range(value_range: Any) -> tuple[int, int]:
+    """(low, high) delays as ints in DELAY_STEPS, low <= high."""
+    items = _items(value_range)
+    if items is None or len(items) != 2:
+        raise ValueError(f"delay_steps must be a (low, high) pair of integers, got {value_range!r}")
+    low, high = (
+        check_integer("delay_steps (a (low, high) pair)", v, min(DELAY_STEPS), max(DELAY_STEPS))
+        for v in items
+    )
+    if low > high:
+        raise ValueError(f"delay_steps must satisfy low <= high, got {value_range!r}")
     return low, high
 
 
@@ -183,18 +309,66 @@ PRESETS: dict[str, Randomization] = {
 }
 
 
-def make_randomization(spec: str | dict | Randomization) -> Randomization:
-    """A preset name, a dict of ranges, or a `Randomization` -> `Randomization`.
+_V1_SENSORS = {"delay_steps": (1, 1)}
+_INDUSTRIAL_NOISE_RAD = (0.0, 2e-5)
+PRESETS_V1: dict[str, Randomization] = {
+    "nominal": Randomization(**_V1_SENSORS),
+    "paper": Randomization(
+        link_mass_scale=(_ONE, _ONE, (0.9, 1.1)),
+        link_com_scale=(_ONE, _ONE, (0.9, 1.1)),
+        **_V1_SENSORS,
+    ),
+    "wide": Randomization(
+        link_mass_scale=((0.8, 1.2),) * 3,
+        link_com_scale=((0.8, 1.2),) * 3,
+        payload_kg=(0.0, 6.0),
+        coulomb_scale=(0.5, 1.5),
+        viscous_scale=(0.5, 1.5),
+        armature_scale=(0.8, 1.2),
+        encoder_noise_rad=_INDUSTRIAL_NOISE_RAD,
+        **_V1_SENSORS,
+    ),
+    "industrial": Randomization(
+        link_mass_scale=((0.85, 1.15),) * 3,
+        payload_kg=(0.0, 6.0),
+        payload_com_m=((-0.03, 0.03), (-0.03, 0.03), (0.0, 0.10)),
+        gear_stiffness_scale=(0.7, 1.3),
+        coulomb_scale=(0.5, 1.5),
+        viscous_scale=(0.5, 1.5),
+        encoder_noise_rad=_INDUSTRIAL_NOISE_RAD,
+        delay_steps=(1, 2),
+    ),
+    "held-out": Randomization(
+        link_mass_scale=((0.85, 1.15),) * 3,
+        payload_kg=(6.0, 9.0),
+        payload_com_m=((-0.06, 0.06), (-0.06, 0.06), (0.10, 0.20)),
+        gear_stiffness_scale=(0.5, 0.7),
+        coulomb_scale=(1.5, 2.0),
+        viscous_scale=(1.5, 2.0),
+        encoder_noise_rad=_INDUSTRIAL_NOISE_RAD,
+        delay_steps=(1, 2),
+    ),
+}
+EVALUATION_ONLY_PRESETS = ("held-out",)
+"""v1 presets outside every training range: for evaluation, never for training or tuning."""
+
+
+def make_randomization(
+    spec: str | dict | Randomization, presets: dict[str, Randomization] | None = None
+) -> Randomization:
+    """A preset name (of `presets`, default the v0 `PRESETS`; `PRESETS_V1` for v1), a
+    dict of ranges, or a `Randomization` -> `Randomization`.
 
     Raises:
-        ValueError: an unknown preset (listing the choices) or bad ranges.
+        ValueError: an unknown preset (listing the choices of `presets`) or bad ranges.
     """
+    presets = PRESETS if presets is None else presets
     if isinstance(spec, Randomization):
         return spec
     if isinstance(spec, dict):
         return Randomization.from_dict(spec)
-    if isinstance(spec, str) and spec in PRESETS:
-        return PRESETS[spec]
+    if isinstance(spec, str) and spec in presets:
+        return presets[spec]
     raise ValueError(
-        f"unknown randomization {spec!r}; choose from {sorted(PRESETS)} or pass a dict of ranges"
+        f"unknown randomization {spec!r}; choose from {sorted(presets)} or pass a dict of ranges"
     )

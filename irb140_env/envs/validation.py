@@ -11,7 +11,14 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["check_choice", "check_real", "check_integer", "check_action"]
+__all__ = [
+    "check_choice",
+    "check_real",
+    "check_integer",
+    "check_action",
+    "check_gains",
+    "check_gain_range",
+]
 
 
 def check_choice(name: str, value: Any, choices: Iterable[str]) -> str:
@@ -70,6 +77,34 @@ def check_integer(name: str, value: Any, low: int | None = None, high: int | Non
     if (low is not None and number < low) or (high is not None and number > high):
         raise ValueError(f"{name} must be {allowed}, got {_short(value)}")
     return number
+
+
+def check_gains(name: str, value: Any, unit: str = "") -> np.ndarray:
+    """Per-joint gains (3,) from one finite real number >= 0 (all joints) or three."""
+    if isinstance(value, (list, tuple)) or (isinstance(value, np.ndarray) and value.ndim >= 1):
+        items = list(value)
+        if len(items) != 3:
+            raise ValueError(f"{name} must be one number or 3 (one per joint), got {_short(value)}")
+        gains = [check_real(f"{name}[{j}]", v, 0.0, unit=unit) for j, v in enumerate(items)]
+        return np.array(gains)
+    return np.full(3, check_real(name, value, 0.0, unit=unit))
+
+
+def check_gain_range(value: Any) -> tuple[float, float]:
+    """(low, high) with 0 < low <= 1 <= high, finite, from a pair or one number g >= 1
+    (meaning (1/g, g))."""
+    if isinstance(value, (list, tuple)) or (isinstance(value, np.ndarray) and value.ndim >= 1):
+        items = list(value)
+        if len(items) != 2:
+            raise ValueError(
+                f"gain_range must be one number >= 1 or a (low, high) pair with "
+                f"0 < low <= 1 <= high, got {_short(value)}"
+            )
+        low = check_real("gain_range low", items[0], 0.0, 1.0, strict_low=True)
+        high = check_real("gain_range high", items[1], 1.0)
+        return low, high
+    g = check_real("gain_range", value, 1.0)
+    return 1.0 / g, g
 
 
 def check_action(action: Any, shape: tuple[int, ...]) -> np.ndarray:

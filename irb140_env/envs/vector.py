@@ -18,7 +18,10 @@ once and returns the new episode's first observation, the last one in
 
 `info` holds arrays over robots: path_error_mm, sync_error, theta, time_s, torque_nm,
 torque_saturation, the reward terms, kp, kd, and termination_reason (masked by
-`_termination_reason`).
+`_termination_reason`); v1 also lag_mm.
+
+`CircleTrackingVectorEnvV1` is the same for `CircleTrackingEnvV1` (the v1 ids'
+`vector_entry_point`): its observation, lag and reward are v1's.
 """
 
 from __future__ import annotations
@@ -34,9 +37,18 @@ from gymnasium.vector.utils import batch_space
 from ..control import kernel
 from ..sim.batch import BatchedLoop
 from .circle_tracking import CircleTrackingEnv
-from .episode import actions_to_commands, draw_start, observations, rewards
+from .circle_tracking_v1 import CircleTrackingEnvV1
+from .episode import (
+    Progress,
+    actions_to_commands,
+    draw_start,
+    observations,
+    rewards,
+    rewards_v1,
+    total_reward,
+)
 
-__all__ = ["CircleTrackingVectorEnv", "AUTORESET_MODES"]
+__all__ = ["CircleTrackingVectorEnv", "CircleTrackingVectorEnvV1", "AUTORESET_MODES"]
 
 AUTORESET_MODES = {"next_step": AutoresetMode.NEXT_STEP, "same_step": AutoresetMode.SAME_STEP}
 
@@ -52,6 +64,9 @@ class CircleTrackingVectorEnv(gym.vector.VectorEnv):
             `laps` laps).
         **kwargs: the arguments of `CircleTrackingEnv` (render_mode is not supported).
     """
+
+    env_class: type[CircleTrackingEnv] = CircleTrackingEnv
+    """The single env whose robots this batch steps."""
 
     def __init__(
         self,
@@ -70,7 +85,7 @@ class CircleTrackingVectorEnv(gym.vector.VectorEnv):
             )
         if kwargs.get("render_mode") is not None:
             raise ValueError("the batched env does not render; use CircleTrackingEnv")
-        self.env = env = CircleTrackingEnv(**kwargs)  # validation, reference, controller
+        self.env = env = self.env_class(**kwargs)  # validation, reference, controller
         self.num_envs = n = int(num_envs)
         self.metadata = {**env.metadata, "autoreset_mode": mode}
         self.render_mode = None
@@ -91,6 +106,7 @@ class CircleTrackingVectorEnv(gym.vector.VectorEnv):
         self._steps = np.zeros(n, dtype=np.int64)
         self._previous = np.zeros((n, env.action_space.shape[0]))
         self._autoreset = np.zeros(n, dtype=bool)
+        self._progress = Progress(env, n) if env.version >= 1 else None
         self.plant_params = [env.nominal] * n
         self.starts: list[dict[str, Any] | None] = [None] * n
 
@@ -145,11 +161,14 @@ class CircleTrackingVectorEnv(gym.vector.VectorEnv):
         terminated = diverged | too_far | limit
         truncated = stepping & ~terminated & (self._steps >= self.max_steps)
         path_error_mm = np.where(not_finite, 1e3 * loop.config.max_path_error_m, path_error_mm)
-        terms = rewards(
-            env, actions, gain_change, path_error_mm, terminated, self._steps, self.max_steps
-        )
-        reward = terms["reward_path"] + terms["reward_effort"] + terms["reward_gain_change"]
-        reward = reward + terms["reward_termination"]
+        if self._progress is None:
+            terms = rewards(
+                env, actions, gain_change, path_error_mm, terminated, self._steps, self.max_steps
+            )
+        else:
+            lag_mm = self._progress.update(loop.q, self._steps, stepping)
+            terms = rewards_v1(env, actions, gain_change, path_error_mm, lag_mm, terminated)
+        reward = total_reward(env, terms)
         reward[restarting] = 0.0
         reasons = np.full(self.num_envs, None, dtype=object)
         for i in np.flatnonzero(diverged):
@@ -186,9 +205,14 @@ class CircleTrackingVectorEnv(gym.vector.VectorEnv):
         self.starts[i] = start
         self._steps[i] = 0
         self._previous[i] = 0.0
+        if self._progress is not None:
+            self._progress.reset(i, start["theta0"], self.loop.q[i])
 
     def _observe(self) -> np.ndarray:
-        return observations(self.env, self.loop.measured_q, self.loop.measured_qd, self._previous)
+        lag = None if self._progress is None else self._progress.lag_mm
+        return observations(
+            self.env, self.loop.measured_q, self.loop.measured_qd, self._previous, lag
+        )
 
     def _info(self, path_error_mm: np.ndarray) -> dict[str, Any]:
         env, loop = self.env, self.loop
@@ -197,7 +221,9 @@ class CircleTrackingVectorEnv(gym.vector.VectorEnv):
         coef, theta_knots, _, b, accel, _ = env.reference.kernel_arrays
         kernel.observe(env._geometry, env._center, coef, theta_knots, b, accel, loop.q, path)
         sync = loop.q - path[:, 2:5]
+        lag = {} if self._progress is None else {"lag_mm": self._progress.lag_mm.copy()}
         return {
+            **lag,
             "path_error_mm": path_error_mm,
             "sync_error": np.sqrt(np.einsum("ij,ij->i", sync, sync)),
             "theta": path[:, 0],
@@ -206,3 +232,10 @@ class CircleTrackingVectorEnv(gym.vector.VectorEnv):
             "torque_nm": loop.last_torque_nm.copy(),
             "torque_saturation": loop.last_saturated.copy(),
         }
+
+
+class CircleTrackingVectorEnvV1(CircleTrackingVectorEnv):
+    """N robots of `CircleTrackingEnvV1` (same arguments), stepped as one batch; see
+    `CircleTrackingVectorEnv` for the arguments and conventions."""
+
+    env_class = CircleTrackingEnvV1

@@ -1,0 +1,252 @@
+"""`IRB140/CircleTracking-v1`: the circle-tracking benchmark on the realistic plant."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from gymnasium.utils import EzPickle
+
+from ..control.base import PAPER_KD, PAPER_KP
+from ..sim.loop import DEFAULT_CONTROL_PERIOD_S
+from .circle_tracking import CircleTrackingEnv
+from .gain_scale import DEFAULT_GAIN_RANGE_V1
+from .randomization import PRESETS_V1, Randomization
+
+__all__ = ["CircleTrackingEnvV1"]
+
+
+class CircleTrackingEnvV1(CircleTrackingEnv):
+    r"""
+    ## Description
+
+    The task of `CircleTracking-v0` (the ABB IRB 140, axes 1-3, drives its flange around
+    the paper's circle, r = 0.2 m, along the time-optimal profile, lap 0.8508 s, under a
+    base controller inside `step()`) on the realistic plant: the flexible-joint plant
+    (motor, gear spring and damper, link per axis) with the drives' speed limits,
+    quantised motor-side encoders and a computational delay of one sample or more (the
+    v1 presets). The agent schedules the base controller's gains and/or adds residual
+    joint torques; the zero action is the base controller unchanged. One step is one
+    control period `dt` = `control_period_s` (4 ms); the physics runs at 1 ms inside.
+
+    ## Action Space
+
+    `Box(-1, 1, (n,), float32)`; values outside [-1, 1] are clipped; NaN or inf raise
+    `ValueError`. With `gain_range` = (lo, hi) (default (1/16, 64)):
+
+    | mode | index | meaning | scaling |
+    |---|---|---|---|
+    | `"gains"` | 0-2 | Kp multiplier, joints 1-3 | m(a) = hi^a for a >= 0, lo^(-a) for a < 0 |
+    | `"gains"` | 3-5 | Kd multiplier, joints 1-3 | m(a), the same |
+    | `"residual"` | 0-2 | residual torque, joints 1-3 | `a * residual_fraction * tau_max` (±20 %) |
+    | `"gains+residual"` | 0-5, 6-8 | both of the above | |
+
+    The gain scale is logarithmic on each side of zero (`envs.gain_scale`): a = 0 is the
+    base gains `kp`, `kd` exactly (scalars or one value per joint), a = -1 is lo x, +1
+    is hi x, and ln m is linear in a between. `gain_scale.gain_actions` inverts it.
+
+    ## Observation Space
+
+    `Box(-inf, inf, (16 + n,), float32)`: v0's 15 entries, then the lag, then the
+    previous action:
+
+    | index | observation | unit / scale |
+    |---|---|---|
+    | 0, 1 | sin θ, cos θ with θ = Pr(q) the projected path position (eq. 6) | - |
+    | 2 | reference path speed h(θ) / max h of the plan | - |
+    | 3-5 | sync error y = q − Φ(θ) (eq. 14) | rad / 5e-3 |
+    | 6-8 | ẏ = q̇ − Φ′(θ) h(θ) | rad/s / 5e-2 |
+    | 9-11 | joint position, (q − centre of range) / half range | - |
+    | 12-14 | joint velocity q̇ / q̇_max | - |
+    | 15 | lag behind the planned progress (`info["lag_mm"]`) | mm / 100 |
+    | 16 ... | the previous (clipped) action | - |
+
+    Positions and velocities are the measured ones (motor-side encoders / N on the
+    flexible plant, quantised, noisy as randomised). The lag is the true flange's; it is
+    observed because the reward depends on it (without it the reward would not be a
+    function of the observation). Size: 22 (gains), 19 (residual), 25 (gains+residual).
+
+    ## Rewards
+
+    `reward = reward_path · reward_lag · (1 + reward_effort + reward_gain_change) +
+    reward_termination`, each term in `info`:
+
+    | term | value | range |
+    |---|---|---|
+    | `reward_path` | 1 / (1 + e / `path_error_scale_mm`) | (0, 1] |
+    | `reward_lag` | 1 / (1 + abs(lag) / `lag_scale_mm`) | (0, 1] |
+    | `reward_effort` | −`effort_weight` · mean(a²) | [−weight, 0] |
+    | `reward_gain_change` | −`gain_change_weight` · mean((Δa_gains / 2)²) | [−weight, 0] |
+    | `reward_termination` | −`termination_penalty` on a terminating step | [−penalty, 0] |
+
+    e: the true flange's path error after the step [mm]; Δa_gains: the change of the gain
+    actions from the previous step (each in [-2, 2]).
+    lag = r (θ_plan(t) − θ(t)) [mm], the arc length by which the flange's progress θ(t)
+    (unwrapped, true links) trails the plan's θ_plan(t) = θ*(t0 + t) − θ*(t0) + θ0 at
+    its planned, unscaled speed (negative: ahead of the plan, penalised the same).
+
+    Bounds: with `effort_weight + gain_change_weight <= 1` (checked), every step's
+    reward lies in [0, 1], the terminating step's in [−`termination_penalty`, 1].
+
+    Why this shape. (1) Slowing down must not pay: the orbital law does not hold the
+    clock, and a slower lap is an easier one, so v0's reward (path error alone) let a
+    policy buy accuracy with time. Here a steady speed deficit makes the lag grow
+    without bound, and the lag factor falls as 1 / lag: driving 5 % slower than the
+    plan (`speed_scale=0.95`) scores lower than at plan speed with the same policy
+    (`tests/test_env_v1.py`; README: by how much). (2) Ending early must never pay,
+    with a bounded penalty: every step's reward is >= 0, so a termination forfeits
+    whatever the remaining steps would have earned, and costs `termination_penalty`
+    (default 1, one perfect step) on top, also in the last steps. (v0 charged the
+    remaining steps x 100 at once: up to −64 000 in one step.) (3) The qualities
+    1 / (1 + x) are never flat: far from the path they fall as 1 / e, so halving a
+    large error doubles the reward, at 25 mm as at 2 mm; near it they saturate at 1
+    below the scale (1 mm: the paper's 1.1 mm on the real robot, ABB's ISO path
+    accuracy 0.67 mm). (4) The product asks for both at once: a robot on the path but
+    late, or on time but off the path, earns little. The effort and gain-change terms
+    discount the quality by at most their weights.
+
+    ## Starting State
+
+    As v0: a plant and sensors drawn from `randomization` at every reset (the v1
+    presets, a fixed 25 uniform draws per robot), θ0 uniform over the lap, on the orbit
+    of the base controller's reference (`init="orbit"`) or off it by up to
+    ±`init_error_rad` (`"perturbed"`).
+
+    ## Episode End
+
+    - Truncation by Gymnasium's `TimeLimit` at `max_steps` = ceil(`laps` x planned lap
+      period / `dt`): every registered v1 id has `max_episode_steps` = 639 (3 laps at
+      4 ms); `irb140_env.make(id, laps=1)` fits the limit to other lengths (the planned
+      lap counts, whatever `speed_scale`). The env itself never truncates.
+    - Termination (`info["termination_reason"]`): path error above
+      `path_error_limit_mm` ("path_error"), a joint at its position limit
+      ("joint_limit"), or a divergent simulation ("diverged: ...").
+
+    ## Arguments
+
+    | argument | default | meaning |
+    |---|---|---|
+    | `base_controller` | `"orbital"` | `"orbital"` (eq. 16), `"pdplus"` (eq. 11), |
+    |   |   | `"computed-torque"`, `"orbital-computed-torque"` |
+    | `action_mode` | `"gains"` | `"gains"`, `"residual"` or `"gains+residual"` |
+    | `randomization` | `"paper"` | a v1 preset (below), a dict of ranges or a `Randomization` |
+    | `init` | `"orbit"` | `"orbit"` or `"perturbed"` |
+    | `init_error_rad` | 0.01 | joint error bound for `init="perturbed"` [rad] |
+    | `laps` | 3 | episode length in planned laps |
+    | `planner` | `"topp"` | velocity profile: `"topp"`, `"bezier"`, `"velocity-bound"` |
+    | `kp`, `kd` | 250, 50 | the base gains [N m/rad, N m s/rad]: one number or 3 per joint |
+    | `gain_range` | (1/16, 64) | (lo, hi) gain multipliers, 0 < lo <= 1 <= hi; g: (1/g, g) |
+    | `residual_fraction` | 0.2 | residual torque bound, fraction of the torque limits |
+    | `path_error_scale_mm` | 1.0 | path error at which `reward_path` = 1/2 [mm] |
+    | `lag_scale_mm` | 10.0 | lag at which `reward_lag` = 1/2 [mm] (7 ms at the mean |
+    |   |   | flange speed of the plan, 1.48 m/s) |
+    | `effort_weight` | 0.01 | weight of the action penalty |
+    | `gain_change_weight` | 0.01 | weight of the gain-change penalty |
+    | `termination_penalty` | 1.0 | penalty of the terminating step, >= 0 |
+    | `path_error_limit_mm` | 100.0 | termination bound [mm] |
+    | `speed_scale` | 1.0 | fraction (0, 1] of the planned path speed that the base |
+    |   |   | controller's reference asks for (the lag still measures the plan's) |
+    | `control_period_s` | 0.004 | control period = `dt` [s] |
+    | `plant` | `"flexible"` | `"flexible"` (motor + gear + link, motor-side encoders) or |
+    |   |   | `"rigid"` (the paper's; link encoders, unquantised) |
+    | `speed_limits` | None | the drives' speed clamp: None = on for flexible, off for rigid |
+    | `delay_steps` | None | computational delay 0, 1 or 2 samples (None: the preset's) |
+    | `render_mode`, `width`, `height`, `camera_id`, `camera_name`, | as v0 | |
+    | `default_camera_config`, `render_shadows` |   | `metadata["render_fps"]` = round(1 / `dt`) |
+
+    Presets (`randomization.PRESETS_V1`; a v0 name resolves to v0's table only in v0):
+
+    | preset | ranges (uniform; delay in samples) |
+    |---|---|
+    | `"nominal"` | no variation; delay 1 |
+    | `"paper"` | link-3 mass and COM ×[0.9, 1.1]; delay 1 |
+    | `"wide"` | link masses and COMs ×[0.8, 1.2], payload 0–6 kg, friction ×[0.5, 1.5], |
+    |   | armature ×[0.8, 1.2], noise σ <= 2e-5 rad; delay 1 |
+    | `"industrial"` | payload 0–6 kg, COM x, y ±0.03 m, z 0–0.10 m; link masses ×[0.85, 1.15], |
+    |   | gear stiffness ×[0.7, 1.3], friction ×[0.5, 1.5], noise σ <= 2e-5 rad; delay 1–2 |
+    | `"held-out"` | payload 6–9 kg, COM x, y ±0.06 m, z 0.10–0.20 m; gear stiffness |
+    |   | ×[0.5, 0.7], friction ×[1.5, 2]; masses, noise, delay as industrial. Evaluation only |
+
+    ## Version History
+
+    - v1: the realistic plant by default (flexible joints, drive speed limits, quantised
+      motor-side encoders, a delay of at least one sample through the v1 presets;
+      `plant="rigid"` remains), since tuned on the rigid, delay-free plant a policy or
+      gain meets none of the effects that bound the gains of a real arm. The gain
+      actions on a log scale over 1/16x-64x (v0: 1/4x-4x, where the best constant gains
+      of several robots sat at the cap), the zero action still the base gains, which may
+      now be per joint. The bounded reward above, with a lag term against the plan
+      (v0: −path error per step, nothing against lagging, −(remaining steps) x 100 on a
+      termination); the lag in the observation. The v1 presets (`nominal`, `paper`,
+      `wide`, `industrial`, `held-out`). `speed_scale`. Registered with the same
+      `max_episode_steps` (639) as v0.
+    - v0: see `CircleTrackingEnv` (unchanged, still registered).
+    """
+
+    version = 1
+    presets: dict[str, Randomization] = PRESETS_V1
+
+    def __init__(
+        self,
+        base_controller: str = "orbital",
+        action_mode: str = "gains",
+        randomization: str | dict | Randomization = "paper",
+        init: str = "orbit",
+        init_error_rad: float = 0.01,
+        laps: int = 3,
+        planner: str = "topp",
+        kp: float | tuple[float, float, float] = PAPER_KP,
+        kd: float | tuple[float, float, float] = PAPER_KD,
+        gain_range: float | tuple[float, float] = DEFAULT_GAIN_RANGE_V1,
+        residual_fraction: float = 0.2,
+        path_error_scale_mm: float = 1.0,
+        lag_scale_mm: float = 10.0,
+        effort_weight: float = 0.01,
+        gain_change_weight: float = 0.01,
+        termination_penalty: float = 1.0,
+        path_error_limit_mm: float = 100.0,
+        speed_scale: float = 1.0,
+        control_period_s: float = DEFAULT_CONTROL_PERIOD_S,
+        render_mode: str | None = None,
+        width: int = 480,
+        height: int = 360,
+        camera_id: int | None = None,
+        camera_name: str | None = None,
+        default_camera_config: dict[str, Any] | None = None,
+        render_shadows: bool = False,
+        plant: str = "flexible",
+        speed_limits: bool | None = None,
+        delay_steps: int | None = None,
+    ) -> None:
+        arguments = {
+            "base_controller": base_controller,
+            "action_mode": action_mode,
+            "randomization": randomization,
+            "init": init,
+            "init_error_rad": init_error_rad,
+            "laps": laps,
+            "planner": planner,
+            "kp": kp,
+            "kd": kd,
+            "gain_range": gain_range,
+            "residual_fraction": residual_fraction,
+            "path_error_scale_mm": path_error_scale_mm,
+            "lag_scale_mm": lag_scale_mm,
+            "effort_weight": effort_weight,
+            "gain_change_weight": gain_change_weight,
+            "termination_penalty": termination_penalty,
+            "path_error_limit_mm": path_error_limit_mm,
+            "speed_scale": speed_scale,
+            "control_period_s": control_period_s,
+            "render_mode": render_mode,
+            "width": width,
+            "height": height,
+            "camera_id": camera_id,
+            "camera_name": camera_name,
+            "default_camera_config": default_camera_config,
+            "render_shadows": render_shadows,
+            "plant": plant,
+            "speed_limits": speed_limits,
+            "delay_steps": delay_steps,
+        }
+        EzPickle.__init__(self, **arguments)
+        self._build(**arguments)
