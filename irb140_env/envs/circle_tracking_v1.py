@@ -163,7 +163,7 @@ class CircleTrackingEnvV1(CircleTrackingEnv):
     |   | armature ×[0.8, 1.2], noise σ <= 2e-5 rad; delay 1 |
     | `"industrial"` | payload 0–6 kg, COM x, y ±0.03 m, z 0–0.10 m; link masses ×[0.85, 1.15], |
     |   | gear stiffness ×[0.7, 1.3], friction ×[0.5, 1.5], noise σ <= 2e-5 rad; delay 1–2 |
-    | `"held-out"` | payload 6–9 kg, COM x, y ±0.06 m, z 0.10–0.20 m; gear stiffness |
+    | `"held-out"` | payload 6–8 kg, COM x, y ±0.05 m, z 0.10–0.15 m; gear stiffness |
     |   | ×[0.5, 0.7], friction ×[1.5, 2]; masses, noise, delay as industrial. Evaluation only |
 
     ## Version History

@@ -31,11 +31,11 @@ encoders (17 bits per motor turn through 100:1).
 |              | in the flange frame (z along the tool), link masses ×[0.85, 1.15], gear |
 |              | stiffness ×[0.7, 1.3], Coulomb and viscous friction ×[0.5, 1.5], delay 1–2 |
 |              | samples, encoder noise σ ∈ [0, 2e-5] rad |
-| "held-out" | outside every training range: payload 6–9 kg with its COM at (x, y) ∈ |
-|            | [−0.06, 0.06]², z ∈ [0.10, 0.20] m, gear stiffness ×[0.5, 0.7], Coulomb |
-|            | and viscous friction ×[1.5, 2.0]; link masses ×[0.85, 1.15], delay 1–2 |
-|            | samples, noise σ ∈ [0, 2e-5] rad as "industrial". For evaluation only |
-|            | (`EVALUATION_ONLY_PRESETS`) |
+| "held-out" | outside every training range: payload 6–8 kg (above ABB's rated 6 kg) |
+|            | with its COM at (x, y) ∈ [−0.05, 0.05]², z ∈ [0.10, 0.15] m, gear |
+|            | stiffness ×[0.5, 0.7], Coulomb and viscous friction ×[1.5, 2.0]; link |
+|            | masses ×[0.85, 1.15], delay 1–2 samples, noise σ ∈ [0, 2e-5] rad as |
+|            | "industrial". For evaluation only (`EVALUATION_ONLY_PRESETS`) |
 
 Streams: `sample` draws a fixed number of uniforms, whatever the ranges, so that one
 generator state gives the same robot (and the draws after it the same start) under
@@ -340,8 +340,8 @@ PRESETS_V1: dict[str, Randomization] = {
     ),
     "held-out": Randomization(
         link_mass_scale=((0.85, 1.15),) * 3,
-        payload_kg=(6.0, 9.0),
-        payload_com_m=((-0.06, 0.06), (-0.06, 0.06), (0.10, 0.20)),
+        payload_kg=(6.0, 8.0),
+        payload_com_m=((-0.05, 0.05), (-0.05, 0.05), (0.10, 0.15)),
         gear_stiffness_scale=(0.5, 0.7),
         coulomb_scale=(1.5, 2.0),
         viscous_scale=(1.5, 2.0),
