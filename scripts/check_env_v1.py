@@ -5,12 +5,16 @@ the single env's speed against v0's, all in this run.
 - Per v1 preset, `--robots` robots (reset seeds 0 .. robots-1), one full episode each
   (639 steps, 3 laps): termination rate (with the reasons), mean ± std and worst RMS
   path error [mm] (over the episode's steps, as `irb140 evaluate` counts it), mean
-  final lag behind the plan [mm], mean return.
+  final lag behind the plan [mm], mean return. Then the same robots with the env's
+  path-error bound lifted (`path_error_limit_mm=1e9`): whether they simulate to the end
+  or the loop stops them as divergent (non-finite state, a joint faster than 30 rad/s,
+  or the flange 300 mm from the path), and their RMS path error.
 - Slower than the plan: the same zero-action episodes on "paper" robots with the base
   controller's reference at `speed_scale` 0.95 against 1.0: return and RMS path error.
 - Speed: steps/s of v1's and v0's single env (gains mode, "paper" robots, zero action),
-  episodes interleaved so that the machine's load hits both alike; and the wall time of
-  one v1 episode.
+  and of v1 on the rigid plant (what the v1 env costs on v0's plant), episodes
+  interleaved so that the machine's load hits all alike; and the wall time of one v1
+  episode.
 
 Run: python scripts/check_env_v1.py [--robots 20] [--out out/check_env_v1]
 """
@@ -31,6 +35,7 @@ import irb140_env  # noqa: F401  (registers the ids)
 from irb140_env.envs import PRESETS_V1
 
 V1, V0 = "IRB140/CircleTracking-v1", "IRB140/CircleTracking-v0"
+RIGID = "v1 rigid"
 
 
 def episode(env: gym.Env, seed: int) -> dict:
@@ -95,10 +100,26 @@ def main() -> int:
         "| final lag [mm] | return |",
         "|---|---|---|---|---|---|",
     ]
+    lifted_lines = [
+        "",
+        "## The same robots with the path-error bound lifted (`path_error_limit_mm=1e9`)",
+        "",
+        "| preset | stopped as divergent | RMS path error [mm] mean ± std (worst) "
+        "| worst max [mm] |",
+        "|---|---|---|---|",
+    ]
     for preset in PRESETS_V1:
         env = gym.make(V1, randomization=preset)
         runs = [episode(env, seed) for seed in seeds]
         s = results["presets"][preset] = {**summary(runs), "runs": runs}
+        lifted = gym.make(V1, randomization=preset, path_error_limit_mm=1e9)
+        lifted_runs = [episode(lifted, seed) for seed in seeds]
+        d = results["presets"][preset]["bound_lifted"] = {**summary(lifted_runs)}
+        lifted_lines.append(
+            f"| {preset} | {d['termination_rate']:.0%} | {d['path_error_rms_mm_mean']:.1f} ± "
+            f"{d['path_error_rms_mm_std']:.1f} ({d['path_error_rms_mm_worst']:.1f}) | "
+            f"{d['path_error_max_mm_worst']:.0f} |"
+        )
         why = ", ".join(f"{k} {v}" for k, v in s["termination_reasons"].items())
         lines.append(
             f"| {preset} | {s['termination_rate']:.0%}{f' ({why})' if why else ''} | "
@@ -107,6 +128,7 @@ def main() -> int:
             f"{s['final_lag_mm_mean']:.0f} | {s['return_mean']:.2f} |"
         )
 
+    lines += lifted_lines
     slow = {}
     for scale in (1.0, 0.95):
         env = gym.make(V1, randomization="paper", speed_scale=scale)
@@ -125,9 +147,9 @@ def main() -> int:
             f"{s['return_mean']:.2f} |"
         )
 
-    envs = {V0: gym.make(V0), V1: gym.make(V1)}
-    walls: dict[str, list[float]] = {V0: [], V1: []}
-    steps: dict[str, int] = {V0: 0, V1: 0}
+    envs = {V0: gym.make(V0), V1: gym.make(V1), RIGID: gym.make(V1, plant="rigid")}
+    walls: dict[str, list[float]] = {k: [] for k in envs}
+    steps: dict[str, int] = {k: 0 for k in envs}
     for seed in seeds:
         for env_id, env in envs.items():
             run = episode(env, 1000 + seed)
@@ -141,8 +163,9 @@ def main() -> int:
         "## Single-env speed (gains mode, paper robots, zero action, same run)",
         "",
         f"v1 {rate[V1]:.0f} steps/s, v0 {rate[V0]:.0f} steps/s: v1 / v0 = "
-        f"{rate[V1] / rate[V0]:.2f}; one v1 episode ({steps[V1] // args.robots} steps) "
-        f"takes {np.mean(walls[V1]):.2f} s.",
+        f"{rate[V1] / rate[V0]:.2f}; v1 on the rigid plant {rate[RIGID]:.0f} steps/s "
+        f"(/ v0 = {rate[RIGID] / rate[V0]:.2f}); one v1 episode "
+        f"({steps[V1] // args.robots} steps) takes {np.mean(walls[V1]):.2f} s.",
     ]
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)

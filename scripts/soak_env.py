@@ -1,8 +1,11 @@
-"""Soak test of the env: random actions over random presets, modes, controllers and seeds.
+"""Soak test of the env: random actions over random presets, modes, controllers and seeds,
+on CircleTracking-v0 and/or v1 (`--version`, default both).
 
-Checks that no step raises, that observations and rewards are always finite, and that
-every episode that ends early says why (a termination with a reason). Exits non-zero
-on any violation. Run: python scripts/soak_env.py [--steps 100000] [--seed 0]
+Checks that no step raises, that observations and rewards are always finite, that v1's
+rewards stay within their documented bounds ([0, 1], the terminating step
+[-termination_penalty, 1]), and that every episode that ends says why (a termination
+with a reason, or the TimeLimit's truncation). Exits non-zero on any violation.
+Run: python scripts/soak_env.py [--steps 100000] [--seed 0] [--version {0,1,both}]
 """
 
 from __future__ import annotations
@@ -15,21 +18,40 @@ import time
 import numpy as np
 from gymnasium.wrappers import TimeLimit
 
-from irb140_env.envs import ACTION_MODES, BASE_CONTROLLERS, CircleTrackingEnv
+from irb140_env.envs import (
+    ACTION_MODES,
+    BASE_CONTROLLERS,
+    PRESETS,
+    PRESETS_V1,
+    CircleTrackingEnv,
+    CircleTrackingEnvV1,
+)
 
-PRESETS = ("none", "paper", "wide")
+CLASSES = {0: CircleTrackingEnv, 1: CircleTrackingEnvV1}
+VERSION_PRESETS = {0: tuple(PRESETS), 1: tuple(PRESETS_V1)}
 
 
-def make_env(**kwargs) -> TimeLimit:
+def make_env(version: int, **kwargs) -> TimeLimit:
     """The env with the TimeLimit that gym.make would give it (its own episode length)."""
-    env = CircleTrackingEnv(**kwargs)
+    env = CLASSES[version](**kwargs)
     return TimeLimit(env, env.max_steps)
+
+
+def reward_problem(env, reward: float, terminated: bool) -> str | None:
+    """v1's documented bounds; None when the reward keeps them (v0 has none)."""
+    if env.unwrapped.version == 0:
+        return None
+    low = -env.unwrapped.termination_penalty if terminated else 0.0
+    if not low <= reward <= 1.0:
+        return f"reward {reward!r} outside [{low:g}, 1]"
+    return None
 
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=100_000)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--version", choices=("0", "1", "both"), default="both")
     parser.add_argument(
         "--episode-steps",
         type=int,
@@ -37,6 +59,7 @@ def main() -> int:
         help="steps before switching to another configuration",
     )
     args = parser.parse_args()
+    versions = (0, 1) if args.version == "both" else (int(args.version),)
     rng = np.random.default_rng(args.seed)
     envs: dict[tuple, TimeLimit] = {}
     reasons: collections.Counter = collections.Counter()
@@ -44,18 +67,21 @@ def main() -> int:
     episodes = steps = 0
     start = time.perf_counter()
     while steps < args.steps:
+        version = int(rng.choice(versions))
         key = (
-            str(rng.choice(PRESETS)),
+            version,
+            str(rng.choice(VERSION_PRESETS[version])),
             str(rng.choice(ACTION_MODES)),
             str(rng.choice(BASE_CONTROLLERS)),
             str(rng.choice(["orbit", "perturbed"])),
         )
         if key not in envs:
             envs[key] = make_env(
-                randomization=key[0],
-                action_mode=key[1],
-                base_controller=key[2],
-                init=key[3],
+                version,
+                randomization=key[1],
+                action_mode=key[2],
+                base_controller=key[3],
+                init=key[4],
                 init_error_rad=0.05,
             )
         env = envs[key]
@@ -75,22 +101,29 @@ def main() -> int:
             steps += 1
             if not (np.isfinite(obs).all() and np.isfinite(reward)):
                 problems.append(f"{key}: non-finite observation or reward at step {steps}")
+            bound = reward_problem(env, reward, terminated)
+            if bound:
+                problems.append(f"{key}: {bound} at step {steps}")
             if terminated:
                 reason = info.get("termination_reason")
                 if not reason:
                     problems.append(f"{key}: termination without a reason")
-                reasons[str(reason).split(":")[0]] += 1
+                reasons[(version, str(reason).split(":")[0])] += 1
                 break
             if truncated:
-                reasons["truncated (laps done)"] += 1
+                reasons[(version, "truncated (laps done)")] += 1
                 break
+        else:
+            if args.episode_steps >= env.unwrapped.max_steps:
+                problems.append(f"{key}: episode neither terminated nor truncated")
+            reasons[(version, "cut by --episode-steps")] += 1
     elapsed = time.perf_counter() - start
     print(
         f"{steps} steps, {episodes} episodes, {len(envs)} configurations in {elapsed:.0f} s "
         f"({steps / elapsed:.0f} steps/s)"
     )
-    for reason, count in reasons.most_common():
-        print(f"  episodes ended by {reason}: {count}")
+    for (version, reason), count in sorted(reasons.items()):
+        print(f"  v{version} episodes ended by {reason}: {count}")
     for problem in problems[:20]:
         print("PROBLEM:", problem)
     print("OK" if not problems else f"{len(problems)} problems")

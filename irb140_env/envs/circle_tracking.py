@@ -158,7 +158,7 @@ class CircleTrackingEnv(gym.Env, EzPickle):
     | `init_error_rad` | 0.01 | joint error bound for `init="perturbed"` [rad] |
     | `laps` | 3 | episode length in laps |
     | `planner` | `"topp"` | velocity profile: `"topp"`, `"bezier"`, `"velocity-bound"` |
-    | `kp`, `kd` | 250, 50 | the base gains (the paper's) |
+    | `kp`, `kd` | 250, 50 | the base gains (the paper's): one number or 3 per joint |
     | `gain_range` | 4.0 | gain multipliers span [1/gain_range, gain_range] |
     | `residual_fraction` | 0.2 | residual torque bound, fraction of the torque limits |
     | `path_error_scale_mm` | 1.0 | reward scale of the path error [mm] |
@@ -181,9 +181,11 @@ class CircleTrackingEnv(gym.Env, EzPickle):
 
     ## Version History
 
+    - v1: `CircleTrackingEnvV1` (`IRB140/CircleTracking-v1`): the realistic plant, a
+      bounded reward with a lag term, log-scale gains over 1/16x-64x, the v1 presets.
     - v0: initial release (irb140-env 0.1). Within v0: truncation moved from the env to
       the registered TimeLimit (same 639-step episode), `render_fps` = 1 / `dt`, the
-      camera arguments and `render_shadows`.
+      camera arguments and `render_shadows`; `kp`, `kd` may be given per joint.
     """
 
     # render_fps of the default 4 ms step; each instance sets round(1 / dt).
