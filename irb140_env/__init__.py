@@ -10,6 +10,8 @@ has `max_episode_steps` = 639 (3 laps at the default 4 ms step); `irb140_env.mak
 the TimeLimit to other `laps` or control periods.
 """
 
+import warnings
+
 from gymnasium.envs.registration import register, registry
 
 from .making import (
@@ -17,6 +19,7 @@ from .making import (
     ENV_IDS,
     LATEST_ENV_ID,
     PACKAGE_PREFIX,
+    env_class,
     env_version,
     importable_id,
     make,
@@ -31,6 +34,7 @@ __all__ = [
     "ENV_IDS",
     "LATEST_ENV_ID",
     "PACKAGE_PREFIX",
+    "env_class",
     "env_version",
     "__version__",
     "importable_id",
@@ -42,6 +46,15 @@ __all__ = [
 # so that importing the package does not import MuJoCo and plan the lap. v0 and v1 alike:
 # 3 laps of the same planned lap at the same 4 ms step.
 DEFAULT_MAX_EPISODE_STEPS = 639
+# v0 stays a maintained, frozen version (published numbers are reproduced on it), not a
+# superseded one: Gymnasium's "is out of date ... consider upgrading" warning on every
+# gym.make of a v0 id would put a second line on the stderr of every `irb140` command run
+# on v0. Only that message, for these ids, is silenced.
+warnings.filterwarnings(
+    "ignore",
+    message=r".*The environment IRB140/CircleTracking\w*-v0 is out of date",
+    category=DeprecationWarning,
+)
 for _env_id, _kwargs in ENV_IDS.items():
     if _env_id not in registry:
         _entry, _vector_entry = ENTRY_POINTS[env_version(_env_id)]

@@ -20,6 +20,7 @@ Gymnasium only: no torch or Stable-Baselines3 here.
 from __future__ import annotations
 
 import functools
+import importlib
 from typing import Any
 
 import gymnasium as gym
@@ -29,6 +30,7 @@ __all__ = [
     "ENV_IDS",
     "LATEST_ENV_ID",
     "PACKAGE_PREFIX",
+    "env_class",
     "env_version",
     "importable_id",
     "make",
@@ -81,6 +83,17 @@ def env_version(env_id: str) -> int:
         ValueError: not one of this package's ids (lists them).
     """
     return int(importable_id(env_id).rsplit("-v", 1)[1])
+
+
+def env_class(env_id: str) -> type:
+    """The env class of one of `ENV_IDS` (`CircleTrackingEnv` for v0 ids,
+    `CircleTrackingEnvV1` for v1 ids), e.g. to check kwargs against its signature.
+
+    Raises:
+        ValueError: not one of this package's ids (lists them).
+    """
+    module, name = ENTRY_POINTS[env_version(env_id)][0].split(":")
+    return getattr(importlib.import_module(module), name)
 
 
 def make(env_id: str = "IRB140/CircleTracking-v0", **kwargs: Any) -> gym.Env:

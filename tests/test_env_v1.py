@@ -45,6 +45,8 @@ def test_v1_ids_are_registered_with_their_time_limit_and_render_fps(env_id):
     assert gym.spec(env_id).max_episode_steps == env.unwrapped.max_steps == 639
     assert env.metadata["render_fps"] == round(1 / env.unwrapped.dt) == 250
     assert irb140_env.env_version(env_id) == 1
+    assert irb140_env.env_class(env_id) is CircleTrackingEnvV1
+    assert irb140_env.env_class(env_id.replace("-v1", "-v0")) is CircleTrackingEnv
     assert env.unwrapped.action_mode == irb140_env.ENV_IDS[env_id].get("action_mode", "gains")
 
 

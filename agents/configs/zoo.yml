@@ -4,7 +4,7 @@
 #   python -m agents.zoo hyperparams --algo sac > zoo_sac.yml   # for rl_zoo3.train --conf-file
 # PPO: the settings of the shipped agents (configs/ppo_gains.yaml, ppo_residual.yaml).
 # SAC, TD3: starting points (rl-zoo3's MuJoCo settings, 300 k steps), run end to end in the
-# tests but not tuned for this env.
+# tests but not tuned for this env. The v1 ids start from their v0 settings (not tuned on v1).
 ppo:
   IRB140/CircleTracking-v0: &ppo
     n_envs: 8
@@ -26,6 +26,15 @@ ppo:
     <<: *ppo
     policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-1.5)"
   IRB140/CircleTrackingGainsResidual-v0:
+    <<: *ppo
+  IRB140/CircleTracking-v1:
+    <<: *ppo
+  IRB140/CircleTrackingGains-v1:
+    <<: *ppo
+  IRB140/CircleTrackingResidual-v1:
+    <<: *ppo
+    policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-1.5)"
+  IRB140/CircleTrackingGainsResidual-v1:
     <<: *ppo
 
 sac:
@@ -49,6 +58,14 @@ sac:
     <<: *sac
   IRB140/CircleTrackingGainsResidual-v0:
     <<: *sac
+  IRB140/CircleTracking-v1:
+    <<: *sac
+  IRB140/CircleTrackingGains-v1:
+    <<: *sac
+  IRB140/CircleTrackingResidual-v1:
+    <<: *sac
+  IRB140/CircleTrackingGainsResidual-v1:
+    <<: *sac
 
 td3:
   IRB140/CircleTracking-v0: &td3
@@ -70,4 +87,12 @@ td3:
   IRB140/CircleTrackingResidual-v0:
     <<: *td3
   IRB140/CircleTrackingGainsResidual-v0:
+    <<: *td3
+  IRB140/CircleTracking-v1:
+    <<: *td3
+  IRB140/CircleTrackingGains-v1:
+    <<: *td3
+  IRB140/CircleTrackingResidual-v1:
+    <<: *td3
+  IRB140/CircleTrackingGainsResidual-v1:
     <<: *td3
