@@ -3,6 +3,8 @@ defaults, the log-scale gain actions, the bounded reward and its lag term, the v
 presets (and v0's randomization stream unchanged), the batched env, bad input."""
 
 import pickle
+import subprocess
+import sys
 
 import gymnasium as gym
 import numpy as np
@@ -82,6 +84,14 @@ def test_time_aware_observation_runs_to_the_time_limit():
     observations, _, infos = run(env, seed=0, steps=10_000)
     assert len(observations) - 1 == 639 and observations[-1][-1] == 639
     assert "termination_reason" not in infos[-1]
+
+
+def test_a_v0_id_still_makes_without_a_warning():
+    """v0 is kept frozen, not superseded: Gymnasium's "out of date" warning is silenced
+    for it, so an `irb140` command on v0 keeps one line of stderr."""
+    code = "import gymnasium as gym; gym.make('irb140_env:IRB140/CircleTracking-v0')"
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert result.returncode == 0 and result.stderr == "", result.stderr
 
 
 def test_make_fits_the_time_limit_to_laps():
