@@ -74,3 +74,8 @@ class Controller(ABC):
 
     def reset(self) -> None:  # noqa: B027 (optional hook, a no-op by default)
         """Forget any internal state (called at the start of each simulation)."""
+
+    def info(self) -> dict:
+        """The internal state worth reporting (an integral, a parameter estimate), by
+        name; empty for a memoryless controller."""
+        return {}

@@ -14,7 +14,9 @@ arrays, costs ~20x more per robot at the sizes here, measured by
 - M̂ v, Ĉ(q, q̇) w and Ĝ from a recursive Newton-Euler pass on the estimator's
   parameters (armature included; Ĉ in Christoffel form by
   Ĉ(q, q̇) w = ¼ [c(q, q̇ + w) − c(q, q̇ − w)], the form PD+ needs);
-- the laws PD+ (eq. 11) and computed torque, time-based (eq. 12) or orbital (eq. 16);
+- the laws PD+ (eq. 11), Slotine-Li (PD+ on the reference velocity q̇r = q̇* − Λe,
+  Λ = Kd⁻¹Kp, which is PD+ with q̇*, q̈* replaced by q̇r, q̈r) and computed torque,
+  time-based (eq. 12) or orbital (eq. 16);
 - the zero-order-hold compensation (mean reference acceleration over the hold);
 - the friction compensations `static` (F_c tanh(v / v_s) + B q̇) and `simulator`
   (the plant's own friction: MuJoCo's viscous damping plus its soft `frictionloss`
@@ -36,6 +38,9 @@ from ..robot.kinematics import flange_position
 __all__ = [
     "LAW_PDPLUS",
     "LAW_COMPUTED_TORQUE",
+    "LAW_SLOTINE_LI",
+    "REFERENCE_COLUMNS",
+    "STATE_COLUMNS",
     "FRICTION_NONE",
     "FRICTION_STATIC",
     "FRICTION_SIMULATOR",
@@ -54,6 +59,13 @@ __all__ = [
 
 LAW_PDPLUS = 0
 LAW_COMPUTED_TORQUE = 1
+LAW_SLOTINE_LI = 2
+REFERENCE_COLUMNS = 10
+"""(q*, q̇*, q̈*, θ): what every caller of `batch_torque` gets per robot."""
+STATE_COLUMNS = 22
+"""A `reference_out` this wide also gets the predicted state the law used, q̂ (3), q̂̇ (3),
+and the velocity and acceleration the model terms acted on, v (3), a (3) (q̇*, q̈* for
+PD+, q̇r, q̈r for Slotine-Li): what a stateful law (integral action, adaptation) needs."""
 FRICTION_NONE = 0
 FRICTION_STATIC = 1
 FRICTION_SIMULATOR = 2
@@ -344,7 +356,8 @@ def _torque_one(
     kd,
     reference_out,
 ):
-    """One robot's torque (3,) [N m]; reference_out (10,) gets (q*, q̇*, q̈*, θ) used."""
+    """One robot's torque (3,) [N m]; reference_out (10,) gets (q*, q̇*, q̈*, θ) used
+    (and, when it has `STATE_COLUMNS`, q̂, q̂̇, v, a, see there)."""
     if not (np.isfinite(q).all() and np.isfinite(qd).all()):
         return np.full(3, np.nan)  # the caller decides what a lost state means
     qh = (q[0], q[1], q[2])
@@ -394,15 +407,27 @@ def _torque_one(
     ed = (qdh[0] - ref_qd[0], qdh[1] - ref_qd[1], qdh[2] - ref_qd[2])
     zero = np.zeros(3)
     qh_a = np.array(qh)
-    if law == LAW_PDPLUS:
-        # M q̈* + G, and Ĉ(q, q̇) q̇* = ¼ [c(q̇ + q̇*) − c(q̇ − q̇*)] (gravity cancels)
-        feedforward = _rnea(dyn, qh_a, zero, np.array(ref_qdd))
-        plus = _rnea(
-            dyn, qh_a, np.array((qdh[0] + ref_qd[0], qdh[1] + ref_qd[1], qdh[2] + ref_qd[2])), zero
+    v, a = ref_qd, ref_qdd
+    if law == LAW_SLOTINE_LI:
+        # q̇r = q̇* − Λe, q̈r = q̈* − Λė with Λ = Kp / Kd, so that Kd s = Kp e + Kd ė
+        # (s = ė + Λe); a joint with Kd = 0 has Λ = 0 (its PD+ row).
+        lam = (
+            kp[0] / kd[0] if kd[0] > 0.0 else 0.0,
+            kp[1] / kd[1] if kd[1] > 0.0 else 0.0,
+            kp[2] / kd[2] if kd[2] > 0.0 else 0.0,
         )
-        minus = _rnea(
-            dyn, qh_a, np.array((qdh[0] - ref_qd[0], qdh[1] - ref_qd[1], qdh[2] - ref_qd[2])), zero
-        )
+        v = (ref_qd[0] - lam[0] * e[0], ref_qd[1] - lam[1] * e[1], ref_qd[2] - lam[2] * e[2])
+        a = (ref_qdd[0] - lam[0] * ed[0], ref_qdd[1] - lam[1] * ed[1], ref_qdd[2] - lam[2] * ed[2])
+    if reference_out.size >= STATE_COLUMNS:
+        for j in range(3):
+            reference_out[10 + j], reference_out[13 + j] = qh[j], qdh[j]
+            reference_out[16 + j], reference_out[19 + j] = v[j], a[j]
+    if law == LAW_PDPLUS or law == LAW_SLOTINE_LI:
+        # M a + G, and Ĉ(q, q̇) v = ¼ [c(q̇ + v) − c(q̇ − v)] (gravity cancels); v, a are
+        # q̇*, q̈* for PD+ and q̇r, q̈r for Slotine-Li.
+        feedforward = _rnea(dyn, qh_a, zero, np.array(a))
+        plus = _rnea(dyn, qh_a, np.array((qdh[0] + v[0], qdh[1] + v[1], qdh[2] + v[2])), zero)
+        minus = _rnea(dyn, qh_a, np.array((qdh[0] - v[0], qdh[1] - v[1], qdh[2] - v[2])), zero)
         tau = feedforward + 0.25 * (plus - minus)
         for j in range(3):
             tau[j] -= kp[j] * e[j] + kd[j] * ed[j]
@@ -450,7 +475,8 @@ def batch_torque(
     """Torques of N robots into out (N, 3) [N m]: measured q, q̇ (N, 3), times (N,) [s],
     gains kp, kd (N, 3); delay_mask (N,): robot i compensates delay_mask[i] x `delay_s`
     (a bool, or a number of delay samples when `delay_s` is one sample).
-    reference_out (N, 10) gets each robot's (q*, q̇*, q̈*, θ)."""
+    reference_out (N, 10) gets each robot's (q*, q̇*, q̈*, θ); (N, `STATE_COLUMNS`) also
+    the predicted state and the law's v, a."""
     for i in range(q.shape[0]):
         out[i] = _torque_one(
             law,

@@ -23,7 +23,8 @@ __all__ = ["OrbitalRedesign", "orbital"]
 
 class OrbitalRedesign(LawController):
     """The orbital re-design of a time-based `TrackingController` (its law, estimator,
-    friction compensation and hold compensation are shared, not copied).
+    friction compensation, hold compensation and law state are shared, not copied: an
+    integral or an adaptation then runs on the synchronisation errors y, ẏ).
 
     Args:
         tracking: the controller to re-design.
@@ -45,12 +46,13 @@ class OrbitalRedesign(LawController):
             tracking.friction,
             tracking.hold_s,
             tracking.delay_s,
+            tracking.state,
         )
         self.tracking = tracking
         self.path = path or tracking.path_reference.joint_path.path
         if self.path is not tracking.path_reference.joint_path.path:
             raise ValueError("the orbital re-design projects onto its reference's own path")
-        self.name = "orbital" if tracking.law.name == "pdplus" else f"orbital-{tracking.law.name}"
+        self.name = "orbital" if tracking.name == "pdplus" else f"orbital-{tracking.name}"
 
 
 def orbital(tracking: TrackingController, path: ClosedPath | None = None) -> OrbitalRedesign:

@@ -31,6 +31,7 @@ from . import kernel
 from .base import Controller, check_gains
 from .estimator import ModelEstimator
 from .friction import FrictionCompensation
+from .law_state import LawState
 from .laws import ComputedTorqueLaw, PDPlusLaw, TrackingLaw
 from .reference import PathReference, ReferenceState
 
@@ -53,6 +54,8 @@ class LawController(Controller):
             0 for the plain continuous-time law.
         delay_s: known delay [s] between the measurement and the start of the hold
             (only used with a hold).
+        state: the law's internal state (integral action, parameter adaptation) for one
+            robot, or None for a memoryless law; reset by `reset`.
     """
 
     orbital = False
@@ -65,6 +68,7 @@ class LawController(Controller):
         friction: FrictionCompensation | None = None,
         hold_s: float = 0.0,
         delay_s: float = 0.0,
+        state: LawState | None = None,
     ) -> None:
         if not (np.isfinite(hold_s) and hold_s >= 0):
             raise ValueError(f"hold_s must be >= 0, got {hold_s}")
@@ -78,10 +82,14 @@ class LawController(Controller):
         self.friction = friction
         self.hold_s = float(hold_s)
         self.delay_s = float(delay_s)
+        if state is not None and state.n != 1:
+            raise ValueError(f"a controller's law state has one row, got {state.n}")
+        self.state = state
         self.last_reference: ReferenceState | None = None
         self._kernel_args: tuple | None = None
         self._torque = np.empty((1, 3))
-        self._reference_out = np.empty((1, 10))
+        columns = kernel.REFERENCE_COLUMNS if state is None else kernel.STATE_COLUMNS
+        self._reference_out = np.empty((1, columns))
         self._time = np.empty(1)
         self._delay_mask = np.ones(1, dtype=bool)
 
@@ -126,22 +134,43 @@ class LawController(Controller):
             self._torque,
             self._reference_out,
         )
+        if self.state is not None:
+            self.state.apply(self._reference_out, self._torque, kp.reshape(1, 3), kd.reshape(1, 3))
         out = self._reference_out[0]
         self.last_reference = ReferenceState(
             float(out[9]), out[:3].copy(), out[3:6].copy(), out[6:9].copy()
         )
         return self._torque[0].copy()
 
+    def reset(self) -> None:
+        if self.state is not None:
+            self.state.reset()
+
+    def info(self) -> dict:
+        if self.state is None:
+            return {}
+        return {key: value[0].copy() if value.ndim > 1 else float(value[0])
+                for key, value in self.state.info().items()}
+
 
 class TrackingController(LawController):
     """Time-based tracking: e = q − q*(t), ė = q̇ − q̇*(t), Q* = Q*(t) (eq. 12).
-    With the PD+ law this is eq. (11). Arguments as `LawController`."""
+    With the PD+ law this is eq. (11). Arguments as `LawController`; `name` (default the
+    law's) names a law with a state ("pid": PD+ with integral action)."""
 
     def __init__(
-        self, law, reference, estimator=None, friction=None, hold_s=0.0, delay_s=0.0
+        self,
+        law,
+        reference,
+        estimator=None,
+        friction=None,
+        hold_s=0.0,
+        delay_s=0.0,
+        state=None,
+        name: str | None = None,
     ) -> None:
-        super().__init__(law, reference, estimator, friction, hold_s, delay_s)
-        self.name = law.name
+        super().__init__(law, reference, estimator, friction, hold_s, delay_s, state)
+        self.name = name or law.name
 
 
 def pd_plus(

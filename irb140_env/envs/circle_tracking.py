@@ -160,6 +160,9 @@ class CircleTrackingEnv(gym.Env, EzPickle):
     |   |   | axis, motor-side encoders; the reward scores the true flange) |
     | `speed_limits` | None | the drives' speed clamp: None = on for flexible, off for rigid |
     | `delay_steps` | None | computational delay 0, 1 or 2 samples (None: the randomization's) |
+    | `controller_options` | None | the base controller's extra settings: `pid`: `ki`, |
+    |   |   | `anti_windup`, `integral_limit_nm`, `tracking_time_s`; `adaptive`: `form`, |
+    |   |   | `gamma`, `payload_max_kg`, `mass_scale_range` (README, controllers) |
 
     ## Version History
 
@@ -199,6 +202,7 @@ class CircleTrackingEnv(gym.Env, EzPickle):
         plant: str = "rigid",
         speed_limits: bool | None = None,
         delay_steps: int | None = None,
+        controller_options: dict | None = None,
     ) -> None:
         EzPickle.__init__(
             self,
@@ -228,6 +232,7 @@ class CircleTrackingEnv(gym.Env, EzPickle):
             plant,
             speed_limits,
             delay_steps,
+            controller_options,
         )
         checked = _check_arguments(
             base_controller=base_controller,
@@ -286,7 +291,10 @@ class CircleTrackingEnv(gym.Env, EzPickle):
         config = LoopConfig(
             control_period_s=control_period_s, plant=plant, speed_limits=speed_limits
         )
-        self.controller = make_loop_controller(base_controller, self.reference, config)
+        self.controller_options = controller_options
+        self.controller = make_loop_controller(
+            base_controller, self.reference, config, options=controller_options
+        )
         self._controllers = {0: self.controller}  # by the sensors' delay_steps
         self.loop = ClosedLoop(self.controller, self.circle, self.nominal, config)
         self._center = np.array(self.circle.center_m, dtype=float)
@@ -362,6 +370,7 @@ class CircleTrackingEnv(gym.Env, EzPickle):
                 self.base_controller,
                 self.reference,
                 replace(self.loop.config, measurement=MeasurementConfig(delay_steps=delay_steps)),
+                options=self.controller_options,
             )
         return self._controllers[delay_steps]
 
@@ -435,6 +444,7 @@ class CircleTrackingEnv(gym.Env, EzPickle):
             "time_s": self.loop.time_s,
             "torque_nm": self.loop.last_torque_nm.copy(),
             "torque_saturation": bool(self.loop.last_saturated),
+            **self.controller.info(),
         }
 
     # ----------------------------------------------------------------------- render

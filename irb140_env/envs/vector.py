@@ -205,4 +205,5 @@ class CircleTrackingVectorEnv(gym.vector.VectorEnv):
             "time_s": loop.time_s.copy(),
             "torque_nm": loop.last_torque_nm.copy(),
             "torque_saturation": loop.last_saturated.copy(),
+            **loop.state_info(),
         }

@@ -7,7 +7,9 @@ one control period for every robot, exactly what `ClosedLoop.step` does for one 
 controller kernel, same clipping, same delay, same sensor arithmetic, the same MuJoCo
 step): measure, compute the torque, add the residual, delay, clip at the plant's
 limits, hold it for `substeps` physics steps, on either plant (`LoopConfig.plant`) and
-with the drives' speed clamp when it is on. What differs: a MuJoCo bad-acceleration
+with the drives' speed clamp when it is on. A controller with a law state (`pid`,
+`adaptive`: `control.law_state`) gets one row of that state per robot, advanced for all
+running robots at once, reset with the robot. What differs: a MuJoCo bad-acceleration
 reset inside `rollout` cannot be seen; it shows as a jump of the flange and ends the run
 by the path-error bound.
 
@@ -139,7 +141,10 @@ class BatchedLoop:
         self.stopped = np.zeros(n, dtype=bool)
         self.stopped_reason: list[str | None] = [None] * n
         self._torque = np.zeros((n, 3))
-        self._reference = np.zeros((n, 10))
+        state = getattr(controller, "state", None)
+        self.state = None if state is None else state.resized(n)
+        columns = kernel.REFERENCE_COLUMNS if state is None else kernel.STATE_COLUMNS
+        self._reference = np.zeros((n, columns))
         # Robot i compensates its own delay, delay_steps[i] x T, as the controller
         # `make_loop_controller` builds for it alone would: the kernel scales the
         # controller's known delay (one sample, or none for a delay-unaware controller).
@@ -198,12 +203,19 @@ class BatchedLoop:
         self.measured_q[i], self._q_prev[i] = q_m, q_m
         self.measured_qd[i] = self.qvel[i, index.drive_dof]
         self._line_filled[i] = False
+        if self.state is not None:
+            self.state.reset(i)
         self.last_torque_nm[i] = 0.0
         self.last_saturated[i] = False
         self.last_speed_saturated[i] = False
         self.stopped[i] = False
         self.stopped_reason[i] = None
         self.path_error_m[i] = float(self.path.distance(forward_kinematics(q0)))
+
+    def state_info(self) -> dict[str, np.ndarray]:
+        """The controller state's quantities over robots (`LawState.info`; empty for a
+        memoryless law), e.g. link3_mass_estimate_kg (N,) for `adaptive`."""
+        return {} if self.state is None else self.state.info()
 
     def _draw_noise(self, rows: np.ndarray) -> np.ndarray:
         """The next noise sample (len(rows), 3) [rad] of each listed robot (all with
@@ -237,6 +249,8 @@ class BatchedLoop:
             tau,
             self._reference,
         )
+        if self.state is not None:
+            self.state.apply(self._reference, tau, kp, kd, running)
         if residual_nm is not None:
             tau += residual_nm
         bad = running & ~np.isfinite(tau).all(axis=1)

@@ -6,6 +6,8 @@ import argparse
 import json
 import time
 
+import numpy as np
+
 from ..argtypes import integer, number, output_dir
 from ..control.base import PAPER_KD, PAPER_KP
 from ..control.friction import FRICTION_MODELS
@@ -14,7 +16,14 @@ from ..robot.model import PLANTS
 from ..robot.params import RobotParams
 from .loop import DEFAULT_CONTROL_PERIOD_S, LoopConfig
 from .measurement import DELAY_STEPS, MeasurementConfig
-from .scenarios import CONTROLLERS, SCENARIOS, Experiment, make_reference, run_experiment
+from .scenarios import (
+    CONTROLLER_OPTIONS,
+    CONTROLLERS,
+    SCENARIOS,
+    Experiment,
+    make_reference,
+    run_experiment,
+)
 
 __all__ = ["add_parser"]
 
@@ -45,6 +54,19 @@ def _delay(text: str) -> int:
     return value
 
 
+def _options(text: str) -> dict:
+    """A JSON object of controller options."""
+    try:
+        value = json.loads(text)
+    except ValueError:
+        value = None
+    if not isinstance(value, dict):
+        raise argparse.ArgumentTypeError(
+            f"expected a JSON object such as '{{\"ki\": 500}}', got {text!r}"
+        )
+    return value
+
+
 def _bits(text: str) -> int:
     value = integer(8, what="an encoder resolution of 8 to 32 bits")(text)
     if value > 32:
@@ -71,6 +93,17 @@ def add_parser(subparsers) -> None:
         "(zero-order hold), physics at 1 ms (RK4), one of the paper's scenarios.",
     )
     parser.add_argument("--controller", choices=CONTROLLERS, default="orbital")
+    parser.add_argument(
+        "--controller-options",
+        type=_options,
+        default=None,
+        metavar="JSON",
+        help="extra settings of pid / orbital-pid ("
+        + ", ".join(CONTROLLER_OPTIONS["pid"])
+        + ") or adaptive / orbital-adaptive ("
+        + ", ".join(CONTROLLER_OPTIONS["adaptive"])
+        + "), as a JSON object",
+    )
     parser.add_argument("--scenario", choices=SCENARIOS, default="nominal")
     parser.add_argument(
         "--planner", choices=PLANNERS, default="topp", help="velocity profile (default topp)"
@@ -249,6 +282,7 @@ def _simulate(args: argparse.Namespace) -> int:
         variation=args.variation / 100.0,
         loop=loop,
         params=params,
+        controller_options=args.controller_options,
     )
     reference = make_reference(args.planner)
     _check_budget(args, reference.period_s)
@@ -278,6 +312,10 @@ def _simulate(args: argparse.Namespace) -> int:
         **metrics.to_dict(),
         "real_time_factor": metrics.simulated_s / wall_s if wall_s > 0 else None,
     }
+    if args.controller_options is not None:
+        report["controller_options"] = args.controller_options
+    for key, value in result.controller_state.items():  # the end state: integral, estimate
+        report[key] = np.asarray(value).tolist()
     if args.plot:
         stem = f"{args.controller}_{args.scenario}"
         title = f"{args.controller}, {args.scenario}, T = {args.control_period * 1e3:g} ms"

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -23,6 +23,8 @@ class SimulationResult:
     log: SimulationLog
     metrics: Metrics
     stopped_reason: str | None
+    controller_state: dict = field(default_factory=dict)
+    """The controller's `info()` at the end (an integral, a parameter estimate)."""
 
 
 def simulate(
@@ -115,4 +117,4 @@ def simulate(
     metrics = compute_metrics(
         log, reference.period_s, loop.config.push, reason, loop.plant_params.qd_max_rad_s
     )
-    return SimulationResult(log, metrics, reason)
+    return SimulationResult(log, metrics, reason, loop.controller.info())

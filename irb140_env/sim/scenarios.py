@@ -12,9 +12,13 @@ Scenarios (Section III-C/D of the paper):
   150 N downwards for 50 ms from a quarter of the way into lap 2).
 
 Controllers: `pdplus` (eq. 11), `orbital` (eq. 16), `computed-torque`,
-`orbital-computed-torque`, all with the nominal estimates, a zero-order-hold compensation
-equal to the control period (plus the delay when there is one) and the simulator's
-friction model as friction compensation unless told otherwise.
+`orbital-computed-torque`, `pid` and `orbital-pid` (PD+ with integral action,
+`control.integral`), `adaptive` and `orbital-adaptive` (Slotine-Li, `control.adaptive`),
+all with the nominal estimates, a zero-order-hold compensation equal to the control
+period (plus the delay when there is one) and the simulator's friction model as
+friction compensation unless told otherwise. `controller_options` carries the extra
+settings of `pid` (`control.integral.PID_OPTIONS`) and `adaptive`
+(`control.adaptive.ADAPTIVE_OPTIONS`); the others take none.
 """
 
 from __future__ import annotations
@@ -23,21 +27,26 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from ..control.adaptive import ADAPTIVE_OPTIONS, ParameterAdaptation, SlotineLiLaw
 from ..control.base import PAPER_KD, PAPER_KP
 from ..control.estimator import ModelEstimator
 from ..control.friction import make_friction
+from ..control.laws import PDPlusLaw
+from ..control.integral import PID_OPTIONS, IntegralAction, IntegralOptions
+from ..control.law_state import check_options
 from ..control.orbital import orbital
 from ..control.reference import PathReference
-from ..control.tracking import LawController, computed_torque, pd_plus
+from ..control.tracking import LawController, TrackingController, computed_torque, pd_plus
 from ..planning.joint_path import JointPath
 from ..planning.paths import Circle
 from ..planning.planners import plan
 from ..robot.params import RobotParams
-from .loop import ClosedLoop, LoopConfig, Push
+from .loop import DEFAULT_CONTROL_PERIOD_S, ClosedLoop, LoopConfig, Push
 from .runner import SimulationResult, simulate
 
 __all__ = [
     "CONTROLLERS",
+    "CONTROLLER_OPTIONS",
     "SCENARIOS",
     "SWEEP_VARIATIONS",
     "DEFAULT_INITIAL_ERROR_RAD",
@@ -50,7 +59,21 @@ __all__ = [
     "run_experiment",
 ]
 
-CONTROLLERS = ("pdplus", "orbital", "computed-torque", "orbital-computed-torque")
+CONTROLLERS = (
+    "pdplus",
+    "orbital",
+    "computed-torque",
+    "orbital-computed-torque",
+    "pid",
+    "orbital-pid",
+    "adaptive",
+    "orbital-adaptive",
+)
+CONTROLLER_OPTIONS: dict[str, tuple[str, ...]] = {
+    name: PID_OPTIONS if "pid" in name else ADAPTIVE_OPTIONS if "adaptive" in name else ()
+    for name in CONTROLLERS
+}
+"""The `controller_options` keys each controller accepts."""
 SCENARIOS = ("nominal", "initial-error", "link3-mass", "link3-com", "push")
 SWEEP_VARIATIONS = (-0.10, -0.05, 0.0, 0.05, 0.10)
 """The paper's Fig. 10 range, as fractions."""
@@ -144,15 +167,43 @@ def make_controller(
     friction: str = "simulator",
     estimator_params: RobotParams | None = None,
     delay_s: float = 0.0,
+    options: dict | None = None,
+    period_s: float | None = None,
 ) -> LawController:
     """Controller `name` (one of CONTROLLERS) along `reference`, with nominal (or the
     given) estimates, zero-order-hold compensation `hold_s` (after a known delay
-    `delay_s`) and friction compensation `friction` ("none", "static", "simulator")."""
+    `delay_s`) and friction compensation `friction` ("none", "static", "simulator").
+
+    Args:
+        options: `controller_options`, the keys `CONTROLLER_OPTIONS[name]` allows.
+        period_s: the control period [s] at which a `pid` or `adaptive` state advances
+            (None: `hold_s`, or the default 4 ms period without a hold).
+
+    Raises:
+        ValueError: an unknown name or option key (listing the allowed ones), a bad value.
+    """
     _check_choice("controller", name, CONTROLLERS)
+    options = check_options(name, options, CONTROLLER_OPTIONS[name])
     estimator = ModelEstimator(estimator_params)
     compensation = make_friction(friction, estimator_params)
-    make = computed_torque if name.endswith("computed-torque") else pd_plus
-    tracking = make(reference, estimator, compensation, hold_s, delay_s)
+    if period_s is None:
+        period_s = hold_s if hold_s > 0 else DEFAULT_CONTROL_PERIOD_S
+    if "pid" in name:
+        params = estimator.params
+        settings = IntegralOptions.from_dict(options, params.tau_max_nm, name)
+        state = IntegralAction(settings, params.tau_max_nm, period_s)
+        tracking = TrackingController(
+            PDPlusLaw(), reference, estimator, compensation, hold_s, delay_s, state, "pid"
+        )
+    elif "adaptive" in name:
+        state = ParameterAdaptation(estimator.params, options, period_s, controller=name)
+        law = SlotineLiLaw() if state.options["form"] == "slotine-li" else PDPlusLaw()
+        tracking = TrackingController(
+            law, reference, estimator, compensation, hold_s, delay_s, state, "adaptive"
+        )
+    else:
+        make = computed_torque if name.endswith("computed-torque") else pd_plus
+        tracking = make(reference, estimator, compensation, hold_s, delay_s)
     return orbital(tracking) if name.startswith("orbital") else tracking
 
 
@@ -162,16 +213,26 @@ def make_loop_controller(
     config: LoopConfig,
     friction: str = "simulator",
     hold_compensation: bool = True,
+    options: dict | None = None,
 ) -> LawController:
     """The controller `irb140 simulate` and the gym environment put into a closed loop of
     `config`: with `hold_compensation`, the zero-order hold of the control period is
     compensated, after the sensors' one-sample delay when `config.measurement` has one
-    (a known delay); without it, the plain continuous-time law."""
+    (a known delay); without it, the plain continuous-time law. `options`: the
+    controller's `controller_options` (see `make_controller`)."""
     hold = delay = 0.0
     if hold_compensation:
         hold = config.control_period_s
         delay = config.measurement.delay_steps * config.control_period_s
-    return make_controller(name, reference, hold, friction, delay_s=delay)
+    return make_controller(
+        name,
+        reference,
+        hold,
+        friction,
+        delay_s=delay,
+        options=options,
+        period_s=config.control_period_s,
+    )
 
 
 @dataclass(frozen=True)
@@ -190,6 +251,8 @@ class Experiment:
     params: RobotParams | None = None
     """The nominal robot the scenario's plant starts from (None: `RobotParams.nominal()`);
     the controller keeps the nominal estimates either way."""
+    controller_options: dict | None = None
+    """The controller's extra settings (`CONTROLLER_OPTIONS[controller]` keys)."""
 
     def with_(self, **changes) -> Experiment:
         return replace(self, **changes)
@@ -210,6 +273,7 @@ def run_experiment(experiment: Experiment, reference: PathReference) -> Simulati
         loop_config,
         experiment.friction,
         experiment.hold_compensation,
+        experiment.controller_options,
     )
     loop = ClosedLoop(controller, reference.joint_path.path, scenario.plant_params, loop_config)
     return simulate(
