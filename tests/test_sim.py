@@ -203,7 +203,7 @@ def test_time_to_stay_below():
 # -------------------------------------------------------------------------- bad input
 def test_bad_input_raises_value_error(reference):
     with pytest.raises(ValueError, match="controller"):
-        make_controller("pid", reference)
+        make_controller("lqr", reference)
     with pytest.raises(ValueError, match="scenario"):
         make_scenario("earthquake", reference)
     with pytest.raises(ValueError, match="integer multiple"):

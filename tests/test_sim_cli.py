@@ -68,7 +68,9 @@ def test_simulate_text_output(capsys):
     [
         ["simulate", "--kp", "-1"],
         ["simulate", "--kd", "1", "-2", "3"],
-        ["simulate", "--controller", "pid"],
+        ["simulate", "--controller", "lqr"],
+        ["simulate", "--controller", "pid", "--controller-options", '{"gamma": 1}'],
+        ["simulate", "--controller", "adaptive", "--controller-options", "gamma=1"],
         ["simulate", "--scenario", "earthquake"],
         ["simulate", "--control-period", "0.0025"],
         ["simulate", "--kp", "1", "2"],
@@ -90,7 +92,7 @@ def test_simulate_bad_input_exits_2_with_one_line(argv, capsys):
 
 def test_simulate_bad_input_from_the_shell():
     result = subprocess.run(
-        [sys.executable, "-m", "irb140_env.cli", "simulate", "--controller", "pid"],
+        [sys.executable, "-m", "irb140_env.cli", "simulate", "--controller", "lqr"],
         capture_output=True,
         text=True,
     )

@@ -1,6 +1,8 @@
-"""Slotine-Li adaptive control (`adaptive`, and `orbital-adaptive` through the orbital
-re-design): the inertial parameters π of link 3 (forearm, wrist and payload lumped)
-estimated online from the rigid model's regressor.
+"""Adaptive control (`adaptive`, and `orbital-adaptive` through the orbital re-design):
+the inertial parameters π of link 3 (forearm, wrist and payload lumped) estimated online
+from the rigid model's regressor, in one of two forms (`form`).
+
+Slotine-Li (`form="slotine-li"`):
 
     q̇r = q̇* − Λe,  q̈r = q̈* − Λė,  s = ė + Λe = q̇ − q̇r,
     τ = M̂(q) q̈r + Ĉ(q, q̇) q̇r + Ĝ(q) − K_D s + friction compensation,
@@ -11,13 +13,18 @@ law is PD+ with the same stiffness plus the terms −M̂Λė − ĈΛe that make
 ½ sᵀMs + ½ π̃ᵀΓ⁻¹π̃ decrease. The link-3 part of M̂, Ĉ, Ĝ is Y(q, q̇, q̇r, q̈r) π̂; links 1
 and 2, the armature and the friction compensation stay nominal.
 
+Adaptive PD+ (`form="pd+"`, the default): τ = M̂ q̈* + Ĉ q̇* + Ĝ − Kp e − Kd ė with the
+link-3 part Y(q, q̇, q̇*, q̈*) π̂, and π̂̇ = −Γ Yᵀ(q, q̇, q̇*, q̈*) s with the same s: with
+π̂ = π it is PD+ (eq. 11) on the true model, and with Γ = 0 it is PD+ (see FORMS for
+why it is the default).
+
 Form: the kernel's law on the nominal model, plus the correction Y(q̂, q̂̇, v, a)
 (π̂ − π_nominal) with (v, a) what the law's model terms act on: (q̇r, q̈r) for the
 Slotine-Li law (`kernel.LAW_SLOTINE_LI`, PD+ with q̇r, q̈r; `form="slotine-li"`), or
 (q̇*, q̈*) for adaptive PD+ (`kernel.LAW_PDPLUS`, the default `form="pd+"`, see FORMS);
 both at the state the kernel predicts over the delay and the hold
-(`kernel.STATE_COLUMNS`), so that hold and delay compensation are the kernel's. The update is integrated once per control
-period (explicit Euler, π̂ ← Proj(π̂ − T Γ Yᵀ s)).
+(`kernel.STATE_COLUMNS`), so that hold and delay compensation are the kernel's. The
+update is integrated once per control period (explicit Euler, π̂ ← Proj(π̂ − T Γ Yᵀ s)).
 
 Projection: a box around the nominal π that admits a payload allowance
 (`parameter_bounds`), and physical consistency: the second moment of mass about the
@@ -114,7 +121,11 @@ def is_physical(pi: np.ndarray) -> np.ndarray:
     a02 = -ixz - hx * hz * inv
     a12 = -iyz - hy * hz * inv
     minor2 = a00 * a11 - a01 * a01
-    det = a00 * (a11 * a22 - a12 * a12) - a01 * (a01 * a22 - a12 * a02) + a02 * (a01 * a12 - a11 * a02)
+    det = (
+        a00 * (a11 * a22 - a12 * a12)
+        - a01 * (a01 * a22 - a12 * a02)
+        + a02 * (a01 * a12 - a11 * a02)
+    )
     return (mass > 0) & (a00 > 0) & (minor2 > 0) & (det > 0)
 
 
@@ -183,8 +194,10 @@ def _check_options(options: dict[str, Any] | None, controller: str) -> dict[str,
     if not (np.isfinite(array).all() and (array >= 0).all()):
         raise ValueError(f"gamma must be >= 0 and finite, got {gamma!r}")
     payload = options.get("payload_max_kg", DEFAULT_PAYLOAD_MAX_KG)
-    if isinstance(payload, bool) or not isinstance(payload, int | float) or not (
-        math.isfinite(payload) and payload >= 0
+    if (
+        isinstance(payload, bool)
+        or not isinstance(payload, int | float)
+        or not (math.isfinite(payload) and payload >= 0)
     ):
         raise ValueError(f"payload_max_kg must be a number >= 0 [kg], got {payload!r}")
     scale = options.get("mass_scale_range", DEFAULT_MASS_SCALE_RANGE)

@@ -96,7 +96,9 @@ class IntegralOptions:
         options = check_options(controller, options, PID_OPTIONS)
         anti_windup = options.get("anti_windup", "conditional")
         if anti_windup not in ANTI_WINDUP:
-            raise ValueError(f"unknown anti_windup {anti_windup!r}; choose from {list(ANTI_WINDUP)}")
+            raise ValueError(
+                f"unknown anti_windup {anti_windup!r}; choose from {list(ANTI_WINDUP)}"
+            )
         limit = options.get("integral_limit_nm")
         limit = (
             DEFAULT_INTEGRAL_LIMIT_FRACTION * np.asarray(tau_max_nm, dtype=float)

@@ -149,8 +149,10 @@ class LawController(Controller):
     def info(self) -> dict:
         if self.state is None:
             return {}
-        return {key: value[0].copy() if value.ndim > 1 else float(value[0])
-                for key, value in self.state.info().items()}
+        return {
+            key: value[0].copy() if value.ndim > 1 else float(value[0])
+            for key, value in self.state.info().items()
+        }
 
 
 class TrackingController(LawController):

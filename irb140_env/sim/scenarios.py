@@ -31,9 +31,9 @@ from ..control.adaptive import ADAPTIVE_OPTIONS, ParameterAdaptation, SlotineLiL
 from ..control.base import PAPER_KD, PAPER_KP
 from ..control.estimator import ModelEstimator
 from ..control.friction import make_friction
-from ..control.laws import PDPlusLaw
 from ..control.integral import PID_OPTIONS, IntegralAction, IntegralOptions
 from ..control.law_state import check_options
+from ..control.laws import PDPlusLaw
 from ..control.orbital import orbital
 from ..control.reference import PathReference
 from ..control.tracking import LawController, TrackingController, computed_torque, pd_plus
