@@ -1,17 +1,29 @@
 """Analytic baselines as policies with Stable-Baselines3's `predict` signature.
 
-Each baseline is a constant action on an env with a given base controller:
+Each baseline is a constant action on an env with a given base controller and gains
+(`ConstantPolicy.env_kwargs`), for one env id's version:
 
-| name | base controller | action |
-|---|---|---|
-| `orbital` | orbital PD+ (eq. 16), paper gains | zero |
-| `pdplus` | PD+ (eq. 11), paper gains | zero |
-| `computed-torque` | computed torque, paper gains | zero |
-| `best-fixed-gains` | orbital PD+ | constant exponents, `agents/configs/best_fixed_gains.yaml` |
+| name | base controller | gains | action |
+|---|---|---|---|
+| `orbital` | orbital PD+ (eq. 16) | the paper's (Kp 250, Kd 50) | zero |
+| `pdplus` | PD+ (eq. 11) | the paper's | zero |
+| `high-gain` | orbital PD+ | the fixed probe Kp (1e5, 1e5, 2e4), Kd (600, 600, 150) | zero |
+| `best-fixed-gains:<preset>` | orbital PD+ | tuned on `<preset>` | constant exponents |
+| `best-fixed-gains` | orbital PD+ | tuned on the evaluated preset | constant exponents |
+| `computed-torque` | computed torque | tuned Kp [1/s²], Kd [1/s] | zero |
+| `orbital-computed-torque` | orbital computed torque | tuned | zero |
+| `pid` | PD+ with integral action | tuned Kp, Kd, Ki | zero |
+| `adaptive`, `orbital-adaptive` | Slotine–Li (and orbital) | tuned Kp, Kd, adaptation gain | zero |
 
-`best-fixed-gains` is the honest bar for a gain scheduler: the constant multipliers
-(`gain_range ** a`) that minimise the mean RMS path error on the training robots,
-found by `grid_search_fixed_gains` (`python -m agents.baselines --search`).
+The tuned values come from the version's tuned file (`configs/baselines_v<N>.yaml`,
+written by `scripts/tune_baselines.py`, see `agents.tuning`), the entry of the evaluated
+preset; a preset without one (`held-out`) uses the version's fallback preset's
+(`industrial` on v1, `agents.env_versions`), and the policy's `tuned_on` and `note` say so.
+
+v0 keeps its names' meaning: `computed-torque` is computed torque at the paper's gains
+(in 1/s², 1/s) and `best-fixed-gains` the grid-search result of
+`configs/best_fixed_gains.yaml`; the other tuned names read `configs/baselines_v0.yaml`.
+An explicit `tuned_file` makes every tuned name read that file, on any version.
 
 Numpy only: no torch or Stable-Baselines3 here.
 """
@@ -27,7 +39,10 @@ from .resources import CONFIGS, shipped_file
 
 __all__ = [
     "BASELINES",
+    "FIXED_BASELINES",
+    "TUNED_BASELINES",
     "ConstantPolicy",
+    "is_baseline",
     "make_baseline",
     "BEST_FIXED_GAINS_FILE",
     "load_best_fixed_gains",
@@ -35,6 +50,18 @@ __all__ = [
 ]
 
 BASELINES = ("orbital", "pdplus", "computed-torque", "best-fixed-gains")
+"""The v0 names (kept: every version has them)."""
+FIXED_BASELINES = ("orbital", "pdplus", "high-gain")
+TUNED_BASELINES = (
+    "best-fixed-gains",
+    "computed-torque",
+    "orbital-computed-torque",
+    "pid",
+    "adaptive",
+    "orbital-adaptive",
+)
+HIGH_GAIN_KP = (1e5, 1e5, 2e4)
+HIGH_GAIN_KD = (600.0, 600.0, 150.0)
 BEST_FIXED_GAINS_FILE = shipped_file(CONFIGS, "best_fixed_gains.yaml")
 
 
@@ -45,13 +72,27 @@ class ConstantPolicy:
         name: the policy's name in tables.
         action: float32 action, shape (n,), in [-1, 1].
         env_kwargs: the env arguments this policy is meant for (base controller, action
-            mode); the evaluator builds its env from them.
+            mode, gains); the evaluator builds its env from them.
+        env_id: the env id it was made for (None: any).
+        tuned_on: the preset its values were tuned on (None: not tuned).
+        note: what a report should say about it (e.g. a fallback tuning), or None.
     """
 
-    def __init__(self, name: str, action: np.ndarray, env_kwargs: dict[str, Any]) -> None:
+    def __init__(
+        self,
+        name: str,
+        action: np.ndarray,
+        env_kwargs: dict[str, Any],
+        env_id: str | None = None,
+        tuned_on: str | None = None,
+        note: str | None = None,
+    ) -> None:
         self.name = name
         self.action = np.asarray(action, dtype=np.float32)
         self.env_kwargs = dict(env_kwargs)
+        self.env_id = env_id
+        self.tuned_on = tuned_on
+        self.note = note
 
     def predict(
         self,
@@ -72,7 +113,7 @@ class ConstantPolicy:
 
 
 def load_best_fixed_gains(path: str | Path = BEST_FIXED_GAINS_FILE) -> dict[str, Any]:
-    """The stored grid-search result: `action` (6 exponents), `kp_multiplier`,
+    """The stored v0 grid-search result: `action` (6 exponents), `kp_multiplier`,
     `kd_multiplier`, and how it was found.
 
     Raises:
@@ -92,23 +133,98 @@ def load_best_fixed_gains(path: str | Path = BEST_FIXED_GAINS_FILE) -> dict[str,
     return data
 
 
-def make_baseline(name: str) -> ConstantPolicy:
-    """The analytic baseline called `name` (one of `BASELINES`).
+def is_baseline(name: str) -> bool:
+    """Whether `name` is a baseline's name (`best-fixed-gains:<preset>` included)."""
+    base = name.split(":", 1)[0] if name.startswith("best-fixed-gains:") else name
+    return base in FIXED_BASELINES or base in TUNED_BASELINES
+
+
+def make_baseline(
+    name: str,
+    env_id: str | None = None,
+    randomization: str | None = None,
+    tuned_file: str | Path | None = None,
+) -> ConstantPolicy:
+    """The analytic baseline called `name` for `env_id` (default: the latest version),
+    its tuned values those of preset `randomization` (see the module docstring).
 
     Raises:
-        ValueError: an unknown name, listing the choices.
+        ValueError: an unknown name (listing the choices), a tuned name without a preset
+            or without a tuned entry, or a missing or malformed tuned file.
     """
-    if name == "orbital":
-        return ConstantPolicy(name, np.zeros(6), {"base_controller": "orbital"})
-    if name == "pdplus":
-        return ConstantPolicy(name, np.zeros(6), {"base_controller": "pdplus"})
-    if name == "computed-torque":
-        return ConstantPolicy(name, np.zeros(6), {"base_controller": "computed-torque"})
-    if name == "best-fixed-gains":
+    from irb140_env.control import PAPER_KD, PAPER_KP
+
+    from .env_versions import (
+        check_preset,
+        env_version,
+        fallback_preset_for,
+        latest_env_id,
+        per_joint_gains,
+    )
+
+    if not is_baseline(name):
+        choices = [*FIXED_BASELINES, *TUNED_BASELINES, "best-fixed-gains:<preset>"]
+        raise ValueError(f"unknown baseline {name!r}; choose from {choices}")
+    env_id = env_id or latest_env_id()
+    version = env_version(env_id)
+    gains = {"action_mode": "gains", "kp": PAPER_KP, "kd": PAPER_KD}
+    if name in ("orbital", "pdplus"):
+        return ConstantPolicy(name, np.zeros(6), {"base_controller": name, **gains}, env_id)
+    if name == "high-gain":
+        return _high_gain(env_id, version, per_joint_gains(env_id))
+    if tuned_file is None and version == 0 and name == "computed-torque":
+        return ConstantPolicy(name, np.zeros(6), {"base_controller": name, **gains}, env_id)
+    if tuned_file is None and version == 0 and name == "best-fixed-gains":
         data = load_best_fixed_gains()
         env_kwargs = {"base_controller": "orbital", **data.get("env_kwargs", {})}
-        return ConstantPolicy(name, np.asarray(data["action"]), env_kwargs)
-    raise ValueError(f"unknown baseline {name!r}; choose from {list(BASELINES)}")
+        tuned_on = data.get("randomization")
+        return ConstantPolicy(name, np.asarray(data["action"]), env_kwargs, env_id, tuned_on)
+
+    from .tuning import load_tuned, tuned_entry, tuned_file_for
+
+    baseline, preset, fixed_preset = name, randomization, False
+    if name.startswith("best-fixed-gains:"):
+        baseline, preset, fixed_preset = "best-fixed-gains", name.split(":", 1)[1], True
+    if preset is None:
+        raise ValueError(f"baseline {name!r} needs a preset (its tuned values are per preset)")
+    check_preset(env_id, preset)
+    path = Path(tuned_file) if tuned_file is not None else tuned_file_for(env_id)
+    data = load_tuned(path)
+    if data.get("env_id") and env_version(data["env_id"]) != version:
+        raise ValueError(f"{path} holds {data['env_id']} baselines, not {env_id}'s")
+    fallback = preset if fixed_preset else fallback_preset_for(env_id)
+    entry, tuned_on = tuned_entry(data, baseline, preset, fallback)
+    note = None
+    if tuned_on != preset:
+        note = f"no {baseline} tuned on {preset!r}: uses the {tuned_on!r} tuning"
+    return ConstantPolicy(
+        name, np.asarray(entry["action"]), dict(entry["env_kwargs"]), env_id, tuned_on, note
+    )
+
+
+def _high_gain(env_id: str, version: int, per_joint: bool) -> ConstantPolicy:
+    """The probe on orbital PD+: per-joint base gains where the env takes them; on v0
+    (one Kp, Kd for all joints) the joint-1 gains as base gains and the joint-3 ratios
+    as constant exponents of its `gain_range ** a` action (gain_range 5: Kp x 1/5,
+    Kd x 1/4)."""
+    name = "high-gain"
+    if per_joint:
+        kwargs = {"kp": list(HIGH_GAIN_KP), "kd": list(HIGH_GAIN_KD)}
+        env_kwargs = {"base_controller": "orbital", "action_mode": "gains", **kwargs}
+        return ConstantPolicy(name, np.zeros(6), env_kwargs, env_id)
+    if version != 0:
+        raise ValueError(f"{env_id} takes no per-joint gains: cannot build {name!r}")
+    gain_range = 5.0
+    kp, kd = np.asarray(HIGH_GAIN_KP), np.asarray(HIGH_GAIN_KD)
+    action = np.log(np.r_[kp / kp[0], kd / kd[0]]) / np.log(gain_range)
+    env_kwargs = {
+        "base_controller": "orbital",
+        "action_mode": "gains",
+        "kp": float(kp[0]),
+        "kd": float(kd[0]),
+        "gain_range": gain_range,
+    }
+    return ConstantPolicy(name, action, env_kwargs, env_id)
 
 
 def _mean_rms(action: np.ndarray, seeds: list[int], env_kwargs: dict[str, Any]) -> float:

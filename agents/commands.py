@@ -156,15 +156,21 @@ def _train_or_raise(args: argparse.Namespace) -> int:
 
 # -------------------------------------------------------------------------- evaluate
 def add_evaluate_parser(subparsers) -> None:
-    from .baselines import BASELINES
+    import irb140_env
 
+    from .baselines import FIXED_BASELINES, TUNED_BASELINES
+    from .env_versions import PRESETS_BY_VERSION, latest_env_id
+
+    presets = "; ".join(f"v{v}: {', '.join(names)}" for v, names in PRESETS_BY_VERSION.items())
     parser = subparsers.add_parser(
         "evaluate",
         help="evaluate policies on the same seeded randomised robots",
-        description="Evaluate each --policy on the robots reset(seed=S+i), i < N. SPEC: "
-        f"{', '.join(BASELINES)}, pretrained:gains, pretrained:residual, or a path to a "
-        "trained agent (training folder, rl-zoo3 run folder logs/<algo>/<env>_<n>, agent.zip "
-        "bundle or SB3 model zip).",
+        description="Evaluate each --policy on the robots reset(seed=S+i), i < N, of one env "
+        f"version, as one batch per policy. SPEC: {', '.join(FIXED_BASELINES)}, "
+        f"{', '.join(TUNED_BASELINES)}, best-fixed-gains:<preset> (tuned baselines read "
+        "configs/baselines_v<N>.yaml, or --tuned), pretrained:gains, pretrained:residual, "
+        "or a path to a trained agent (training folder, rl-zoo3 run folder "
+        "logs/<algo>/<env>_<n>, agent.zip bundle or SB3 model zip).",
     )
     parser.add_argument(
         "--policy",
@@ -172,6 +178,15 @@ def add_evaluate_parser(subparsers) -> None:
         required=True,
         metavar="SPEC",
         help="a policy (repeat for several)",
+    )
+    parser.add_argument(
+        "--env-id",
+        choices=list(irb140_env.ENV_IDS),
+        default=None,
+        metavar="ID",
+        help="the env (its version fixes the presets and tuned baselines); default: the "
+        "version the trained agents were trained on, else the latest "
+        f"({latest_env_id()}); choose from {', '.join(irb140_env.ENV_IDS)}",
     )
     parser.add_argument(
         "--episodes",
@@ -182,19 +197,26 @@ def add_evaluate_parser(subparsers) -> None:
     )
     parser.add_argument(
         "--randomization",
-        choices=RANDOMIZATIONS,
         default="paper",
-        help="robot randomisation preset (default paper)",
+        metavar="PRESET",
+        help=f"robot randomisation preset of the env's version ({presets}; default paper)",
     )
     parser.add_argument(
         "--seed",
         type=_non_negative_int,
         default=100_000,
         metavar="S",
-        help="first robot seed (default 100000, disjoint from training)",
+        help="first robot seed (default 100000, disjoint from training and tuning)",
     )
     parser.add_argument(
         "--laps", type=_laps, default=3, help=f"laps per episode, 1 to {MAX_LAPS} (default 3)"
+    )
+    parser.add_argument(
+        "--tuned",
+        type=_existing_file,
+        default=None,
+        metavar="FILE",
+        help="tuned baselines file (default: configs/baselines_v<N>.yaml of the version)",
     )
     parser.add_argument(
         "--json", type=output_file, default=None, metavar="FILE", help="write the report here"
@@ -210,8 +232,19 @@ def add_evaluate_parser(subparsers) -> None:
     parser.set_defaults(handler=_evaluate)
 
 
+def _existing_file(value: str) -> str:
+    if not Path(value).is_file():
+        raise argparse.ArgumentTypeError(f"not a file: {value!r}")
+    return value
+
+
 def _evaluate(args: argparse.Namespace) -> int:
     _check_episode_laps(args.episodes, args.laps)
+    from .baselines import is_baseline
+    from .env_versions import check_preset, latest_env_id
+
+    if args.env_id is not None or all(is_baseline(spec) for spec in args.policy):
+        check_preset(args.env_id or latest_env_id(), args.randomization)  # before any work
     from .evaluate import format_table, plot_evaluation, run_evaluation, write_json
 
     report, per_policy = run_evaluation(
@@ -221,6 +254,8 @@ def _evaluate(args: argparse.Namespace) -> int:
         args.seed,
         laps=args.laps,
         progress=not args.no_progress,
+        env_id=args.env_id,
+        tuned_file=args.tuned,
     )
     print(format_table(report))
     if args.json:

@@ -12,21 +12,67 @@ import numpy as np
 from .evaluation import EpisodeMetrics, evaluate_policy
 from .policies import resolve_policy
 
-__all__ = ["run_evaluation", "format_table", "plot_evaluation"]
+__all__ = ["run_evaluation", "resolve_policies", "format_table", "plot_evaluation", "write_json"]
 
 TABLE_COLUMNS = (
     ("policy", "policy", "{}"),
     ("path_error_rms_mm_mean", "RMS path [mm]", "{:.3f}"),
     ("path_error_rms_mm_std", "± std", "{:.3f}"),
+    ("path_error_rms_mm_median", "median", "{:.3f}"),
     ("path_error_max_mm_worst", "max [mm]", "{:.2f}"),
     ("sync_error_rms_mean", "sync [rad]", "{:.2e}"),
     ("torque_rms_mean", "τ RMS [N m]", "{:.1f}"),
     ("torque_max_ratio_worst", "max|τ|/τmax", "{:.2f}"),
-    ("torque_saturation_mean", "sat.", "{:.3f}"),
+    ("torque_saturation_mean", "τ sat.", "{:.3f}"),
+    ("speed_saturation_mean", "q̇ sat.", "{:.3f}"),
     ("path_speed_ratio_mean", "speed/plan", "{:.3f}"),
     ("termination_rate", "term.", "{:.2f}"),
     ("improvement_vs_orbital", "vs orbital", "{:+.1%}"),
 )
+
+
+def resolve_policies(
+    specs: Sequence[str],
+    env_id: str | None = None,
+    randomization: Any = "paper",
+    tuned_file: str | Path | None = None,
+) -> tuple[str, list[Any]]:
+    """(env id, policies) for `specs`, resolved before any episode.
+
+    The env id is `env_id`, else the one the trained agents among `specs` were trained
+    on (when they agree), else the latest registered version. A trained agent of another
+    version than the env id's is refused (its observations and actions mean other
+    things there).
+
+    Raises:
+        ValueError: an unknown policy, preset or env id, a bad model file, a version
+            mismatch, or a tuned baseline without a tuned entry.
+    """
+    from .baselines import is_baseline
+    from .env_versions import bare_id, check_env_id, check_preset, env_version, latest_env_id
+    from .evaluation import policy_env_id
+
+    trained = {spec: resolve_policy(spec) for spec in specs if not is_baseline(spec)}
+    if env_id is not None:
+        env_id = check_env_id(env_id)
+    else:
+        versions = {policy_env_id(p) for p in trained.values()}
+        env_id = versions.pop() if len(versions) == 1 else latest_env_id()
+    if isinstance(randomization, str):
+        check_preset(env_id, randomization)
+    for spec, policy in trained.items():
+        own = policy_env_id(policy)
+        if env_version(own) != env_version(env_id):
+            raise ValueError(
+                f"policy {spec} was trained on {own}; evaluate it with --env-id "
+                f"{bare_id(own)} (not {env_id})"
+            )
+    preset = randomization if isinstance(randomization, str) else None
+    policies = [
+        trained[spec] if spec in trained else resolve_policy(spec, env_id, preset, tuned_file)
+        for spec in specs
+    ]
+    return env_id, policies
 
 
 def run_evaluation(
@@ -37,22 +83,28 @@ def run_evaluation(
     laps: int = 3,
     traces: int = 1,
     progress: bool = True,
+    env_id: str | None = None,
+    tuned_file: str | Path | None = None,
+    batch: bool = True,
 ) -> tuple[dict[str, Any], dict[str, list[EpisodeMetrics]]]:
-    """Evaluate every SPEC on the robots `reset(seed=seed + i)`, i < episodes.
+    """Evaluate every SPEC on the robots `reset(seed=seed + i)`, i < episodes, of
+    `env_id` (see `resolve_policies`), as one batch per policy where its base controller
+    allows (`traces` robots run in the single env to record their flange trace).
 
     `improvement_vs_orbital` = 1 − mean RMS path error / orbital PD+'s on the same robots
     (orbital PD+ is evaluated too if it is not among the specs; it is then not listed).
 
     Raises:
-        ValueError: an unknown policy or a bad model file (resolved before any episode).
+        ValueError: an unknown policy, preset or env id, or a bad model file (resolved
+            before any episode).
     """
     if episodes < 1:
         raise ValueError(f"--episodes must be >= 1, got {episodes}")
     specs = list(dict.fromkeys(specs))
-    policies = [resolve_policy(spec) for spec in specs]
     extra_orbital = "orbital" not in specs
-    if extra_orbital:
-        policies.append(resolve_policy("orbital"))
+    env_id, policies = resolve_policies(
+        [*specs, "orbital"] if extra_orbital else specs, env_id, randomization, tuned_file
+    )
     seeds = [seed + i for i in range(episodes)]
     bar = None
     if progress:
@@ -71,8 +123,13 @@ def run_evaluation(
                 laps=laps,
                 record_traces=traces,
                 progress=None if bar is None else (lambda: bar.update(1)),
+                env_id=env_id,
+                batch=batch,
             )
             summary["env"] = {k: v for k, v in policy.env_kwargs.items() if k != "randomization"}
+            for key in ("tuned_on", "note"):
+                if getattr(policy, key, None) is not None:
+                    summary[key] = getattr(policy, key)
             entries.append(summary)
             per_policy[policy.name] = metrics
     finally:
@@ -85,6 +142,7 @@ def run_evaluation(
         entries = [e for e in entries if e["policy"] != "orbital"]
         per_policy.pop("orbital")
     report = {
+        "env_id": env_id,
         "episodes": episodes,
         "randomization": randomization,
         "seed": seed,
@@ -103,7 +161,8 @@ def format_table(report: dict[str, Any]) -> str:
     ]
     widths = [max(len(h), *(len(r[i]) for r in rows)) for i, h in enumerate(header)]
     lines = [
-        f"{report['episodes']} robots, randomization={report['randomization']!r}, seeds "
+        f"{report.get('env_id', '')}: {report['episodes']} robots, "
+        f"randomization={report['randomization']!r}, seeds "
         f"{report['seeds'][0]}..{report['seeds'][1]}, {report['laps']} laps each",
         "  ".join(
             h.ljust(w) if i == 0 else h.rjust(w)
@@ -117,6 +176,7 @@ def format_table(report: dict[str, Any]) -> str:
                 for i, (c, w) in enumerate(zip(row, widths, strict=True))
             )
         )
+    lines += [f"note: {e['policy']}: {e['note']}" for e in report["policies"] if e.get("note")]
     return "\n".join(lines)
 
 

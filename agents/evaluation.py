@@ -1,23 +1,45 @@
 """Evaluate policies on the same seeded robots: per-episode metrics and their summary.
 
-`evaluate_policy(policy, seeds, randomization)` runs one episode per seed with
-`reset(seed=s)`, so every policy meets the same robots (the env draws the plant first
-from its seeded `np_random`, identically in every action mode and base controller).
-The env is built from the policy's `env_kwargs` (its base controller, action mode and
-action scaling) with the evaluation's randomisation, start (`init`) and length (`laps`).
+`evaluate_policy(policy, seeds, randomization, env_id=...)` runs one episode per seed
+with `reset(seed=s)`, so every policy meets the same robots (the env draws the plant
+first from its seeded `np_random`, identically in every action mode and base
+controller). The env is `env_id`'s (default: the policy's own, else the latest
+registered version), built from the policy's `env_kwargs` (its base controller, action
+mode, gains) with the evaluation's randomisation, start (`init`) and length (`laps`).
+
+The robots run as one batch (`CircleTrackingVectorEnv`, `vectorization_mode=
+"vector_entry_point"`): robot i of the batch follows the single env reset with seed i
+exactly (the same path errors and torques to the last bit; sync error and speed/plan to
+1e-8, the batch projecting θ by the kernel, the single env by the flange's polar angle;
+`tests/test_evaluate_batch.py`), several times faster for 8 robots. A base controller the
+batched env cannot run falls back to one single env, episode after episode
+(`summary["batched"]` says which ran).
 
 Numpy only: a trained policy brings its own torch.
 """
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, field
 from typing import Any, Protocol
 
 import numpy as np
 
-__all__ = ["Policy", "EpisodeMetrics", "run_episode", "evaluate_policy", "summarize", "make_env"]
+__all__ = [
+    "Policy",
+    "EpisodeMetrics",
+    "run_episode",
+    "run_batch",
+    "run_robots",
+    "RobotRunner",
+    "evaluate_policy",
+    "summarize",
+    "make_env",
+    "make_batch_env",
+    "policy_env_id",
+]
 
 
 class Policy(Protocol):
@@ -46,6 +68,8 @@ class EpisodeMetrics:
     path_speed_ratio: float
     terminated: bool
     termination_reason: str | None
+    # Fraction of steps in which the drives' speed clamp acted (0 with the clamp off).
+    speed_saturation: float = 0.0
     trace_m: np.ndarray | None = field(default=None, repr=False)  # flange xyz (steps, 3)
 
     def to_dict(self) -> dict[str, Any]:
@@ -54,21 +78,50 @@ class EpisodeMetrics:
         return data
 
 
+def policy_env_id(policy: Any, env_id: str | None = None) -> str:
+    """The env id to evaluate `policy` on: `env_id` if given, else the policy's own
+    (`policy.env_id`, or its training config's), else the latest registered version."""
+    from .env_versions import bare_id, check_env_id, latest_env_id
+
+    if env_id is None:
+        env_id = getattr(policy, "env_id", None)
+    if env_id is None:
+        env_id = getattr(getattr(policy, "config", None), "env_id", None)
+    return check_env_id(bare_id(env_id)) if env_id is not None else latest_env_id()
+
+
 _ENV_CACHE: dict[str, Any] = {}
 
 
-def make_env(env_kwargs: dict[str, Any], cache: bool = True):
-    """The unwrapped `CircleTrackingEnv` for these kwargs (cached: building one plans
-    the lap)."""
-    from irb140_env.envs.circle_tracking import CircleTrackingEnv
+def make_env(env_kwargs: dict[str, Any], cache: bool = True, env_id: str | None = None):
+    """The unwrapped env of `env_id` (default: the latest version) for these kwargs
+    (cached: building one plans the lap)."""
+    import irb140_env
 
-    key = repr(sorted(env_kwargs.items()))
+    env_id = policy_env_id(None, env_id)
+    key = repr((env_id, sorted(env_kwargs.items())))
     if cache and key in _ENV_CACHE:
         return _ENV_CACHE[key]
-    env = CircleTrackingEnv(**env_kwargs)
+    env = irb140_env.make(env_id, max_episode_steps=-1, **env_kwargs).unwrapped
     if cache:
         _ENV_CACHE[key] = env
     return env
+
+
+def make_batch_env(env_kwargs: dict[str, Any], num_envs: int, env_id: str | None = None):
+    """`num_envs` robots of `env_id` in one `CircleTrackingVectorEnv` (episodes end at
+    the env's own `max_steps`; "next_step" autoreset)."""
+    import irb140_env
+
+    return irb140_env.make_vec_env(
+        policy_env_id(None, env_id), num_envs, "vector_entry_point", env_kwargs
+    )
+
+
+def _speed_saturated(info: dict[str, Any], loop: Any) -> Any:
+    if "speed_saturation" in info:
+        return info["speed_saturation"]
+    return getattr(loop, "last_speed_saturated", False)
 
 
 def run_episode(env, policy: Policy, seed: int, record_trace: bool = False) -> EpisodeMetrics:
@@ -78,6 +131,7 @@ def run_episode(env, policy: Policy, seed: int, record_trace: bool = False) -> E
     progress_rad = 0.0
     tau_max = np.asarray(info["plant_params"].tau_max_nm, dtype=float)
     path, sync, torque_sq, ratio, saturated, trace = [], [], [], 0.0, 0, []
+    speed_saturated = 0
     state, start = None, np.ones(1, dtype=bool)
     terminated, reason = False, None
     while True:
@@ -94,6 +148,7 @@ def run_episode(env, policy: Policy, seed: int, record_trace: bool = False) -> E
         torque_sq.append(float(np.mean(torque**2)))
         ratio = max(ratio, float(np.max(np.abs(torque) / tau_max)))
         saturated += bool(info["torque_saturation"])
+        speed_saturated += bool(_speed_saturated(info, env.loop))
         if record_trace:
             trace.append(env.loop.data.site_xpos[0].copy())
         # The unwrapped env never truncates (TimeLimit does, under gym.make): end at its
@@ -102,22 +157,207 @@ def run_episode(env, policy: Policy, seed: int, record_trace: bool = False) -> E
         if terminated or truncated:
             reason = info.get("termination_reason") if terminated else None
             break
-    path_a = np.asarray(path)
-    planned_rad = 2 * np.pi * len(path) * env.dt / env.profile.period_s
+    return _metrics(
+        seed,
+        env,
+        np.asarray(path),
+        np.asarray(sync),
+        np.asarray(torque_sq),
+        ratio,
+        saturated,
+        speed_saturated,
+        progress_rad,
+        bool(terminated),
+        reason,
+        np.asarray(trace) if record_trace else None,
+    )
+
+
+def _metrics(
+    seed: int,
+    env: Any,
+    path: np.ndarray,
+    sync: np.ndarray,
+    torque_sq: np.ndarray,
+    ratio: float,
+    saturated: int,
+    speed_saturated: int,
+    progress_rad: float,
+    terminated: bool,
+    reason: str | None,
+    trace: np.ndarray | None,
+) -> EpisodeMetrics:
+    """The metrics of one episode from its per-step path error [mm], sync error [rad],
+    mean squared torque [N² m²] (each (steps,)) and counts."""
+    steps = len(path)
+    planned_rad = 2 * np.pi * steps * env.dt / env.profile.period_s
     return EpisodeMetrics(
         seed=int(seed),
-        steps=len(path),
-        path_error_rms_mm=float(np.sqrt(np.mean(path_a**2))),
-        path_error_max_mm=float(path_a.max()),
+        steps=steps,
+        path_error_rms_mm=float(np.sqrt(np.mean(path**2))),
+        path_error_max_mm=float(path.max()),
         sync_error_rms=float(np.sqrt(np.mean(np.square(sync)))),
         torque_rms_nm=float(np.sqrt(np.mean(torque_sq))),
-        torque_max_ratio=ratio,
-        torque_saturation=saturated / len(path),
+        torque_max_ratio=float(ratio),
+        torque_saturation=float(saturated / steps),
         path_speed_ratio=float(progress_rad / planned_rad),
         terminated=bool(terminated),
         termination_reason=reason,
-        trace_m=np.asarray(trace) if record_trace else None,
+        speed_saturation=float(speed_saturated / steps),
+        trace_m=trace,
     )
+
+
+def run_batch(vec_env, policy: Policy, seeds: Sequence[int]) -> list[EpisodeMetrics]:
+    """One deterministic episode per robot of the batched env, robot i on the robot
+    drawn by `reset(seed=seeds[i])`: the same metrics as `run_episode` on each.
+
+    `policy.predict` gets the (N, obs) batch. A robot whose episode has ended keeps
+    being stepped with the others (its autoreset starts a new episode) until the last
+    one ends; its later steps are not counted.
+    """
+    n = vec_env.num_envs
+    if len(seeds) != n:
+        raise ValueError(f"need {n} seeds for {n} robots, got {len(seeds)}")
+    env, loop = vec_env.env, vec_env.loop
+    observation, info = vec_env.reset(seed=[int(s) for s in seeds])
+    starts = info["starts"]
+    tau_max = np.array([s["plant_params"].tau_max_nm for s in starts], dtype=float)
+    theta_previous = np.array([float(s["theta0"]) for s in starts])
+    progress_rad = np.zeros(n)
+    path, sync, torque_sq = [], [], []
+    ratio, saturated, speed_saturated = np.zeros(n), np.zeros(n, int), np.zeros(n, int)
+    steps = np.zeros(n, dtype=int)
+    active = np.ones(n, dtype=bool)
+    terminated, reasons = np.zeros(n, dtype=bool), [None] * n
+    state, start = None, np.ones(n, dtype=bool)
+    while active.any():
+        actions, state = policy.predict(
+            observation, state=state, episode_start=start, deterministic=True
+        )
+        start = np.zeros(n, dtype=bool)
+        observation, _, term, trunc, info = vec_env.step(np.asarray(actions).reshape(n, -1))
+        path.append(np.asarray(info["path_error_mm"], dtype=float))
+        sync.append(np.asarray(info["sync_error"], dtype=float))
+        theta = np.asarray(info["theta"], dtype=float)
+        step = (theta - theta_previous + np.pi) % (2 * np.pi) - np.pi
+        progress_rad += np.where(active, step, 0.0)
+        theta_previous = theta
+        torque = np.asarray(info["torque_nm"], dtype=float)
+        torque_sq.append(np.mean(torque**2, axis=1))
+        ratio = np.where(active, np.maximum(ratio, np.max(np.abs(torque) / tau_max, axis=1)), ratio)
+        saturated += active & np.asarray(info["torque_saturation"], dtype=bool)
+        speed_saturated += active & np.asarray(_speed_saturated(info, loop), dtype=bool)
+        steps += active
+        ended = active & (np.asarray(term) | np.asarray(trunc) | (steps >= vec_env.max_steps))
+        for i in np.flatnonzero(ended & np.asarray(term)):
+            terminated[i] = True
+            reasons[i] = info["termination_reason"][i]
+        active &= ~ended
+    path_a, sync_a, torque_a = np.array(path), np.array(sync), np.array(torque_sq)
+    return [
+        _metrics(
+            seeds[i],
+            env,
+            path_a[: steps[i], i],
+            sync_a[: steps[i], i],
+            torque_a[: steps[i], i],
+            ratio[i],
+            saturated[i],
+            speed_saturated[i],
+            progress_rad[i],
+            terminated[i],
+            reasons[i],
+            None,
+        )
+        for i in range(n)
+    ]
+
+
+_NO_BATCH: set[tuple[str, str]] = set()
+
+
+class RobotRunner:
+    """Runs one episode of a policy per seed on `env_id`: as one batch where the batched
+    env runs the base controller, else one episode after the other in a single env.
+
+    It keeps the last env it built and reuses it while the env kwargs and the number of
+    robots stay the same (a tuner scoring many constant actions on one env plans the lap
+    once); `close()` releases it.
+    """
+
+    def __init__(self, env_id: str | None = None, batch: bool = True) -> None:
+        self.env_id = policy_env_id(None, env_id)
+        self.batch = batch
+        self._key: str | None = None
+        self._env: Any = None
+        self._batched = False
+
+    def run(
+        self, policy: Policy, seeds: Sequence[int], env_kwargs: dict[str, Any]
+    ) -> tuple[list[EpisodeMetrics], bool]:
+        """(metrics in the order of `seeds`, whether they ran as one batch).
+
+        Raises:
+            ValueError: a bad env argument (as the single env raises it).
+        """
+        seeds = [int(s) for s in seeds]
+        controller = str(env_kwargs.get("base_controller"))
+        batch = self.batch and len(seeds) > 1 and (self.env_id, controller) not in _NO_BATCH
+        key = repr((batch, len(seeds), sorted(env_kwargs.items())))
+        if key != self._key:
+            self.close()
+            self._open(env_kwargs, len(seeds), batch)
+            self._key = key
+        if self._batched:
+            try:
+                return run_batch(self._env, policy, seeds), True
+            except Exception as error:  # noqa: BLE001 - the controller's batch limitation
+                self._give_up_batch(controller, error)
+                self.close()
+                self._open(env_kwargs, len(seeds), False)
+                self._key = repr((False, len(seeds), sorted(env_kwargs.items())))
+        return [run_episode(self._env, policy, seed) for seed in seeds], False
+
+    def _open(self, env_kwargs: dict[str, Any], n: int, batch: bool) -> None:
+        if batch:
+            try:
+                self._env, self._batched = make_batch_env(env_kwargs, n, self.env_id), True
+                return
+            except Exception as error:  # noqa: BLE001 - a bad argument re-raises below
+                make_env(env_kwargs, cache=False, env_id=self.env_id).close()
+                self._give_up_batch(str(env_kwargs.get("base_controller")), error)
+        self._env, self._batched = make_env(env_kwargs, cache=False, env_id=self.env_id), False
+
+    def _give_up_batch(self, controller: str, error: Exception) -> None:
+        _NO_BATCH.add((self.env_id, controller))
+        warnings.warn(
+            f"{self.env_id} base_controller={controller!r} does not run as a batch "
+            f"({type(error).__name__}: {error}); one episode after the other",
+            RuntimeWarning,
+            stacklevel=3,
+        )
+
+    def close(self) -> None:
+        if self._env is not None:
+            self._env.close()
+        self._env, self._key, self._batched = None, None, False
+
+
+def run_robots(
+    policy: Policy,
+    seeds: Sequence[int],
+    env_kwargs: dict[str, Any],
+    env_id: str | None = None,
+    batch: bool = True,
+) -> tuple[list[EpisodeMetrics], bool]:
+    """One episode of `policy` per seed on `env_id` built with `env_kwargs` (see
+    `RobotRunner`); returns (metrics in the order of `seeds`, whether it ran as a batch)."""
+    runner = RobotRunner(policy_env_id(policy, env_id), batch)
+    try:
+        return runner.run(policy, seeds, env_kwargs)
+    finally:
+        runner.close()
 
 
 def summarize(name: str, episodes: Sequence[EpisodeMetrics]) -> dict[str, Any]:
@@ -134,10 +374,12 @@ def summarize(name: str, episodes: Sequence[EpisodeMetrics]) -> dict[str, Any]:
         "torque_rms_mean": float(np.mean([e.torque_rms_nm for e in episodes])),
         "torque_max_ratio_worst": float(max(e.torque_max_ratio for e in episodes)),
         "torque_saturation_mean": float(np.mean([e.torque_saturation for e in episodes])),
+        "speed_saturation_mean": float(np.mean([e.speed_saturation for e in episodes])),
         "path_speed_ratio_mean": float(np.mean([e.path_speed_ratio for e in episodes])),
         "path_speed_ratio_min": float(min(e.path_speed_ratio for e in episodes)),
         "termination_rate": float(np.mean([e.terminated for e in episodes])),
         "path_error_rms_mm_per_episode": [round(float(v), 6) for v in rms],
+        "terminated_per_episode": [bool(e.terminated) for e in episodes],
         "termination_reasons": sorted(
             {e.termination_reason for e in episodes if e.termination_reason}
         ),
@@ -152,24 +394,44 @@ def evaluate_policy(
     init: str = "orbit",
     record_traces: int = 0,
     progress: Callable[[], None] | None = None,
+    env_id: str | None = None,
+    batch: bool = True,
 ) -> tuple[dict[str, Any], list[EpisodeMetrics]]:
     """Run `policy` on the robots `reset(seed=s)`, s in `seeds`.
 
     Args:
         randomization: the preset (or dict) for every policy; None keeps the policy's.
-        record_traces: record the flange trace of the first N episodes.
-        progress: called once per finished episode (a progress bar's update).
+        record_traces: record the flange trace of the first N episodes (these run in
+            the single env, the others as one batch).
+        progress: called once per finished episode (a progress bar's update; a batch's
+            episodes finish together).
+        env_id: the env (default: the policy's own, else the latest version).
+        batch: run the robots as one batch where the base controller allows it.
 
     Returns:
-        (summary dict, per-episode metrics).
+        (summary dict, per-episode metrics in the order of `seeds`).
     """
+    env_id = policy_env_id(policy, env_id)
     env_kwargs = {**policy.env_kwargs, "laps": laps, "init": init}
     if randomization is not None:
         env_kwargs["randomization"] = randomization
-    env = make_env(env_kwargs)
+    seeds = [int(s) for s in seeds]
+    traced = seeds[: max(0, record_traces)]
     episodes = []
-    for index, seed in enumerate(seeds):
-        episodes.append(run_episode(env, policy, seed, record_trace=index < record_traces))
+    if traced:
+        env = make_env(env_kwargs, env_id=env_id)
+        for seed in traced:
+            episodes.append(run_episode(env, policy, seed, record_trace=True))
+            if progress is not None:
+                progress()
+    batched = False
+    rest = seeds[len(traced) :]
+    if rest:
+        metrics, batched = run_robots(policy, rest, env_kwargs, env_id, batch=batch)
+        episodes += metrics
         if progress is not None:
-            progress()
-    return summarize(policy.name, episodes), episodes
+            for _ in metrics:
+                progress()
+    summary = summarize(policy.name, episodes)
+    summary["batched"] = batched
+    return summary, episodes

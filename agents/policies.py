@@ -1,7 +1,8 @@
 """Resolve a policy SPEC (as given to `irb140 evaluate --policy`) to a policy object.
 
-SPEC is an analytic baseline (`orbital`, `pdplus`, `computed-torque`,
-`best-fixed-gains`), a shipped agent (`pretrained:gains`, `pretrained:residual`), or a
+SPEC is an analytic baseline (`agents.baselines`: `orbital`, `pdplus`, `high-gain`,
+`best-fixed-gains[:<preset>]`, `computed-torque`, `orbital-computed-torque`, `pid`,
+`adaptive`, `orbital-adaptive`), a shipped agent (`pretrained:gains`, `pretrained:residual`), or a
 path to a trained agent (training folder, rl-zoo3 run folder, bundle zip or SB3 model
 zip).
 """
@@ -9,8 +10,9 @@ zip).
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
-from .baselines import BASELINES, make_baseline
+from .baselines import FIXED_BASELINES, TUNED_BASELINES, is_baseline, make_baseline
 from .resources import PRETRAINED as PRETRAINED_FOLDER
 from .resources import shipped_folder
 
@@ -18,18 +20,30 @@ __all__ = ["PRETRAINED", "PRETRAINED_DIR", "SPEC_CHOICES", "resolve_policy"]
 
 PRETRAINED_DIR = shipped_folder(PRETRAINED_FOLDER)
 PRETRAINED = {name: PRETRAINED_DIR / f"{name}.zip" for name in ("gains", "residual")}
-SPEC_CHOICES = [*BASELINES, *(f"pretrained:{name}" for name in PRETRAINED), "PATH"]
+SPEC_CHOICES = [
+    *FIXED_BASELINES,
+    *TUNED_BASELINES,
+    "best-fixed-gains:<preset>",
+    *(f"pretrained:{name}" for name in PRETRAINED),
+    "PATH",
+]
 
 
-def resolve_policy(spec: str):
-    """The policy for `spec`.
+def resolve_policy(
+    spec: str,
+    env_id: str | None = None,
+    randomization: str | None = None,
+    tuned_file: str | Path | None = None,
+) -> Any:
+    """The policy for `spec`; a baseline for `env_id` (default: the latest version) with
+    its tuned values for preset `randomization` (see `agents.baselines.make_baseline`).
 
     Raises:
         ValueError: an unknown name (listing the choices), a missing or corrupted file, or
             a model that does not fit its env.
     """
-    if spec in BASELINES:
-        return make_baseline(spec)
+    if is_baseline(spec):
+        return make_baseline(spec, env_id, randomization, tuned_file)
     from .factory import load_trained  # torch and SB3 only for trained agents
 
     if spec.startswith("pretrained:"):

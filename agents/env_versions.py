@@ -1,0 +1,142 @@
+"""Which benchmark versions are registered, which randomisation presets each has, and
+what its constructor accepts: what `irb140 evaluate`, the tuner and the baselines need
+to stay parameterised by env id instead of being written for one version.
+
+| version | presets (`randomization=`) | tuned on (`scripts/tune_baselines.py`) | fallback |
+|---|---|---|---|
+| v0 | none, paper, wide | paper, wide | wide |
+| v1 | nominal, paper, wide, industrial, held-out | nominal, paper, wide, industrial | industrial |
+
+`held-out` is an evaluation-only distribution (outside every training range): nothing is
+tuned on it, and a tuned baseline evaluated on it (or on any preset without a tuned
+entry) uses the version's fallback preset's tuning, which the report names.
+
+Gymnasium only: no torch or Stable-Baselines3 here.
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+
+import irb140_env
+
+__all__ = [
+    "FAMILY",
+    "PRESETS_BY_VERSION",
+    "TUNING_PRESETS_BY_VERSION",
+    "FALLBACK_PRESET_BY_VERSION",
+    "env_version",
+    "bare_id",
+    "latest_env_id",
+    "check_env_id",
+    "presets_for",
+    "check_preset",
+    "tuning_presets_for",
+    "fallback_preset_for",
+    "per_joint_gains",
+]
+
+FAMILY = "IRB140/CircleTracking"
+"""The base id (without action-mode infix and version) of the benchmark."""
+
+PRESETS_BY_VERSION: dict[int, tuple[str, ...]] = {
+    0: ("none", "paper", "wide"),
+    1: ("nominal", "paper", "wide", "industrial", "held-out"),
+}
+TUNING_PRESETS_BY_VERSION: dict[int, tuple[str, ...]] = {
+    0: ("paper", "wide"),
+    1: ("nominal", "paper", "wide", "industrial"),
+}
+FALLBACK_PRESET_BY_VERSION: dict[int, str] = {0: "wide", 1: "industrial"}
+
+_VERSION = re.compile(r"-v(\d+)$")
+
+
+def bare_id(env_id: str) -> str:
+    """`env_id` without the `irb140_env:` prefix."""
+    return str(env_id).removeprefix(irb140_env.PACKAGE_PREFIX)
+
+
+def check_env_id(env_id: str) -> str:
+    """The bare id of one of `irb140_env.ENV_IDS`.
+
+    Raises:
+        ValueError: not a registered id of this package (lists them).
+    """
+    bare = bare_id(env_id)
+    if bare not in irb140_env.ENV_IDS:
+        raise ValueError(f"unknown env id {env_id!r}; choose from {list(irb140_env.ENV_IDS)}")
+    return bare
+
+
+def env_version(env_id: str) -> int:
+    """The version number of a registered id (`...-v1` -> 1).
+
+    Raises:
+        ValueError: an unknown id.
+    """
+    match = _VERSION.search(check_env_id(env_id))
+    if match is None:  # every registered id ends in -vN
+        raise ValueError(f"env id {env_id!r} has no -vN version suffix")
+    return int(match.group(1))
+
+
+def latest_env_id() -> str:
+    """`IRB140/CircleTracking-vN` for the largest registered N (v1 once it exists)."""
+    pattern = re.compile(rf"^{re.escape(FAMILY)}-v(\d+)$")
+    versions = [int(m.group(1)) for i in irb140_env.ENV_IDS if (m := pattern.match(i))]
+    return f"{FAMILY}-v{max(versions)}"
+
+
+def presets_for(env_id: str) -> tuple[str, ...]:
+    """The named randomisation presets of `env_id`'s version.
+
+    Raises:
+        ValueError: an unknown id, or a version this table does not know yet.
+    """
+    version = env_version(env_id)
+    if version not in PRESETS_BY_VERSION:
+        raise ValueError(
+            f"no preset list for {bare_id(env_id)} (version {version}); add it to "
+            "agents.env_versions.PRESETS_BY_VERSION"
+        )
+    return PRESETS_BY_VERSION[version]
+
+
+def check_preset(env_id: str, preset: str) -> str:
+    """`preset` if it is one of `env_id`'s presets.
+
+    Raises:
+        ValueError: naming the preset and the version's choices.
+    """
+    choices = presets_for(env_id)
+    if preset not in choices:
+        raise ValueError(
+            f"unknown randomization {preset!r} for {bare_id(env_id)}; choose from {list(choices)}"
+        )
+    return preset
+
+
+def tuning_presets_for(env_id: str) -> tuple[str, ...]:
+    """The presets the baselines are tuned on (all but the evaluation-only ones)."""
+    presets_for(env_id)
+    return TUNING_PRESETS_BY_VERSION[env_version(env_id)]
+
+
+def fallback_preset_for(env_id: str) -> str:
+    """The preset whose tuning a preset without a tuned entry uses (e.g. `held-out`)."""
+    presets_for(env_id)
+    return FALLBACK_PRESET_BY_VERSION[env_version(env_id)]
+
+
+@functools.cache
+def per_joint_gains(env_id: str) -> bool:
+    """Whether `env_id`'s constructor takes per-joint base gains (`kp`, `kd` as 3 values;
+    v1) or only one value for all joints (v0). Probed once per id (builds one env)."""
+    try:
+        env = irb140_env.make(env_id, kp=(250.0, 250.0, 250.0), kd=(50.0, 50.0, 50.0), laps=1)
+    except ValueError:
+        return False
+    env.close()
+    return True

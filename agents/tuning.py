@@ -1,0 +1,596 @@
+"""Tuning the analytic baselines: Optuna's CMA-ES over each baseline's gains, minimising
+the mean RMS path error on a preset's training robots.
+
+The objective of a candidate (its gains, as env kwargs, controller options or a
+constant gain action) is the mean over the training robots `reset(seed=s)`, s in
+`first_seed ... first_seed + robots - 1`, of the episode's RMS path error [mm]; an
+episode that terminates counts as `penalty_mm`, the env's termination bound
+`path_error_limit_mm` (100 mm on v0): no finished episode scores more (its error never
+exceeded the bound), so the optimiser is pushed away from every gain that loses a
+robot. The training seeds must lie below `EVALUATION_SEED_START` (100000, where the
+evaluation robots start), so tuning never sees an evaluation robot.
+
+The robots of one candidate run as one batch (`agents.evaluation.RobotRunner`); a
+constant-action search (`best-fixed-gains`) reuses one batched env for every
+candidate. The sampler is `optuna.samplers.CmaEsSampler(seed=sampler_seed)` in the
+parameters' log space (linear for the action exponents); trial 0 is the baseline's
+start point (the base gains unchanged), then CMA-ES starts from the centre of the box
+with σ = 1/6 of its width.
+
+Search spaces (`SEARCH_SPACES`; per joint where the env takes per-joint gains, one value
+for all joints on v0):
+
+- `best-fixed-gains` (orbital PD+): the Kp and Kd exponents a of the constant gain
+  action over the env's action range [-1, 1].
+- `computed-torque`, `orbital-computed-torque`: their own Kp in [25, 40 000] 1/s² and Kd in
+  [2.5, 1 600] 1/s (constructor `kp`, `kd`): the error dynamics ë + Kd ė + Kp e = 0 have
+  ωn = √Kp from 5 to 200 rad/s and damping ζ = Kd / (2 ωn) from 0.25 to 4 at both ends.
+- `pid` (PD+ with integral action): Kp in [10, 2e5] N m/rad, Kd in [1, 6 400] N m s/rad
+  (the same ωn and ζ on joint inertias of 0.5-4 kg m²) and Ki in [0.1, 1e5] N m/(rad s)
+  (`controller_options["ki"]`: from no integral action to an integral time Kp/Ki of 1 ms).
+- `adaptive`, `orbital-adaptive` (Slotine–Li): Kp, Kd as `pid`, and one adaptation gain in
+  [1e-3, 1e3] (`controller_options["adaptation_gain"]`, three decades either side of 1).
+
+The upper ends are above what a 4 ms loop with a one-sample delay holds (the optimiser
+must find the stability edge, not be stopped by the box); the lower ends are soft
+enough to lose the path. `best-fixed-gains` must end strictly inside the action range
+(`MIN_INTERIOR_MARGIN` of the range from either bound): at a bound, the action range,
+not the robots, chose the gains, and `check_interior` raises `BoundaryOptimum`. The
+other spaces report their margins (`interior` in the tuned file).
+
+Tuned files (`configs/baselines_v<version>.yaml`, `store_result` / `load_tuned`): for each
+preset and baseline the tuned values, the env kwargs and constant action the policy
+needs, the mean RMS on the training robots (and at the start point), the seeds, the
+sampler and budget, the wall time and the env id.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .resources import CONFIGS, shipped_file
+
+__all__ = [
+    "EVALUATION_SEED_START",
+    "MIN_INTERIOR_MARGIN",
+    "TUNED_FILE_FORMAT",
+    "Parameter",
+    "SearchSpace",
+    "SEARCH_SPACES",
+    "BoundaryOptimum",
+    "training_seeds",
+    "penalized_mean_rms",
+    "minimize",
+    "tune",
+    "check_interior",
+    "tuned_file_for",
+    "load_tuned",
+    "store_result",
+    "tuned_entry",
+]
+
+EVALUATION_SEED_START = 100_000
+"""The first evaluation robot (`irb140 evaluate`'s default seed); tuning stays below."""
+MIN_INTERIOR_MARGIN = 0.01
+"""An optimum closer than this fraction of a parameter's (log) range to a bound is at
+the bound."""
+TUNED_FILE_FORMAT = 1
+PID_INTEGRAL_KEY = "ki"
+"""`controller_options` keys of the `pid` and adaptive base controllers."""
+ADAPTATION_GAIN_KEY = "adaptation_gain"
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """One tuned quantity.
+
+    Attributes:
+        name: its name in the tuned file (`kp`, `kd`, `ki`, `kp_exponent`, ...).
+        low, high: the search range (in `unit`).
+        unit: its unit.
+        target: where it goes: "env" (a constructor argument), "option" (a key of
+            `controller_options`) or "action" (exponents of the constant gain action;
+            `kp_exponent` fills action[0:3], `kd_exponent` action[3:6]).
+        per_joint: three values (one a joint) where the env takes them; else one.
+        log: searched on a log scale.
+        start: the value at the start point (trial 0).
+    """
+
+    name: str
+    low: float
+    high: float
+    unit: str
+    target: str
+    per_joint: bool = True
+    log: bool = True
+    start: float = 1.0
+
+    def size(self, per_joint_env: bool) -> int:
+        """Values of this parameter: 3 per joint, 1 when the env takes one value for all
+        joints (an "env" parameter on v0)."""
+        if not self.per_joint or (self.target == "env" and not per_joint_env):
+            return 1
+        return 3
+
+    def fraction(self, value: float) -> float:
+        """`value`'s position in the range, 0 at `low`, 1 at `high` (log or linear)."""
+        if self.log:
+            return math.log(value / self.low) / math.log(self.high / self.low)
+        return (value - self.low) / (self.high - self.low)
+
+
+@dataclass(frozen=True)
+class SearchSpace:
+    """The tuned parameters of one baseline and its base controller."""
+
+    baseline: str
+    base_controller: str
+    parameters: tuple[Parameter, ...]
+    require_interior: bool = False
+
+    def trial_names(self, per_joint_env: bool) -> list[tuple[Parameter, int, str]]:
+        """(parameter, value index, Optuna parameter name) for every searched number."""
+        names = []
+        for p in self.parameters:
+            size = p.size(per_joint_env)
+            for j in range(size):
+                names.append((p, j, f"{p.name}_{j + 1}" if size > 1 else p.name))
+        return names
+
+    def values(self, params: dict[str, float], per_joint_env: bool) -> dict[str, Any]:
+        """Optuna's params -> {name: float or [3 floats]}."""
+        out: dict[str, Any] = {}
+        for p in self.parameters:
+            size = p.size(per_joint_env)
+            if size == 1:
+                out[p.name] = float(params[p.name])
+            else:
+                out[p.name] = [float(params[f"{p.name}_{j + 1}"]) for j in range(size)]
+        return out
+
+    def start(self, per_joint_env: bool) -> dict[str, float]:
+        """Optuna's params of the start point."""
+        return {name: p.start for p, _, name in self.trial_names(per_joint_env)}
+
+    def candidate(self, values: dict[str, Any]) -> tuple[dict[str, Any], np.ndarray]:
+        """(env kwargs, constant gain action (6,)) of tuned values."""
+        env_kwargs: dict[str, Any] = {"base_controller": self.base_controller}
+        options: dict[str, Any] = {}
+        action = np.zeros(6)
+        for p in self.parameters:
+            value = values[p.name]
+            if p.target == "env":
+                env_kwargs[p.name] = value
+            elif p.target == "option":
+                options[p.name] = value
+            elif p.name == "kp_exponent":
+                action[:3] = value
+            elif p.name == "kd_exponent":
+                action[3:] = value
+            else:
+                raise ValueError(f"unknown action parameter {p.name!r}")
+        if options:
+            env_kwargs["controller_options"] = options
+        return env_kwargs, action
+
+    def describe(self, per_joint_env: bool) -> dict[str, Any]:
+        """The space as the tuned file records it."""
+        return {
+            p.name: {
+                "low": p.low,
+                "high": p.high,
+                "unit": p.unit,
+                "scale": "log" if p.log else "linear",
+                "values": p.size(per_joint_env),
+                "target": p.target,
+            }
+            for p in self.parameters
+        }
+
+
+# Computed torque: e'' + Kd e' + Kp e = 0, so Kp = ωn² and Kd = 2ζωn in 1/s², 1/s.
+_CT = (
+    Parameter("kp", 25.0, 4.0e4, "1/s^2", "env", start=250.0),
+    Parameter("kd", 2.5, 1600.0, "1/s", "env", start=50.0),
+)
+# PD+ (N m/rad): the same ωn and ζ on joint inertias of 0.5-4 kg m².
+_PD = (
+    Parameter("kp", 10.0, 2.0e5, "N m/rad", "env", start=250.0),
+    Parameter("kd", 1.0, 6400.0, "N m s/rad", "env", start=50.0),
+)
+_EXPONENTS = (
+    Parameter("kp_exponent", -1.0, 1.0, "1", "action", log=False, start=0.0),
+    Parameter("kd_exponent", -1.0, 1.0, "1", "action", log=False, start=0.0),
+)
+SEARCH_SPACES: dict[str, SearchSpace] = {
+    "best-fixed-gains": SearchSpace("best-fixed-gains", "orbital", _EXPONENTS, True),
+    "computed-torque": SearchSpace("computed-torque", "computed-torque", _CT),
+    "orbital-computed-torque": SearchSpace(
+        "orbital-computed-torque", "orbital-computed-torque", _CT
+    ),
+    "pid": SearchSpace(
+        "pid",
+        "pid",
+        (*_PD, Parameter(PID_INTEGRAL_KEY, 0.1, 1.0e5, "N m/(rad s)", "option", start=10.0)),
+    ),
+    "adaptive": SearchSpace(
+        "adaptive",
+        "adaptive",
+        (*_PD, Parameter(ADAPTATION_GAIN_KEY, 1e-3, 1e3, "1", "option", per_joint=False)),
+    ),
+    "orbital-adaptive": SearchSpace(
+        "orbital-adaptive",
+        "orbital-adaptive",
+        (*_PD, Parameter(ADAPTATION_GAIN_KEY, 1e-3, 1e3, "1", "option", per_joint=False)),
+    ),
+}
+
+
+class BoundaryOptimum(RuntimeError):
+    """A tuned optimum at a bound of its search range where it must be interior; the
+    result is in `.result`."""
+
+    def __init__(self, message: str, result: dict[str, Any]) -> None:
+        super().__init__(message)
+        self.result = result
+
+
+def training_seeds(robots: int, first_seed: int = 0) -> list[int]:
+    """The training robots' reset seeds, first_seed ... first_seed + robots - 1.
+
+    Raises:
+        ValueError: fewer than 1 robot, a negative seed, or a seed reaching the evaluation
+            robots (>= EVALUATION_SEED_START).
+    """
+    if int(robots) != robots or robots < 1:
+        raise ValueError(f"robots must be an integer >= 1, got {robots!r}")
+    if int(first_seed) != first_seed or first_seed < 0:
+        raise ValueError(f"first_seed must be an integer >= 0, got {first_seed!r}")
+    last = int(first_seed) + int(robots) - 1
+    if last >= EVALUATION_SEED_START:
+        raise ValueError(
+            f"training seeds {first_seed}..{last} reach the evaluation robots "
+            f"(seeds >= {EVALUATION_SEED_START})"
+        )
+    return list(range(int(first_seed), last + 1))
+
+
+def penalized_mean_rms(episodes: list, penalty_mm: float) -> float:
+    """Mean over episodes of the RMS path error [mm], a terminated one counting as
+    `penalty_mm`."""
+    return float(np.mean([penalty_mm if e.terminated else e.path_error_rms_mm for e in episodes]))
+
+
+def minimize(
+    objective: Callable[[dict[str, float]], float],
+    space: dict[str, tuple[float, float, bool]],
+    trials: int,
+    seed: int = 0,
+    start: dict[str, float] | None = None,
+    log: Callable[[str], None] | None = None,
+) -> Any:
+    """Optuna's CMA-ES on `objective(params)` over `space` {name: (low, high, log)}:
+    `trials` evaluations, trial 0 at `start` (if given). Returns the Optuna study."""
+    import optuna
+
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    sampler = optuna.samplers.CmaEsSampler(seed=seed, warn_independent_sampling=False)
+    study = optuna.create_study(direction="minimize", sampler=sampler)
+    if start is not None:
+        study.enqueue_trial(start)
+
+    def wrapped(trial: Any) -> float:
+        params = {
+            name: trial.suggest_float(name, low, high, log=is_log)
+            for name, (low, high, is_log) in space.items()
+        }
+        value = float(objective(params))
+        if log is not None:
+            log(
+                f"trial {trial.number + 1}/{trials}: {value:.4f} "
+                f"(best {min(value, _best(study)):.4f})"
+            )
+        return value
+
+    study.optimize(wrapped, n_trials=int(trials))
+    return study
+
+
+def _best(study: Any) -> float:
+    try:
+        return float(study.best_value)
+    except ValueError:  # no finished trial yet
+        return math.inf
+
+
+def tune(
+    baseline: str,
+    preset: str,
+    env_id: str,
+    trials: int,
+    robots: int = 16,
+    first_seed: int = 0,
+    laps: int = 3,
+    sampler_seed: int = 0,
+    env_kwargs: dict[str, Any] | None = None,
+    batch: bool = True,
+    log: Callable[[str], None] | None = print,
+) -> dict[str, Any]:
+    """Tune `baseline` (one of `SEARCH_SPACES`) on `preset`'s training robots of `env_id`.
+
+    Args:
+        trials: the evaluation budget (candidates, each `robots` episodes of `laps` laps).
+        env_kwargs: further env arguments held fixed (e.g. `gain_range` on v0).
+
+    Returns:
+        The tuned-file entry (see the module docstring); `check_interior` checks it.
+
+    Raises:
+        ValueError: an unknown baseline, preset or env id, bad seeds or env kwargs.
+    """
+    from .env_versions import bare_id, check_preset, per_joint_gains
+    from .evaluation import RobotRunner, make_env
+
+    if baseline not in SEARCH_SPACES:
+        raise ValueError(f"unknown baseline {baseline!r}; choose from {list(SEARCH_SPACES)}")
+    if int(trials) != trials or trials < 1:
+        raise ValueError(f"trials must be an integer >= 1, got {trials!r}")
+    env_id = bare_id(env_id)
+    check_preset(env_id, preset)
+    seeds = training_seeds(robots, first_seed)
+    space = SEARCH_SPACES[baseline]
+    fixed = {"action_mode": "gains", **(env_kwargs or {})}
+    run_kwargs = {"randomization": preset, "laps": int(laps), "init": "orbit"}
+    per_joint = per_joint_gains(env_id)
+    start_kwargs, start_action = space.candidate(space.values(space.start(per_joint), per_joint))
+    probe = make_env({**fixed, **start_kwargs, **run_kwargs}, cache=False, env_id=env_id)
+    penalty_mm = float(probe.path_error_limit_mm)
+    probe.close()
+
+    from .baselines import ConstantPolicy
+
+    runner = RobotRunner(env_id, batch=batch)
+    history: list[dict[str, Any]] = []
+    batched_runs: list[bool] = []
+
+    def objective(params: dict[str, float]) -> float:
+        values = space.values(params, per_joint)
+        kwargs, action = space.candidate(values)
+        policy = ConstantPolicy(baseline, action, {**fixed, **kwargs}, env_id=env_id)
+        episodes, batched = runner.run(policy, seeds, {**policy.env_kwargs, **run_kwargs})
+        batched_runs.append(batched)
+        score = penalized_mean_rms(episodes, penalty_mm)
+        history.append(
+            {
+                "score": score,
+                "termination_rate": float(np.mean([e.terminated for e in episodes])),
+                "values": values,
+            }
+        )
+        return score
+
+    trial_names = space.trial_names(per_joint)
+    bounds = {name: (p.low, p.high, p.log) for p, _, name in trial_names}
+    started = time.perf_counter()
+    try:
+        study = minimize(
+            objective,
+            bounds,
+            trials,
+            seed=sampler_seed,
+            start=space.start(per_joint),
+            log=(lambda line: log(f"{baseline} on {preset}: {line}")) if log else None,
+        )
+    finally:
+        runner.close()
+    wall_s = time.perf_counter() - started
+    best = history[study.best_trial.number]
+    values = best["values"]
+    kwargs, action = space.candidate(values)
+    import optuna
+
+    result = {
+        "baseline": baseline,
+        "preset": preset,
+        "env_id": env_id,
+        "base_controller": space.base_controller,
+        "env_kwargs": {**fixed, **kwargs},
+        "action": [float(a) for a in action],
+        "values": values,
+        "effective_gains": _effective_gains(env_id, {**fixed, **kwargs, **run_kwargs}, action),
+        "training": {
+            "path_error_rms_mm_mean": round(best["score"], 6),
+            "termination_rate": best["termination_rate"],
+            "start_path_error_rms_mm_mean": round(history[0]["score"], 6),
+            "start_values": history[0]["values"],
+            "seeds": [seeds[0], seeds[-1]],
+            "robots": len(seeds),
+            "laps": int(laps),
+            "init": "orbit",
+            "penalty_mm": penalty_mm,
+            "objective": "mean over robots of the RMS path error [mm]; a terminated "
+            "episode counts as penalty_mm (the env's path_error_limit_mm)",
+        },
+        "interior": _interior(space, values, per_joint),
+        "search": {
+            "sampler": "optuna.samplers.CmaEsSampler",
+            "sampler_seed": int(sampler_seed),
+            "trials": int(trials),
+            "start": "trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6",
+            "space": space.describe(per_joint),
+            "batched": bool(batched_runs and all(batched_runs)),
+            "wall_time_s": round(wall_s, 1),
+            "seconds_per_trial": round(wall_s / len(history), 3),
+            "optuna": optuna.__version__,
+            "cpu_count": os.cpu_count(),
+        },
+    }
+    return result
+
+
+def _effective_gains(
+    env_id: str, env_kwargs: dict[str, Any], action: np.ndarray
+) -> dict[str, list[float]]:
+    """The Kp, Kd the base controller gets from `env_kwargs` and the constant `action`
+    (the env's own scaling of the gain action), per joint."""
+    from .evaluation import make_env
+
+    env = make_env(env_kwargs, cache=False, env_id=env_id)
+    try:
+        env.reset(seed=0)
+        _, _, _, _, info = env.step(np.asarray(action, dtype=np.float32))
+        return {
+            "kp": [round(float(v), 6) for v in np.asarray(info["kp"]).reshape(-1)],
+            "kd": [round(float(v), 6) for v in np.asarray(info["kd"]).reshape(-1)],
+        }
+    finally:
+        env.close()
+
+
+def _interior(space: SearchSpace, values: dict[str, Any], per_joint: bool) -> dict[str, Any]:
+    """Each tuned number's distance to its nearest bound as a fraction of its (log)
+    range; `margin` the least, `at_bound` the names closer than MIN_INTERIOR_MARGIN."""
+    margins: dict[str, float] = {}
+    for p, j, name in space.trial_names(per_joint):
+        value = values[p.name] if p.size(per_joint) == 1 else values[p.name][j]
+        f = p.fraction(value)
+        margins[name] = round(float(min(f, 1.0 - f)), 6)
+    at_bound = [name for name, m in margins.items() if m < MIN_INTERIOR_MARGIN]
+    return {
+        "required": space.require_interior,
+        "margin": min(margins.values()),
+        "margins": margins,
+        "at_bound": at_bound,
+        "ok": not at_bound,
+    }
+
+
+def check_interior(result: dict[str, Any]) -> dict[str, Any]:
+    """`result` if its optimum is interior or need not be.
+
+    Raises:
+        BoundaryOptimum: a baseline that must be interior (best-fixed-gains) ended within
+            MIN_INTERIOR_MARGIN of a bound; names the parameters and the way out.
+    """
+    interior = result["interior"]
+    if interior["required"] and not interior["ok"]:
+        raise BoundaryOptimum(
+            f"{result['baseline']} on {result['preset']} ({result['env_id']}): the optimum "
+            f"sits at a bound of its range ({', '.join(interior['at_bound'])}, margin "
+            f"{interior['margin']:.4f} < {MIN_INTERIOR_MARGIN}); widen the gain action's "
+            "range (v0: env kwarg gain_range) and tune again",
+            result,
+        )
+    return result
+
+
+# ------------------------------------------------------------------------ tuned files
+def tuned_file_for(env_id: str) -> Path:
+    """The shipped tuned file of `env_id`'s version: `configs/baselines_v<N>.yaml`."""
+    from .env_versions import env_version
+
+    return shipped_file(CONFIGS, f"baselines_v{env_version(env_id)}.yaml")
+
+
+def load_tuned(path: str | Path) -> dict[str, Any]:
+    """A tuned file: {"format", "env_id", "presets": {preset: {baseline: entry}}}.
+
+    Raises:
+        ValueError: a missing or malformed file (names it).
+    """
+    import yaml
+
+    path = Path(path)
+    if not path.is_file():
+        raise ValueError(
+            f"tuned baselines file not found: {path} (write it with scripts/tune_baselines.py)"
+        )
+    try:
+        data = yaml.safe_load(path.read_text())
+    except yaml.YAMLError:
+        raise ValueError(f"{path}: not valid YAML") from None
+    if not isinstance(data, dict) or not isinstance(data.get("presets"), dict):
+        raise ValueError(f"{path}: expected a mapping with presets: {{preset: {{baseline: ..}}}}")
+    if data.get("format") != TUNED_FILE_FORMAT:
+        raise ValueError(f"{path}: format {data.get('format')!r}, expected {TUNED_FILE_FORMAT}")
+    for preset, entries in data["presets"].items():
+        if not isinstance(entries, dict):
+            raise ValueError(f"{path}: presets.{preset} must map baselines to entries")
+        for baseline, entry in entries.items():
+            where = f"{path}: presets.{preset}.{baseline}"
+            if not isinstance(entry, dict) or not isinstance(entry.get("env_kwargs"), dict):
+                raise ValueError(f"{where}: needs env_kwargs (a mapping)")
+            action = np.asarray(entry.get("action", []), dtype=float)
+            if action.shape != (6,) or not np.all(np.abs(action) <= 1):
+                raise ValueError(f"{where}: needs action, 6 gain exponents in [-1, 1]")
+    return data
+
+
+def store_result(path: str | Path, result: dict[str, Any]) -> dict[str, Any]:
+    """Merge `result` (a `tune` entry) into the tuned file at `path` (created if absent;
+    other presets and baselines kept) and write it atomically. Returns the file's data.
+
+    Raises:
+        ValueError: the file is malformed or holds another env id.
+    """
+    import yaml
+
+    path = Path(path)
+    if path.exists():
+        data = load_tuned(path)
+        if data.get("env_id") != result["env_id"]:
+            raise ValueError(
+                f"{path} holds {data.get('env_id')!r} baselines, not {result['env_id']!r}"
+            )
+    else:
+        data = {"format": TUNED_FILE_FORMAT, "env_id": result["env_id"], "presets": {}}
+    data["presets"].setdefault(result["preset"], {})[result["baseline"]] = result
+    header = (
+        f"# Tuned analytic baselines of {result['env_id']} (agents/tuning.py): per preset\n"
+        "# and baseline, the gains minimising the mean RMS path error on the training\n"
+        "# robots. Regenerate: python scripts/tune_baselines.py (see the README).\n"
+    )
+    path.parent.mkdir(parents=True, exist_ok=True)
+    scratch = path.with_name(path.name + ".tmp")
+    scratch.write_text(header + yaml.safe_dump(_plain(data), sort_keys=False))
+    scratch.replace(path)
+    return data
+
+
+def _plain(value: Any) -> Any:
+    """Numpy scalars and tuples as YAML's plain types."""
+    if isinstance(value, dict):
+        return {str(k): _plain(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_plain(v) for v in value]
+    if isinstance(value, np.generic):
+        return value.item()
+    return value
+
+
+def tuned_entry(
+    data: dict[str, Any], baseline: str, preset: str, fallback: str
+) -> tuple[dict[str, Any], str]:
+    """(entry, preset it was tuned on): `preset`'s, else `fallback`'s.
+
+    Raises:
+        ValueError: neither preset has a tuned `baseline`.
+    """
+    presets = data["presets"]
+    for name in (preset, fallback):
+        if baseline in presets.get(name, {}):
+            return presets[name][baseline], name
+    tuned = sorted(p for p, entries in presets.items() if baseline in entries)
+    raise ValueError(
+        f"no tuned {baseline!r} for preset {preset!r} (nor the fallback {fallback!r}) in "
+        f"{data.get('env_id')}'s tuned file; tuned on {tuned or 'no preset'} (run "
+        f"python scripts/tune_baselines.py --baseline {baseline} --preset {preset})"
+    )
