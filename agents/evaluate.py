@@ -12,7 +12,14 @@ import numpy as np
 from .evaluation import EpisodeMetrics, evaluate_policy
 from .policies import resolve_policy
 
-__all__ = ["run_evaluation", "resolve_policies", "format_table", "plot_evaluation", "write_json"]
+__all__ = [
+    "run_evaluation",
+    "resolve_policies",
+    "format_table",
+    "plot_evaluation",
+    "write_json",
+    "paired_comparison",
+]
 
 TABLE_COLUMNS = (
     ("policy", "policy", "{}"),
@@ -246,3 +253,55 @@ def write_json(report: dict[str, Any], path: str | Path) -> None:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(report, indent=2))
+
+
+def paired_comparison(
+    candidate_mm: Sequence[float],
+    reference_mm: Sequence[float],
+    confidence: float = 0.95,
+    resamples: int = 10_000,
+    seed: int = 0,
+) -> dict[str, Any]:
+    """`candidate` against `reference` on the same robots: the per-robot difference of
+    their RMS path errors d_i = candidate_i − reference_i [mm] (negative: the candidate
+    is more accurate), its mean with a bootstrap confidence interval (scipy's BCa,
+    `resamples` resamples of the robots, seeded), the relative mean difference and the
+    win rate (robots where the candidate is strictly better; ties counted apart).
+
+    Raises:
+        ValueError: lists of different lengths or shorter than 2.
+    """
+    from scipy import stats
+
+    a = np.asarray(candidate_mm, dtype=float)
+    b = np.asarray(reference_mm, dtype=float)
+    if a.shape != b.shape or a.ndim != 1 or a.size < 2:
+        raise ValueError(f"need two equally long lists of >= 2 robots, got {a.shape} and {b.shape}")
+    d = a - b
+    if np.ptp(d) == 0.0:  # no spread: the interval is the point (BCa is undefined)
+        low = high = float(d[0])
+    else:
+        import inspect
+
+        # scipy >= 1.15 names the generator `rng`, older ones `random_state`
+        name = "rng" if "rng" in inspect.signature(stats.bootstrap).parameters else "random_state"
+        result = stats.bootstrap(
+            (d,),
+            np.mean,
+            confidence_level=confidence,
+            n_resamples=resamples,
+            method="BCa",
+            **{name: np.random.default_rng(seed)},
+        )
+        low, high = float(result.confidence_interval.low), float(result.confidence_interval.high)
+    return {
+        "robots": int(d.size),
+        "mean_difference_mm": float(d.mean()),
+        "ci_low_mm": low,
+        "ci_high_mm": high,
+        "confidence": confidence,
+        "relative_difference": float(d.mean() / b.mean()) if b.mean() > 0 else float("nan"),
+        "win_rate": float(np.mean(d < 0)),
+        "tie_rate": float(np.mean(d == 0)),
+        "method": f"scipy.stats.bootstrap BCa, {resamples} resamples, seed {seed}",
+    }

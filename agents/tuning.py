@@ -541,9 +541,20 @@ def store_result(path: str | Path, result: dict[str, Any]) -> dict[str, Any]:
     Raises:
         ValueError: the file is malformed or holds another env id.
     """
-    import yaml
+    import fcntl
 
     path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    # Several tuning processes (one a preset) may finish at once: read-merge-write under
+    # an exclusive lock, so that none loses another's entry.
+    with open(path.with_name(path.name + ".lock"), "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        return _merge(path, result)
+
+
+def _merge(path: Path, result: dict[str, Any]) -> dict[str, Any]:
+    import yaml
+
     if path.exists():
         data = load_tuned(path)
         if data.get("env_id") != result["env_id"]:
@@ -558,7 +569,6 @@ def store_result(path: str | Path, result: dict[str, Any]) -> dict[str, Any]:
         "# and baseline, the gains minimising the mean RMS path error on the training\n"
         "# robots. Regenerate: python scripts/tune_baselines.py (see the README).\n"
     )
-    path.parent.mkdir(parents=True, exist_ok=True)
     scratch = path.with_name(path.name + ".tmp")
     scratch.write_text(header + yaml.safe_dump(_plain(data), sort_keys=False))
     scratch.replace(path)

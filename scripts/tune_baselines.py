@@ -1,0 +1,165 @@
+"""Tune the analytic baselines of one env version on each preset's training robots
+(Optuna CMA-ES, `agents.tuning`) and write the tuned file the baseline names read.
+
+For every preset (default: the version's tuning presets, `agents.env_versions`) and
+baseline (default: every one in `agents.tuning.SEARCH_SPACES` whose base controller the
+env has), `--trials` candidates, each `--robots` training robots (reset seeds
+`--first-seed` ... + robots - 1, below the evaluation seeds >= 100000) of `--laps` laps,
+run as one batch. Each result is merged into `--out` as soon as it is done (default:
+the shipped `agents/configs/baselines_v<N>.yaml`; several processes, e.g. one a preset,
+may write the same file). `best-fixed-gains` must end strictly inside the action range:
+at a bound it is not written and the script exits 1 naming it.
+
+`--measure` instead times one candidate evaluation (the start point of each baseline)
+on `--robots` robots: one batch against one single env, episode after episode, each
+with the env's construction (what a candidate with new constructor gains costs) and
+without (a reused env, as best-fixed-gains' constant actions run), and prints the
+ratio.
+
+Run: python scripts/tune_baselines.py [--env-id ID] [--preset P ...] [--baseline B ...]
+     [--trials N] [--robots N] [--laps N] [--sampler-seed S] [--env-kwargs JSON]
+     [--out FILE] [--measure]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+
+def _supported(env_id: str, baselines: list[str]) -> tuple[list[str], dict[str, str]]:
+    """The baselines whose base controller `env_id` has, and why the others are not."""
+    from agents.evaluation import make_env
+    from agents.tuning import SEARCH_SPACES
+
+    kept, skipped = [], {}
+    for name in baselines:
+        try:
+            make_env(
+                {"base_controller": SEARCH_SPACES[name].base_controller, "laps": 1},
+                env_id=env_id,
+            )
+            kept.append(name)
+        except ValueError as error:
+            skipped[name] = str(error)
+    return kept, skipped
+
+
+def measure(
+    env_id: str, baselines: list[str], robots: int, laps: int, preset: str, repeats: int = 3
+) -> None:
+    from agents.baselines import ConstantPolicy
+    from agents.env_versions import per_joint_gains
+    from agents.evaluation import RobotRunner
+    from agents.tuning import SEARCH_SPACES, training_seeds
+
+    seeds = training_seeds(robots)
+    per_joint = per_joint_gains(env_id)
+    print(f"{env_id}, preset {preset!r}: one candidate = {robots} robots x {laps} laps")
+    print(f"{'baseline':<26}{'batch':>9}{'single':>9}{'ratio':>7}{'batch+build':>13}"
+          f"{'single+build':>14}{'ratio':>7}")  # fmt: skip
+    for name in baselines:
+        space = SEARCH_SPACES[name]
+        kwargs, action = space.candidate(space.values(space.start(per_joint), per_joint))
+        policy = ConstantPolicy(name, action, {"action_mode": "gains", **kwargs}, env_id)
+        run_kwargs = {**policy.env_kwargs, "randomization": preset, "laps": laps}
+        row = []
+        for batch in (True, False):
+            runner = RobotRunner(env_id, batch=batch)
+            started = time.perf_counter()
+            runner.run(policy, seeds, run_kwargs)  # builds the env
+            with_build = time.perf_counter() - started
+            reused = np.inf
+            for _ in range(repeats):  # the least of a few: other jobs share the cores
+                started = time.perf_counter()
+                runner.run(policy, seeds, run_kwargs)  # reuses it
+                reused = min(reused, time.perf_counter() - started)
+            runner.close()
+            row.append((reused, with_build))
+        (b, bb), (s, sb) = row
+        print(
+            f"{name:<26}{b:>8.2f}s{s:>8.2f}s{s / b:>6.1f}x{bb:>12.2f}s{sb:>13.2f}s{sb / bb:>6.1f}x"
+        )
+
+
+def main(argv: list[str] | None = None) -> int:
+    from agents.env_versions import latest_env_id, tuning_presets_for
+    from agents.tuning import (
+        SEARCH_SPACES,
+        BoundaryOptimum,
+        check_interior,
+        store_result,
+        tune,
+        tuned_file_for,
+    )
+
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--env-id", default=None, help="default: the latest version")
+    parser.add_argument("--preset", action="append", default=None)
+    parser.add_argument("--baseline", action="append", default=None, choices=list(SEARCH_SPACES))
+    parser.add_argument("--trials", type=int, default=200, help="candidates per baseline")
+    parser.add_argument("--robots", type=int, default=16, help="training robots")
+    parser.add_argument("--first-seed", type=int, default=0)
+    parser.add_argument("--laps", type=int, default=3)
+    parser.add_argument("--sampler-seed", type=int, default=0)
+    parser.add_argument("--env-kwargs", type=json.loads, default={}, help="fixed env kwargs (JSON)")
+    parser.add_argument("--out", default=None, help="default: agents/configs/baselines_v<N>.yaml")
+    parser.add_argument("--no-batch", action="store_true", help="one episode after the other")
+    parser.add_argument("--measure", action="store_true", help="time one candidate and exit")
+    parser.add_argument("--quiet", action="store_true", help="no line per trial")
+    args = parser.parse_args(argv)
+    env_id = args.env_id or latest_env_id()
+    presets = args.preset or list(tuning_presets_for(env_id))
+    baselines, skipped = _supported(env_id, args.baseline or list(SEARCH_SPACES))
+    for name, why in skipped.items():
+        print(f"skipped {name}: {why}")
+    if args.measure:
+        measure(env_id, baselines, args.robots, args.laps, presets[0])
+        return 0
+    out = Path(args.out) if args.out else tuned_file_for(env_id)
+    failures = []
+    started = time.perf_counter()
+    for preset in presets:
+        for name in baselines:
+            result = tune(
+                name,
+                preset,
+                env_id,
+                args.trials,
+                robots=args.robots,
+                first_seed=args.first_seed,
+                laps=args.laps,
+                sampler_seed=args.sampler_seed,
+                env_kwargs=args.env_kwargs,
+                batch=not args.no_batch,
+                log=None if args.quiet else print,
+            )
+            training, interior = result["training"], result["interior"]
+            print(
+                f"{name} on {preset}: {training['path_error_rms_mm_mean']:.4f} mm "
+                f"(start {training['start_path_error_rms_mm_mean']:.4f} mm), values "
+                f"{json.dumps(result['values'])}, margin {interior['margin']:.3f}, "
+                f"{result['search']['wall_time_s']:.0f} s"
+            )
+            try:
+                check_interior(result)
+            except BoundaryOptimum as error:
+                print(f"NOT WRITTEN: {error}", file=sys.stderr)
+                failures.append(str(error))
+                continue
+            store_result(out, result)
+            print(f"wrote {name} on {preset} into {out}")
+    print(f"total {time.perf_counter() - started:.0f} s")
+    if failures:
+        print(f"{len(failures)} optimum(s) at a bound, not written", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
