@@ -253,6 +253,7 @@ def _evaluate(args: argparse.Namespace) -> int:
         args.randomization,
         args.seed,
         laps=args.laps,
+        traces=1 if args.plot else 0,  # a traced robot runs in the single env
         progress=not args.no_progress,
         env_id=args.env_id,
         tuned_file=args.tuned,

@@ -1,6 +1,6 @@
 """Bad input for every `irb140` subcommand: each must exit with code 2 and one line on stderr.
 
-Runs 180 bad command lines (info, plan, simulate, train, evaluate, demo, sweep) in a scratch
+Runs 191 bad command lines (info, plan, simulate, train, evaluate, demo, sweep) in a scratch
 folder, in this process (`irb140_env.cli.main`, fast) or one subprocess each
 (`--subprocess`, what a user sees, ~1 s a case). A case fails on a traceback (an
 exception out of `main`, or "Traceback" on stderr), an exit code other than 2, anything
@@ -231,6 +231,25 @@ def _cases() -> list[list[str]]:
         ["--policy", "orbital", "--json", LONG_NAME],
         ["--policy", "orbital", "--plot", "a_file"],
         ["--policy", "orbital", "--plot", "a_file/sub"],
+        # env versions, their presets and the tuned baselines
+        ["--policy", "orbital", "--env-id", "IRB140/Nope-v0"],
+        ["--policy", "orbital", "--env-id", ""],
+        ["--policy", "orbital", "--randomization", "industrial-ish"],
+        [
+            "--policy",
+            "orbital",
+            "--env-id",
+            "IRB140/CircleTracking-v0",
+            "--randomization",
+            "held-out",
+        ],
+        ["--policy", "best-fixed-gains:huge"],
+        ["--policy", "best-fixed-gains:"],
+        ["--policy", "orbital", "--tuned", "missing.yaml"],
+        ["--policy", "orbital", "--tuned", "a_dir"],
+        ["--policy", "pid", "--tuned", "empty.yaml"],
+        ["--policy", "computed-torque", "--tuned", "garbage.yaml"],
+        ["--policy", "best-fixed-gains:paper", "--tuned", "list.yaml"],
     ]
     cases += [["evaluate", *c] for c in evaluate]
     # demo

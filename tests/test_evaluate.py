@@ -86,11 +86,15 @@ def test_unknown_or_missing_policy_exits_2(policy, expected, capsys):
 
 
 def test_bad_counts_exit_2(capsys):
-    for argv in (["--episodes", "0"], ["--randomization", "huge"], ["--seed", "-1"]):
+    for argv in (["--episodes", "0"], ["--seed", "-1"]):
         with pytest.raises(SystemExit) as exit_info:  # argparse's own check: exit 2
             main(["evaluate", "--policy", "orbital", *argv])
         assert exit_info.value.code == 2
         assert capsys.readouterr().err.count("\n") == 1
+    # the presets depend on the env's version: checked after parsing, before any episode
+    assert main(["evaluate", "--policy", "orbital", "--randomization", "huge"]) == 2
+    err = capsys.readouterr().err
+    assert "unknown randomization 'huge'" in err and err.count("\n") == 1
 
 
 @pytest.fixture(scope="module")

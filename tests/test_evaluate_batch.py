@@ -1,0 +1,87 @@
+"""Evaluating robots as one batch gives the single env's numbers, falls back to one
+episode after the other where the batch cannot run, and the env versions' tables match
+the registered envs."""
+
+import numpy as np
+import pytest
+
+import irb140_env
+from agents import env_versions
+from agents.baselines import ConstantPolicy
+from agents.evaluation import RobotRunner, evaluate_policy
+
+V0 = "IRB140/CircleTracking-v0"
+
+
+def _compare(a, b):
+    for x, y in zip(a, b, strict=True):
+        assert (x.seed, x.steps, x.terminated, x.termination_reason) == (
+            y.seed, y.steps, y.terminated, y.termination_reason,
+        )  # fmt: skip
+        # the same physics and controller arithmetic: path error and torques to the bit
+        assert x.path_error_rms_mm == y.path_error_rms_mm
+        assert x.path_error_max_mm == y.path_error_max_mm
+        assert x.torque_rms_nm == y.torque_rms_nm
+        assert x.torque_saturation == y.torque_saturation
+        # θ projected by the kernel (batch) or as the flange's polar angle (single env)
+        assert x.sync_error_rms == pytest.approx(y.sync_error_rms, rel=1e-6)
+        assert x.path_speed_ratio == pytest.approx(y.path_speed_ratio, abs=1e-6)
+
+
+def test_a_batch_gives_the_single_envs_metrics_terminations_included():
+    """Soft gains (Kp, Kd x 1/4) on `wide` robots: some leave the path early, so the
+    batch's robots end at different steps."""
+    policy = ConstantPolicy("soft", -np.ones(6), {"base_controller": "orbital"}, V0)
+    seeds = [3, 4, 5, 6]
+    batch, episodes_b = evaluate_policy(policy, seeds, "wide", laps=1, batch=True)
+    single, episodes_s = evaluate_policy(policy, seeds, "wide", laps=1, batch=False)
+    assert batch["batched"] and not single["batched"]
+    assert any(e.terminated for e in episodes_s) and not all(e.terminated for e in episodes_s)
+    _compare(episodes_b, episodes_s)
+    assert [e.seed for e in episodes_b] == seeds
+
+
+def test_a_controller_the_batch_cannot_run_falls_back(monkeypatch):
+    import agents.evaluation as evaluation
+
+    def no_batch(*args, **kwargs):
+        raise NotImplementedError("no batched kernel")
+
+    monkeypatch.setattr(evaluation, "make_batch_env", no_batch)
+    monkeypatch.setattr(evaluation, "_NO_BATCH", set())
+    policy = ConstantPolicy("orbital", np.zeros(6), {"base_controller": "pdplus"}, V0)
+    runner = RobotRunner(V0)
+    with pytest.warns(RuntimeWarning, match="does not run as a batch"):
+        metrics, batched = runner.run(policy, [0, 1], {**policy.env_kwargs, "laps": 1})
+    runner.close()
+    assert not batched and len(metrics) == 2
+    # a bad argument is still the env's own error, not a fallback
+    with pytest.raises(ValueError, match="base_controller"):
+        RobotRunner(V0).run(policy, [0, 1], {"base_controller": "lqr", "laps": 1})
+
+
+def test_the_latest_version_is_the_highest_registered():
+    versions = {env_versions.env_version(i) for i in irb140_env.ENV_IDS}
+    latest = env_versions.latest_env_id()
+    assert env_versions.env_version(latest) == max(versions)
+    assert latest in irb140_env.ENV_IDS
+    with pytest.raises(ValueError, match="unknown env id"):
+        env_versions.env_version("IRB140/Nope-v3")
+
+
+@pytest.mark.parametrize(
+    "env_id",
+    sorted({f"{env_versions.FAMILY}-v{env_versions.env_version(i)}" for i in irb140_env.ENV_IDS}),
+)
+def test_every_preset_of_a_version_builds_its_env(env_id):
+    for preset in env_versions.presets_for(env_id):
+        irb140_env.make(env_id, randomization=preset, laps=1).close()
+    for preset in env_versions.tuning_presets_for(env_id):
+        assert preset in env_versions.presets_for(env_id)
+    assert env_versions.fallback_preset_for(env_id) in env_versions.tuning_presets_for(env_id)
+    with pytest.raises(ValueError, match="choose from"):
+        env_versions.check_preset(env_id, "huge")
+
+
+def test_v0_takes_one_gain_for_all_joints():
+    assert env_versions.per_joint_gains(V0) is False

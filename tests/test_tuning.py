@@ -1,0 +1,165 @@
+"""agents.tuning: the CMA-ES tuner finds a known optimum, improves a baseline on its
+start on a tiny budget, refuses seeds of the evaluation robots, flags an optimum at a
+bound, and its tuned file round-trips into the baseline policies."""
+
+import math
+
+import numpy as np
+import pytest
+
+from agents.baselines import make_baseline
+from agents.tuning import (
+    EVALUATION_SEED_START,
+    MIN_INTERIOR_MARGIN,
+    SEARCH_SPACES,
+    BoundaryOptimum,
+    _interior,
+    check_interior,
+    load_tuned,
+    minimize,
+    penalized_mean_rms,
+    store_result,
+    training_seeds,
+    tune,
+)
+
+V0 = "IRB140/CircleTracking-v0"
+
+
+def test_cma_es_finds_the_optimum_of_a_cheap_objective():
+    """A quadratic bowl in log space with its minimum at (300, 0.02), inside 3 decades
+    each way: 200 evaluations of CMA-ES reach it to 1 % (a log-space error of 0.01
+    costs 1e-4 in this objective, the sampler gets below that)."""
+    optimum = {"kp": math.log(300.0), "ki": math.log(0.02)}
+
+    def objective(params):
+        return sum((math.log(params[k]) - v) ** 2 for k, v in optimum.items())
+
+    space = {"kp": (1.0, 1e5, True), "ki": (1e-4, 10.0, True)}
+    study = minimize(objective, space, trials=200, seed=0, start={"kp": 10.0, "ki": 1.0})
+    best = study.best_params
+    assert best["kp"] == pytest.approx(300.0, rel=0.01)
+    assert best["ki"] == pytest.approx(0.02, rel=0.01)
+    assert study.trials[0].params == {"kp": 10.0, "ki": 1.0}  # trial 0 is the start
+    # the same seed, the same trials: a reproducible search
+    again = minimize(objective, space, trials=20, seed=0, start={"kp": 10.0, "ki": 1.0})
+    first = minimize(objective, space, trials=20, seed=0, start={"kp": 10.0, "ki": 1.0})
+    assert [t.params for t in again.trials] == [t.params for t in first.trials]
+
+
+def test_training_seeds_stay_below_the_evaluation_robots():
+    assert training_seeds(3) == [0, 1, 2]
+    assert training_seeds(2, first_seed=10) == [10, 11]
+    with pytest.raises(ValueError, match="evaluation robots"):
+        training_seeds(10, first_seed=EVALUATION_SEED_START - 5)
+    for bad in (0, -1, 1.5):
+        with pytest.raises(ValueError, match="robots"):
+            training_seeds(bad)
+
+
+def test_a_termination_scores_the_penalty():
+    class E:
+        def __init__(self, rms, terminated):
+            self.path_error_rms_mm, self.terminated = rms, terminated
+
+    assert penalized_mean_rms([E(1.0, False), E(3.0, True)], 100.0) == pytest.approx(50.5)
+
+
+@pytest.fixture(scope="module")
+def tuned_ct():
+    """computed torque on v0 `paper`, 2 robots x 1 lap, 6 candidates (~10 s)."""
+    return tune("computed-torque", "paper", V0, trials=6, robots=2, laps=1, log=None)
+
+
+def test_the_tuner_improves_on_its_start(tuned_ct):
+    training = tuned_ct["training"]
+    # trial 0 is the paper's gains (Kp 250 1/s², Kd 50 1/s: 2.4 mm on these robots);
+    # CMA-ES starts at the box centre (Kp 1 000, Kd 63), 4x stiffer: well below it.
+    assert tuned_ct["training"]["start_values"] == {"kp": 250.0, "kd": 50.0}
+    assert training["path_error_rms_mm_mean"] < 0.8 * training["start_path_error_rms_mm_mean"]
+    assert training["seeds"] == [0, 1] and training["penalty_mm"] == 100.0
+    assert tuned_ct["env_kwargs"]["kp"] == tuned_ct["values"]["kp"]  # v0: one Kp for all
+    assert tuned_ct["effective_gains"]["kp"] == [pytest.approx(tuned_ct["values"]["kp"])] * 3
+    search = tuned_ct["search"]
+    assert search["sampler"] == "optuna.samplers.CmaEsSampler" and search["trials"] == 6
+    assert search["batched"] and search["wall_time_s"] > 0
+
+
+def test_the_tuned_file_round_trips_into_the_policies(tuned_ct, tmp_path):
+    path = tmp_path / "baselines_v0.yaml"
+    store_result(path, tuned_ct)
+    other = {**tuned_ct, "preset": "wide", "values": {"kp": 1.0, "kd": 2.0}}
+    store_result(path, other)  # merged, the first entry kept
+    data = load_tuned(path)
+    assert data["env_id"] == V0
+    assert data["presets"]["paper"]["computed-torque"] == tuned_ct
+    assert data["presets"]["wide"]["computed-torque"]["values"] == {"kp": 1.0, "kd": 2.0}
+    policy = make_baseline("computed-torque", V0, "paper", tuned_file=path)
+    assert policy.env_kwargs == tuned_ct["env_kwargs"] and policy.tuned_on == "paper"
+    assert not policy.action.any() and policy.note is None
+    # `none` has no tuned entry: v0's fallback preset, `wide`, and the note says so
+    fallback = make_baseline("computed-torque", V0, "none", tuned_file=path)
+    assert fallback.tuned_on == "wide" and "'wide'" in fallback.note
+    # an explicit best-fixed-gains:<preset> has no fallback
+    with pytest.raises(ValueError, match="no tuned 'best-fixed-gains'"):
+        make_baseline("best-fixed-gains:paper", V0, tuned_file=path)
+    with pytest.raises(ValueError, match="not .*'IRB140/Other-v0'"):
+        store_result(path, {**tuned_ct, "env_id": "IRB140/Other-v0"})
+
+
+def test_a_malformed_tuned_file_is_refused(tmp_path):
+    path = tmp_path / "t.yaml"
+    for text, expected in (
+        ("[1, 2", "not valid YAML"),
+        ("- a\n", "presets"),
+        ("format: 1\npresets: {paper: {pid: {env_kwargs: {}, action: [2, 0]}}}\n", "action"),
+        ("format: 7\npresets: {}\n", "format"),
+    ):
+        path.write_text(text)
+        with pytest.raises(ValueError, match=expected):
+            load_tuned(path)
+    with pytest.raises(ValueError, match="not found"):
+        load_tuned(tmp_path / "missing.yaml")
+
+
+def test_the_interior_check_fires_at_a_bound():
+    space = SEARCH_SPACES["best-fixed-gains"]
+    inside = {"kp_exponent": [0.5, 0.9, -0.2], "kd_exponent": [0.0, 0.3, -0.97]}
+    interior = _interior(space, inside, per_joint=True)
+    assert interior["ok"] and interior["margin"] == pytest.approx(0.015)  # (1 - 0.97) / 2
+    result = {"baseline": "best-fixed-gains", "preset": "paper", "env_id": V0}
+    assert check_interior({**result, "interior": interior})
+    at_bound = {"kp_exponent": [1.0, 0.9, -0.2], "kd_exponent": [0.0, 0.3, -0.995]}
+    interior = _interior(space, at_bound, per_joint=True)
+    assert interior["at_bound"] == ["kp_exponent_1", "kd_exponent_3"]
+    assert interior["margin"] < MIN_INTERIOR_MARGIN
+    with pytest.raises(BoundaryOptimum, match="kp_exponent_1, kd_exponent_3") as error:
+        check_interior({**result, "interior": interior})
+    assert error.value.result["interior"] is interior
+    # spaces that need not be interior only report it
+    ct = _interior(SEARCH_SPACES["computed-torque"], {"kp": 4e4, "kd": 50.0}, per_joint=False)
+    assert ct["at_bound"] == ["kp"] and check_interior({**result, "interior": ct})
+
+
+def test_best_fixed_gains_searches_the_action_on_one_reused_batch():
+    """A constant-action search: one env for every candidate; the optimum's effective
+    gains are the env's own scaling of the action (v0: gain_range ** a)."""
+    result = tune(
+        "best-fixed-gains", "paper", V0, trials=3, robots=2, laps=1, log=None,
+        env_kwargs={"gain_range": 16.0},
+    )  # fmt: skip
+    action = np.asarray(result["action"])
+    assert result["env_kwargs"]["gain_range"] == 16.0
+    gains = result["effective_gains"]
+    np.testing.assert_allclose(gains["kp"], 250 * 16.0 ** action[:3], rtol=1e-6)
+    np.testing.assert_allclose(gains["kd"], 50 * 16.0 ** action[3:], rtol=1e-6)
+    assert result["interior"]["required"]
+
+
+def test_tune_refuses_bad_input():
+    with pytest.raises(ValueError, match="unknown baseline"):
+        tune("lqr", "paper", V0, trials=1)
+    with pytest.raises(ValueError, match="unknown randomization 'industrial'"):
+        tune("computed-torque", "industrial", V0, trials=1)
+    with pytest.raises(ValueError, match="trials"):
+        tune("computed-torque", "paper", V0, trials=0)
