@@ -163,3 +163,57 @@ def test_tune_refuses_bad_input():
         tune("computed-torque", "industrial", V0, trials=1)
     with pytest.raises(ValueError, match="trials"):
         tune("computed-torque", "paper", V0, trials=0)
+
+
+def _script(name):
+    import importlib.util
+    import sys
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "scripts" / f"{name}.py"
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_the_scripts_tune_then_evaluate_end_to_end(tmp_path, capsys):
+    """tune_baselines.py writes the tuned file, evaluate_baselines.py evaluates every
+    baseline it can on that file with the paired comparison (v0: 2 robots, 1 lap)."""
+    import json
+
+    tuned = tmp_path / "baselines_v0.yaml"
+    argv = ["--env-id", V0, "--preset", "paper", "--trials", "2", "--robots", "2", "--laps", "1"]
+    tune_script = _script("tune_baselines")
+    assert tune_script.main([*argv, "--baseline", "computed-torque", "--out", str(tuned)]) == 0
+    assert "computed-torque" in load_tuned(tuned)["presets"]["paper"]
+    evaluate_script = _script("evaluate_baselines")
+    out = tmp_path / "eval"
+    argv = ["--env-id", V0, "--preset", "paper", "--episodes", "2", "--laps", "1"]
+    assert evaluate_script.main([*argv, "--tuned", str(tuned), "--out", str(out)]) == 0
+    report = json.loads((out / "evaluation_v0_paper.json").read_text())
+    names = [p["policy"] for p in report["policies"]]
+    assert names[:3] == ["orbital", "pdplus", "high-gain"] and "computed-torque" in names
+    # best-fixed-gains is not in this tuned file (v0's shipped grid search is not read
+    # with --tuned): it and the v1-only controllers are listed as skipped
+    assert {"best-fixed-gains", "pid", "adaptive"} <= set(report["skipped"])
+    assert "| computed-torque |" in capsys.readouterr().out
+    # evaluation seeds that overlap a tuned entry's training seeds are refused
+    with pytest.raises(ValueError, match="overlap"):
+        evaluate_script._check_disjoint(tuned, V0, [1, 2])
+
+
+def test_the_paired_comparison_of_known_differences():
+    from agents.evaluate import paired_comparison
+
+    rng = np.random.default_rng(0)
+    reference = rng.uniform(1.0, 3.0, 40)
+    candidate = reference - 0.5 + rng.normal(0.0, 0.1, 40)
+    c = paired_comparison(candidate, reference)
+    assert c["ci_low_mm"] < -0.5 < c["ci_high_mm"] and c["ci_high_mm"] < 0
+    assert c["win_rate"] == 1.0 and c["robots"] == 40
+    same = paired_comparison(reference, reference)
+    assert same["mean_difference_mm"] == 0.0 and same["tie_rate"] == 1.0
+    with pytest.raises(ValueError, match="equally long"):
+        paired_comparison([1.0, 2.0], [1.0])
