@@ -12,8 +12,8 @@ Each baseline is a constant action on an env with a given base controller and ga
 | `best-fixed-gains` | orbital PD+ | tuned on the evaluated preset | constant exponents |
 | `computed-torque` | computed torque | tuned Kp [1/s²], Kd [1/s] | zero |
 | `orbital-computed-torque` | orbital computed torque | tuned | zero |
-| `pid` | PD+ with integral action | tuned Kp, Kd, Ki | zero |
-| `adaptive`, `orbital-adaptive` | Slotine–Li (and orbital) | tuned Kp, Kd, adaptation gain | zero |
+| `pid`, `orbital-pid` | PD+ with integral action (and orbital) | tuned Kp, Kd, Ki | zero |
+| `adaptive`, `orbital-adaptive` | link-3 adaptation (and orbital) | tuned Kp, Kd, Γ scale | zero |
 
 The tuned values come from the version's tuned file (`configs/baselines_v<N>.yaml`,
 written by `scripts/tune_baselines.py`, see `agents.tuning`), the entry of the evaluated
@@ -57,6 +57,7 @@ TUNED_BASELINES = (
     "computed-torque",
     "orbital-computed-torque",
     "pid",
+    "orbital-pid",
     "adaptive",
     "orbital-adaptive",
 )

@@ -25,11 +25,14 @@ for all joints on v0):
 - `computed-torque`, `orbital-computed-torque`: their own Kp in [25, 40 000] 1/s² and Kd in
   [2.5, 1 600] 1/s (constructor `kp`, `kd`): the error dynamics ë + Kd ė + Kp e = 0 have
   ωn = √Kp from 5 to 200 rad/s and damping ζ = Kd / (2 ωn) from 0.25 to 4 at both ends.
-- `pid` (PD+ with integral action): Kp in [10, 2e5] N m/rad, Kd in [1, 6 400] N m s/rad
-  (the same ωn and ζ on joint inertias of 0.5-4 kg m²) and Ki in [0.1, 1e5] N m/(rad s)
-  (`controller_options["ki"]`: from no integral action to an integral time Kp/Ki of 1 ms).
-- `adaptive`, `orbital-adaptive` (Slotine–Li): Kp, Kd as `pid`, and one adaptation gain in
-  [1e-3, 1e3] (`controller_options["adaptation_gain"]`, three decades either side of 1).
+- `pid`, `orbital-pid` (PD+ with integral action): Kp in [10, 2e5] N m/rad, Kd in
+  [1, 6 400] N m s/rad (the same ωn and ζ on joint inertias of 0.5-4 kg m²) and Ki in
+  [0.1, 1e5] N m/(rad s) (`controller_options["ki"]`: from no integral action to an
+  integral time Kp/Ki of 1 ms); start: the paper's Kp, Kd and the controller's Ki 300.
+- `adaptive`, `orbital-adaptive` (link-3 parameter adaptation; Kp, Kd as PD+'s also in
+  its Slotine–Li form, K_D = Kd, Λ = Kd⁻¹Kp): Kp, Kd as `pid`, and the adaptation gain
+  in [1e-5, 10] (`controller_options["gamma"]`, Γ's dimensionless scale, three decades
+  either side of the controller's default 0.01, the start).
 
 The upper ends are above what a 4 ms loop with a one-sample delay holds (the optimiser
 must find the stability edge, not be stopped by the box); the lower ends are soft
@@ -85,7 +88,9 @@ the bound."""
 TUNED_FILE_FORMAT = 1
 PID_INTEGRAL_KEY = "ki"
 """`controller_options` keys of the `pid` and adaptive base controllers."""
-ADAPTATION_GAIN_KEY = "adaptation_gain"
+ADAPTATION_GAIN_KEY = "gamma"
+"""Γ's scale: `irb140_env.control.adaptive` multiplies it by each parameter's squared
+half-range (default 0.01), so it is dimensionless."""
 
 
 @dataclass(frozen=True)
@@ -216,22 +221,16 @@ SEARCH_SPACES: dict[str, SearchSpace] = {
     "orbital-computed-torque": SearchSpace(
         "orbital-computed-torque", "orbital-computed-torque", _CT
     ),
-    "pid": SearchSpace(
-        "pid",
-        "pid",
-        (*_PD, Parameter(PID_INTEGRAL_KEY, 0.1, 1.0e5, "N m/(rad s)", "option", start=10.0)),
-    ),
-    "adaptive": SearchSpace(
-        "adaptive",
-        "adaptive",
-        (*_PD, Parameter(ADAPTATION_GAIN_KEY, 1e-3, 1e3, "1", "option", per_joint=False)),
-    ),
-    "orbital-adaptive": SearchSpace(
-        "orbital-adaptive",
-        "orbital-adaptive",
-        (*_PD, Parameter(ADAPTATION_GAIN_KEY, 1e-3, 1e3, "1", "option", per_joint=False)),
-    ),
 }
+_KI = Parameter(PID_INTEGRAL_KEY, 0.1, 1.0e5, "N m/(rad s)", "option", start=300.0)
+_GAMMA = Parameter(ADAPTATION_GAIN_KEY, 1e-5, 10.0, "1", "option", per_joint=False, start=0.01)
+for _name, _extra in (
+    ("pid", _KI),
+    ("orbital-pid", _KI),
+    ("adaptive", _GAMMA),
+    ("orbital-adaptive", _GAMMA),
+):
+    SEARCH_SPACES[_name] = SearchSpace(_name, _name, (*_PD, _extra))
 
 
 class BoundaryOptimum(RuntimeError):

@@ -5,15 +5,15 @@ gains.
 
 For each preset (default: all of the version's, `held-out` included), every baseline
 (`orbital`, `pdplus`, `high-gain`, `best-fixed-gains`, `computed-torque`,
-`orbital-computed-torque`, `pid`, `adaptive`, `orbital-adaptive`; one the env or the
-tuned file lacks is skipped and listed under `skipped`) runs on the robots
+`orbital-computed-torque`, `pid`, `orbital-pid`, `adaptive`, `orbital-adaptive`; one the
+env or the tuned file lacks is skipped and listed under `skipped`) runs on the robots
 `reset(seed=S + i)`, i < `--episodes` (default 50 from S = 100000), one batch per
 baseline, `--laps` laps each. The seeds are checked disjoint from every tuned entry's
 training seeds. A preset without a tuned entry (`held-out`) evaluates the fallback
 preset's tuning (`industrial` on v1), which the report's `note` says.
 
 Paired comparison (`paired` in the JSON, a second table): each tuned controller
-(computed torque, orbital computed torque, PID, adaptive) against `best-fixed-gains` on
+(computed torque, PID, adaptive, and their orbital versions) against `best-fixed-gains` on
 the same robots: the mean per-robot difference of the RMS path error with a 95 %
 bootstrap CI (BCa, 10 000 resamples) and the win rate. A terminated episode counts as
 the env's termination bound there, as in the tuning objective.
@@ -37,10 +37,11 @@ BASELINE_ORDER = (
     "computed-torque",
     "orbital-computed-torque",
     "pid",
+    "orbital-pid",
     "adaptive",
     "orbital-adaptive",
 )
-PAIRED = ("computed-torque", "orbital-computed-torque", "pid", "adaptive", "orbital-adaptive")
+PAIRED = BASELINE_ORDER[4:]
 REFERENCE = "best-fixed-gains"
 
 
@@ -146,7 +147,7 @@ def markdown(reports: dict[str, dict]) -> str:
         if report["skipped"]:
             lines += [
                 "",
-                "skipped: " + "; ".join(f"{k}: {v}" for k, v in report["skipped"].items()),
+                f"not evaluated (why: `skipped` in the JSON): {', '.join(report['skipped'])}",
             ]
         lines.append("")
     return "\n".join(lines)

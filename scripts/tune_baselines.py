@@ -62,7 +62,7 @@ def measure(
     per_joint = per_joint_gains(env_id)
     print(f"{env_id}, preset {preset!r}: one candidate = {robots} robots x {laps} laps")
     print(f"{'baseline':<26}{'batch':>9}{'single':>9}{'ratio':>7}{'batch+build':>13}"
-          f"{'single+build':>14}{'ratio':>7}")  # fmt: skip
+          f"{'single+build':>14}{'ratio':>7}{'µs/step':>9}{'µs/step':>9}")  # fmt: skip
     for name in baselines:
         space = SEARCH_SPACES[name]
         kwargs, action = space.candidate(space.values(space.start(per_joint), per_joint))
@@ -72,7 +72,7 @@ def measure(
         for batch in (True, False):
             runner = RobotRunner(env_id, batch=batch)
             started = time.perf_counter()
-            runner.run(policy, seeds, run_kwargs)  # builds the env
+            episodes, _ = runner.run(policy, seeds, run_kwargs)  # builds the env
             with_build = time.perf_counter() - started
             reused = np.inf
             for _ in range(repeats):  # the least of a few: other jobs share the cores
@@ -82,8 +82,11 @@ def measure(
             runner.close()
             row.append((reused, with_build))
         (b, bb), (s, sb) = row
+        steps = sum(e.steps for e in episodes)
         print(
             f"{name:<26}{b:>8.2f}s{s:>8.2f}s{s / b:>6.1f}x{bb:>12.2f}s{sb:>13.2f}s{sb / bb:>6.1f}x"
+            f"{1e6 * b / steps:>9.0f}{1e6 * s / steps:>9.0f}  {steps} robot-steps, "
+            f"{sum(e.terminated for e in episodes)} terminated"
         )
 
 
