@@ -5,7 +5,8 @@ clone, from `pip install .` and from a wheel:
 
 | folder | files |
 |---|---|
-| `agents/configs/` | training configs, sweeps (`sweep_*.yaml`), best-fixed gains, `zoo.yml` |
+| `agents/configs/` | training configs, sweeps (`sweep_*.yaml`), best-fixed gains, the tuned |
+|   | baselines (`baselines_v<N>.yaml`, `agents.tuning`), `zoo.yml` |
 | `agents/pretrained/` | the shipped agents (`gains.zip`, `residual.zip`) and their evaluations |
 
 In a clone, the repository's `configs` is a link to `agents/configs`, so that
@@ -21,6 +22,7 @@ __all__ = [
     "shipped_folder",
     "shipped_file",
     "shipped_configs",
+    "is_training_config",
     "shipped_sweeps",
     "config_path",
     "CONFIGS",
@@ -30,6 +32,18 @@ __all__ = [
 CONFIGS = "configs"
 PRETRAINED = "pretrained"
 SWEEP_PREFIX = "sweep_"
+TUNED_PREFIX = "baselines_v"
+NOT_TRAINING = ("best_fixed_gains.yaml",)
+
+
+def is_training_config(name: str) -> bool:
+    """Whether the shipped file `name` is a training config (not a sweep, the
+    best-fixed-gains grid search, a tuned-baselines file or zoo.yml)."""
+    return (
+        name.endswith(".yaml")
+        and name not in NOT_TRAINING
+        and not name.startswith((SWEEP_PREFIX, TUNED_PREFIX))
+    )
 
 
 def shipped_sweeps() -> list[str]:
@@ -63,9 +77,7 @@ def shipped_configs() -> list[str]:
     names = [
         entry.name.removesuffix(".yaml")
         for entry in folder.iterdir()
-        if entry.name.endswith(".yaml")
-        and entry.name != "best_fixed_gains.yaml"
-        and not entry.name.startswith(SWEEP_PREFIX)
+        if is_training_config(entry.name)
     ]
     return sorted(names)
 

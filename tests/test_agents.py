@@ -91,13 +91,10 @@ def test_shipped_configs_load():
     from pathlib import Path
 
     from agents.config import load_config
+    from agents.resources import is_training_config
 
     configs = sorted((Path(__file__).parent.parent / "configs").glob("*.yaml"))
-    trained = [
-        c
-        for c in configs
-        if "zoo" not in c.name and "best_fixed" not in c.name and not c.name.startswith("sweep_")
-    ]
+    trained = [c for c in configs if is_training_config(c.name)]
     assert trained
     for path in trained:
         load_config(path)

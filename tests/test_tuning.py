@@ -107,6 +107,16 @@ def test_the_tuned_file_round_trips_into_the_policies(tuned_ct, tmp_path):
         store_result(path, {**tuned_ct, "env_id": "IRB140/Other-v0"})
 
 
+def test_a_tuned_file_is_shipped_beside_the_configs_but_is_not_one():
+    from agents.resources import CONFIGS, is_training_config, shipped_file
+    from agents.tuning import tuned_file_for
+
+    path = tuned_file_for(V0)
+    assert path == shipped_file(CONFIGS, "baselines_v0.yaml")
+    assert not is_training_config(path.name) and not is_training_config("baselines_v1.yaml")
+    assert is_training_config("ppo_gains.yaml") and not is_training_config("sweep_smoke.yaml")
+
+
 def test_a_malformed_tuned_file_is_refused(tmp_path):
     path = tmp_path / "t.yaml"
     for text, expected in (
