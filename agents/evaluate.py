@@ -12,21 +12,74 @@ import numpy as np
 from .evaluation import EpisodeMetrics, evaluate_policy
 from .policies import resolve_policy
 
-__all__ = ["run_evaluation", "format_table", "plot_evaluation"]
+__all__ = [
+    "run_evaluation",
+    "resolve_policies",
+    "format_table",
+    "plot_evaluation",
+    "write_json",
+    "paired_comparison",
+]
 
 TABLE_COLUMNS = (
     ("policy", "policy", "{}"),
     ("path_error_rms_mm_mean", "RMS path [mm]", "{:.3f}"),
     ("path_error_rms_mm_std", "± std", "{:.3f}"),
+    ("path_error_rms_mm_median", "median", "{:.3f}"),
     ("path_error_max_mm_worst", "max [mm]", "{:.2f}"),
     ("sync_error_rms_mean", "sync [rad]", "{:.2e}"),
     ("torque_rms_mean", "τ RMS [N m]", "{:.1f}"),
     ("torque_max_ratio_worst", "max|τ|/τmax", "{:.2f}"),
-    ("torque_saturation_mean", "sat.", "{:.3f}"),
+    ("torque_saturation_mean", "τ sat.", "{:.3f}"),
+    ("speed_saturation_mean", "q̇ sat.", "{:.3f}"),
     ("path_speed_ratio_mean", "speed/plan", "{:.3f}"),
     ("termination_rate", "term.", "{:.2f}"),
     ("improvement_vs_orbital", "vs orbital", "{:+.1%}"),
 )
+
+
+def resolve_policies(
+    specs: Sequence[str],
+    env_id: str | None = None,
+    randomization: Any = "paper",
+    tuned_file: str | Path | None = None,
+) -> tuple[str, list[Any]]:
+    """(env id, policies) for `specs`, resolved before any episode.
+
+    The env id is `env_id`, else the one the trained agents among `specs` were trained
+    on (when they agree), else the latest registered version. A trained agent of another
+    version than the env id's is refused (its observations and actions mean other
+    things there).
+
+    Raises:
+        ValueError: an unknown policy, preset or env id, a bad model file, a version
+            mismatch, or a tuned baseline without a tuned entry.
+    """
+    from .baselines import is_baseline
+    from .env_versions import bare_id, check_env_id, check_preset, env_version, latest_env_id
+    from .evaluation import policy_env_id
+
+    trained = {spec: resolve_policy(spec) for spec in specs if not is_baseline(spec)}
+    if env_id is not None:
+        env_id = check_env_id(env_id)
+    else:
+        versions = {policy_env_id(p) for p in trained.values()}
+        env_id = versions.pop() if len(versions) == 1 else latest_env_id()
+    if isinstance(randomization, str):
+        check_preset(env_id, randomization)
+    for spec, policy in trained.items():
+        own = policy_env_id(policy)
+        if env_version(own) != env_version(env_id):
+            raise ValueError(
+                f"policy {spec} was trained on {own}; evaluate it with --env-id "
+                f"{bare_id(own)} (not {env_id})"
+            )
+    preset = randomization if isinstance(randomization, str) else None
+    policies = [
+        trained[spec] if spec in trained else resolve_policy(spec, env_id, preset, tuned_file)
+        for spec in specs
+    ]
+    return env_id, policies
 
 
 def run_evaluation(
@@ -37,22 +90,28 @@ def run_evaluation(
     laps: int = 3,
     traces: int = 1,
     progress: bool = True,
+    env_id: str | None = None,
+    tuned_file: str | Path | None = None,
+    batch: bool = True,
 ) -> tuple[dict[str, Any], dict[str, list[EpisodeMetrics]]]:
-    """Evaluate every SPEC on the robots `reset(seed=seed + i)`, i < episodes.
+    """Evaluate every SPEC on the robots `reset(seed=seed + i)`, i < episodes, of
+    `env_id` (see `resolve_policies`), as one batch per policy where its base controller
+    allows (`traces` robots run in the single env to record their flange trace).
 
     `improvement_vs_orbital` = 1 − mean RMS path error / orbital PD+'s on the same robots
     (orbital PD+ is evaluated too if it is not among the specs; it is then not listed).
 
     Raises:
-        ValueError: an unknown policy or a bad model file (resolved before any episode).
+        ValueError: an unknown policy, preset or env id, or a bad model file (resolved
+            before any episode).
     """
     if episodes < 1:
         raise ValueError(f"--episodes must be >= 1, got {episodes}")
     specs = list(dict.fromkeys(specs))
-    policies = [resolve_policy(spec) for spec in specs]
     extra_orbital = "orbital" not in specs
-    if extra_orbital:
-        policies.append(resolve_policy("orbital"))
+    env_id, policies = resolve_policies(
+        [*specs, "orbital"] if extra_orbital else specs, env_id, randomization, tuned_file
+    )
     seeds = [seed + i for i in range(episodes)]
     bar = None
     if progress:
@@ -71,8 +130,13 @@ def run_evaluation(
                 laps=laps,
                 record_traces=traces,
                 progress=None if bar is None else (lambda: bar.update(1)),
+                env_id=env_id,
+                batch=batch,
             )
             summary["env"] = {k: v for k, v in policy.env_kwargs.items() if k != "randomization"}
+            for key in ("tuned_on", "note"):
+                if getattr(policy, key, None) is not None:
+                    summary[key] = getattr(policy, key)
             entries.append(summary)
             per_policy[policy.name] = metrics
     finally:
@@ -85,6 +149,7 @@ def run_evaluation(
         entries = [e for e in entries if e["policy"] != "orbital"]
         per_policy.pop("orbital")
     report = {
+        "env_id": env_id,
         "episodes": episodes,
         "randomization": randomization,
         "seed": seed,
@@ -103,7 +168,8 @@ def format_table(report: dict[str, Any]) -> str:
     ]
     widths = [max(len(h), *(len(r[i]) for r in rows)) for i, h in enumerate(header)]
     lines = [
-        f"{report['episodes']} robots, randomization={report['randomization']!r}, seeds "
+        f"{report.get('env_id', '')}: {report['episodes']} robots, "
+        f"randomization={report['randomization']!r}, seeds "
         f"{report['seeds'][0]}..{report['seeds'][1]}, {report['laps']} laps each",
         "  ".join(
             h.ljust(w) if i == 0 else h.rjust(w)
@@ -117,6 +183,7 @@ def format_table(report: dict[str, Any]) -> str:
                 for i, (c, w) in enumerate(zip(row, widths, strict=True))
             )
         )
+    lines += [f"note: {e['policy']}: {e['note']}" for e in report["policies"] if e.get("note")]
     return "\n".join(lines)
 
 
@@ -186,3 +253,55 @@ def write_json(report: dict[str, Any], path: str | Path) -> None:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(report, indent=2))
+
+
+def paired_comparison(
+    candidate_mm: Sequence[float],
+    reference_mm: Sequence[float],
+    confidence: float = 0.95,
+    resamples: int = 10_000,
+    seed: int = 0,
+) -> dict[str, Any]:
+    """`candidate` against `reference` on the same robots: the per-robot difference of
+    their RMS path errors d_i = candidate_i − reference_i [mm] (negative: the candidate
+    is more accurate), its mean with a bootstrap confidence interval (scipy's BCa,
+    `resamples` resamples of the robots, seeded), the relative mean difference and the
+    win rate (robots where the candidate is strictly better; ties counted apart).
+
+    Raises:
+        ValueError: lists of different lengths or shorter than 2.
+    """
+    from scipy import stats
+
+    a = np.asarray(candidate_mm, dtype=float)
+    b = np.asarray(reference_mm, dtype=float)
+    if a.shape != b.shape or a.ndim != 1 or a.size < 2:
+        raise ValueError(f"need two equally long lists of >= 2 robots, got {a.shape} and {b.shape}")
+    d = a - b
+    if np.ptp(d) == 0.0:  # no spread: the interval is the point (BCa is undefined)
+        low = high = float(d[0])
+    else:
+        import inspect
+
+        # scipy >= 1.15 names the generator `rng`, older ones `random_state`
+        name = "rng" if "rng" in inspect.signature(stats.bootstrap).parameters else "random_state"
+        result = stats.bootstrap(
+            (d,),
+            np.mean,
+            confidence_level=confidence,
+            n_resamples=resamples,
+            method="BCa",
+            **{name: np.random.default_rng(seed)},
+        )
+        low, high = float(result.confidence_interval.low), float(result.confidence_interval.high)
+    return {
+        "robots": int(d.size),
+        "mean_difference_mm": float(d.mean()),
+        "ci_low_mm": low,
+        "ci_high_mm": high,
+        "confidence": confidence,
+        "relative_difference": float(d.mean() / b.mean()) if b.mean() > 0 else float("nan"),
+        "win_rate": float(np.mean(d < 0)),
+        "tie_rate": float(np.mean(d == 0)),
+        "method": f"scipy.stats.bootstrap BCa, {resamples} resamples, seed {seed}",
+    }
