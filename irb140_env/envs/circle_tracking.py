@@ -151,7 +151,8 @@ class CircleTrackingEnv(gym.Env, EzPickle):
     | argument | default | meaning |
     |---|---|---|
     | `base_controller` | `"orbital"` | `"orbital"` (eq. 16), `"pdplus"` (eq. 11), |
-    |   |   | `"computed-torque"`, `"orbital-computed-torque"` |
+    |   |   | `"computed-torque"`, `"orbital-computed-torque"`, `"pid"`, `"orbital-pid"`, |
+    |   |   | `"adaptive"`, `"orbital-adaptive"` (README, controllers) |
     | `action_mode` | `"gains"` | `"gains"`, `"residual"` or `"gains+residual"` |
     | `randomization` | `"paper"` | `"none"`, `"paper"`, `"wide"`, a dict or a `Randomization` |
     | `init` | `"orbit"` | `"orbit"` or `"perturbed"` |
@@ -285,6 +286,7 @@ class CircleTrackingEnv(gym.Env, EzPickle):
             plant=plant,
             speed_limits=speed_limits,
             delay_steps=delay_steps,
+            controller_options=controller_options,
         )
 
     def _build(self, **args: Any) -> None:
@@ -335,7 +337,7 @@ class CircleTrackingEnv(gym.Env, EzPickle):
         config = LoopConfig(
             control_period_s=control_period_s, plant=plant, speed_limits=speed_limits
         )
-        self.controller_options = controller_options
+        self.controller_options = controller_options = args["controller_options"]
         self.controller = make_loop_controller(
             base_controller, self.reference, config, options=controller_options
         )

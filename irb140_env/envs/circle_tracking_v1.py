@@ -128,7 +128,8 @@ class CircleTrackingEnvV1(CircleTrackingEnv):
     | argument | default | meaning |
     |---|---|---|
     | `base_controller` | `"orbital"` | `"orbital"` (eq. 16), `"pdplus"` (eq. 11), |
-    |   |   | `"computed-torque"`, `"orbital-computed-torque"` |
+    |   |   | `"computed-torque"`, `"orbital-computed-torque"`, `"pid"`, `"orbital-pid"`, |
+    |   |   | `"adaptive"`, `"orbital-adaptive"` (README, controllers) |
     | `action_mode` | `"gains"` | `"gains"`, `"residual"` or `"gains+residual"` |
     | `randomization` | `"paper"` | a v1 preset (below), a dict of ranges or a `Randomization` |
     | `init` | `"orbit"` | `"orbit"` or `"perturbed"` |
@@ -152,6 +153,7 @@ class CircleTrackingEnvV1(CircleTrackingEnv):
     |   |   | `"rigid"` (the paper's; link encoders, unquantised) |
     | `speed_limits` | None | the drives' speed clamp: None = on for flexible, off for rigid |
     | `delay_steps` | None | computational delay 0, 1 or 2 samples (None: the preset's) |
+    | `controller_options` | None | the base controller's extra settings (as v0's) |
     | `render_mode`, `width`, `height`, `camera_id`, `camera_name`, | as v0 | |
     | `default_camera_config`, `render_shadows` |   | `metadata["render_fps"]` = round(1 / `dt`) |
 
@@ -218,6 +220,7 @@ class CircleTrackingEnvV1(CircleTrackingEnv):
         plant: str = "flexible",
         speed_limits: bool | None = None,
         delay_steps: int | None = None,
+        controller_options: dict | None = None,
     ) -> None:
         arguments = {
             "base_controller": base_controller,
@@ -249,6 +252,7 @@ class CircleTrackingEnvV1(CircleTrackingEnv):
             "plant": plant,
             "speed_limits": speed_limits,
             "delay_steps": delay_steps,
+            "controller_options": controller_options,
         }
         EzPickle.__init__(self, **arguments)
         self._build(**arguments)

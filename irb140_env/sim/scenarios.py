@@ -23,6 +23,7 @@ settings of `pid` (`control.integral.PID_OPTIONS`) and `adaptive`
 
 from __future__ import annotations
 
+import pickle
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -114,9 +115,22 @@ def _check_choice(kind: str, value: str, choices: tuple[str, ...]) -> None:
 def make_reference(
     planner: str = "topp", params: RobotParams | None = None, segments: int = 4096
 ) -> PathReference:
-    """The paper's circle, its joint path and the named planner's profile, tabulated."""
-    joint_path = JointPath(Circle(), params)
-    return PathReference(plan(planner, joint_path), segments)
+    """The paper's circle, its joint path and the named planner's profile, tabulated.
+
+    Planning takes 0.5-2 s, so the result is cached by (planner, robot, segments): every
+    env, controller and tuner candidate of one robot shares one reference, which nothing
+    modifies."""
+    key = (planner, pickle.dumps(params or RobotParams.nominal()), segments)
+    if key not in _REFERENCES:
+        if len(_REFERENCES) >= _MAX_CACHED_REFERENCES:
+            _REFERENCES.pop(next(iter(_REFERENCES)))
+        joint_path = JointPath(Circle(), params)
+        _REFERENCES[key] = PathReference(plan(planner, joint_path), segments)
+    return _REFERENCES[key]
+
+
+_REFERENCES: dict[tuple, PathReference] = {}
+_MAX_CACHED_REFERENCES = 16
 
 
 def make_scenario(
