@@ -228,13 +228,13 @@ class TrainConfig:
 
     def _validate_env(self, source: str) -> None:
         import irb140_env
-        from irb140_env.envs.circle_tracking import CircleTrackingEnv
 
         env_id = str(self.env_id).removeprefix("irb140_env:")
         if env_id not in irb140_env.ENV_IDS:
             choices = sorted(irb140_env.ENV_IDS)
             raise ValueError(f"{source}: unknown env_id {self.env_id!r}; choose from {choices}")
-        _check_keys(source, "env_kwargs", self.env_kwargs, _parameters(CircleTrackingEnv.__init__))
+        env_class = irb140_env.env_class(env_id)  # v1 has arguments v0 lacks
+        _check_keys(source, "env_kwargs", self.env_kwargs, _parameters(env_class.__init__))
 
     def _validate_eval(self, source: str) -> None:
         _check_keys(source, "eval", self.eval, set(_DEFAULT_EVAL))

@@ -116,3 +116,22 @@ def test_cli_refuses_a_bad_nested_key_in_one_line(tmp_path, capsys):
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and "n_step" in err and "allowed:" in err
     assert not (tmp_path / "run").exists()
+
+
+def test_v1_env_kwargs_are_checked_against_the_v1_signature(tmp_path):
+    """A v1 config may use v1's own arguments (speed_scale); v0 refuses them."""
+    from agents.config import load_config
+
+    body = {
+        "algorithm": "PPO",
+        "env_id": "IRB140/CircleTracking-v1",
+        "env_kwargs": {"speed_scale": 0.95, "lag_scale_mm": 5.0},
+        "timesteps": 1000,
+    }
+    path = tmp_path / "v1.yaml"
+    path.write_text(yaml.safe_dump(body))
+    assert load_config(path).env_kwargs["speed_scale"] == 0.95
+    body["env_id"] = "IRB140/CircleTracking-v0"
+    path.write_text(yaml.safe_dump(body))
+    with pytest.raises(ValueError, match="speed_scale"):
+        load_config(path)
