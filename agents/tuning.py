@@ -275,16 +275,22 @@ def minimize(
     seed: int = 0,
     start: dict[str, float] | None = None,
     log: Callable[[str], None] | None = None,
+    warm_start: dict[str, float] | None = None,
 ) -> Any:
     """Optuna's CMA-ES on `objective(params)` over `space` {name: (low, high, log)}:
-    `trials` evaluations, trial 0 at `start` (if given). Returns the Optuna study."""
+    `trials` evaluations, trial 0 at `start` (if given). With `warm_start`, trial 1 is
+    there and CMA-ES's initial mean too (else the box centre). Returns the study."""
     import optuna
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
-    sampler = optuna.samplers.CmaEsSampler(seed=seed, warn_independent_sampling=False)
+    sampler = optuna.samplers.CmaEsSampler(
+        x0=warm_start, seed=seed, warn_independent_sampling=False
+    )
     study = optuna.create_study(direction="minimize", sampler=sampler)
     if start is not None:
         study.enqueue_trial(start)
+    if warm_start is not None:
+        study.enqueue_trial(warm_start)
 
     def wrapped(trial: Any) -> float:
         params = {
@@ -310,6 +316,26 @@ def _best(study: Any) -> float:
         return math.inf
 
 
+def _warm_start(
+    space: SearchSpace, per_joint_env: bool, gains: dict[str, Any] | None
+) -> dict[str, float] | None:
+    """Optuna params at `gains` ({"kp", "kd"} in PD+'s units) for a space that searches
+    PD+'s "env" `kp`, `kd`; None otherwise (or without gains)."""
+    if gains is None or space.base_controller not in WARM_STARTED_CONTROLLERS:
+        return None
+    params = space.start(per_joint_env)
+    for p, j, name in space.trial_names(per_joint_env):
+        if p.target == "env" and p.name in gains:
+            value = np.atleast_1d(np.asarray(gains[p.name], dtype=float))
+            params[name] = float(np.clip(value[min(j, value.size - 1)], p.low, p.high))
+    return params
+
+
+WARM_STARTED_CONTROLLERS = ("pid", "orbital-pid", "adaptive", "orbital-adaptive")
+"""The base controllers whose `kp`, `kd` are PD+'s (N m/rad, N m s/rad), so that the
+tuned constant gains of orbital PD+ are a meaningful start for them."""
+
+
 def tune(
     baseline: str,
     preset: str,
@@ -322,12 +348,18 @@ def tune(
     env_kwargs: dict[str, Any] | None = None,
     batch: bool = True,
     log: Callable[[str], None] | None = print,
+    warm_start_gains: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
     """Tune `baseline` (one of `SEARCH_SPACES`) on `preset`'s training robots of `env_id`.
 
     Args:
         trials: the evaluation budget (candidates, each `robots` episodes of `laps` laps).
         env_kwargs: further env arguments held fixed (e.g. `gain_range` on v0).
+        warm_start_gains: {"kp": [3], "kd": [3]} [N m/rad, N m s/rad] (the preset's
+            tuned constant gains) for a baseline that searches PD+'s `kp`, `kd`: a second
+            start point, and CMA-ES's initial mean, with every other parameter at its
+            start (clipped into the box). So a controller that contains PD+ (pid,
+            adaptive) starts where tuned PD+ ended and can only match or improve on it.
 
     Returns:
         The tuned-file entry (see the module docstring); `check_interior` checks it.
@@ -387,6 +419,7 @@ def tune(
             seed=sampler_seed,
             start=space.start(per_joint),
             log=(lambda line: log(f"{baseline} on {preset}: {line}")) if log else None,
+            warm_start=_warm_start(space, per_joint, warm_start_gains),
         )
     finally:
         runner.close()
@@ -423,7 +456,12 @@ def tune(
             "sampler": "optuna.samplers.CmaEsSampler",
             "sampler_seed": int(sampler_seed),
             "trials": int(trials),
-            "start": "trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6",
+            "start": (
+                "trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6"
+                if warm_start_gains is None or space.base_controller not in WARM_STARTED_CONTROLLERS
+                else "trial 0 = the start values; trial 1 and CMA-ES's initial mean = the "
+                "preset's tuned constant gains (best-fixed-gains), sigma = 1/6"
+            ),
             "space": space.describe(per_joint),
             "batched": bool(batched_runs and all(batched_runs)),
             "wall_time_s": round(wall_s, 1),

@@ -90,6 +90,17 @@ def measure(
         )
 
 
+def _tuned_constant_gains(path: Path, preset: str) -> dict | None:
+    """The preset's tuned best-fixed-gains as PD+ gains, if `path` has them (the warm
+    start of pid and adaptive; tune best-fixed-gains first)."""
+    if not path.exists():
+        return None
+    from agents.tuning import load_tuned
+
+    entry = load_tuned(path).get("presets", {}).get(preset, {}).get("best-fixed-gains")
+    return None if entry is None else entry.get("effective_gains")
+
+
 def main(argv: list[str] | None = None) -> int:
     from agents.env_versions import latest_env_id, tuning_presets_for
     from agents.tuning import (
@@ -141,6 +152,7 @@ def main(argv: list[str] | None = None) -> int:
                 env_kwargs=args.env_kwargs,
                 batch=not args.no_batch,
                 log=None if args.quiet else print,
+                warm_start_gains=_tuned_constant_gains(out, preset),
             )
             training, interior = result["training"], result["interior"]
             print(

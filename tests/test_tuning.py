@@ -75,11 +75,12 @@ def test_the_tuner_improves_on_its_start(tuned_ct):
     training = tuned_ct["training"]
     # trial 0 is the paper's gains (Kp 250 1/s², Kd 50 1/s: 2.4 mm on these robots);
     # CMA-ES starts at the box centre (Kp 1 000, Kd 63), 4x stiffer: well below it.
-    assert tuned_ct["training"]["start_values"] == {"kp": 250.0, "kd": 50.0}
+    # v0 takes per-joint base gains too (as v1), so the tuner searches one a joint
+    assert tuned_ct["training"]["start_values"] == {"kp": [250.0] * 3, "kd": [50.0] * 3}
     assert training["path_error_rms_mm_mean"] < 0.8 * training["start_path_error_rms_mm_mean"]
     assert training["seeds"] == [0, 1] and training["penalty_mm"] == 100.0
-    assert tuned_ct["env_kwargs"]["kp"] == tuned_ct["values"]["kp"]  # v0: one Kp for all
-    assert tuned_ct["effective_gains"]["kp"] == [pytest.approx(tuned_ct["values"]["kp"])] * 3
+    assert tuned_ct["env_kwargs"]["kp"] == tuned_ct["values"]["kp"]
+    assert tuned_ct["effective_gains"]["kp"] == pytest.approx(tuned_ct["values"]["kp"])
     search = tuned_ct["search"]
     assert search["sampler"] == "optuna.samplers.CmaEsSampler" and search["trials"] == 6
     assert search["batched"] and search["wall_time_s"] > 0
@@ -227,3 +228,17 @@ def test_the_paired_comparison_of_known_differences():
     assert same["mean_difference_mm"] == 0.0 and same["tie_rate"] == 1.0
     with pytest.raises(ValueError, match="equally long"):
         paired_comparison([1.0, 2.0], [1.0])
+
+
+def test_warm_start_is_tried_and_centres_cma_for_pd_plus_family():
+    """pid and adaptive search PD+'s kp, kd: the preset's tuned constant gains become
+    trial 1 (clipped into the box); a computed-torque space (other units) gets none."""
+    from agents.tuning import SEARCH_SPACES, _warm_start
+
+    gains = {"kp": [2641.2, 1159.0, 1e9], "kd": [27.0, 29.9, 10.4]}
+    params = _warm_start(SEARCH_SPACES["pid"], True, gains)
+    assert params["kp_1"] == pytest.approx(2641.2) and params["kd_3"] == pytest.approx(10.4)
+    assert params["kp_3"] == SEARCH_SPACES["pid"].parameters[0].high  # clipped
+    assert params["ki_1"] == SEARCH_SPACES["pid"].start(True)["ki_1"]
+    assert _warm_start(SEARCH_SPACES["computed-torque"], True, gains) is None
+    assert _warm_start(SEARCH_SPACES["pid"], True, None) is None
