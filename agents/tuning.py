@@ -7,8 +7,12 @@ constant gain action) is the mean over the training robots `reset(seed=s)`, s in
 episode that terminates counts as `penalty_mm`, the env's termination bound
 `path_error_limit_mm` (100 mm on v0): no finished episode scores more (its error never
 exceeded the bound), so the optimiser is pushed away from every gain that loses a
-robot. The training seeds must lie below `EVALUATION_SEED_START` (100000, where the
-evaluation robots start), so tuning never sees an evaluation robot.
+robot. An episode slower than the plan (speed/plan below `MIN_SPEED_RATIO` = 0.99) adds
+`penalty_mm` for every 1 % short (capped at `penalty_mm`): an orbital law does not hold
+the clock, and tuned on path error alone the constant gains of v1 drove at 0.2-0.95 of
+the planned speed, buying accuracy with time. The training seeds must lie below
+`EVALUATION_SEED_START` (100000, where the evaluation robots start), so tuning never
+sees an evaluation robot.
 
 The robots of one candidate run as one batch (`agents.evaluation.RobotRunner`); a
 constant-action search (`best-fixed-gains`) reuses one batched env for every
@@ -262,10 +266,27 @@ def training_seeds(robots: int, first_seed: int = 0) -> list[int]:
     return list(range(int(first_seed), last + 1))
 
 
-def penalized_mean_rms(episodes: list, penalty_mm: float) -> float:
-    """Mean over episodes of the RMS path error [mm], a terminated one counting as
-    `penalty_mm`."""
-    return float(np.mean([penalty_mm if e.terminated else e.path_error_rms_mm for e in episodes]))
+MIN_SPEED_RATIO = 0.99
+"""The slowest progress (speed/plan) a tuned baseline may drive at unpenalised: the bar
+the agents must meet (an orbital law does not hold the clock, so gains that make the
+robot crawl would otherwise buy path accuracy with time, as the v1 reward forbids)."""
+
+
+def episode_score(episode: Any, penalty_mm: float, min_speed_ratio: float = MIN_SPEED_RATIO):
+    """One episode's objective [mm]: `penalty_mm` if it terminated, else its RMS path error
+    plus `penalty_mm` for every 1 % of speed/plan below `min_speed_ratio` (capped at
+    `penalty_mm`: a crawling robot counts as a lost one, never worse)."""
+    if episode.terminated:
+        return penalty_mm
+    shortfall = max(0.0, min_speed_ratio - getattr(episode, "path_speed_ratio", 1.0))
+    return min(penalty_mm, episode.path_error_rms_mm + penalty_mm * shortfall / 0.01)
+
+
+def penalized_mean_rms(
+    episodes: list, penalty_mm: float, min_speed_ratio: float = MIN_SPEED_RATIO
+) -> float:
+    """Mean over episodes of `episode_score` [mm]."""
+    return float(np.mean([episode_score(e, penalty_mm, min_speed_ratio) for e in episodes]))
 
 
 def minimize(
@@ -402,6 +423,8 @@ def tune(
         history.append(
             {
                 "score": score,
+                "rms": float(np.mean([e.path_error_rms_mm for e in episodes])),
+                "speed_ratio": float(np.mean([e.path_speed_ratio for e in episodes])),
                 "termination_rate": float(np.mean([e.terminated for e in episodes])),
                 "values": values,
             }
@@ -439,17 +462,22 @@ def tune(
         "values": values,
         "effective_gains": _effective_gains(env_id, {**fixed, **kwargs, **run_kwargs}, action),
         "training": {
-            "path_error_rms_mm_mean": round(best["score"], 6),
+            "objective_mm_mean": round(best["score"], 6),
+            "path_error_rms_mm_mean": round(best["rms"], 6),
+            "path_speed_ratio_mean": round(best["speed_ratio"], 6),
             "termination_rate": best["termination_rate"],
-            "start_path_error_rms_mm_mean": round(history[0]["score"], 6),
+            "start_objective_mm_mean": round(history[0]["score"], 6),
+            "start_path_error_rms_mm_mean": round(history[0]["rms"], 6),
             "start_values": history[0]["values"],
             "seeds": [seeds[0], seeds[-1]],
             "robots": len(seeds),
             "laps": int(laps),
             "init": "orbit",
             "penalty_mm": penalty_mm,
-            "objective": "mean over robots of the RMS path error [mm]; a terminated "
-            "episode counts as penalty_mm (the env's path_error_limit_mm)",
+            "min_speed_ratio": MIN_SPEED_RATIO,
+            "objective": "mean over robots of the RMS path error [mm], plus penalty_mm for "
+            "every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a "
+            "terminated episode counts as penalty_mm (the env's path_error_limit_mm)",
         },
         "interior": _interior(space, values, per_joint),
         "search": {

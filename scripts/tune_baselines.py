@@ -156,8 +156,10 @@ def main(argv: list[str] | None = None) -> int:
             )
             training, interior = result["training"], result["interior"]
             print(
-                f"{name} on {preset}: {training['path_error_rms_mm_mean']:.4f} mm "
-                f"(start {training['start_path_error_rms_mm_mean']:.4f} mm), values "
+                f"{name} on {preset}: objective {training['objective_mm_mean']:.4f} mm "
+                f"(start {training['start_objective_mm_mean']:.4f} mm), RMS "
+                f"{training['path_error_rms_mm_mean']:.4f} mm at speed/plan "
+                f"{training['path_speed_ratio_mean']:.3f}, values "
                 f"{json.dumps(result['values'])}, margin {interior['margin']:.3f}, "
                 f"{result['search']['wall_time_s']:.0f} s"
             )

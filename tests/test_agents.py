@@ -10,10 +10,13 @@ from agents import BASELINES, ConstantPolicy, TrainConfig, make_baseline
 from agents.baselines import load_best_fixed_gains
 from agents.evaluation import evaluate_policy, make_env, run_episode
 
+# These are v0 tests (v0's baselines, spaces and the paper preset); v1 has its own.
+V0 = "IRB140/CircleTracking-v0"
+
 
 def test_baselines_have_sb3_predict():
     for name in BASELINES:
-        policy = make_baseline(name)
+        policy = make_baseline(name, V0)
         action, state = policy.predict(np.zeros(21, np.float32))
         assert action.shape == (6,) and action.dtype == np.float32 and state is None
         batch, _ = policy.predict(np.zeros((4, 21), np.float32), None, np.ones(4, bool), True)
@@ -22,16 +25,16 @@ def test_baselines_have_sb3_predict():
 
 
 def test_zero_action_baselines_use_their_base_controller():
-    assert make_baseline("orbital").env_kwargs["base_controller"] == "orbital"
-    assert make_baseline("pdplus").env_kwargs["base_controller"] == "pdplus"
-    assert make_baseline("computed-torque").env_kwargs["base_controller"] == "computed-torque"
+    assert make_baseline("orbital", V0).env_kwargs["base_controller"] == "orbital"
+    assert make_baseline("pdplus", V0).env_kwargs["base_controller"] == "pdplus"
+    assert make_baseline("computed-torque", V0).env_kwargs["base_controller"] == "computed-torque"
     for name in ("orbital", "pdplus", "computed-torque"):
-        assert not make_baseline(name).action.any()
+        assert not make_baseline(name, V0).action.any()
 
 
 def test_unknown_baseline_lists_the_choices():
     with pytest.raises(ValueError, match="computed-torque"):
-        make_baseline("lqr")
+        make_baseline("lqr", V0)
 
 
 def test_best_fixed_gains_file_is_consistent():
@@ -47,9 +50,10 @@ def test_best_fixed_gains_file_is_consistent():
 def test_orbital_policy_episode_equals_the_zero_action_env():
     """The evaluator's episode for `orbital` is the env's zero-action episode, exactly."""
     env = make_env(
-        {"base_controller": "orbital", "laps": 1, "init": "orbit", "randomization": "paper"}
+        {"base_controller": "orbital", "laps": 1, "init": "orbit", "randomization": "paper"},
+        env_id=V0,
     )
-    metrics = run_episode(env, make_baseline("orbital"), seed=42)
+    metrics = run_episode(env, make_baseline("orbital", V0), seed=42)
     env.reset(seed=42)
     errors = []
     for _ in range(env.max_steps):
@@ -65,11 +69,11 @@ def test_orbital_policy_episode_equals_the_zero_action_env():
 
 def test_same_seeds_same_robots_across_policies():
     seeds = [7, 8]
-    a, ea = evaluate_policy(make_baseline("orbital"), seeds, laps=1)
-    b, eb = evaluate_policy(make_baseline("orbital"), seeds, laps=1)
+    a, ea = evaluate_policy(make_baseline("orbital", V0), seeds, laps=1, env_id=V0)
+    b, eb = evaluate_policy(make_baseline("orbital", V0), seeds, laps=1, env_id=V0)
     assert [e.path_error_rms_mm for e in ea] == [e.path_error_rms_mm for e in eb]
-    high = ConstantPolicy("high", np.ones(6), {"base_controller": "orbital"})
-    c, _ = evaluate_policy(high, seeds, laps=1)
+    high = ConstantPolicy("high", np.ones(6), {"base_controller": "orbital"}, V0)
+    c, _ = evaluate_policy(high, seeds, laps=1, env_id=V0)
     # 4x the paper's gains: the quasi-static model error drops several-fold (measured
     # ~4x on "paper" robots); 2x is a safe bar.
     assert c["path_error_rms_mm_mean"] < 0.5 * a["path_error_rms_mm_mean"]

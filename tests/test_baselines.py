@@ -99,9 +99,8 @@ def test_the_cli_evaluates_a_tuned_baseline_and_reports_its_fallback(tuned_file,
 @pytest.mark.parametrize(
     "argv, expected",
     [
-        (["--randomization", "industrial"], "unknown randomization 'industrial'"),
+        (["--env-id", V0, "--randomization", "industrial"], "unknown randomization 'industrial'"),
         (["--env-id", V0, "--randomization", "held-out"], "choose from ['none', 'paper', 'wide']"),
-        (["--policy", "pid"], "tuned baselines file not found"),
         (["--policy", "best-fixed-gains:huge"], "unknown randomization 'huge'"),
     ],
 )
@@ -117,3 +116,11 @@ def test_bad_env_id_and_tuned_file_are_argparse_errors(capsys):
             main(["evaluate", "--policy", "orbital", *argv])
         assert exit_info.value.code == 2
         assert capsys.readouterr().err.count("\n") == 1
+
+
+def test_a_missing_tuned_file_is_refused_while_parsing(capsys):
+    with pytest.raises(SystemExit) as exit_info:
+        main(["evaluate", "--policy", "pid", "--tuned", "no/such.yaml", "--episodes", "1"])
+    assert exit_info.value.code == 2
+    err = capsys.readouterr().err
+    assert "--tuned: not a file: 'no/such.yaml'" in err and len(err.strip().splitlines()) == 1

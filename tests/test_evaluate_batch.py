@@ -83,5 +83,5 @@ def test_every_preset_of_a_version_builds_its_env(env_id):
         env_versions.check_preset(env_id, "huge")
 
 
-def test_v0_takes_one_gain_for_all_joints():
-    assert env_versions.per_joint_gains(V0) is False
+def test_both_versions_take_per_joint_gains():
+    assert env_versions.per_joint_gains(V0) is True  # v0 gained per-joint kp, kd with v1

@@ -65,6 +65,21 @@ def test_a_termination_scores_the_penalty():
     assert penalized_mean_rms([E(1.0, False), E(3.0, True)], 100.0) == pytest.approx(50.5)
 
 
+def test_driving_slower_than_the_plan_is_penalised():
+    """Below 0.99 of the planned speed, each 1 % costs the termination penalty, capped."""
+    from types import SimpleNamespace
+
+    from agents.tuning import episode_score
+
+    def episode(rms, ratio):
+        return SimpleNamespace(path_error_rms_mm=rms, terminated=False, path_speed_ratio=ratio)
+
+    assert episode_score(episode(2.0, 1.0), 100.0) == 2.0
+    assert episode_score(episode(2.0, 0.995), 100.0) == 2.0
+    assert episode_score(episode(2.0, 0.985), 100.0) == pytest.approx(52.0)
+    assert episode_score(episode(2.0, 0.2), 100.0) == 100.0  # a crawler = a lost robot
+
+
 @pytest.fixture(scope="module")
 def tuned_ct():
     """computed torque on v0 `paper`, 2 robots x 1 lap, 6 candidates (~10 s)."""
@@ -77,7 +92,7 @@ def test_the_tuner_improves_on_its_start(tuned_ct):
     # CMA-ES starts at the box centre (Kp 1 000, Kd 63), 4x stiffer: well below it.
     # v0 takes per-joint base gains too (as v1), so the tuner searches one a joint
     assert tuned_ct["training"]["start_values"] == {"kp": [250.0] * 3, "kd": [50.0] * 3}
-    assert training["path_error_rms_mm_mean"] < 0.8 * training["start_path_error_rms_mm_mean"]
+    assert training["objective_mm_mean"] < 0.8 * training["start_objective_mm_mean"]
     assert training["seeds"] == [0, 1] and training["penalty_mm"] == 100.0
     assert tuned_ct["env_kwargs"]["kp"] == tuned_ct["values"]["kp"]
     assert tuned_ct["effective_gains"]["kp"] == pytest.approx(tuned_ct["values"]["kp"])
