@@ -4,44 +4,47 @@
 format: 1
 env_id: IRB140/CircleTracking-v1
 presets:
-  nominal:
+  paper:
     best-fixed-gains:
       baseline: best-fixed-gains
-      preset: nominal
+      preset: paper
       env_id: IRB140/CircleTracking-v1
       base_controller: orbital
       env_kwargs:
         action_mode: gains
         base_controller: orbital
       action:
-      - 0.566865994457751
-      - 0.36881337148007787
-      - 0.1520020490877707
-      - -0.22230233377145747
-      - -0.18535243656671208
-      - -0.5662847424214816
+      - -0.15575380954842943
+      - 0.18299123552451757
+      - -0.33133758660639034
+      - -0.16610848100085296
+      - -0.5867552309423651
+      - -0.28718174254204165
       values:
         kp_exponent:
-        - 0.566865994457751
-        - 0.36881337148007787
-        - 0.1520020490877707
+        - -0.15575380954842943
+        - 0.18299123552451757
+        - -0.33133758660639034
         kd_exponent:
-        - -0.22230233377145747
-        - -0.18535243656671208
-        - -0.5662847424214816
+        - -0.16610848100085296
+        - -0.5867552309423651
+        - -0.28718174254204165
       effective_gains:
         kp:
-        - 2641.204271
-        - 1158.999701
-        - 470.417067
+        - 162.328112
+        - 535.124845
+        - 99.763065
         kd:
-        - 26.995497
-        - 29.907729
-        - 10.401483
+        - 31.546812
+        - 9.827574
+        - 22.551152
       training:
-        path_error_rms_mm_mean: 2.033694
+        objective_mm_mean: 31.585641
+        path_error_rms_mm_mean: 9.000798
+        path_speed_ratio_mean: 0.99317
         termination_rate: 0.0
-        start_path_error_rms_mm_mean: 22.560886
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 24.471533
         start_values:
           kp_exponent:
           - 0.0
@@ -58,18 +61,20 @@ presets:
         laps: 1
         init: orbit
         penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: true
-        margin: 0.216567
+        margin: 0.206622
         margins:
-          kp_exponent_1: 0.216567
-          kp_exponent_2: 0.315593
-          kp_exponent_3: 0.423999
-          kd_exponent_1: 0.388849
-          kd_exponent_2: 0.407324
-          kd_exponent_3: 0.216858
+          kp_exponent_1: 0.422123
+          kp_exponent_2: 0.408504
+          kp_exponent_3: 0.334331
+          kd_exponent_1: 0.416946
+          kd_exponent_2: 0.206622
+          kd_exponent_3: 0.356409
         at_bound: []
         ok: true
       search:
@@ -93,26 +98,26 @@ presets:
             values: 3
             target: action
         batched: true
-        wall_time_s: 63.7
-        seconds_per_trial: 1.061
+        wall_time_s: 35.5
+        seconds_per_trial: 0.592
         optuna: 5.1.0
         cpu_count: 2
     computed-torque:
       baseline: computed-torque
-      preset: nominal
+      preset: paper
       env_id: IRB140/CircleTracking-v1
       base_controller: computed-torque
       env_kwargs:
         action_mode: gains
         base_controller: computed-torque
         kp:
-        - 2564.738911536243
-        - 1103.5535272561137
-        - 3330.6541510974525
+        - 4407.840757262036
+        - 694.5014339105937
+        - 642.6399296301158
         kd:
-        - 25.430051811146534
-        - 30.487917031965058
-        - 25.568466633953022
+        - 62.68256558089128
+        - 3.8549982224043604
+        - 4.316613148963737
       action:
       - 0.0
       - 0.0
@@ -122,26 +127,29 @@ presets:
       - 0.0
       values:
         kp:
-        - 2564.738911536243
-        - 1103.5535272561137
-        - 3330.6541510974525
+        - 4407.840757262036
+        - 694.5014339105937
+        - 642.6399296301158
         kd:
-        - 25.430051811146534
-        - 30.487917031965058
-        - 25.568466633953022
+        - 62.68256558089128
+        - 3.8549982224043604
+        - 4.316613148963737
       effective_gains:
         kp:
-        - 2564.738912
-        - 1103.553527
-        - 3330.654151
+        - 4407.840757
+        - 694.501434
+        - 642.63993
         kd:
-        - 25.430052
-        - 30.487917
-        - 25.568467
+        - 62.682566
+        - 3.854998
+        - 4.316613
       training:
-        path_error_rms_mm_mean: 22.30074
+        objective_mm_mean: 45.108146
+        path_error_rms_mm_mean: 15.970847
+        path_speed_ratio_mean: 0.99086
         termination_rate: 0.0
-        start_path_error_rms_mm_mean: 100.0
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 44.160351
         start_values:
           kp:
           - 250.0
@@ -158,18 +166,20 @@ presets:
         laps: 1
         init: orbit
         penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
-        margin: 0.336919
+        margin: 0.067025
         margins:
-          kp_1: 0.372338
-          kp_2: 0.486644
-          kp_3: 0.336919
-          kd_1: 0.358996
-          kd_2: 0.38707
-          kd_3: 0.359836
+          kp_1: 0.298938
+          kp_2: 0.450586
+          kp_3: 0.440067
+          kd_1: 0.498616
+          kd_2: 0.067025
+          kd_3: 0.084529
         at_bound: []
         ok: true
       search:
@@ -193,26 +203,26 @@ presets:
             values: 3
             target: env
         batched: true
-        wall_time_s: 36.6
-        seconds_per_trial: 0.611
+        wall_time_s: 31.7
+        seconds_per_trial: 0.528
         optuna: 5.1.0
         cpu_count: 2
     orbital-computed-torque:
       baseline: orbital-computed-torque
-      preset: nominal
+      preset: paper
       env_id: IRB140/CircleTracking-v1
       base_controller: orbital-computed-torque
       env_kwargs:
         action_mode: gains
         base_controller: orbital-computed-torque
         kp:
-        - 5987.74922688872
-        - 2032.2417494428732
-        - 1744.123822599153
+        - 250.0
+        - 250.0
+        - 250.0
         kd:
-        - 4.246992469973491
-        - 2.5982407747725773
-        - 8.05057255250244
+        - 50.0
+        - 50.0
+        - 50.0
       action:
       - 0.0
       - 0.0
@@ -222,26 +232,29 @@ presets:
       - 0.0
       values:
         kp:
-        - 5987.74922688872
-        - 2032.2417494428732
-        - 1744.123822599153
+        - 250.0
+        - 250.0
+        - 250.0
         kd:
-        - 4.246992469973491
-        - 2.5982407747725773
-        - 8.05057255250244
+        - 50.0
+        - 50.0
+        - 50.0
       effective_gains:
         kp:
-        - 5987.749227
-        - 2032.241749
-        - 1744.123823
+        - 250.0
+        - 250.0
+        - 250.0
         kd:
-        - 4.246992
-        - 2.598241
-        - 8.050573
+        - 50.0
+        - 50.0
+        - 50.0
       training:
-        path_error_rms_mm_mean: 6.121659
+        objective_mm_mean: 100.0
+        path_error_rms_mm_mean: 50.693635
+        path_speed_ratio_mean: 0.268101
         termination_rate: 0.0
-        start_path_error_rms_mm_mean: 55.960686
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 50.693635
         start_values:
           kp:
           - 250.0
@@ -258,21 +271,22 @@ presets:
         laps: 1
         init: orbit
         penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
-        margin: 0.005965
+        margin: 0.312098
         margins:
-          kp_1: 0.257417
-          kp_2: 0.403881
-          kp_3: 0.424604
-          kd_1: 0.082012
-          kd_2: 0.005965
-          kd_3: 0.180989
-        at_bound:
-        - kd_2
-        ok: false
+          kp_1: 0.312098
+          kp_2: 0.312098
+          kp_3: 0.312098
+          kd_1: 0.46363
+          kd_2: 0.46363
+          kd_3: 0.46363
+        at_bound: []
+        ok: true
       search:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
@@ -294,31 +308,31 @@ presets:
             values: 3
             target: env
         batched: true
-        wall_time_s: 37.7
-        seconds_per_trial: 0.628
+        wall_time_s: 40.3
+        seconds_per_trial: 0.672
         optuna: 5.1.0
         cpu_count: 2
     pid:
       baseline: pid
-      preset: nominal
+      preset: paper
       env_id: IRB140/CircleTracking-v1
       base_controller: pid
       env_kwargs:
         action_mode: gains
         base_controller: pid
         kp:
-        - 4804.65716742838
-        - 311.9501600819505
-        - 1010.345372549875
+        - 1947.9026254298335
+        - 2467.2236447000128
+        - 1053.4902120477177
         kd:
-        - 22.726834289045538
-        - 32.36236188786235
-        - 4.538452640324127
+        - 4.709465282367432
+        - 8.954012436806973
+        - 1.4542418906418353
         controller_options:
           ki:
-          - 290.26678168121754
-          - 554.3855138015283
-          - 255.3767885851252
+          - 84.86424236392072
+          - 6.724870683512979
+          - 632.9368426345566
       action:
       - 0.0
       - 0.0
@@ -328,30 +342,33 @@ presets:
       - 0.0
       values:
         kp:
-        - 4804.65716742838
-        - 311.9501600819505
-        - 1010.345372549875
+        - 1947.9026254298335
+        - 2467.2236447000128
+        - 1053.4902120477177
         kd:
-        - 22.726834289045538
-        - 32.36236188786235
-        - 4.538452640324127
+        - 4.709465282367432
+        - 8.954012436806973
+        - 1.4542418906418353
         ki:
-        - 290.26678168121754
-        - 554.3855138015283
-        - 255.3767885851252
+        - 84.86424236392072
+        - 6.724870683512979
+        - 632.9368426345566
       effective_gains:
         kp:
-        - 4804.657167
-        - 311.95016
-        - 1010.345373
+        - 1947.902625
+        - 2467.223645
+        - 1053.490212
         kd:
-        - 22.726834
-        - 32.362362
-        - 4.538453
+        - 4.709465
+        - 8.954012
+        - 1.454242
       training:
-        path_error_rms_mm_mean: 3.238335
+        objective_mm_mean: 4.602618
+        path_error_rms_mm_mean: 4.602618
+        path_speed_ratio_mean: 1.003298
         termination_rate: 0.0
-        start_path_error_rms_mm_mean: 18.038242
+        start_objective_mm_mean: 43.953712
+        start_path_error_rms_mm_mean: 22.804822
         start_values:
           kp:
           - 250.0
@@ -372,21 +389,23 @@ presets:
         laps: 1
         init: orbit
         penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
-        margin: 0.17259
+        margin: 0.04273
         margins:
-          kp_1: 0.376507
-          kp_2: 0.347378
-          kp_3: 0.466044
-          kd_1: 0.356404
-          kd_2: 0.396734
-          kd_3: 0.17259
-          ki_1: 0.422867
-          ki_2: 0.376031
-          ki_3: 0.432136
+          kp_1: 0.46767
+          kp_2: 0.443806
+          kp_3: 0.470267
+          kd_1: 0.17681
+          kd_2: 0.250124
+          kd_3: 0.04273
+          ki_1: 0.488121
+          ki_2: 0.304614
+          ki_3: 0.36644
         at_bound: []
         ok: true
       search:
@@ -418,8 +437,1612 @@ presets:
             values: 3
             target: option
         batched: true
-        wall_time_s: 39.2
-        seconds_per_trial: 0.653
+        wall_time_s: 45.9
+        seconds_per_trial: 0.766
+        optuna: 5.1.0
+        cpu_count: 2
+    orbital-pid:
+      baseline: orbital-pid
+      preset: paper
+      env_id: IRB140/CircleTracking-v1
+      base_controller: orbital-pid
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital-pid
+        kp:
+        - 66.69188536995138
+        - 423.43664846527446
+        - 11.07669990287755
+        kd:
+        - 11.915916650465425
+        - 9.135868426139579
+        - 13.926589677305294
+        controller_options:
+          ki:
+          - 9.468543679203467
+          - 2.963990175047258
+          - 151.12146378646446
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 66.69188536995138
+        - 423.43664846527446
+        - 11.07669990287755
+        kd:
+        - 11.915916650465425
+        - 9.135868426139579
+        - 13.926589677305294
+        ki:
+        - 9.468543679203467
+        - 2.963990175047258
+        - 151.12146378646446
+      effective_gains:
+        kp:
+        - 66.691885
+        - 423.436648
+        - 11.0767
+        kd:
+        - 11.915917
+        - 9.135868
+        - 13.92659
+      training:
+        objective_mm_mean: 26.052825
+        path_error_rms_mm_mean: 15.10569
+        path_speed_ratio_mean: 1.009482
+        termination_rate: 0.0
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 24.686331
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+          ki:
+          - 300.0
+          - 300.0
+          - 300.0
+        seeds:
+        - 0
+        - 7
+        robots: 8
+        laps: 1
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+      interior:
+        required: false
+        margin: 0.010326
+        margins:
+          kp_1: 0.191599
+          kp_2: 0.378232
+          kp_3: 0.010326
+          kd_1: 0.282732
+          kd_2: 0.252418
+          kd_3: 0.300523
+          ki_1: 0.329381
+          ki_2: 0.245313
+          ki_3: 0.470112
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 60
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        space:
+          kp:
+            low: 10.0
+            high: 200000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 1.0
+            high: 6400.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 100000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+        batched: true
+        wall_time_s: 43.6
+        seconds_per_trial: 0.727
+        optuna: 5.1.0
+        cpu_count: 2
+    adaptive:
+      baseline: adaptive
+      preset: paper
+      env_id: IRB140/CircleTracking-v1
+      base_controller: adaptive
+      env_kwargs:
+        action_mode: gains
+        base_controller: adaptive
+        kp:
+        - 186.40755969153247
+        - 960.9825610693703
+        - 1648.0584946003667
+        kd:
+        - 35.832965376646584
+        - 3.203515542475477
+        - 15.000314016042728
+        controller_options:
+          gamma: 0.0006626917048098762
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 186.40755969153247
+        - 960.9825610693703
+        - 1648.0584946003667
+        kd:
+        - 35.832965376646584
+        - 3.203515542475477
+        - 15.000314016042728
+        gamma: 0.0006626917048098762
+      effective_gains:
+        kp:
+        - 186.40756
+        - 960.982561
+        - 1648.058495
+        kd:
+        - 35.832965
+        - 3.203516
+        - 15.000314
+      training:
+        objective_mm_mean: 7.624608
+        path_error_rms_mm_mean: 7.624608
+        path_speed_ratio_mean: 0.99989
+        termination_rate: 0.0
+        start_objective_mm_mean: 42.019231
+        start_path_error_rms_mm_mean: 20.485469
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+          gamma: 0.01
+        seeds:
+        - 0
+        - 7
+        robots: 8
+        laps: 1
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+      interior:
+        required: false
+        margin: 0.132844
+        margins:
+          kp_1: 0.295386
+          kp_2: 0.460986
+          kp_3: 0.484548
+          kd_1: 0.408358
+          kd_2: 0.132844
+          kd_3: 0.308998
+          gamma: 0.303552
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 60
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        space:
+          kp:
+            low: 10.0
+            high: 200000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 1.0
+            high: 6400.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          gamma:
+            low: 1.0e-05
+            high: 10.0
+            unit: '1'
+            scale: log
+            values: 1
+            target: option
+        batched: true
+        wall_time_s: 60.4
+        seconds_per_trial: 1.006
+        optuna: 5.1.0
+        cpu_count: 2
+    orbital-adaptive:
+      baseline: orbital-adaptive
+      preset: paper
+      env_id: IRB140/CircleTracking-v1
+      base_controller: orbital-adaptive
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital-adaptive
+        kp:
+        - 16.594852089484977
+        - 668.4460575029716
+        - 37.73604067179371
+        kd:
+        - 15.401696135058492
+        - 13.292445081955545
+        - 6.658594794200948
+        controller_options:
+          gamma: 0.0009656642840834105
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 16.594852089484977
+        - 668.4460575029716
+        - 37.73604067179371
+        kd:
+        - 15.401696135058492
+        - 13.292445081955545
+        - 6.658594794200948
+        gamma: 0.0009656642840834105
+      effective_gains:
+        kp:
+        - 16.594852
+        - 668.446058
+        - 37.736041
+        kd:
+        - 15.401696
+        - 13.292445
+        - 6.658595
+      training:
+        objective_mm_mean: 25.064909
+        path_error_rms_mm_mean: 14.138809
+        path_speed_ratio_mean: 1.001754
+        termination_rate: 0.0
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 19.362355
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+          gamma: 0.01
+        seeds:
+        - 0
+        - 7
+        robots: 8
+        laps: 1
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+      interior:
+        required: false
+        margin: 0.051144
+        margins:
+          kp_1: 0.051144
+          kp_2: 0.424332
+          kp_3: 0.134097
+          kd_1: 0.312011
+          kd_2: 0.295205
+          kd_3: 0.216328
+          gamma: 0.330804
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 60
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        space:
+          kp:
+            low: 10.0
+            high: 200000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 1.0
+            high: 6400.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          gamma:
+            low: 1.0e-05
+            high: 10.0
+            unit: '1'
+            scale: log
+            values: 1
+            target: option
+        batched: true
+        wall_time_s: 42.9
+        seconds_per_trial: 0.715
+        optuna: 5.1.0
+        cpu_count: 2
+  industrial:
+    best-fixed-gains:
+      baseline: best-fixed-gains
+      preset: industrial
+      env_id: IRB140/CircleTracking-v1
+      base_controller: orbital
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital
+      action:
+      - 0.2766843836229449
+      - -0.010306770025744427
+      - -0.2648749733278113
+      - -0.13081697768762834
+      - 0.054333041554333494
+      - -0.36216516099209783
+      values:
+        kp_exponent:
+        - 0.2766843836229449
+        - -0.010306770025744427
+        - -0.2648749733278113
+        kd_exponent:
+        - -0.13081697768762834
+        - 0.054333041554333494
+        - -0.36216516099209783
+      effective_gains:
+        kp:
+        - 790.099494
+        - 242.957003
+        - 119.949591
+        kd:
+        - 34.789698
+        - 62.676575
+        - 18.31807
+      training:
+        objective_mm_mean: 87.96358
+        path_error_rms_mm_mean: 40.366866
+        path_speed_ratio_mean: 0.897684
+        termination_rate: 0.5
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 44.228642
+        start_values:
+          kp_exponent:
+          - 0.0
+          - 0.0
+          - 0.0
+          kd_exponent:
+          - 0.0
+          - 0.0
+          - 0.0
+        seeds:
+        - 0
+        - 7
+        robots: 8
+        laps: 1
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+      interior:
+        required: true
+        margin: 0.318917
+        margins:
+          kp_exponent_1: 0.361658
+          kp_exponent_2: 0.494847
+          kp_exponent_3: 0.367563
+          kd_exponent_1: 0.434592
+          kd_exponent_2: 0.472833
+          kd_exponent_3: 0.318917
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 60
+        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        space:
+          kp_exponent:
+            low: -1.0
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 3
+            target: action
+          kd_exponent:
+            low: -1.0
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 3
+            target: action
+        batched: true
+        wall_time_s: 38.3
+        seconds_per_trial: 0.639
+        optuna: 5.1.0
+        cpu_count: 2
+    computed-torque:
+      baseline: computed-torque
+      preset: industrial
+      env_id: IRB140/CircleTracking-v1
+      base_controller: computed-torque
+      env_kwargs:
+        action_mode: gains
+        base_controller: computed-torque
+        kp:
+        - 731.3654839564333
+        - 619.1238188011434
+        - 1019.196620642564
+        kd:
+        - 7.871163614641668
+        - 4.112006910546754
+        - 27.181317044617934
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 731.3654839564333
+        - 619.1238188011434
+        - 1019.196620642564
+        kd:
+        - 7.871163614641668
+        - 4.112006910546754
+        - 27.181317044617934
+      effective_gains:
+        kp:
+        - 731.365484
+        - 619.123819
+        - 1019.196621
+        kd:
+        - 7.871164
+        - 4.112007
+        - 27.181317
+      training:
+        objective_mm_mean: 47.27782
+        path_error_rms_mm_mean: 17.027248
+        path_speed_ratio_mean: 0.986176
+        termination_rate: 0.0
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 51.418339
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+        seeds:
+        - 0
+        - 7
+        robots: 8
+        laps: 1
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+      interior:
+        required: false
+        margin: 0.077014
+        margins:
+          kp_1: 0.457597
+          kp_2: 0.435014
+          kp_3: 0.497423
+          kd_1: 0.177501
+          kd_2: 0.077014
+          kd_3: 0.369303
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 60
+        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        space:
+          kp:
+            low: 25.0
+            high: 40000.0
+            unit: 1/s^2
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 2.5
+            high: 1600.0
+            unit: 1/s
+            scale: log
+            values: 3
+            target: env
+        batched: true
+        wall_time_s: 31.1
+        seconds_per_trial: 0.518
+        optuna: 5.1.0
+        cpu_count: 2
+    orbital-computed-torque:
+      baseline: orbital-computed-torque
+      preset: industrial
+      env_id: IRB140/CircleTracking-v1
+      base_controller: orbital-computed-torque
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital-computed-torque
+        kp:
+        - 250.0
+        - 250.0
+        - 250.0
+        kd:
+        - 50.0
+        - 50.0
+        - 50.0
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 250.0
+        - 250.0
+        - 250.0
+        kd:
+        - 50.0
+        - 50.0
+        - 50.0
+      effective_gains:
+        kp:
+        - 250.0
+        - 250.0
+        - 250.0
+        kd:
+        - 50.0
+        - 50.0
+        - 50.0
+      training:
+        objective_mm_mean: 100.0
+        path_error_rms_mm_mean: 60.355352
+        path_speed_ratio_mean: 0.335064
+        termination_rate: 0.375
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 60.355352
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+        seeds:
+        - 0
+        - 7
+        robots: 8
+        laps: 1
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+      interior:
+        required: false
+        margin: 0.312098
+        margins:
+          kp_1: 0.312098
+          kp_2: 0.312098
+          kp_3: 0.312098
+          kd_1: 0.46363
+          kd_2: 0.46363
+          kd_3: 0.46363
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 60
+        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        space:
+          kp:
+            low: 25.0
+            high: 40000.0
+            unit: 1/s^2
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 2.5
+            high: 1600.0
+            unit: 1/s
+            scale: log
+            values: 3
+            target: env
+        batched: true
+        wall_time_s: 43.1
+        seconds_per_trial: 0.719
+        optuna: 5.1.0
+        cpu_count: 2
+    pid:
+      baseline: pid
+      preset: industrial
+      env_id: IRB140/CircleTracking-v1
+      base_controller: pid
+      env_kwargs:
+        action_mode: gains
+        base_controller: pid
+        kp:
+        - 2066.9586922972708
+        - 556.8574522887184
+        - 25.031294684206316
+        kd:
+        - 6.652598223192559
+        - 3.9096530606492927
+        - 18.855332093710523
+        controller_options:
+          ki:
+          - 225.9827701919525
+          - 14.871117064956529
+          - 864.0218741947274
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 2066.9586922972708
+        - 556.8574522887184
+        - 25.031294684206316
+        kd:
+        - 6.652598223192559
+        - 3.9096530606492927
+        - 18.855332093710523
+        ki:
+        - 225.9827701919525
+        - 14.871117064956529
+        - 864.0218741947274
+      effective_gains:
+        kp:
+        - 2066.958692
+        - 556.857452
+        - 25.031295
+        kd:
+        - 6.652598
+        - 3.909653
+        - 18.855332
+      training:
+        objective_mm_mean: 70.747405
+        path_error_rms_mm_mean: 40.105194
+        path_speed_ratio_mean: 0.952371
+        termination_rate: 0.625
+        start_objective_mm_mean: 90.743389
+        start_path_error_rms_mm_mean: 45.516487
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+          ki:
+          - 300.0
+          - 300.0
+          - 300.0
+        seeds:
+        - 0
+        - 7
+        robots: 8
+        laps: 1
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+      interior:
+        required: false
+        margin: 0.092648
+        margins:
+          kp_1: 0.46168
+          kp_2: 0.40589
+          kp_3: 0.092648
+          kd_1: 0.216225
+          kd_2: 0.155573
+          kd_3: 0.335096
+          ki_1: 0.440987
+          ki_2: 0.362057
+          ki_3: 0.343913
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 60
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        space:
+          kp:
+            low: 10.0
+            high: 200000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 1.0
+            high: 6400.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 100000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+        batched: true
+        wall_time_s: 49.4
+        seconds_per_trial: 0.824
+        optuna: 5.1.0
+        cpu_count: 2
+    orbital-pid:
+      baseline: orbital-pid
+      preset: industrial
+      env_id: IRB140/CircleTracking-v1
+      base_controller: orbital-pid
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital-pid
+        kp:
+        - 374.44675037785504
+        - 169.05975292657175
+        - 65.29644527667887
+        kd:
+        - 14.175207581009328
+        - 107.24088950468003
+        - 13.17853412116107
+        controller_options:
+          ki:
+          - 46.80814683690973
+          - 341.2461564555676
+          - 108.88653723045769
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 374.44675037785504
+        - 169.05975292657175
+        - 65.29644527667887
+        kd:
+        - 14.175207581009328
+        - 107.24088950468003
+        - 13.17853412116107
+        ki:
+        - 46.80814683690973
+        - 341.2461564555676
+        - 108.88653723045769
+      effective_gains:
+        kp:
+        - 374.44675
+        - 169.059753
+        - 65.296445
+        kd:
+        - 14.175208
+        - 107.24089
+        - 13.178534
+      training:
+        objective_mm_mean: 84.406878
+        path_error_rms_mm_mean: 44.571006
+        path_speed_ratio_mean: 0.888779
+        termination_rate: 0.5
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 44.88334
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+          ki:
+          - 300.0
+          - 300.0
+          - 300.0
+        seeds:
+        - 0
+        - 7
+        robots: 8
+        laps: 1
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+      interior:
+        required: false
+        margin: 0.189464
+        margins:
+          kp_1: 0.365817
+          kp_2: 0.285522
+          kp_3: 0.189464
+          kd_1: 0.302542
+          kd_2: 0.466562
+          kd_3: 0.294223
+          ki_1: 0.445054
+          ki_2: 0.411155
+          ki_3: 0.493838
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 60
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        space:
+          kp:
+            low: 10.0
+            high: 200000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 1.0
+            high: 6400.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 100000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+        batched: true
+        wall_time_s: 45.4
+        seconds_per_trial: 0.757
+        optuna: 5.1.0
+        cpu_count: 2
+    adaptive:
+      baseline: adaptive
+      preset: industrial
+      env_id: IRB140/CircleTracking-v1
+      base_controller: adaptive
+      env_kwargs:
+        action_mode: gains
+        base_controller: adaptive
+        kp:
+        - 183.72149677253654
+        - 108.97965638388776
+        - 146.1597447341276
+        kd:
+        - 29.698766479637268
+        - 37.084980252645266
+        - 21.793927514777554
+        controller_options:
+          gamma: 0.10058849915943759
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 183.72149677253654
+        - 108.97965638388776
+        - 146.1597447341276
+        kd:
+        - 29.698766479637268
+        - 37.084980252645266
+        - 21.793927514777554
+        gamma: 0.10058849915943759
+      effective_gains:
+        kp:
+        - 183.721497
+        - 108.979656
+        - 146.159745
+        kd:
+        - 29.698766
+        - 37.08498
+        - 21.793928
+      training:
+        objective_mm_mean: 19.97732
+        path_error_rms_mm_mean: 19.97732
+        path_speed_ratio_mean: 1.012405
+        termination_rate: 0.0
+        start_objective_mm_mean: 75.440643
+        start_path_error_rms_mm_mean: 44.295776
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+          gamma: 0.01
+        seeds:
+        - 0
+        - 7
+        robots: 8
+        laps: 1
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+      interior:
+        required: false
+        margin: 0.241185
+        margins:
+          kp_1: 0.29392
+          kp_2: 0.241185
+          kp_3: 0.270825
+          kd_1: 0.386933
+          kd_2: 0.412276
+          kd_3: 0.351622
+          gamma: 0.332909
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 60
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        space:
+          kp:
+            low: 10.0
+            high: 200000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 1.0
+            high: 6400.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          gamma:
+            low: 1.0e-05
+            high: 10.0
+            unit: '1'
+            scale: log
+            values: 1
+            target: option
+        batched: true
+        wall_time_s: 62.8
+        seconds_per_trial: 1.047
+        optuna: 5.1.0
+        cpu_count: 2
+    orbital-adaptive:
+      baseline: orbital-adaptive
+      preset: industrial
+      env_id: IRB140/CircleTracking-v1
+      base_controller: orbital-adaptive
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital-adaptive
+        kp:
+        - 81.41084103809922
+        - 377.32461936702515
+        - 32.53733401078142
+        kd:
+        - 11.465876901190919
+        - 23.605409358945302
+        - 1.579227172118825
+        controller_options:
+          gamma: 0.0045985759189089035
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 81.41084103809922
+        - 377.32461936702515
+        - 32.53733401078142
+        kd:
+        - 11.465876901190919
+        - 23.605409358945302
+        - 1.579227172118825
+        gamma: 0.0045985759189089035
+      effective_gains:
+        kp:
+        - 81.410841
+        - 377.324619
+        - 32.537334
+        kd:
+        - 11.465877
+        - 23.605409
+        - 1.579227
+      training:
+        objective_mm_mean: 66.93375
+        path_error_rms_mm_mean: 44.008756
+        path_speed_ratio_mean: 0.906853
+        termination_rate: 0.375
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 44.71144
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+          gamma: 0.01
+        seeds:
+        - 0
+        - 7
+        robots: 8
+        laps: 1
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+      interior:
+        required: false
+        margin: 0.052137
+        margins:
+          kp_1: 0.211736
+          kp_2: 0.36659
+          kp_3: 0.11913
+          kd_1: 0.278339
+          kd_2: 0.360732
+          kd_3: 0.052137
+          gamma: 0.443771
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 60
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        space:
+          kp:
+            low: 10.0
+            high: 200000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 1.0
+            high: 6400.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          gamma:
+            low: 1.0e-05
+            high: 10.0
+            unit: '1'
+            scale: log
+            values: 1
+            target: option
+        batched: true
+        wall_time_s: 49.9
+        seconds_per_trial: 0.831
+        optuna: 5.1.0
+        cpu_count: 2
+  nominal:
+    best-fixed-gains:
+      baseline: best-fixed-gains
+      preset: nominal
+      env_id: IRB140/CircleTracking-v1
+      base_controller: orbital
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital
+      action:
+      - -0.7557033869155674
+      - -0.024419963543124035
+      - -0.5353973531319003
+      - -0.22978374924473777
+      - -0.2274208322380865
+      - -0.44724047492346486
+      values:
+        kp_exponent:
+        - -0.7557033869155674
+        - -0.024419963543124035
+        - -0.5353973531319003
+        kd_exponent:
+        - -0.22978374924473777
+        - -0.2274208322380865
+        - -0.44724047492346486
+      effective_gains:
+        kp:
+        - 30.759726
+        - 233.633676
+        - 56.657494
+        kd:
+        - 26.4413
+        - 26.615096
+        - 14.46901
+      training:
+        objective_mm_mean: 7.025373
+        path_error_rms_mm_mean: 5.432322
+        path_speed_ratio_mean: 1.002421
+        termination_rate: 0.0
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 22.560886
+        start_values:
+          kp_exponent:
+          - 0.0
+          - 0.0
+          - 0.0
+          kd_exponent:
+          - 0.0
+          - 0.0
+          - 0.0
+        seeds:
+        - 0
+        - 7
+        robots: 8
+        laps: 1
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+      interior:
+        required: true
+        margin: 0.122148
+        margins:
+          kp_exponent_1: 0.122148
+          kp_exponent_2: 0.48779
+          kp_exponent_3: 0.232301
+          kd_exponent_1: 0.385108
+          kd_exponent_2: 0.38629
+          kd_exponent_3: 0.27638
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 60
+        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        space:
+          kp_exponent:
+            low: -1.0
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 3
+            target: action
+          kd_exponent:
+            low: -1.0
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 3
+            target: action
+        batched: true
+        wall_time_s: 34.5
+        seconds_per_trial: 0.575
+        optuna: 5.1.0
+        cpu_count: 2
+    computed-torque:
+      baseline: computed-torque
+      preset: nominal
+      env_id: IRB140/CircleTracking-v1
+      base_controller: computed-torque
+      env_kwargs:
+        action_mode: gains
+        base_controller: computed-torque
+        kp:
+        - 3017.362091466029
+        - 738.1829322746039
+        - 1006.4653631645481
+        kd:
+        - 20.33304321462732
+        - 4.884479591892452
+        - 8.33480314472776
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 3017.362091466029
+        - 738.1829322746039
+        - 1006.4653631645481
+        kd:
+        - 20.33304321462732
+        - 4.884479591892452
+        - 8.33480314472776
+      effective_gains:
+        kp:
+        - 3017.362091
+        - 738.182932
+        - 1006.465363
+        kd:
+        - 20.333043
+        - 4.88448
+        - 8.334803
+      training:
+        objective_mm_mean: 10.703776
+        path_error_rms_mm_mean: 9.709538
+        path_speed_ratio_mean: 0.998442
+        termination_rate: 0.0
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 43.905267
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+        seeds:
+        - 0
+        - 7
+        robots: 8
+        laps: 1
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+      interior:
+        required: false
+        margin: 0.103656
+        margins:
+          kp_1: 0.350309
+          kp_2: 0.458854
+          kp_3: 0.499126
+          kd_1: 0.324378
+          kd_2: 0.103656
+          kd_3: 0.186358
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 60
+        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        space:
+          kp:
+            low: 25.0
+            high: 40000.0
+            unit: 1/s^2
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 2.5
+            high: 1600.0
+            unit: 1/s
+            scale: log
+            values: 3
+            target: env
+        batched: true
+        wall_time_s: 39.0
+        seconds_per_trial: 0.65
+        optuna: 5.1.0
+        cpu_count: 2
+    orbital-computed-torque:
+      baseline: orbital-computed-torque
+      preset: nominal
+      env_id: IRB140/CircleTracking-v1
+      base_controller: orbital-computed-torque
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital-computed-torque
+        kp:
+        - 250.0
+        - 250.0
+        - 250.0
+        kd:
+        - 50.0
+        - 50.0
+        - 50.0
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 250.0
+        - 250.0
+        - 250.0
+        kd:
+        - 50.0
+        - 50.0
+        - 50.0
+      effective_gains:
+        kp:
+        - 250.0
+        - 250.0
+        - 250.0
+        kd:
+        - 50.0
+        - 50.0
+        - 50.0
+      training:
+        objective_mm_mean: 100.0
+        path_error_rms_mm_mean: 50.235774
+        path_speed_ratio_mean: 0.268046
+        termination_rate: 0.125
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 50.235774
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+        seeds:
+        - 0
+        - 7
+        robots: 8
+        laps: 1
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+      interior:
+        required: false
+        margin: 0.312098
+        margins:
+          kp_1: 0.312098
+          kp_2: 0.312098
+          kp_3: 0.312098
+          kd_1: 0.46363
+          kd_2: 0.46363
+          kd_3: 0.46363
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 60
+        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        space:
+          kp:
+            low: 25.0
+            high: 40000.0
+            unit: 1/s^2
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 2.5
+            high: 1600.0
+            unit: 1/s
+            scale: log
+            values: 3
+            target: env
+        batched: true
+        wall_time_s: 48.3
+        seconds_per_trial: 0.806
+        optuna: 5.1.0
+        cpu_count: 2
+    pid:
+      baseline: pid
+      preset: nominal
+      env_id: IRB140/CircleTracking-v1
+      base_controller: pid
+      env_kwargs:
+        action_mode: gains
+        base_controller: pid
+        kp:
+        - 5329.803126157023
+        - 275.66343606208324
+        - 202.31074555760804
+        kd:
+        - 18.107421237918558
+        - 65.01166496514413
+        - 5.107654653916895
+        controller_options:
+          ki:
+          - 120.09920806267932
+          - 92.6754217311094
+          - 29.59988705548214
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 5329.803126157023
+        - 275.66343606208324
+        - 202.31074555760804
+        kd:
+        - 18.107421237918558
+        - 65.01166496514413
+        - 5.107654653916895
+        ki:
+        - 120.09920806267932
+        - 92.6754217311094
+        - 29.59988705548214
+      effective_gains:
+        kp:
+        - 5329.803126
+        - 275.663436
+        - 202.310746
+        kd:
+        - 18.107421
+        - 65.011665
+        - 5.107655
+      training:
+        objective_mm_mean: 3.654282
+        path_error_rms_mm_mean: 3.654282
+        path_speed_ratio_mean: 0.997433
+        termination_rate: 0.0
+        start_objective_mm_mean: 40.925015
+        start_path_error_rms_mm_mean: 18.038242
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+          ki:
+          - 300.0
+          - 300.0
+          - 300.0
+        seeds:
+        - 0
+        - 7
+        robots: 8
+        laps: 1
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+      interior:
+        required: false
+        margin: 0.186071
+        margins:
+          kp_1: 0.366033
+          kp_2: 0.334892
+          kp_3: 0.303653
+          kd_1: 0.330477
+          kd_2: 0.476328
+          kd_3: 0.186071
+          ki_1: 0.486743
+          ki_2: 0.494494
+          ki_3: 0.411882
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 60
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        space:
+          kp:
+            low: 10.0
+            high: 200000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 1.0
+            high: 6400.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 100000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+        batched: true
+        wall_time_s: 42.4
+        seconds_per_trial: 0.707
         optuna: 5.1.0
         cpu_count: 2
     orbital-pid:
@@ -431,18 +2054,18 @@ presets:
         action_mode: gains
         base_controller: orbital-pid
         kp:
-        - 2641.204271
-        - 1158.999701
-        - 470.417067
+        - 62.04294060379165
+        - 219.85339512498982
+        - 10.613021310211364
         kd:
-        - 26.995497
-        - 29.907729
-        - 10.401483
+        - 35.10475149411721
+        - 41.8445427593223
+        - 10.936096713480838
         controller_options:
           ki:
-          - 300.0
-          - 300.0
-          - 300.0
+          - 11.424034535814581
+          - 121.88307532371353
+          - 39.37740729218533
       action:
       - 0.0
       - 0.0
@@ -452,29 +2075,32 @@ presets:
       - 0.0
       values:
         kp:
-        - 2641.204271
-        - 1158.999701
-        - 470.417067
+        - 62.04294060379165
+        - 219.85339512498982
+        - 10.613021310211364
         kd:
-        - 26.995497
-        - 29.907729
-        - 10.401483
+        - 35.10475149411721
+        - 41.8445427593223
+        - 10.936096713480838
         ki:
-        - 300.0
-        - 300.0
-        - 300.0
+        - 11.424034535814581
+        - 121.88307532371353
+        - 39.37740729218533
       effective_gains:
         kp:
-        - 2641.204271
-        - 1158.999701
-        - 470.417067
+        - 62.042941
+        - 219.853395
+        - 10.613021
         kd:
-        - 26.995497
-        - 29.907729
-        - 10.401483
+        - 35.104751
+        - 41.844543
+        - 10.936097
       training:
-        path_error_rms_mm_mean: 2.078267
+        objective_mm_mean: 3.948838
+        path_error_rms_mm_mean: 3.948838
+        path_speed_ratio_mean: 0.997923
         termination_rate: 0.0
+        start_objective_mm_mean: 100.0
         start_path_error_rms_mm_mean: 22.230539
         start_values:
           kp:
@@ -496,18 +2122,823 @@ presets:
         laps: 1
         init: orbit
         penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
-        margin: 0.267222
+        margin: 0.006008
         margins:
-          kp_1: 0.436925
-          kp_2: 0.479904
-          kp_3: 0.388856
-          kd_1: 0.376044
-          kd_2: 0.387733
-          kd_3: 0.267222
+          kp_1: 0.184303
+          kp_2: 0.312049
+          kp_3: 0.006008
+          kd_1: 0.406015
+          kd_2: 0.426054
+          kd_3: 0.272941
+          ki_1: 0.34297
+          ki_2: 0.485676
+          ki_3: 0.432541
+        at_bound:
+        - kp_3
+        ok: false
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 60
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        space:
+          kp:
+            low: 10.0
+            high: 200000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 1.0
+            high: 6400.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 100000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+        batched: true
+        wall_time_s: 44.3
+        seconds_per_trial: 0.738
+        optuna: 5.1.0
+        cpu_count: 2
+    adaptive:
+      baseline: adaptive
+      preset: nominal
+      env_id: IRB140/CircleTracking-v1
+      base_controller: adaptive
+      env_kwargs:
+        action_mode: gains
+        base_controller: adaptive
+        kp:
+        - 1047.713643206213
+        - 19.12174066974631
+        - 318.5000060372171
+        kd:
+        - 37.29555888646863
+        - 18.593271707367347
+        - 4.562140394377006
+        controller_options:
+          gamma: 0.00044397474732880347
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 1047.713643206213
+        - 19.12174066974631
+        - 318.5000060372171
+        kd:
+        - 37.29555888646863
+        - 18.593271707367347
+        - 4.562140394377006
+        gamma: 0.00044397474732880347
+      effective_gains:
+        kp:
+        - 1047.713643
+        - 19.121741
+        - 318.500006
+        kd:
+        - 37.295559
+        - 18.593272
+        - 4.56214
+      training:
+        objective_mm_mean: 2.50127
+        path_error_rms_mm_mean: 2.50127
+        path_speed_ratio_mean: 0.998241
+        termination_rate: 0.0
+        start_objective_mm_mean: 41.343615
+        start_path_error_rms_mm_mean: 18.259933
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+          gamma: 0.01
+        seeds:
+        - 0
+        - 7
+        robots: 8
+        laps: 1
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+      interior:
+        required: false
+        margin: 0.065456
+        margins:
+          kp_1: 0.469711
+          kp_2: 0.065456
+          kp_3: 0.349477
+          kd_1: 0.412922
+          kd_2: 0.333499
+          kd_3: 0.173184
+          gamma: 0.27456
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 60
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        space:
+          kp:
+            low: 10.0
+            high: 200000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 1.0
+            high: 6400.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          gamma:
+            low: 1.0e-05
+            high: 10.0
+            unit: '1'
+            scale: log
+            values: 1
+            target: option
+        batched: true
+        wall_time_s: 75.5
+        seconds_per_trial: 1.258
+        optuna: 5.1.0
+        cpu_count: 2
+    orbital-adaptive:
+      baseline: orbital-adaptive
+      preset: nominal
+      env_id: IRB140/CircleTracking-v1
+      base_controller: orbital-adaptive
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital-adaptive
+        kp:
+        - 32.44564488200215
+        - 264.39832323738966
+        - 25.964625220156652
+        kd:
+        - 34.71547967212164
+        - 31.05234653739095
+        - 15.95504949938833
+        controller_options:
+          gamma: 0.00018789326063042345
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 32.44564488200215
+        - 264.39832323738966
+        - 25.964625220156652
+        kd:
+        - 34.71547967212164
+        - 31.05234653739095
+        - 15.95504949938833
+        gamma: 0.00018789326063042345
+      effective_gains:
+        kp:
+        - 32.445645
+        - 264.398323
+        - 25.964625
+        kd:
+        - 34.71548
+        - 31.052347
+        - 15.955049
+      training:
+        objective_mm_mean: 4.071358
+        path_error_rms_mm_mean: 4.071358
+        path_speed_ratio_mean: 0.998541
+        termination_rate: 0.0
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 18.836375
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+          gamma: 0.01
+        seeds:
+        - 0
+        - 7
+        robots: 8
+        laps: 1
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+      interior:
+        required: false
+        margin: 0.096345
+        margins:
+          kp_1: 0.118845
+          kp_2: 0.330679
+          kp_3: 0.096345
+          kd_1: 0.404743
+          kd_2: 0.392019
+          kd_3: 0.316038
+          gamma: 0.212319
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 60
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        space:
+          kp:
+            low: 10.0
+            high: 200000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 1.0
+            high: 6400.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          gamma:
+            low: 1.0e-05
+            high: 10.0
+            unit: '1'
+            scale: log
+            values: 1
+            target: option
+        batched: true
+        wall_time_s: 73.2
+        seconds_per_trial: 1.22
+        optuna: 5.1.0
+        cpu_count: 2
+  wide:
+    best-fixed-gains:
+      baseline: best-fixed-gains
+      preset: wide
+      env_id: IRB140/CircleTracking-v1
+      base_controller: orbital
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital
+      action:
+      - -0.580083350001888
+      - 0.34990310564699767
+      - 0.08484983590940032
+      - -0.9181839465918356
+      - 0.012932566610465157
+      - -0.4147617608222721
+      values:
+        kp_exponent:
+        - -0.580083350001888
+        - 0.34990310564699767
+        - 0.08484983590940032
+        kd_exponent:
+        - -0.9181839465918356
+        - 0.012932566610465157
+        - -0.4147617608222721
+      effective_gains:
+        kp:
+        - 50.055296
+        - 1071.341659
+        - 355.790281
+        kd:
+        - 3.920725
+        - 52.762887
+        - 15.832412
+      training:
+        objective_mm_mean: 74.585996
+        path_error_rms_mm_mean: 39.038983
+        path_speed_ratio_mean: 0.937033
+        termination_rate: 0.0
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 44.227953
+        start_values:
+          kp_exponent:
+          - 0.0
+          - 0.0
+          - 0.0
+          kd_exponent:
+          - 0.0
+          - 0.0
+          - 0.0
+        seeds:
+        - 0
+        - 7
+        robots: 8
+        laps: 1
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+      interior:
+        required: true
+        margin: 0.040908
+        margins:
+          kp_exponent_1: 0.209958
+          kp_exponent_2: 0.325048
+          kp_exponent_3: 0.457575
+          kd_exponent_1: 0.040908
+          kd_exponent_2: 0.493534
+          kd_exponent_3: 0.292619
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 60
+        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        space:
+          kp_exponent:
+            low: -1.0
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 3
+            target: action
+          kd_exponent:
+            low: -1.0
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 3
+            target: action
+        batched: true
+        wall_time_s: 45.0
+        seconds_per_trial: 0.749
+        optuna: 5.1.0
+        cpu_count: 2
+    computed-torque:
+      baseline: computed-torque
+      preset: wide
+      env_id: IRB140/CircleTracking-v1
+      base_controller: computed-torque
+      env_kwargs:
+        action_mode: gains
+        base_controller: computed-torque
+        kp:
+        - 1476.9532462987622
+        - 1314.567210586327
+        - 4150.065110592941
+        kd:
+        - 6.602652841392186
+        - 12.781141169064302
+        - 7.96265521734417
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 1476.9532462987622
+        - 1314.567210586327
+        - 4150.065110592941
+        kd:
+        - 6.602652841392186
+        - 12.781141169064302
+        - 7.96265521734417
+      effective_gains:
+        kp:
+        - 1476.953246
+        - 1314.567211
+        - 4150.065111
+        kd:
+        - 6.602653
+        - 12.781141
+        - 7.962655
+      training:
+        objective_mm_mean: 57.116256
+        path_error_rms_mm_mean: 17.480081
+        path_speed_ratio_mean: 0.980829
+        termination_rate: 0.0
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 46.282774
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+        seeds:
+        - 0
+        - 7
+        robots: 8
+        laps: 1
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+      interior:
+        required: false
+        margin: 0.150303
+        margins:
+          kp_1: 0.447141
+          kp_2: 0.462928
+          kp_3: 0.307106
+          kd_1: 0.150303
+          kd_2: 0.252525
+          kd_3: 0.179289
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 60
+        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        space:
+          kp:
+            low: 25.0
+            high: 40000.0
+            unit: 1/s^2
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 2.5
+            high: 1600.0
+            unit: 1/s
+            scale: log
+            values: 3
+            target: env
+        batched: true
+        wall_time_s: 41.2
+        seconds_per_trial: 0.686
+        optuna: 5.1.0
+        cpu_count: 2
+    orbital-computed-torque:
+      baseline: orbital-computed-torque
+      preset: wide
+      env_id: IRB140/CircleTracking-v1
+      base_controller: orbital-computed-torque
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital-computed-torque
+        kp:
+        - 250.0
+        - 250.0
+        - 250.0
+        kd:
+        - 50.0
+        - 50.0
+        - 50.0
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 250.0
+        - 250.0
+        - 250.0
+        kd:
+        - 50.0
+        - 50.0
+        - 50.0
+      effective_gains:
+        kp:
+        - 250.0
+        - 250.0
+        - 250.0
+        kd:
+        - 50.0
+        - 50.0
+        - 50.0
+      training:
+        objective_mm_mean: 100.0
+        path_error_rms_mm_mean: 56.246556
+        path_speed_ratio_mean: 0.275375
+        termination_rate: 0.375
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 56.246556
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+        seeds:
+        - 0
+        - 7
+        robots: 8
+        laps: 1
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+      interior:
+        required: false
+        margin: 0.312098
+        margins:
+          kp_1: 0.312098
+          kp_2: 0.312098
+          kp_3: 0.312098
+          kd_1: 0.46363
+          kd_2: 0.46363
+          kd_3: 0.46363
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 60
+        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        space:
+          kp:
+            low: 25.0
+            high: 40000.0
+            unit: 1/s^2
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 2.5
+            high: 1600.0
+            unit: 1/s
+            scale: log
+            values: 3
+            target: env
+        batched: true
+        wall_time_s: 46.9
+        seconds_per_trial: 0.782
+        optuna: 5.1.0
+        cpu_count: 2
+    pid:
+      baseline: pid
+      preset: wide
+      env_id: IRB140/CircleTracking-v1
+      base_controller: pid
+      env_kwargs:
+        action_mode: gains
+        base_controller: pid
+        kp:
+        - 1542.864334337323
+        - 2244.4235379437623
+        - 2540.9499564196594
+        kd:
+        - 1.4230489763082235
+        - 67.7687868783304
+        - 1.6296503752044404
+        controller_options:
+          ki:
+          - 227.34762957264988
+          - 842.5047053121269
+          - 93.87415395284006
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 1542.864334337323
+        - 2244.4235379437623
+        - 2540.9499564196594
+        kd:
+        - 1.4230489763082235
+        - 67.7687868783304
+        - 1.6296503752044404
+        ki:
+        - 227.34762957264988
+        - 842.5047053121269
+        - 93.87415395284006
+      effective_gains:
+        kp:
+        - 1542.864334
+        - 2244.423538
+        - 2540.949956
+        kd:
+        - 1.423049
+        - 67.768787
+        - 1.62965
+      training:
+        objective_mm_mean: 16.151202
+        path_error_rms_mm_mean: 15.760814
+        path_speed_ratio_mean: 1.002603
+        termination_rate: 0.0
+        start_objective_mm_mean: 90.970239
+        start_path_error_rms_mm_mean: 45.943524
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+          ki:
+          - 300.0
+          - 300.0
+          - 300.0
+        seeds:
+        - 0
+        - 7
+        robots: 8
+        laps: 1
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+      interior:
+        required: false
+        margin: 0.040256
+        margins:
+          kp_1: 0.491208
+          kp_2: 0.453362
+          kp_3: 0.440833
+          kd_1: 0.040256
+          kd_2: 0.481068
+          kd_3: 0.055724
+          ki_1: 0.440552
+          ki_2: 0.345738
+          ki_3: 0.495424
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 60
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        space:
+          kp:
+            low: 10.0
+            high: 200000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 1.0
+            high: 6400.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 100000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+        batched: true
+        wall_time_s: 48.6
+        seconds_per_trial: 0.81
+        optuna: 5.1.0
+        cpu_count: 2
+    orbital-pid:
+      baseline: orbital-pid
+      preset: wide
+      env_id: IRB140/CircleTracking-v1
+      base_controller: orbital-pid
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital-pid
+        kp:
+        - 50.055296
+        - 1071.341659
+        - 355.790281
+        kd:
+        - 3.920725
+        - 52.762887
+        - 15.832412
+        controller_options:
+          ki:
+          - 300.0
+          - 300.0
+          - 300.0
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 50.055296
+        - 1071.341659
+        - 355.790281
+        kd:
+        - 3.920725
+        - 52.762887
+        - 15.832412
+        ki:
+        - 300.0
+        - 300.0
+        - 300.0
+      effective_gains:
+        kp:
+        - 50.055296
+        - 1071.341659
+        - 355.790281
+        kd:
+        - 3.920725
+        - 52.762887
+        - 15.832412
+      training:
+        objective_mm_mean: 83.001822
+        path_error_rms_mm_mean: 35.628348
+        path_speed_ratio_mean: 0.89462
+        termination_rate: 0.0
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 45.245181
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+          ki:
+          - 300.0
+          - 300.0
+          - 300.0
+        seeds:
+        - 0
+        - 7
+        robots: 8
+        laps: 1
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+      interior:
+        required: false
+        margin: 0.155896
+        margins:
+          kp_1: 0.162624
+          kp_2: 0.471963
+          kp_3: 0.360656
+          kd_1: 0.155896
+          kd_2: 0.452508
+          kd_3: 0.315158
           ki_1: 0.42048
           ki_2: 0.42048
           ki_3: 0.42048
@@ -542,2310 +2973,8 @@ presets:
             values: 3
             target: option
         batched: true
-        wall_time_s: 43.3
-        seconds_per_trial: 0.722
-        optuna: 5.1.0
-        cpu_count: 2
-    adaptive:
-      baseline: adaptive
-      preset: nominal
-      env_id: IRB140/CircleTracking-v1
-      base_controller: adaptive
-      env_kwargs:
-        action_mode: gains
-        base_controller: adaptive
-        kp:
-        - 6439.349147462268
-        - 4902.35121402339
-        - 1135.2823698126617
-        kd:
-        - 13.883695212047254
-        - 13.608687739065083
-        - 6.332832259741903
-        controller_options:
-          gamma: 4.248636418442313e-05
-      action:
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      values:
-        kp:
-        - 6439.349147462268
-        - 4902.35121402339
-        - 1135.2823698126617
-        kd:
-        - 13.883695212047254
-        - 13.608687739065083
-        - 6.332832259741903
-        gamma: 4.248636418442313e-05
-      effective_gains:
-        kp:
-        - 6439.349147
-        - 4902.351214
-        - 1135.28237
-        kd:
-        - 13.883695
-        - 13.608688
-        - 6.332832
-      training:
-        path_error_rms_mm_mean: 3.302952
-        termination_rate: 0.0
-        start_path_error_rms_mm_mean: 18.259933
-        start_values:
-          kp:
-          - 250.0
-          - 250.0
-          - 250.0
-          kd:
-          - 50.0
-          - 50.0
-          - 50.0
-          gamma: 0.01
-        seeds:
-        - 0
-        - 7
-        robots: 8
-        laps: 1
-        init: orbit
-        penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
-      interior:
-        required: false
-        margin: 0.104708
-        margins:
-          kp_1: 0.346937
-          kp_2: 0.374474
-          kp_3: 0.477817
-          kd_1: 0.300171
-          kd_2: 0.297888
-          kd_3: 0.210604
-          gamma: 0.104708
-        at_bound: []
-        ok: true
-      search:
-        sampler: optuna.samplers.CmaEsSampler
-        sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
-        space:
-          kp:
-            low: 10.0
-            high: 200000.0
-            unit: N m/rad
-            scale: log
-            values: 3
-            target: env
-          kd:
-            low: 1.0
-            high: 6400.0
-            unit: N m s/rad
-            scale: log
-            values: 3
-            target: env
-          gamma:
-            low: 1.0e-05
-            high: 10.0
-            unit: '1'
-            scale: log
-            values: 1
-            target: option
-        batched: true
-        wall_time_s: 67.6
-        seconds_per_trial: 1.126
-        optuna: 5.1.0
-        cpu_count: 2
-    orbital-adaptive:
-      baseline: orbital-adaptive
-      preset: nominal
-      env_id: IRB140/CircleTracking-v1
-      base_controller: orbital-adaptive
-      env_kwargs:
-        action_mode: gains
-        base_controller: orbital-adaptive
-        kp:
-        - 1965.9836279804058
-        - 1996.447354675802
-        - 234.60953339361524
-        kd:
-        - 24.040113237487276
-        - 11.157814461603953
-        - 3.146281718799381
-        controller_options:
-          gamma: 0.00024360593281450577
-      action:
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      values:
-        kp:
-        - 1965.9836279804058
-        - 1996.447354675802
-        - 234.60953339361524
-        kd:
-        - 24.040113237487276
-        - 11.157814461603953
-        - 3.146281718799381
-        gamma: 0.00024360593281450577
-      effective_gains:
-        kp:
-        - 1965.983628
-        - 1996.447355
-        - 234.609533
-        kd:
-        - 24.040113
-        - 11.157814
-        - 3.146282
-      training:
-        path_error_rms_mm_mean: 2.74312
-        termination_rate: 0.0
-        start_path_error_rms_mm_mean: 18.836375
-        start_values:
-          kp:
-          - 250.0
-          - 250.0
-          - 250.0
-          kd:
-          - 50.0
-          - 50.0
-          - 50.0
-          gamma: 0.01
-        seeds:
-        - 0
-        - 7
-        robots: 8
-        laps: 1
-        init: orbit
-        penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
-      interior:
-        required: false
-        margin: 0.130787
-        margins:
-          kp_1: 0.466737
-          kp_2: 0.465184
-          kp_3: 0.318609
-          kd_1: 0.362814
-          kd_2: 0.275231
-          kd_3: 0.130787
-          gamma: 0.231115
-        at_bound: []
-        ok: true
-      search:
-        sampler: optuna.samplers.CmaEsSampler
-        sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
-        space:
-          kp:
-            low: 10.0
-            high: 200000.0
-            unit: N m/rad
-            scale: log
-            values: 3
-            target: env
-          kd:
-            low: 1.0
-            high: 6400.0
-            unit: N m s/rad
-            scale: log
-            values: 3
-            target: env
-          gamma:
-            low: 1.0e-05
-            high: 10.0
-            unit: '1'
-            scale: log
-            values: 1
-            target: option
-        batched: true
-        wall_time_s: 56.3
-        seconds_per_trial: 0.939
-        optuna: 5.1.0
-        cpu_count: 2
-  industrial:
-    best-fixed-gains:
-      baseline: best-fixed-gains
-      preset: industrial
-      env_id: IRB140/CircleTracking-v1
-      base_controller: orbital
-      env_kwargs:
-        action_mode: gains
-        base_controller: orbital
-      action:
-      - 0.7135812614537538
-      - 0.8941790475975597
-      - 0.45805515354785054
-      - -0.3081763336318786
-      - -0.6003038572478208
-      - -0.7814887903220634
-      values:
-        kp_exponent:
-        - 0.7135812614537538
-        - 0.8941790475975597
-        - 0.45805515354785054
-        kd_exponent:
-        - -0.3081763336318786
-        - -0.6003038572478208
-        - -0.7814887903220634
-      effective_gains:
-        kp:
-        - 4861.790017
-        - 10303.583501
-        - 1679.848364
-        kd:
-        - 21.275938
-        - 9.465252
-        - 5.727482
-      training:
-        path_error_rms_mm_mean: 13.440752
-        termination_rate: 0.0
-        start_path_error_rms_mm_mean: 81.567642
-        start_values:
-          kp_exponent:
-          - 0.0
-          - 0.0
-          - 0.0
-          kd_exponent:
-          - 0.0
-          - 0.0
-          - 0.0
-        seeds:
-        - 0
-        - 7
-        robots: 8
-        laps: 1
-        init: orbit
-        penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
-      interior:
-        required: true
-        margin: 0.05291
-        margins:
-          kp_exponent_1: 0.143209
-          kp_exponent_2: 0.05291
-          kp_exponent_3: 0.270972
-          kd_exponent_1: 0.345912
-          kd_exponent_2: 0.199848
-          kd_exponent_3: 0.109256
-        at_bound: []
-        ok: true
-      search:
-        sampler: optuna.samplers.CmaEsSampler
-        sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
-        space:
-          kp_exponent:
-            low: -1.0
-            high: 1.0
-            unit: '1'
-            scale: linear
-            values: 3
-            target: action
-          kd_exponent:
-            low: -1.0
-            high: 1.0
-            unit: '1'
-            scale: linear
-            values: 3
-            target: action
-        batched: true
-        wall_time_s: 70.0
-        seconds_per_trial: 1.166
-        optuna: 5.1.0
-        cpu_count: 2
-    computed-torque:
-      baseline: computed-torque
-      preset: industrial
-      env_id: IRB140/CircleTracking-v1
-      base_controller: computed-torque
-      env_kwargs:
-        action_mode: gains
-        base_controller: computed-torque
-        kp:
-        - 673.860258812779
-        - 813.6595186401236
-        - 1564.723238622792
-        kd:
-        - 56.144824466062545
-        - 17.25976677424162
-        - 53.576980489573906
-      action:
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      values:
-        kp:
-        - 673.860258812779
-        - 813.6595186401236
-        - 1564.723238622792
-        kd:
-        - 56.144824466062545
-        - 17.25976677424162
-        - 53.576980489573906
-      effective_gains:
-        kp:
-        - 673.860259
-        - 813.659519
-        - 1564.723239
-        kd:
-        - 56.144824
-        - 17.259767
-        - 53.57698
-      training:
-        path_error_rms_mm_mean: 33.872079
-        termination_rate: 0.0
-        start_path_error_rms_mm_mean: 100.0
-        start_values:
-          kp:
-          - 250.0
-          - 250.0
-          - 250.0
-          kd:
-          - 50.0
-          - 50.0
-          - 50.0
-        seeds:
-        - 0
-        - 7
-        robots: 8
-        laps: 1
-        init: orbit
-        penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
-      interior:
-        required: false
-        margin: 0.299017
-        margins:
-          kp_1: 0.446497
-          kp_2: 0.472049
-          kp_3: 0.439316
-          kd_1: 0.481569
-          kd_2: 0.299017
-          kd_3: 0.474324
-        at_bound: []
-        ok: true
-      search:
-        sampler: optuna.samplers.CmaEsSampler
-        sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
-        space:
-          kp:
-            low: 25.0
-            high: 40000.0
-            unit: 1/s^2
-            scale: log
-            values: 3
-            target: env
-          kd:
-            low: 2.5
-            high: 1600.0
-            unit: 1/s
-            scale: log
-            values: 3
-            target: env
-        batched: true
-        wall_time_s: 39.0
-        seconds_per_trial: 0.649
-        optuna: 5.1.0
-        cpu_count: 2
-    orbital-computed-torque:
-      baseline: orbital-computed-torque
-      preset: industrial
-      env_id: IRB140/CircleTracking-v1
-      base_controller: orbital-computed-torque
-      env_kwargs:
-        action_mode: gains
-        base_controller: orbital-computed-torque
-        kp:
-        - 5802.916396396691
-        - 1892.0325291570741
-        - 1449.915973138918
-        kd:
-        - 16.21887605115805
-        - 6.91732951073016
-        - 51.16729092562391
-      action:
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      values:
-        kp:
-        - 5802.916396396691
-        - 1892.0325291570741
-        - 1449.915973138918
-        kd:
-        - 16.21887605115805
-        - 6.91732951073016
-        - 51.16729092562391
-      effective_gains:
-        kp:
-        - 5802.916396
-        - 1892.032529
-        - 1449.915973
-        kd:
-        - 16.218876
-        - 6.91733
-        - 51.167291
-      training:
-        path_error_rms_mm_mean: 21.052531
-        termination_rate: 0.0
-        start_path_error_rms_mm_mean: 75.453351
-        start_values:
-          kp:
-          - 250.0
-          - 250.0
-          - 250.0
-          kd:
-          - 50.0
-          - 50.0
-          - 50.0
-        seeds:
-        - 0
-        - 7
-        robots: 8
-        laps: 1
-        init: orbit
-        penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
-      interior:
-        required: false
-        margin: 0.157509
-        margins:
-          kp_1: 0.261667
-          kp_2: 0.413571
-          kp_3: 0.449645
-          kd_1: 0.28939
-          kd_2: 0.157509
-          kd_3: 0.467202
-        at_bound: []
-        ok: true
-      search:
-        sampler: optuna.samplers.CmaEsSampler
-        sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
-        space:
-          kp:
-            low: 25.0
-            high: 40000.0
-            unit: 1/s^2
-            scale: log
-            values: 3
-            target: env
-          kd:
-            low: 2.5
-            high: 1600.0
-            unit: 1/s
-            scale: log
-            values: 3
-            target: env
-        batched: true
-        wall_time_s: 37.5
-        seconds_per_trial: 0.625
-        optuna: 5.1.0
-        cpu_count: 2
-    pid:
-      baseline: pid
-      preset: industrial
-      env_id: IRB140/CircleTracking-v1
-      base_controller: pid
-      env_kwargs:
-        action_mode: gains
-        base_controller: pid
-        kp:
-        - 2424.7043046720605
-        - 6474.292789733472
-        - 2181.21925930604
-        kd:
-        - 2.015870626977346
-        - 8.429025400101093
-        - 2.136778138125309
-        controller_options:
-          ki:
-          - 45.55215239683796
-          - 198.7236478954226
-          - 640.6018729291179
-      action:
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      values:
-        kp:
-        - 2424.7043046720605
-        - 6474.292789733472
-        - 2181.21925930604
-        kd:
-        - 2.015870626977346
-        - 8.429025400101093
-        - 2.136778138125309
-        ki:
-        - 45.55215239683796
-        - 198.7236478954226
-        - 640.6018729291179
-      effective_gains:
-        kp:
-        - 2424.704305
-        - 6474.29279
-        - 2181.219259
-        kd:
-        - 2.015871
-        - 8.429025
-        - 2.136778
-      training:
-        path_error_rms_mm_mean: 13.858199
-        termination_rate: 0.0
-        start_path_error_rms_mm_mean: 73.145749
-        start_values:
-          kp:
-          - 250.0
-          - 250.0
-          - 250.0
-          kd:
-          - 50.0
-          - 50.0
-          - 50.0
-          ki:
-          - 300.0
-          - 300.0
-          - 300.0
-        seeds:
-        - 0
-        - 7
-        robots: 8
-        laps: 1
-        init: orbit
-        penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
-      interior:
-        required: false
-        margin: 0.079992
-        margins:
-          kp_1: 0.445561
-          kp_2: 0.346391
-          kp_3: 0.456247
-          kd_1: 0.079992
-          kd_2: 0.24323
-          kd_3: 0.086638
-          ki_1: 0.443085
-          ki_2: 0.450292
-          ki_3: 0.365569
-        at_bound: []
-        ok: true
-      search:
-        sampler: optuna.samplers.CmaEsSampler
-        sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
-        space:
-          kp:
-            low: 10.0
-            high: 200000.0
-            unit: N m/rad
-            scale: log
-            values: 3
-            target: env
-          kd:
-            low: 1.0
-            high: 6400.0
-            unit: N m s/rad
-            scale: log
-            values: 3
-            target: env
-          ki:
-            low: 0.1
-            high: 100000.0
-            unit: N m/(rad s)
-            scale: log
-            values: 3
-            target: option
-        batched: true
-        wall_time_s: 47.1
-        seconds_per_trial: 0.786
-        optuna: 5.1.0
-        cpu_count: 2
-    orbital-pid:
-      baseline: orbital-pid
-      preset: industrial
-      env_id: IRB140/CircleTracking-v1
-      base_controller: orbital-pid
-      env_kwargs:
-        action_mode: gains
-        base_controller: orbital-pid
-        kp:
-        - 9667.080946929134
-        - 5941.152798941891
-        - 1177.7763712640028
-        kd:
-        - 90.70567170115682
-        - 25.58145887178317
-        - 12.892955749562258
-        controller_options:
-          ki:
-          - 4.632334235712442
-          - 3.280910415268639
-          - 9.273281670382326
-      action:
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      values:
-        kp:
-        - 9667.080946929134
-        - 5941.152798941891
-        - 1177.7763712640028
-        kd:
-        - 90.70567170115682
-        - 25.58145887178317
-        - 12.892955749562258
-        ki:
-        - 4.632334235712442
-        - 3.280910415268639
-        - 9.273281670382326
-      effective_gains:
-        kp:
-        - 9667.080947
-        - 5941.152799
-        - 1177.776371
-        kd:
-        - 90.705672
-        - 25.581459
-        - 12.892956
-      training:
-        path_error_rms_mm_mean: 11.26496
-        termination_rate: 0.0
-        start_path_error_rms_mm_mean: 75.860661
-        start_values:
-          kp:
-          - 250.0
-          - 250.0
-          - 250.0
-          kd:
-          - 50.0
-          - 50.0
-          - 50.0
-          ki:
-          - 300.0
-          - 300.0
-          - 300.0
-        seeds:
-        - 0
-        - 7
-        robots: 8
-        laps: 1
-        init: orbit
-        penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
-      interior:
-        required: false
-        margin: 0.252666
-        margins:
-          kp_1: 0.305912
-          kp_2: 0.355068
-          kp_3: 0.481527
-          kd_1: 0.48567
-          kd_2: 0.369905
-          kd_3: 0.291724
-          ki_1: 0.277633
-          ki_2: 0.252666
-          ki_3: 0.327872
-        at_bound: []
-        ok: true
-      search:
-        sampler: optuna.samplers.CmaEsSampler
-        sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
-        space:
-          kp:
-            low: 10.0
-            high: 200000.0
-            unit: N m/rad
-            scale: log
-            values: 3
-            target: env
-          kd:
-            low: 1.0
-            high: 6400.0
-            unit: N m s/rad
-            scale: log
-            values: 3
-            target: env
-          ki:
-            low: 0.1
-            high: 100000.0
-            unit: N m/(rad s)
-            scale: log
-            values: 3
-            target: option
-        batched: true
-        wall_time_s: 48.1
-        seconds_per_trial: 0.801
-        optuna: 5.1.0
-        cpu_count: 2
-    adaptive:
-      baseline: adaptive
-      preset: industrial
-      env_id: IRB140/CircleTracking-v1
-      base_controller: adaptive
-      env_kwargs:
-        action_mode: gains
-        base_controller: adaptive
-        kp:
-        - 1890.2751054203031
-        - 2460.2716366687023
-        - 3078.03670058105
-        kd:
-        - 12.918867917976094
-        - 33.819609746367476
-        - 3.813433784348993
-        controller_options:
-          gamma: 0.0008944299811380242
-      action:
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      values:
-        kp:
-        - 1890.2751054203031
-        - 2460.2716366687023
-        - 3078.03670058105
-        kd:
-        - 12.918867917976094
-        - 33.819609746367476
-        - 3.813433784348993
-        gamma: 0.0008944299811380242
-      effective_gains:
-        kp:
-        - 1890.275105
-        - 2460.271637
-        - 3078.036701
-        kd:
-        - 12.918868
-        - 33.81961
-        - 3.813434
-      training:
-        path_error_rms_mm_mean: 14.859952
-        termination_rate: 0.0
-        start_path_error_rms_mm_mean: 61.658172
-        start_values:
-          kp:
-          - 250.0
-          - 250.0
-          - 250.0
-          kd:
-          - 50.0
-          - 50.0
-          - 50.0
-          gamma: 0.01
-        seeds:
-        - 0
-        - 7
-        robots: 8
-        laps: 1
-        init: orbit
-        penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
-      interior:
-        required: false
-        margin: 0.15273
-        margins:
-          kp_1: 0.470702
-          kp_2: 0.444091
-          kp_3: 0.42147
-          kd_1: 0.291953
-          kd_2: 0.401759
-          kd_3: 0.15273
-          gamma: 0.325258
-        at_bound: []
-        ok: true
-      search:
-        sampler: optuna.samplers.CmaEsSampler
-        sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
-        space:
-          kp:
-            low: 10.0
-            high: 200000.0
-            unit: N m/rad
-            scale: log
-            values: 3
-            target: env
-          kd:
-            low: 1.0
-            high: 6400.0
-            unit: N m s/rad
-            scale: log
-            values: 3
-            target: env
-          gamma:
-            low: 1.0e-05
-            high: 10.0
-            unit: '1'
-            scale: log
-            values: 1
-            target: option
-        batched: true
-        wall_time_s: 73.4
-        seconds_per_trial: 1.223
-        optuna: 5.1.0
-        cpu_count: 2
-    orbital-adaptive:
-      baseline: orbital-adaptive
-      preset: industrial
-      env_id: IRB140/CircleTracking-v1
-      base_controller: orbital-adaptive
-      env_kwargs:
-        action_mode: gains
-        base_controller: orbital-adaptive
-        kp:
-        - 6050.16344138826
-        - 15684.751521718095
-        - 1970.7397147889083
-        kd:
-        - 110.84980347008776
-        - 12.89562659028402
-        - 3.6872756592049436
-        controller_options:
-          gamma: 1.7742859525468636e-05
-      action:
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      values:
-        kp:
-        - 6050.16344138826
-        - 15684.751521718095
-        - 1970.7397147889083
-        kd:
-        - 110.84980347008776
-        - 12.89562659028402
-        - 3.6872756592049436
-        gamma: 1.7742859525468636e-05
-      effective_gains:
-        kp:
-        - 6050.163441
-        - 15684.751522
-        - 1970.739715
-        kd:
-        - 110.849803
-        - 12.895627
-        - 3.687276
-      training:
-        path_error_rms_mm_mean: 14.651877
-        termination_rate: 0.0
-        start_path_error_rms_mm_mean: 61.67482
-        start_values:
-          kp:
-          - 250.0
-          - 250.0
-          - 250.0
-          kd:
-          - 50.0
-          - 50.0
-          - 50.0
-          gamma: 0.01
-        seeds:
-        - 0
-        - 7
-        robots: 8
-        laps: 1
-        init: orbit
-        penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
-      interior:
-        required: false
-        margin: 0.041504
-        margins:
-          kp_1: 0.353232
-          kp_2: 0.257044
-          kp_3: 0.466493
-          kd_1: 0.462786
-          kd_2: 0.291747
-          kd_3: 0.148891
-          gamma: 0.041504
-        at_bound: []
-        ok: true
-      search:
-        sampler: optuna.samplers.CmaEsSampler
-        sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
-        space:
-          kp:
-            low: 10.0
-            high: 200000.0
-            unit: N m/rad
-            scale: log
-            values: 3
-            target: env
-          kd:
-            low: 1.0
-            high: 6400.0
-            unit: N m s/rad
-            scale: log
-            values: 3
-            target: env
-          gamma:
-            low: 1.0e-05
-            high: 10.0
-            unit: '1'
-            scale: log
-            values: 1
-            target: option
-        batched: true
-        wall_time_s: 52.3
-        seconds_per_trial: 0.872
-        optuna: 5.1.0
-        cpu_count: 2
-  paper:
-    best-fixed-gains:
-      baseline: best-fixed-gains
-      preset: paper
-      env_id: IRB140/CircleTracking-v1
-      base_controller: orbital
-      env_kwargs:
-        action_mode: gains
-        base_controller: orbital
-      action:
-      - 0.5754401815203032
-      - 0.6268878085701841
-      - 0.2011938731464713
-      - -0.26767401935646284
-      - -0.12180769242433165
-      - -0.9495448793711581
-      values:
-        kp_exponent:
-        - 0.5754401815203032
-        - 0.6268878085701841
-        - 0.2011938731464713
-        kd_exponent:
-        - -0.26767401935646284
-        - -0.12180769242433165
-        - -0.9495448793711581
-      effective_gains:
-        kp:
-        - 2737.086465
-        - 3390.097556
-        - 577.208006
-        kd:
-        - 23.804461
-        - 35.669656
-        - 3.594215
-      training:
-        path_error_rms_mm_mean: 3.351582
-        termination_rate: 0.0
-        start_path_error_rms_mm_mean: 24.471533
-        start_values:
-          kp_exponent:
-          - 0.0
-          - 0.0
-          - 0.0
-          kd_exponent:
-          - 0.0
-          - 0.0
-          - 0.0
-        seeds:
-        - 0
-        - 7
-        robots: 8
-        laps: 1
-        init: orbit
-        penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
-      interior:
-        required: true
-        margin: 0.025228
-        margins:
-          kp_exponent_1: 0.21228
-          kp_exponent_2: 0.186556
-          kp_exponent_3: 0.399403
-          kd_exponent_1: 0.366163
-          kd_exponent_2: 0.439096
-          kd_exponent_3: 0.025228
-        at_bound: []
-        ok: true
-      search:
-        sampler: optuna.samplers.CmaEsSampler
-        sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
-        space:
-          kp_exponent:
-            low: -1.0
-            high: 1.0
-            unit: '1'
-            scale: linear
-            values: 3
-            target: action
-          kd_exponent:
-            low: -1.0
-            high: 1.0
-            unit: '1'
-            scale: linear
-            values: 3
-            target: action
-        batched: true
-        wall_time_s: 27.3
-        seconds_per_trial: 0.455
-        optuna: 5.1.0
-        cpu_count: 2
-    computed-torque:
-      baseline: computed-torque
-      preset: paper
-      env_id: IRB140/CircleTracking-v1
-      base_controller: computed-torque
-      env_kwargs:
-        action_mode: gains
-        base_controller: computed-torque
-        kp:
-        - 864.2014514560102
-        - 2160.258483767427
-        - 5104.849895455824
-        kd:
-        - 18.915547836360748
-        - 27.557453078574746
-        - 40.48850496170628
-      action:
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      values:
-        kp:
-        - 864.2014514560102
-        - 2160.258483767427
-        - 5104.849895455824
-        kd:
-        - 18.915547836360748
-        - 27.557453078574746
-        - 40.48850496170628
-      effective_gains:
-        kp:
-        - 864.201451
-        - 2160.258484
-        - 5104.849895
-        kd:
-        - 18.915548
-        - 27.557453
-        - 40.488505
-      training:
-        path_error_rms_mm_mean: 18.504297
-        termination_rate: 0.0
-        start_path_error_rms_mm_mean: 100.0
-        start_values:
-          kp:
-          - 250.0
-          - 250.0
-          - 250.0
-          kd:
-          - 50.0
-          - 50.0
-          - 50.0
-        seeds:
-        - 0
-        - 7
-        robots: 8
-        laps: 1
-        init: orbit
-        penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
-      interior:
-        required: false
-        margin: 0.27904
-        margins:
-          kp_1: 0.480218
-          kp_2: 0.395601
-          kp_3: 0.27904
-          kd_1: 0.313194
-          kd_2: 0.37143
-          kd_3: 0.430974
-        at_bound: []
-        ok: true
-      search:
-        sampler: optuna.samplers.CmaEsSampler
-        sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
-        space:
-          kp:
-            low: 25.0
-            high: 40000.0
-            unit: 1/s^2
-            scale: log
-            values: 3
-            target: env
-          kd:
-            low: 2.5
-            high: 1600.0
-            unit: 1/s
-            scale: log
-            values: 3
-            target: env
-        batched: true
-        wall_time_s: 39.9
-        seconds_per_trial: 0.665
-        optuna: 5.1.0
-        cpu_count: 2
-    orbital-computed-torque:
-      baseline: orbital-computed-torque
-      preset: paper
-      env_id: IRB140/CircleTracking-v1
-      base_controller: orbital-computed-torque
-      env_kwargs:
-        action_mode: gains
-        base_controller: orbital-computed-torque
-        kp:
-        - 1915.2002830061695
-        - 1347.711542985317
-        - 2159.8743324533984
-        kd:
-        - 35.23176841102932
-        - 35.253694562839414
-        - 35.690952552192556
-      action:
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      values:
-        kp:
-        - 1915.2002830061695
-        - 1347.711542985317
-        - 2159.8743324533984
-        kd:
-        - 35.23176841102932
-        - 35.253694562839414
-        - 35.690952552192556
-      effective_gains:
-        kp:
-        - 1915.200283
-        - 1347.711543
-        - 2159.874332
-        kd:
-        - 35.231768
-        - 35.253695
-        - 35.690953
-      training:
-        path_error_rms_mm_mean: 15.252566
-        termination_rate: 0.0
-        start_path_error_rms_mm_mean: 50.693635
-        start_values:
-          kp:
-          - 250.0
-          - 250.0
-          - 250.0
-          kd:
-          - 50.0
-          - 50.0
-          - 50.0
-        seeds:
-        - 0
-        - 7
-        robots: 8
-        laps: 1
-        init: orbit
-        penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
-      interior:
-        required: false
-        margin: 0.395625
-        margins:
-          kp_1: 0.411921
-          kp_2: 0.459553
-          kp_3: 0.395625
-          kd_1: 0.409451
-          kd_2: 0.409548
-          kd_3: 0.411455
-        at_bound: []
-        ok: true
-      search:
-        sampler: optuna.samplers.CmaEsSampler
-        sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
-        space:
-          kp:
-            low: 25.0
-            high: 40000.0
-            unit: 1/s^2
-            scale: log
-            values: 3
-            target: env
-          kd:
-            low: 2.5
-            high: 1600.0
-            unit: 1/s
-            scale: log
-            values: 3
-            target: env
-        batched: true
-        wall_time_s: 48.1
-        seconds_per_trial: 0.801
-        optuna: 5.1.0
-        cpu_count: 2
-    pid:
-      baseline: pid
-      preset: paper
-      env_id: IRB140/CircleTracking-v1
-      base_controller: pid
-      env_kwargs:
-        action_mode: gains
-        base_controller: pid
-        kp:
-        - 6642.07079444378
-        - 2777.061317444028
-        - 1075.060209233256
-        kd:
-        - 14.260041239145606
-        - 45.95909828783038
-        - 1.0997924075472545
-        controller_options:
-          ki:
-          - 34.05195754463756
-          - 529.50336539561
-          - 41.77579182135322
-      action:
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      values:
-        kp:
-        - 6642.07079444378
-        - 2777.061317444028
-        - 1075.060209233256
-        kd:
-        - 14.260041239145606
-        - 45.95909828783038
-        - 1.0997924075472545
-        ki:
-        - 34.05195754463756
-        - 529.50336539561
-        - 41.77579182135322
-      effective_gains:
-        kp:
-        - 6642.070794
-        - 2777.061317
-        - 1075.060209
-        kd:
-        - 14.260041
-        - 45.959098
-        - 1.099792
-      training:
-        path_error_rms_mm_mean: 3.686429
-        termination_rate: 0.0
-        start_path_error_rms_mm_mean: 22.804822
-        start_values:
-          kp:
-          - 250.0
-          - 250.0
-          - 250.0
-          kd:
-          - 50.0
-          - 50.0
-          - 50.0
-          ki:
-          - 300.0
-          - 300.0
-          - 300.0
-        seeds:
-        - 0
-        - 7
-        robots: 8
-        laps: 1
-        init: orbit
-        penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
-      interior:
-        required: false
-        margin: 0.010854
-        margins:
-          kp_1: 0.343808
-          kp_2: 0.43186
-          kp_3: 0.472313
-          kd_1: 0.303223
-          kd_2: 0.436756
-          kd_3: 0.010854
-          ki_1: 0.422024
-          ki_2: 0.379355
-          ki_3: 0.436821
-        at_bound: []
-        ok: true
-      search:
-        sampler: optuna.samplers.CmaEsSampler
-        sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
-        space:
-          kp:
-            low: 10.0
-            high: 200000.0
-            unit: N m/rad
-            scale: log
-            values: 3
-            target: env
-          kd:
-            low: 1.0
-            high: 6400.0
-            unit: N m s/rad
-            scale: log
-            values: 3
-            target: env
-          ki:
-            low: 0.1
-            high: 100000.0
-            unit: N m/(rad s)
-            scale: log
-            values: 3
-            target: option
-        batched: true
-        wall_time_s: 49.6
-        seconds_per_trial: 0.827
-        optuna: 5.1.0
-        cpu_count: 2
-    orbital-pid:
-      baseline: orbital-pid
-      preset: paper
-      env_id: IRB140/CircleTracking-v1
-      base_controller: orbital-pid
-      env_kwargs:
-        action_mode: gains
-        base_controller: orbital-pid
-        kp:
-        - 4881.814507233783
-        - 6128.3845665455665
-        - 798.4357879410152
-        kd:
-        - 27.95445242496228
-        - 35.24500595455949
-        - 2.7878079944969736
-        controller_options:
-          ki:
-          - 483.7234537559921
-          - 361.44155387628314
-          - 13.52651555635552
-      action:
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      values:
-        kp:
-        - 4881.814507233783
-        - 6128.3845665455665
-        - 798.4357879410152
-        kd:
-        - 27.95445242496228
-        - 35.24500595455949
-        - 2.7878079944969736
-        ki:
-        - 483.7234537559921
-        - 361.44155387628314
-        - 13.52651555635552
-      effective_gains:
-        kp:
-        - 4881.814507
-        - 6128.384567
-        - 798.435788
-        kd:
-        - 27.954452
-        - 35.245006
-        - 2.787808
-      training:
-        path_error_rms_mm_mean: 3.123707
-        termination_rate: 0.0
-        start_path_error_rms_mm_mean: 24.686331
-        start_values:
-          kp:
-          - 250.0
-          - 250.0
-          - 250.0
-          kd:
-          - 50.0
-          - 50.0
-          - 50.0
-          ki:
-          - 300.0
-          - 300.0
-          - 300.0
-        seeds:
-        - 0
-        - 7
-        robots: 8
-        laps: 1
-        init: orbit
-        penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
-      interior:
-        required: false
-        margin: 0.116984
-        margins:
-          kp_1: 0.374898
-          kp_2: 0.351935
-          kp_3: 0.442275
-          kd_1: 0.380027
-          kd_2: 0.40647
-          kd_3: 0.116984
-          ki_1: 0.3859
-          ki_2: 0.406994
-          ki_3: 0.355198
-        at_bound: []
-        ok: true
-      search:
-        sampler: optuna.samplers.CmaEsSampler
-        sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
-        space:
-          kp:
-            low: 10.0
-            high: 200000.0
-            unit: N m/rad
-            scale: log
-            values: 3
-            target: env
-          kd:
-            low: 1.0
-            high: 6400.0
-            unit: N m s/rad
-            scale: log
-            values: 3
-            target: env
-          ki:
-            low: 0.1
-            high: 100000.0
-            unit: N m/(rad s)
-            scale: log
-            values: 3
-            target: option
-        batched: true
-        wall_time_s: 37.5
-        seconds_per_trial: 0.625
-        optuna: 5.1.0
-        cpu_count: 2
-    adaptive:
-      baseline: adaptive
-      preset: paper
-      env_id: IRB140/CircleTracking-v1
-      base_controller: adaptive
-      env_kwargs:
-        action_mode: gains
-        base_controller: adaptive
-        kp:
-        - 1902.01368863518
-        - 1390.5600410910254
-        - 121.67237109659374
-        kd:
-        - 51.830950704346996
-        - 12.21352883506096
-        - 9.878094531737284
-        controller_options:
-          gamma: 0.0011940137706387111
-      action:
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      values:
-        kp:
-        - 1902.01368863518
-        - 1390.5600410910254
-        - 121.67237109659374
-        kd:
-        - 51.830950704346996
-        - 12.21352883506096
-        - 9.878094531737284
-        gamma: 0.0011940137706387111
-      effective_gains:
-        kp:
-        - 1902.013689
-        - 1390.560041
-        - 121.672371
-        kd:
-        - 51.830951
-        - 12.213529
-        - 9.878095
-      training:
-        path_error_rms_mm_mean: 4.786414
-        termination_rate: 0.0
-        start_path_error_rms_mm_mean: 20.485469
-        start_values:
-          kp:
-          - 250.0
-          - 250.0
-          - 250.0
-          kd:
-          - 50.0
-          - 50.0
-          - 50.0
-          gamma: 0.01
-        seeds:
-        - 0
-        - 7
-        robots: 8
-        laps: 1
-        init: orbit
-        penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
-      interior:
-        required: false
-        margin: 0.25231
-        margins:
-          kp_1: 0.470077
-          kp_2: 0.498297
-          kp_3: 0.25231
-          kd_1: 0.450475
-          kd_2: 0.285546
-          kd_3: 0.261331
-          gamma: 0.346168
-        at_bound: []
-        ok: true
-      search:
-        sampler: optuna.samplers.CmaEsSampler
-        sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
-        space:
-          kp:
-            low: 10.0
-            high: 200000.0
-            unit: N m/rad
-            scale: log
-            values: 3
-            target: env
-          kd:
-            low: 1.0
-            high: 6400.0
-            unit: N m s/rad
-            scale: log
-            values: 3
-            target: env
-          gamma:
-            low: 1.0e-05
-            high: 10.0
-            unit: '1'
-            scale: log
-            values: 1
-            target: option
-        batched: true
-        wall_time_s: 70.0
-        seconds_per_trial: 1.166
-        optuna: 5.1.0
-        cpu_count: 2
-    orbital-adaptive:
-      baseline: orbital-adaptive
-      preset: paper
-      env_id: IRB140/CircleTracking-v1
-      base_controller: orbital-adaptive
-      env_kwargs:
-        action_mode: gains
-        base_controller: orbital-adaptive
-        kp:
-        - 2037.3536562999018
-        - 5839.648873014765
-        - 287.86902189226714
-        kd:
-        - 21.19842201821102
-        - 13.307443154819211
-        - 1.0871923693894916
-        controller_options:
-          gamma: 0.00024360593281450577
-      action:
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      values:
-        kp:
-        - 2037.3536562999018
-        - 5839.648873014765
-        - 287.86902189226714
-        kd:
-        - 21.19842201821102
-        - 13.307443154819211
-        - 1.0871923693894916
-        gamma: 0.00024360593281450577
-      effective_gains:
-        kp:
-        - 2037.353656
-        - 5839.648873
-        - 287.869022
-        kd:
-        - 21.198422
-        - 13.307443
-        - 1.087192
-      training:
-        path_error_rms_mm_mean: 6.43688
-        termination_rate: 0.0
-        start_path_error_rms_mm_mean: 19.362355
-        start_values:
-          kp:
-          - 250.0
-          - 250.0
-          - 250.0
-          kd:
-          - 50.0
-          - 50.0
-          - 50.0
-          gamma: 0.01
-        seeds:
-        - 0
-        - 7
-        robots: 8
-        laps: 1
-        init: orbit
-        penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
-      interior:
-        required: false
-        margin: 0.009539
-        margins:
-          kp_1: 0.463136
-          kp_2: 0.356808
-          kp_3: 0.339266
-          kd_1: 0.348461
-          kd_2: 0.295334
-          kd_3: 0.009539
-          gamma: 0.231115
-        at_bound:
-        - kd_3
-        ok: false
-      search:
-        sampler: optuna.samplers.CmaEsSampler
-        sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
-        space:
-          kp:
-            low: 10.0
-            high: 200000.0
-            unit: N m/rad
-            scale: log
-            values: 3
-            target: env
-          kd:
-            low: 1.0
-            high: 6400.0
-            unit: N m s/rad
-            scale: log
-            values: 3
-            target: env
-          gamma:
-            low: 1.0e-05
-            high: 10.0
-            unit: '1'
-            scale: log
-            values: 1
-            target: option
-        batched: true
-        wall_time_s: 63.7
-        seconds_per_trial: 1.061
-        optuna: 5.1.0
-        cpu_count: 2
-  wide:
-    best-fixed-gains:
-      baseline: best-fixed-gains
-      preset: wide
-      env_id: IRB140/CircleTracking-v1
-      base_controller: orbital
-      env_kwargs:
-        action_mode: gains
-        base_controller: orbital
-      action:
-      - -0.03390048913336752
-      - 0.7660102882175182
-      - 0.136760249992121
-      - -0.07223590437417715
-      - 0.001184089711389058
-      - -0.30665610062500503
-      values:
-        kp_exponent:
-        - -0.03390048913336752
-        - 0.7660102882175182
-        - 0.136760249992121
-        kd_exponent:
-        - -0.07223590437417715
-        - 0.001184089711389058
-        - -0.30665610062500503
-      effective_gains:
-        kp:
-        - 227.572486
-        - 6046.33832
-        - 441.523306
-        kd:
-        - 40.925058
-        - 50.246832
-        - 21.365806
-      training:
-        path_error_rms_mm_mean: 18.317023
-        termination_rate: 0.0
-        start_path_error_rms_mm_mean: 82.366991
-        start_values:
-          kp_exponent:
-          - 0.0
-          - 0.0
-          - 0.0
-          kd_exponent:
-          - 0.0
-          - 0.0
-          - 0.0
-        seeds:
-        - 0
-        - 7
-        robots: 8
-        laps: 1
-        init: orbit
-        penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
-      interior:
-        required: true
-        margin: 0.116995
-        margins:
-          kp_exponent_1: 0.48305
-          kp_exponent_2: 0.116995
-          kp_exponent_3: 0.43162
-          kd_exponent_1: 0.463882
-          kd_exponent_2: 0.499408
-          kd_exponent_3: 0.346672
-        at_bound: []
-        ok: true
-      search:
-        sampler: optuna.samplers.CmaEsSampler
-        sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
-        space:
-          kp_exponent:
-            low: -1.0
-            high: 1.0
-            unit: '1'
-            scale: linear
-            values: 3
-            target: action
-          kd_exponent:
-            low: -1.0
-            high: 1.0
-            unit: '1'
-            scale: linear
-            values: 3
-            target: action
-        batched: true
-        wall_time_s: 40.2
-        seconds_per_trial: 0.67
-        optuna: 5.1.0
-        cpu_count: 2
-    computed-torque:
-      baseline: computed-torque
-      preset: wide
-      env_id: IRB140/CircleTracking-v1
-      base_controller: computed-torque
-      env_kwargs:
-        action_mode: gains
-        base_controller: computed-torque
-        kp:
-        - 1902.6222046686964
-        - 805.2667634838372
-        - 2044.6475106330502
-        kd:
-        - 29.618997167677527
-        - 30.893068648339572
-        - 58.379485168075725
-      action:
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      values:
-        kp:
-        - 1902.6222046686964
-        - 805.2667634838372
-        - 2044.6475106330502
-        kd:
-        - 29.618997167677527
-        - 30.893068648339572
-        - 58.379485168075725
-      effective_gains:
-        kp:
-        - 1902.622205
-        - 805.266763
-        - 2044.647511
-        kd:
-        - 29.618997
-        - 30.893069
-        - 58.379485
-      training:
-        path_error_rms_mm_mean: 31.062683
-        termination_rate: 0.0
-        start_path_error_rms_mm_mean: 100.0
-        start_values:
-          kp:
-          - 250.0
-          - 250.0
-          - 250.0
-          kd:
-          - 50.0
-          - 50.0
-          - 50.0
-        seeds:
-        - 0
-        - 7
-        robots: 8
-        laps: 1
-        init: orbit
-        penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
-      interior:
-        required: false
-        margin: 0.382595
-        margins:
-          kp_1: 0.412815
-          kp_2: 0.470644
-          kp_3: 0.403057
-          kd_1: 0.382595
-          kd_2: 0.389113
-          kd_3: 0.48761
-        at_bound: []
-        ok: true
-      search:
-        sampler: optuna.samplers.CmaEsSampler
-        sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
-        space:
-          kp:
-            low: 25.0
-            high: 40000.0
-            unit: 1/s^2
-            scale: log
-            values: 3
-            target: env
-          kd:
-            low: 2.5
-            high: 1600.0
-            unit: 1/s
-            scale: log
-            values: 3
-            target: env
-        batched: true
-        wall_time_s: 40.9
-        seconds_per_trial: 0.682
-        optuna: 5.1.0
-        cpu_count: 2
-    orbital-computed-torque:
-      baseline: orbital-computed-torque
-      preset: wide
-      env_id: IRB140/CircleTracking-v1
-      base_controller: orbital-computed-torque
-      env_kwargs:
-        action_mode: gains
-        base_controller: orbital-computed-torque
-        kp:
-        - 498.20428675053853
-        - 1881.2905148628327
-        - 2968.0209766708567
-        kd:
-        - 14.549388377657694
-        - 3.765244573360904
-        - 6.294993509171046
-      action:
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      values:
-        kp:
-        - 498.20428675053853
-        - 1881.2905148628327
-        - 2968.0209766708567
-        kd:
-        - 14.549388377657694
-        - 3.765244573360904
-        - 6.294993509171046
-      effective_gains:
-        kp:
-        - 498.204287
-        - 1881.290515
-        - 2968.020977
-        kd:
-        - 14.549388
-        - 3.765245
-        - 6.294994
-      training:
-        path_error_rms_mm_mean: 10.435065
-        termination_rate: 0.0
-        start_path_error_rms_mm_mean: 72.630785
-        start_values:
-          kp:
-          - 250.0
-          - 250.0
-          - 250.0
-          kd:
-          - 50.0
-          - 50.0
-          - 50.0
-        seeds:
-        - 0
-        - 7
-        robots: 8
-        laps: 1
-        init: orbit
-        penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
-      interior:
-        required: false
-        margin: 0.063379
-        margins:
-          kp_1: 0.405561
-          kp_2: 0.414343
-          kp_3: 0.352544
-          kd_1: 0.272579
-          kd_2: 0.063379
-          kd_3: 0.142919
-        at_bound: []
-        ok: true
-      search:
-        sampler: optuna.samplers.CmaEsSampler
-        sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
-        space:
-          kp:
-            low: 25.0
-            high: 40000.0
-            unit: 1/s^2
-            scale: log
-            values: 3
-            target: env
-          kd:
-            low: 2.5
-            high: 1600.0
-            unit: 1/s
-            scale: log
-            values: 3
-            target: env
-        batched: true
-        wall_time_s: 49.4
-        seconds_per_trial: 0.824
-        optuna: 5.1.0
-        cpu_count: 2
-    pid:
-      baseline: pid
-      preset: wide
-      env_id: IRB140/CircleTracking-v1
-      base_controller: pid
-      env_kwargs:
-        action_mode: gains
-        base_controller: pid
-        kp:
-        - 3294.5885292453495
-        - 14607.974881296877
-        - 13261.541417743589
-        kd:
-        - 47.95553723446436
-        - 73.34800718656885
-        - 5.818790389258122
-        controller_options:
-          ki:
-          - 5.8948322049103155
-          - 4.944653855017056
-          - 335.2008829396757
-      action:
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      values:
-        kp:
-        - 3294.5885292453495
-        - 14607.974881296877
-        - 13261.541417743589
-        kd:
-        - 47.95553723446436
-        - 73.34800718656885
-        - 5.818790389258122
-        ki:
-        - 5.8948322049103155
-        - 4.944653855017056
-        - 335.2008829396757
-      effective_gains:
-        kp:
-        - 3294.588529
-        - 14607.974881
-        - 13261.541418
-        kd:
-        - 47.955537
-        - 73.348007
-        - 5.81879
-      training:
-        path_error_rms_mm_mean: 14.24838
-        termination_rate: 0.0
-        start_path_error_rms_mm_mean: 67.31227
-        start_values:
-          kp:
-          - 250.0
-          - 250.0
-          - 250.0
-          kd:
-          - 50.0
-          - 50.0
-          - 50.0
-          ki:
-          - 300.0
-          - 300.0
-          - 300.0
-        seeds:
-        - 0
-        - 7
-        robots: 8
-        laps: 1
-        init: orbit
-        penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
-      interior:
-        required: false
-        margin: 0.200945
-        margins:
-          kp_1: 0.414605
-          kp_2: 0.264225
-          kp_3: 0.273989
-          kd_1: 0.441608
-          kd_2: 0.490095
-          kd_3: 0.200945
-          ki_1: 0.295079
-          ki_2: 0.282356
-          ki_3: 0.412449
-        at_bound: []
-        ok: true
-      search:
-        sampler: optuna.samplers.CmaEsSampler
-        sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
-        space:
-          kp:
-            low: 10.0
-            high: 200000.0
-            unit: N m/rad
-            scale: log
-            values: 3
-            target: env
-          kd:
-            low: 1.0
-            high: 6400.0
-            unit: N m s/rad
-            scale: log
-            values: 3
-            target: env
-          ki:
-            low: 0.1
-            high: 100000.0
-            unit: N m/(rad s)
-            scale: log
-            values: 3
-            target: option
-        batched: true
-        wall_time_s: 51.8
-        seconds_per_trial: 0.863
-        optuna: 5.1.0
-        cpu_count: 2
-    orbital-pid:
-      baseline: orbital-pid
-      preset: wide
-      env_id: IRB140/CircleTracking-v1
-      base_controller: orbital-pid
-      env_kwargs:
-        action_mode: gains
-        base_controller: orbital-pid
-        kp:
-        - 22100.20563838717
-        - 14181.008897858828
-        - 19826.17090924742
-        kd:
-        - 15.726423444688258
-        - 33.99307840293931
-        - 5.720729190387261
-        controller_options:
-          ki:
-          - 1187.742199698222
-          - 5789.826974903322
-          - 27.287371250403943
-      action:
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      - 0.0
-      values:
-        kp:
-        - 22100.20563838717
-        - 14181.008897858828
-        - 19826.17090924742
-        kd:
-        - 15.726423444688258
-        - 33.99307840293931
-        - 5.720729190387261
-        ki:
-        - 1187.742199698222
-        - 5789.826974903322
-        - 27.287371250403943
-      effective_gains:
-        kp:
-        - 22100.205638
-        - 14181.008898
-        - 19826.170909
-        kd:
-        - 15.726423
-        - 33.993078
-        - 5.720729
-      training:
-        path_error_rms_mm_mean: 11.19889
-        termination_rate: 0.0
-        start_path_error_rms_mm_mean: 76.46975
-        start_values:
-          kp:
-          - 250.0
-          - 250.0
-          - 250.0
-          kd:
-          - 50.0
-          - 50.0
-          - 50.0
-          ki:
-          - 300.0
-          - 300.0
-          - 300.0
-        seeds:
-        - 0
-        - 7
-        robots: 8
-        laps: 1
-        init: orbit
-        penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
-      interior:
-        required: false
-        margin: 0.199006
-        margins:
-          kp_1: 0.22242
-          kp_2: 0.26722
-          kp_3: 0.233384
-          kd_1: 0.314391
-          kd_2: 0.402343
-          kd_3: 0.199006
-          ki_1: 0.32088
-          ki_2: 0.206222
-          ki_3: 0.405994
-        at_bound: []
-        ok: true
-      search:
-        sampler: optuna.samplers.CmaEsSampler
-        sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
-        space:
-          kp:
-            low: 10.0
-            high: 200000.0
-            unit: N m/rad
-            scale: log
-            values: 3
-            target: env
-          kd:
-            low: 1.0
-            high: 6400.0
-            unit: N m s/rad
-            scale: log
-            values: 3
-            target: env
-          ki:
-            low: 0.1
-            high: 100000.0
-            unit: N m/(rad s)
-            scale: log
-            values: 3
-            target: option
-        batched: true
-        wall_time_s: 43.3
-        seconds_per_trial: 0.722
+        wall_time_s: 51.0
+        seconds_per_trial: 0.851
         optuna: 5.1.0
         cpu_count: 2
     adaptive:
@@ -2857,15 +2986,15 @@ presets:
         action_mode: gains
         base_controller: adaptive
         kp:
-        - 2078.9907701265533
-        - 2158.1625970354175
-        - 3641.7530656485224
+        - 87.64477838005017
+        - 3098.896853137613
+        - 2235.3404966316803
         kd:
-        - 57.58062047839642
-        - 8.439997849181646
-        - 4.7337346252732155
+        - 55.11313158775517
+        - 76.7616361300985
+        - 3.764582792504823
         controller_options:
-          gamma: 0.00013851943108930697
+          gamma: 0.006244585620518401
       action:
       - 0.0
       - 0.0
@@ -2875,27 +3004,30 @@ presets:
       - 0.0
       values:
         kp:
-        - 2078.9907701265533
-        - 2158.1625970354175
-        - 3641.7530656485224
+        - 87.64477838005017
+        - 3098.896853137613
+        - 2235.3404966316803
         kd:
-        - 57.58062047839642
-        - 8.439997849181646
-        - 4.7337346252732155
-        gamma: 0.00013851943108930697
+        - 55.11313158775517
+        - 76.7616361300985
+        - 3.764582792504823
+        gamma: 0.006244585620518401
       effective_gains:
         kp:
-        - 2078.99077
-        - 2158.162597
-        - 3641.753066
+        - 87.644778
+        - 3098.896853
+        - 2235.340497
         kd:
-        - 57.58062
-        - 8.439998
-        - 4.733735
+        - 55.113132
+        - 76.761636
+        - 3.764583
       training:
-        path_error_rms_mm_mean: 13.966405
+        objective_mm_mean: 28.676369
+        path_error_rms_mm_mean: 28.676369
+        path_speed_ratio_mean: 1.025147
         termination_rate: 0.0
-        start_path_error_rms_mm_mean: 61.390041
+        start_objective_mm_mean: 76.549234
+        start_path_error_rms_mm_mean: 44.813827
         start_values:
           kp:
           - 250.0
@@ -2913,19 +3045,21 @@ presets:
         laps: 1
         init: orbit
         penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
-        margin: 0.177397
+        margin: 0.151258
         margins:
-          kp_1: 0.461094
-          kp_2: 0.45732
-          kp_3: 0.404489
-          kd_1: 0.462478
-          kd_2: 0.243378
-          kd_3: 0.177397
-          gamma: 0.190252
+          kp_1: 0.219186
+          kp_2: 0.420788
+          kp_3: 0.453772
+          kd_1: 0.457481
+          kd_2: 0.495285
+          kd_3: 0.151258
+          gamma: 0.465917
         at_bound: []
         ok: true
       search:
@@ -2970,15 +3104,15 @@ presets:
         action_mode: gains
         base_controller: orbital-adaptive
         kp:
-        - 16002.298196908656
-        - 5978.0679809298845
-        - 763.4805201762236
+        - 255.75180548170763
+        - 244.41347563653076
+        - 182.12636856837617
         kd:
-        - 19.528308105498077
-        - 78.16956873290229
-        - 6.778325404403204
+        - 5.086322108880359
+        - 102.82214926471364
+        - 12.874079777523493
         controller_options:
-          gamma: 0.00041024509733137804
+          gamma: 0.0008575531726496255
       action:
       - 0.0
       - 0.0
@@ -2988,27 +3122,30 @@ presets:
       - 0.0
       values:
         kp:
-        - 16002.298196908656
-        - 5978.0679809298845
-        - 763.4805201762236
+        - 255.75180548170763
+        - 244.41347563653076
+        - 182.12636856837617
         kd:
-        - 19.528308105498077
-        - 78.16956873290229
-        - 6.778325404403204
-        gamma: 0.00041024509733137804
+        - 5.086322108880359
+        - 102.82214926471364
+        - 12.874079777523493
+        gamma: 0.0008575531726496255
       effective_gains:
         kp:
-        - 16002.298197
-        - 5978.067981
-        - 763.48052
+        - 255.751805
+        - 244.413476
+        - 182.126369
         kd:
-        - 19.528308
-        - 78.169569
-        - 6.778325
+        - 5.086322
+        - 102.822149
+        - 12.87408
       training:
-        path_error_rms_mm_mean: 10.691736
-        termination_rate: 0.0
-        start_path_error_rms_mm_mean: 52.200586
+        objective_mm_mean: 72.905126
+        path_error_rms_mm_mean: 39.182952
+        path_speed_ratio_mean: 0.919732
+        termination_rate: 0.25
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 46.519079
         start_values:
           kp:
           - 250.0
@@ -3026,19 +3163,21 @@ presets:
         laps: 1
         init: orbit
         penalty_mm: 100.0
-        objective: mean over robots of the RMS path error [mm]; a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        min_speed_ratio: 0.99
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
-        margin: 0.218361
+        margin: 0.185594
         margins:
-          kp_1: 0.25502
-          kp_2: 0.354443
-          kp_3: 0.437755
-          kd_1: 0.339097
-          kd_2: 0.497359
-          kd_3: 0.218361
-          gamma: 0.268841
+          kp_1: 0.327321
+          kp_2: 0.322742
+          kp_3: 0.29304
+          kd_1: 0.185594
+          kd_2: 0.471363
+          kd_3: 0.291556
+          gamma: 0.32221
         at_bound: []
         ok: true
       search:
@@ -3070,7 +3209,7 @@ presets:
             values: 1
             target: option
         batched: true
-        wall_time_s: 71.9
-        seconds_per_trial: 1.198
+        wall_time_s: 77.1
+        seconds_per_trial: 1.284
         optuna: 5.1.0
         cpu_count: 2
