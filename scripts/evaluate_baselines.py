@@ -29,18 +29,9 @@ import sys
 import time
 from pathlib import Path
 
-BASELINE_ORDER = (
-    "orbital",
-    "pdplus",
-    "high-gain",
-    "best-fixed-gains",
-    "computed-torque",
-    "orbital-computed-torque",
-    "pid",
-    "orbital-pid",
-    "adaptive",
-    "orbital-adaptive",
-)
+from agents.baselines import FIXED_BASELINES, TUNED_BASELINES
+
+BASELINE_ORDER = FIXED_BASELINES + TUNED_BASELINES
 PAIRED = BASELINE_ORDER[4:]
 REFERENCE = "best-fixed-gains"
 
