@@ -4,6 +4,7 @@ batched loop, reset, the env's info and options."""
 
 import numpy as np
 import pytest
+from loop_pairs import batched_and_single_loops
 
 from irb140_env.control.adaptive import (
     ADAPTIVE_OPTIONS,
@@ -15,7 +16,6 @@ from irb140_env.envs import CircleTrackingEnv
 from irb140_env.robot import Dynamics, RobotParams
 from irb140_env.robot.regressor import link3_inertial, link3_parameters
 from irb140_env.sim import ClosedLoop, LoopConfig, make_reference, make_scenario, simulate
-from irb140_env.sim.batch import BatchedLoop
 from irb140_env.sim.scenarios import make_controller, make_loop_controller
 
 NOMINAL = RobotParams.nominal()
@@ -165,28 +165,8 @@ def test_projection_keeps_the_estimate_physical_and_in_the_box(reference):
 def test_batched_adaptive_equals_single_loops(reference):
     """Two robots in one BatchedLoop (one regressor call for both) follow their single
     loops, estimates included; resetting one robot resets only its estimate."""
-    config = LoopConfig()
     plants = [HEAVY, NOMINAL.with_link_scaled(3, 0.9)]
-    batch = BatchedLoop(
-        make_loop_controller("orbital-adaptive", reference, config),
-        reference.joint_path.path,
-        2,
-        config,
-    )
-    start = make_scenario("nominal", reference)
-    singles = []
-    for i, plant in enumerate(plants):
-        batch.set_plant(i, plant, config.measurement, 0)
-        batch.reset(i, start.q0, start.qd0, 0.0, start.qdd0)
-        single = make_loop_controller("orbital-adaptive", reference, config)
-        loop = ClosedLoop(single, reference.joint_path.path, plant, config)
-        loop.reset(start.q0, start.qd0, 0.0, start.qdd0)
-        singles.append(loop)
-    kp, kd = np.full((2, 3), 250.0), np.full((2, 3), 50.0)
-    for _ in range(60):
-        batch.step(kp, kd)
-        for loop in singles:
-            loop.step(250.0, 50.0)
+    batch, singles, start = batched_and_single_loops("orbital-adaptive", reference, plants)
     for i, loop in enumerate(singles):
         np.testing.assert_allclose(batch.q[i], loop.q, atol=1e-9)
         np.testing.assert_allclose(

@@ -3,11 +3,11 @@ anti-windup, the batched loop, reset and options."""
 
 import numpy as np
 import pytest
+from loop_pairs import batched_and_single_loops
 
 from irb140_env.control.integral import PID_OPTIONS
 from irb140_env.robot import RobotParams
 from irb140_env.sim import ClosedLoop, LoopConfig, make_reference, make_scenario, simulate
-from irb140_env.sim.batch import BatchedLoop
 from irb140_env.sim.scenarios import make_controller, make_loop_controller
 
 PAYLOAD = RobotParams.nominal().with_payload(5.0)  # unknown to the controllers
@@ -88,24 +88,8 @@ def test_anti_windup_bounds_the_integral_and_the_overshoot(reference):
 
 def test_batched_pid_equals_single_loops(reference):
     """Two robots in one BatchedLoop follow their single loops (same integral rows)."""
-    config = LoopConfig()
     plants = [PAYLOAD, RobotParams.nominal().with_link_scaled(3, 0.9)]
-    controller = make_loop_controller("orbital-pid", reference, config)
-    batch = BatchedLoop(controller, reference.joint_path.path, 2, config)
-    start = make_scenario("nominal", reference)
-    singles = []
-    for i, plant in enumerate(plants):
-        batch.set_plant(i, plant, config.measurement, 0)
-        batch.reset(i, start.q0, start.qd0, 0.0, start.qdd0)
-        single = make_loop_controller("orbital-pid", reference, config)
-        loop = ClosedLoop(single, reference.joint_path.path, plant, config)
-        loop.reset(start.q0, start.qd0, 0.0, start.qdd0)
-        singles.append(loop)
-    kp, kd = np.full((2, 3), 250.0), np.full((2, 3), 50.0)
-    for _ in range(60):
-        batch.step(kp, kd)
-        for loop in singles:
-            loop.step(250.0, 50.0)
+    batch, singles, start = batched_and_single_loops("orbital-pid", reference, plants)
     for i, loop in enumerate(singles):
         np.testing.assert_allclose(batch.q[i], loop.q, atol=1e-9)
         np.testing.assert_allclose(
