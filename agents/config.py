@@ -235,6 +235,15 @@ class TrainConfig:
             raise ValueError(f"{source}: unknown env_id {self.env_id!r}; choose from {choices}")
         env_class = irb140_env.env_class(env_id)  # v1 has arguments v0 lacks
         _check_keys(source, "env_kwargs", self.env_kwargs, _parameters(env_class.__init__))
+        from irb140_env.envs.randomization import EVALUATION_ONLY_PRESETS, preset_names
+
+        spec = self.env_kwargs.get("randomization")
+        held_out = [name for name in preset_names(spec) if name in EVALUATION_ONLY_PRESETS]
+        if held_out:
+            raise ValueError(
+                f"{source}: env_kwargs.randomization {spec!r} trains on the evaluation-only "
+                f"preset(s) {held_out}; train on others (the robots must stay unseen)"
+            )
 
     def _validate_eval(self, source: str) -> None:
         _check_keys(source, "eval", self.eval, set(_DEFAULT_EVAL))

@@ -25,6 +25,8 @@ from ..sim.loop import DEFAULT_CONTROL_PERIOD_S, ClosedLoop, LoopConfig
 from ..sim.measurement import DELAY_STEPS, MeasurementConfig
 from ..sim.scenarios import CONTROLLERS, make_loop_controller, make_reference
 from .episode import (
+    HISTORY_FRAME_SIZE,
+    History,
     Progress,
     actions_to_commands,
     draw_start,
@@ -302,6 +304,8 @@ class CircleTrackingEnv(gym.Env, EzPickle):
         self.base_controller = base_controller
         self.action_mode = action_mode
         self.randomization = make_randomization(args["randomization"], self.presets)
+        spec = args["randomization"]
+        self.randomization_name = spec if isinstance(spec, str) and spec in self.presets else None
         self.init = args["init"]
         self.init_error_rad = checked["init_error_rad"]
         self.laps = checked["laps"]
@@ -363,11 +367,14 @@ class CircleTrackingEnv(gym.Env, EzPickle):
         self._uses_gains = action_mode in ("gains", "gains+residual")
         self._uses_residual = action_mode in ("residual", "gains+residual")
         n_action = 6 * self._uses_gains + 3 * self._uses_residual
-        n_obs = 15 + (self.version >= 1) + n_action  # v1: the lag behind the plan
+        self.history_steps = checked["history_steps"] if self.version >= 1 else 0
+        self.base_observation_size = 15 + (self.version >= 1) + n_action  # v1: the lag
+        n_obs = self.base_observation_size + HISTORY_FRAME_SIZE * self.history_steps
         self.action_space = spaces.Box(-1.0, 1.0, (n_action,), dtype=np.float32)
         self.observation_space = spaces.Box(-np.inf, np.inf, (n_obs,), dtype=np.float32)
         self._previous_action = np.zeros(n_action)
         self._progress = Progress(self, 1) if self.version >= 1 else None
+        self._history = History(1, self.history_steps) if self.history_steps else None
         self.plant_params = self.nominal
         self.sensors = MeasurementConfig()
         self._steps = 0
@@ -386,6 +393,8 @@ class CircleTrackingEnv(gym.Env, EzPickle):
         self._previous_action[:] = 0.0
         if self._progress is not None:
             self._progress.reset(0, start["theta0"], self.loop.q)
+        if self._history is not None:
+            self._history.restart(0)
         return self._observe(), {**self._info(0.0), **start}
 
     def step(self, action):
@@ -412,7 +421,7 @@ class CircleTrackingEnv(gym.Env, EzPickle):
             info["termination_reason"] = reason
         if self.render_mode == "human":
             self.render()
-        return self._observe(), reward, terminated, truncated, info
+        return self._observe(pushed=True), reward, terminated, truncated, info
 
     # ----------------------------------------------------------------------- helpers
     def _clip_action(self, action) -> np.ndarray:
@@ -498,10 +507,15 @@ class CircleTrackingEnv(gym.Env, EzPickle):
             f"gym.make(..., max_episode_steps={self.max_steps})."
         )
 
-    def _observe(self) -> np.ndarray:
+    def _observe(self, pushed: bool = False) -> np.ndarray:
+        """The observation; `pushed`: after a step, which enters the history."""
         q_m, qd_m = self.loop.measured
         lag = None if self._progress is None else self._progress.lag_mm
-        return observations(self, q_m[None], qd_m[None], self._previous_action[None], lag)[0]
+        base = observations(self, q_m[None], qd_m[None], self._previous_action[None], lag)
+        if self._history is None:
+            return base[0]
+        torque = self.loop.last_torque_nm[None] / self.plant_params.tau_max_nm[None]
+        return self._history.observe(base, torque, np.array([pushed]))[0]
 
     def _info(self, path_error_mm: float) -> dict[str, Any]:
         data = self.loop.data
@@ -664,6 +678,8 @@ MAX_GAIN = 1e8
 microradian of error already asks for more than every torque limit (<= 400 N m)."""
 MAX_IMAGE_SIZE = 8192
 MAX_CONTROL_PERIOD_S = 0.1
+MAX_HISTORY_STEPS = 64
+"""Bound on v1's `history_steps`: 64 frames are 0.26 s, 30 % of a lap."""
 """25 x the IRC5's 4 ms, an eighth of the lap: a step longer than that only costs time."""
 
 
@@ -745,6 +761,9 @@ def _check_v1_arguments(checked: dict[str, Any], **args: Any) -> dict[str, Any]:
             "lag_scale_mm", args["lag_scale_mm"], 0.0, strict_low=True, unit="mm"
         ),
         "termination_penalty": check_real("termination_penalty", args["termination_penalty"], 0.0),
+        "history_steps": check_integer(
+            "history_steps", args["history_steps"], 0, MAX_HISTORY_STEPS
+        ),
     }
     # The effort and gain-change penalties scale the tracking quality by
     # 1 - effort - gain_change, which must stay >= 0 (a step's reward is never negative).

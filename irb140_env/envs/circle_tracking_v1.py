@@ -65,6 +65,12 @@ class CircleTrackingEnvV1(CircleTrackingEnv):
     observed because the reward depends on it (without it the reward would not be a
     function of the observation). Size: 22 (gains), 19 (residual), 25 (gains+residual).
 
+    With `history_steps` = k > 0, 9 k entries follow: the last k frames, newest (the
+    current step) first, each (y / 5e-3 rad, ẏ / 5e-2 rad/s, applied torque / τ_max),
+    so that a feed-forward policy sees how the robot answers its torques (how heavy,
+    how soft, how late it is). At an episode's start every frame is the first state's
+    with zero torque. Size: 22 + 9 k (gains).
+
     ## Rewards
 
     `reward = reward_path · reward_lag · (1 + reward_effort + reward_gain_change) +
@@ -131,7 +137,8 @@ class CircleTrackingEnvV1(CircleTrackingEnv):
     |   |   | `"computed-torque"`, `"orbital-computed-torque"`, `"pid"`, `"orbital-pid"`, |
     |   |   | `"adaptive"`, `"orbital-adaptive"` (README, controllers) |
     | `action_mode` | `"gains"` | `"gains"`, `"residual"` or `"gains+residual"` |
-    | `randomization` | `"paper"` | a v1 preset (below), a dict of ranges or a `Randomization` |
+    | `randomization` | `"paper"` | a v1 preset (below), a mixture ("paper+wide+industrial" |
+    |   |   | or {"mixture": {preset: weight}}), a dict of ranges or a `Randomization` |
     | `init` | `"orbit"` | `"orbit"` or `"perturbed"` |
     | `init_error_rad` | 0.01 | joint error bound for `init="perturbed"` [rad] |
     | `laps` | 3 | episode length in planned laps |
@@ -154,6 +161,8 @@ class CircleTrackingEnvV1(CircleTrackingEnv):
     | `speed_limits` | None | the drives' speed clamp: None = on for flexible, off for rigid |
     | `delay_steps` | None | computational delay 0, 1 or 2 samples (None: the preset's) |
     | `controller_options` | None | the base controller's extra settings (as v0's) |
+    | `history_steps` | 0 | frames of sync error and torque history in the observation |
+    |   |   | (0 to 64; above) |
     | `render_mode`, `width`, `height`, `camera_id`, `camera_name`, | as v0 | |
     | `default_camera_config`, `render_shadows` |   | `metadata["render_fps"]` = round(1 / `dt`) |
 
@@ -221,6 +230,7 @@ class CircleTrackingEnvV1(CircleTrackingEnv):
         speed_limits: bool | None = None,
         delay_steps: int | None = None,
         controller_options: dict | None = None,
+        history_steps: int = 0,
     ) -> None:
         arguments = {
             "base_controller": base_controller,
@@ -253,6 +263,7 @@ class CircleTrackingEnvV1(CircleTrackingEnv):
             "speed_limits": speed_limits,
             "delay_steps": delay_steps,
             "controller_options": controller_options,
+            "history_steps": history_steps,
         }
         EzPickle.__init__(self, **arguments)
         self._build(**arguments)

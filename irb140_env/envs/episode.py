@@ -13,6 +13,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ..control import kernel
+from .randomization import RandomizationMixture
 
 if TYPE_CHECKING:
     from .circle_tracking import CircleTrackingEnv
@@ -25,6 +26,8 @@ __all__ = [
     "rewards_v1",
     "total_reward",
     "Progress",
+    "History",
+    "HISTORY_FRAME_SIZE",
     "Y_SCALE_RAD",
     "LAG_SCALE_MM",
 ]
@@ -38,10 +41,13 @@ _TWO_PI = 2.0 * np.pi
 
 
 def draw_start(env: CircleTrackingEnv, rng: np.random.Generator) -> dict[str, Any]:
-    """One episode's robot and start from `rng`, in a fixed order of draws: plant and
-    sensors, the sensor-noise seed, θ0, then (init="perturbed") the joint and velocity
-    errors."""
-    plant_params, sensors = env.randomization.sample(
+    """One episode's robot and start from `rng`, in a fixed order of draws: (a mixture)
+    the preset, plant and sensors, the sensor-noise seed, θ0, then (init="perturbed")
+    the joint and velocity errors. `preset`: the preset's name (None: dict ranges)."""
+    randomization, preset = env.randomization, env.randomization_name
+    if isinstance(randomization, RandomizationMixture):
+        preset, randomization = randomization.draw(rng)
+    plant_params, sensors = randomization.sample(
         rng, env.nominal, extended=True if env.version >= 1 else None
     )
     if env.delay_steps is not None:
@@ -55,6 +61,7 @@ def draw_start(env: CircleTrackingEnv, rng: np.random.Generator) -> dict[str, An
         q0 += rng.uniform(-1, 1, 3) * env.init_error_rad
         qd0 += rng.uniform(-1, 1, 3) * 10 * env.init_error_rad
     return {
+        "preset": preset,
         "plant_params": plant_params,
         "sensors": sensors,
         "sensor_seed": sensor_seed,
@@ -102,7 +109,7 @@ def observations(
     coef, theta_knots, _, b, accel, _ = env.reference.kernel_arrays
     kernel.observe(env._geometry, env._center, coef, theta_knots, b, accel, q_m, path)
     theta, h = path[:, 0], path[:, 1:2]
-    obs = np.empty((n, env.observation_space.shape[0]))
+    obs = np.empty((n, env.base_observation_size))
     obs[:, 0], obs[:, 1] = np.sin(theta), np.cos(theta)
     obs[:, 2] = path[:, 1] / env._speed_scale
     obs[:, 3:6] = (q_m - path[:, 2:5]) / Y_SCALE_RAD
@@ -232,6 +239,45 @@ class Progress:
         coef, theta_knots, _, b, accel, _ = env.reference.kernel_arrays
         kernel.observe(env._geometry, env._center, coef, theta_knots, b, accel, q, out)
         return out[:, 0]
+
+
+HISTORY_FRAME_SIZE = 9
+"""Entries of one history frame: sync error y and its rate ẏ as observed (scaled as in
+the observation, 6), and the applied torque over the torque limit (3)."""
+
+
+class History:
+    """The last k frames of N robots, newest first, appended to v1's observation with
+    `history_steps` = k: what a memoryless policy needs to infer the plant (how the
+    sync error answers the torque over the last k control periods).
+
+    A frame is (y / 5e-3 rad, ẏ / 5e-2 rad/s, τ / τ_max) after a step; the newest is
+    the current one. At an episode's start every frame is the first state's, with zero
+    torque (Gymnasium's `FrameStackObservation` pads with the first observation too).
+    """
+
+    def __init__(self, n: int, steps: int) -> None:
+        self.frames = np.zeros((n, steps, HISTORY_FRAME_SIZE), dtype=np.float32)
+        self._restart = np.ones(n, dtype=bool)
+
+    def restart(self, i: int) -> None:
+        """Robot i starts an episode: its next observation fills every frame."""
+        self._restart[i] = True
+
+    def observe(self, base: np.ndarray, torque_ratio: np.ndarray, pushed: np.ndarray) -> np.ndarray:
+        """The observations (N, base + 9 k) float32 of the base observations (N, base)
+        and the applied torques over their limits (N, 3); the rows `pushed` (bool (N,))
+        have stepped since their last observation and enter it as their newest frame."""
+        frame = np.concatenate([base[:, 3:9], torque_ratio], axis=1).astype(np.float32)
+        frames = self.frames
+        shift = pushed & ~self._restart
+        frames[shift, 1:] = frames[shift, :-1]
+        frames[shift, 0] = frame[shift]
+        restart = self._restart
+        frames[restart] = frame[restart, None, :]
+        restart[:] = False
+        out = np.concatenate([base, frames.reshape(len(base), -1)], axis=1)
+        return np.nan_to_num(out, nan=0.0, posinf=1e3, neginf=-1e3)
 
 
 def _wrap(angle: np.ndarray | float) -> np.ndarray | float:

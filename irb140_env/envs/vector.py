@@ -39,6 +39,7 @@ from ..sim.batch import BatchedLoop
 from .circle_tracking import CircleTrackingEnv
 from .circle_tracking_v1 import CircleTrackingEnvV1
 from .episode import (
+    History,
     Progress,
     actions_to_commands,
     draw_start,
@@ -107,6 +108,7 @@ class CircleTrackingVectorEnv(gym.vector.VectorEnv):
         self._previous = np.zeros((n, env.action_space.shape[0]))
         self._autoreset = np.zeros(n, dtype=bool)
         self._progress = Progress(env, n) if env.version >= 1 else None
+        self._history = History(n, env.history_steps) if env.history_steps else None
         self.plant_params = [env.nominal] * n
         self.starts: list[dict[str, Any] | None] = [None] * n
 
@@ -179,7 +181,7 @@ class CircleTrackingVectorEnv(gym.vector.VectorEnv):
         info.update(terms)
         info["kp"], info["kd"] = kp, kd
         info["termination_reason"], info["_termination_reason"] = reasons, terminated.copy()
-        observation = self._observe()
+        observation = self._observe(pushed=stepping)
         done = terminated | truncated
         if self.metadata["autoreset_mode"] == AutoresetMode.NEXT_STEP:
             self._autoreset = done
@@ -207,12 +209,20 @@ class CircleTrackingVectorEnv(gym.vector.VectorEnv):
         self._previous[i] = 0.0
         if self._progress is not None:
             self._progress.reset(i, start["theta0"], self.loop.q[i])
+        if self._history is not None:
+            self._history.restart(i)
 
-    def _observe(self) -> np.ndarray:
+    def _observe(self, pushed: np.ndarray | None = None) -> np.ndarray:
+        """The observations; `pushed` (bool (N,)): the robots that stepped since their
+        last observation (their state enters the history)."""
         lag = None if self._progress is None else self._progress.lag_mm
-        return observations(
-            self.env, self.loop.measured_q, self.loop.measured_qd, self._previous, lag
-        )
+        loop = self.loop
+        base = observations(self.env, loop.measured_q, loop.measured_qd, self._previous, lag)
+        if self._history is None:
+            return base
+        if pushed is None:
+            pushed = np.zeros(self.num_envs, dtype=bool)
+        return self._history.observe(base, loop.last_torque_nm / loop.tau_max_nm, pushed)
 
     def _info(self, path_error_mm: np.ndarray) -> dict[str, Any]:
         env, loop = self.env, self.loop
