@@ -3,7 +3,7 @@ package; `configs/` in a clone links to it), validated on load.
 
 A configuration (all keys but `algorithm` optional)::
 
-    algorithm: PPO                 # PPO, SAC or TD3
+    algorithm: PPO                 # PPO, SAC, TD3 or RecurrentPPO (sb3-contrib)
     env_id: IRB140/CircleTracking-v0
     env_kwargs: {action_mode: gains, randomization: paper}
     n_envs: 2
@@ -51,7 +51,7 @@ __all__ = [
     "RESUME_KEYS",
 ]
 
-ALGORITHMS = ("PPO", "SAC", "TD3")
+ALGORITHMS = ("PPO", "SAC", "TD3", "RecurrentPPO")
 VEC_ENVS = ("batched", "subproc", "dummy")
 EVALUATE_SEED = 100_000
 PERIODIC_EVAL_SEED = 10_000
@@ -106,7 +106,12 @@ _POSITIVE_INTS = ("n_steps", "batch_size", "n_epochs", "buffer_size", "policy_de
 _NON_NEGATIVE_INTS = ("learning_starts",)
 _POSITIVE_NUMBERS = ("learning_rate", "clip_range", "max_grad_norm", "target_policy_noise")
 _UNIT_INTERVAL = ("gamma", "gae_lambda", "tau")  # (0, 1]
-_NET_ARCH_KEYS = {"PPO": ("pi", "vf"), "SAC": ("pi", "qf"), "TD3": ("pi", "qf")}
+_NET_ARCH_KEYS = {
+    "PPO": ("pi", "vf"),
+    "RecurrentPPO": ("pi", "vf"),
+    "SAC": ("pi", "qf"),
+    "TD3": ("pi", "qf"),
+}
 
 
 def _is_int(value: Any) -> bool:
@@ -182,8 +187,9 @@ class TrainConfig:
         if "algorithm" not in data:
             raise ValueError(f"{source}: missing 'algorithm'; choose from {list(ALGORITHMS)}")
         data = copy.deepcopy(data)
-        algorithm = str(data["algorithm"]).upper()
-        if algorithm not in ALGORITHMS:
+        canonical = {name.upper(): name for name in ALGORITHMS}
+        algorithm = canonical.get(str(data["algorithm"]).upper())
+        if algorithm is None:
             raise ValueError(
                 f"{source}: unknown algorithm {data['algorithm']!r}; choose from {list(ALGORITHMS)}"
             )
@@ -254,10 +260,11 @@ class TrainConfig:
 
     def _validate_sb3(self, source: str) -> None:
         import torch
-        from stable_baselines3 import PPO, SAC, TD3
         from stable_baselines3.common.vec_env import VecNormalize
 
-        cls = {"PPO": PPO, "SAC": SAC, "TD3": TD3}[self.algorithm]
+        from .factory import algorithm_class
+
+        cls = algorithm_class(self.algorithm)
         allowed = _parameters(cls.__init__) - _RESERVED_HYPERPARAMETERS
         if self.algorithm in ("SAC", "TD3"):
             allowed.add("action_noise_std")

@@ -34,9 +34,12 @@ BUNDLE_MEMBERS = ("model.zip", "vecnormalize.pkl", "config.yaml")
 
 
 def algorithm_class(name: str):
+    """The SB3 (or sb3-contrib: RecurrentPPO) class of an `ALGORITHMS` name."""
+    from sb3_contrib import RecurrentPPO
     from stable_baselines3 import PPO, SAC, TD3
 
-    return {"PPO": PPO, "SAC": SAC, "TD3": TD3}[name.upper()]
+    classes = {"PPO": PPO, "SAC": SAC, "TD3": TD3, "RECURRENTPPO": RecurrentPPO}
+    return classes[name.upper()]
 
 
 def _make_env(env_id: str, ignore_signals: bool = False, **env_kwargs: Any):
@@ -287,9 +290,13 @@ def load_trained(
 
 
 def _check_spaces(policy: TrainedPolicy, path: Path) -> None:
-    from irb140_env.envs.circle_tracking import CircleTrackingEnv
+    import irb140_env
 
-    env = CircleTrackingEnv(**{**policy.env_kwargs, "randomization": "none"})
+    from .env_versions import bare_id
+
+    env_class = irb140_env.env_class(bare_id(policy.config.env_id))
+    fixed = "none" if "none" in env_class.presets else "nominal"  # no draw needed
+    env = env_class(**{**policy.env_kwargs, "randomization": fixed})
     model = policy.model
     if model.action_space.shape != env.action_space.shape:
         raise ValueError(
