@@ -159,6 +159,7 @@ def add_evaluate_parser(subparsers) -> None:
     import irb140_env
 
     from .baselines import FIXED_BASELINES, TUNED_BASELINES
+    from .config import EVALUATE_SEED
     from .env_versions import PRESETS_BY_VERSION, latest_env_id
 
     presets = "; ".join(f"v{v}: {', '.join(names)}" for v, names in PRESETS_BY_VERSION.items())
@@ -170,14 +171,25 @@ def add_evaluate_parser(subparsers) -> None:
         f"{', '.join(TUNED_BASELINES)}, best-fixed-gains:<preset> (tuned baselines read "
         "configs/baselines_v<N>.yaml, or --tuned), pretrained:gains, pretrained:residual, "
         "or a path to a trained agent (training folder, rl-zoo3 run folder "
-        "logs/<algo>/<env>_<n>, agent.zip bundle or SB3 model zip).",
+        "logs/<algo>/<env>_<n>, agent.zip bundle or SB3 model zip). --explain SPEC instead "
+        "reports how a gain-scheduling policy's gains vary along the lap, between the robots "
+        "and with the robots' parameters.",
     )
     parser.add_argument(
         "--policy",
         action="append",
-        required=True,
+        default=None,
         metavar="SPEC",
         help="a policy (repeat for several)",
+    )
+    parser.add_argument(
+        "--explain",
+        default=None,
+        metavar="SPEC",
+        help="instead of comparing policies: does this gain-scheduling policy (action mode "
+        "gains or gains+residual) schedule? Its Kp, Kd per lap position, between robots, "
+        "and their correlation with payload, link-3 mass, gear stiffness and delay "
+        "(--json: everything, per robot; --plot DIR or FILE.png: a figure)",
     )
     parser.add_argument(
         "--env-id",
@@ -204,9 +216,9 @@ def add_evaluate_parser(subparsers) -> None:
     parser.add_argument(
         "--seed",
         type=_non_negative_int,
-        default=100_000,
+        default=EVALUATE_SEED,
         metavar="S",
-        help="first robot seed (default 100000, disjoint from training and tuning)",
+        help=f"first robot seed (default {EVALUATE_SEED}, disjoint from training and tuning)",
     )
     parser.add_argument(
         "--laps", type=_laps, default=3, help=f"laps per episode, 1 to {MAX_LAPS} (default 3)"
@@ -226,7 +238,8 @@ def add_evaluate_parser(subparsers) -> None:
         type=output_dir,
         default=None,
         metavar="DIR",
-        help="write the path-error distribution and example traces here",
+        help="write the path-error distribution and example traces here (--explain: a "
+        "figure, DIR/explain.png or a FILE ending .png, .pdf or .svg)",
     )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.set_defaults(handler=_evaluate)
@@ -240,6 +253,10 @@ def _existing_file(value: str) -> str:
 
 def _evaluate(args: argparse.Namespace) -> int:
     _check_episode_laps(args.episodes, args.laps)
+    if args.explain is not None:
+        return _explain(args)
+    if not args.policy:
+        raise ValueError("give --policy SPEC (repeat for several) or --explain SPEC")
     from .baselines import is_baseline
     from .env_versions import check_preset, latest_env_id
 
@@ -265,6 +282,36 @@ def _evaluate(args: argparse.Namespace) -> int:
     if args.plot:
         for path in plot_evaluation(report, per_policy, args.plot):
             print(f"wrote {path}")
+    return 0
+
+
+def _explain(args: argparse.Namespace) -> int:
+    if args.policy:
+        raise ValueError(
+            f"--explain {args.explain} explains one policy; leave out --policy "
+            f"{' --policy '.join(args.policy)}"
+        )
+    from .env_versions import check_preset
+
+    if args.env_id is not None:
+        check_preset(args.env_id, args.randomization)  # before loading a model
+    from .explain import explain_policy, format_explanation, plot_explanation, write_explanation
+
+    report = explain_policy(
+        args.explain,
+        args.episodes,
+        args.randomization,
+        args.seed,
+        laps=args.laps,
+        env_id=args.env_id,
+        tuned_file=args.tuned,
+    )
+    print(format_explanation(report))
+    if args.json:
+        write_explanation(report, args.json)
+        print(f"wrote {args.json}")
+    if args.plot:
+        print(f"wrote {plot_explanation(report, args.plot)}")
     return 0
 
 

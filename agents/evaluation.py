@@ -71,10 +71,14 @@ class EpisodeMetrics:
     # Fraction of steps in which the drives' speed clamp acted (0 with the clamp off).
     speed_saturation: float = 0.0
     trace_m: np.ndarray | None = field(default=None, repr=False)  # flange xyz (steps, 3)
+    # `run_batch(record=...)`: the recorded info arrays, each (steps, ...), and "start":
+    # the robot's `info["starts"]` entry (plant_params, sensors, theta0, ...).
+    recorded: dict[str, Any] | None = field(default=None, repr=False)
 
     def to_dict(self) -> dict[str, Any]:
         data = asdict(self)
         data.pop("trace_m")
+        data.pop("recorded")
         return data
 
 
@@ -208,13 +212,20 @@ def _metrics(
     )
 
 
-def run_batch(vec_env, policy: Policy, seeds: Sequence[int]) -> list[EpisodeMetrics]:
+def run_batch(
+    vec_env, policy: Policy, seeds: Sequence[int], record: Sequence[str] = ()
+) -> list[EpisodeMetrics]:
     """One deterministic episode per robot of the batched env, robot i on the robot
     drawn by `reset(seed=seeds[i])`: the same metrics as `run_episode` on each.
 
     `policy.predict` gets the (N, obs) batch. A robot whose episode has ended keeps
     being stepped with the others (its autoreset starts a new episode) until the last
     one ends; its later steps are not counted.
+
+    `record`: info keys of the batched env (e.g. "kp", "kd" (N, 3) [N m/rad, N m s/rad],
+    "theta" (N,) [rad]) to keep per step; episode i's `recorded` then holds each as an
+    array (steps_i, ...) of its own steps, and "start", its reset's `info["starts"][i]`.
+    Recording changes nothing else.
     """
     n = vec_env.num_envs
     if len(seeds) != n:
@@ -231,12 +242,15 @@ def run_batch(vec_env, policy: Policy, seeds: Sequence[int]) -> list[EpisodeMetr
     active = np.ones(n, dtype=bool)
     terminated, reasons = np.zeros(n, dtype=bool), [None] * n
     state, start = None, np.ones(n, dtype=bool)
+    recorded: dict[str, list[np.ndarray]] = {key: [] for key in record}
     while active.any():
         actions, state = policy.predict(
             observation, state=state, episode_start=start, deterministic=True
         )
         start = np.zeros(n, dtype=bool)
         observation, _, term, trunc, info = vec_env.step(np.asarray(actions).reshape(n, -1))
+        for key, values in recorded.items():
+            values.append(np.array(info[key]))
         path.append(np.asarray(info["path_error_mm"], dtype=float))
         sync.append(np.asarray(info["sync_error"], dtype=float))
         theta = np.asarray(info["theta"], dtype=float)
@@ -255,7 +269,8 @@ def run_batch(vec_env, policy: Policy, seeds: Sequence[int]) -> list[EpisodeMetr
             reasons[i] = info["termination_reason"][i]
         active &= ~ended
     path_a, sync_a, torque_a = np.array(path), np.array(sync), np.array(torque_sq)
-    return [
+    recorded_a = {key: np.array(values) for key, values in recorded.items()}  # (steps, N, ...)
+    episodes = [
         _metrics(
             seeds[i],
             env,
@@ -272,6 +287,11 @@ def run_batch(vec_env, policy: Policy, seeds: Sequence[int]) -> list[EpisodeMetr
         )
         for i in range(n)
     ]
+    if record:
+        for i, episode in enumerate(episodes):
+            episode.recorded = {key: a[: steps[i], i] for key, a in recorded_a.items()}
+            episode.recorded["start"] = starts[i]
+    return episodes
 
 
 _NO_BATCH: set[tuple[str, str]] = set()
