@@ -235,7 +235,7 @@ def add_evaluate_parser(subparsers) -> None:
     )
     parser.add_argument(
         "--plot",
-        type=output_dir,
+        type=_plot_path,
         default=None,
         metavar="DIR",
         help="write the path-error distribution and example traces here (--explain: a "
@@ -243,6 +243,15 @@ def add_evaluate_parser(subparsers) -> None:
     )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.set_defaults(handler=_evaluate)
+
+
+def _plot_path(value: str) -> str:
+    """A folder, or (for --explain) a figure file (`agents.explain.FIGURE_SUFFIXES`)."""
+    from .explain import FIGURE_SUFFIXES
+
+    if Path(value).suffix.lower() in FIGURE_SUFFIXES:
+        return output_file(value)
+    return output_dir(value)
 
 
 def _existing_file(value: str) -> str:
@@ -257,6 +266,8 @@ def _evaluate(args: argparse.Namespace) -> int:
         return _explain(args)
     if not args.policy:
         raise ValueError("give --policy SPEC (repeat for several) or --explain SPEC")
+    if args.plot and Path(args.plot).is_file():
+        raise ValueError(f"--plot: expected a folder, got {args.plot!r} (an existing file)")
     from .baselines import is_baseline
     from .env_versions import check_preset, latest_env_id
 

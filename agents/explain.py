@@ -22,8 +22,12 @@ reports three views of the gains it applied:
    or a gain that is the same on every robot has no correlation: r = p = nan, with the
    reason ("constant parameter", "constant gain").
 
-Means are taken about a reference value (the first sample): a constant gain's mean is
-that gain exactly and a constant profile's spread exactly 0, not a rounding residue.
+   The mean over robots of each robot's own spread is given beside it (the spread of
+   the robot-averaged profile also picks up robots that drove only part of the lap).
+
+Means and standard deviations are taken about a value of the data (the smallest): a
+constant gain's mean is that gain exactly and a constant profile's spread exactly 0,
+not a rounding residue.
 
 Only the steps of each robot's own episode count (a robot that terminates early
 contributes the part of the lap it drove). Numpy only at import: scipy for the p values
@@ -75,7 +79,8 @@ _COLUMNS = {
 MIN_ROBOTS_FOR_CORRELATION = 3
 _GAINS = ("kp", "kd")
 _GAIN_UNITS = {"kp": "N m/rad", "kd": "N m s/rad"}
-_PLOT_SUFFIXES = (".png", ".pdf", ".svg")
+FIGURE_SUFFIXES = (".png", ".pdf", ".svg")
+"""`plot_explanation` writes a path with one of these endings as the figure file."""
 
 
 def check_scheduling(name: str, action_mode: str) -> None:
@@ -364,13 +369,11 @@ def format_explanation(report: dict[str, Any]) -> str:
         for name in _GAINS:
             row += [_fmt(v, "{:.3g}") for v in within[f"{name}_multiplier_bin_mean"][b]]
         rows.append(row)
-    lines += _table(header, rows)
-    spread = ["spread"]
-    per_robot = ["  per robot"]
+    spread, per_robot = ["spread"], ["per robot"]
     for name in _GAINS:
         spread += [_fmt(v) for v in within[f"{name}_spread_log"]]
         per_robot += [_fmt(v) for v in within[f"{name}_spread_log_per_robot_mean"]]
-    lines += _table(header, [spread, per_robot])[1:]
+    lines += _table(header, [*rows, spread, per_robot])
     lines += [
         "   spread: std over the bins of the bin means of ln(multiplier) (0: the gains do not "
         "move along the lap); per robot: the mean of each robot's own spread",
@@ -413,9 +416,8 @@ def format_explanation(report: dict[str, Any]) -> str:
                 )
             rows.append(row)
     lines += _table(["gain", *_COLUMNS.values()], rows)
-    lines += [
-        f"   {_COLUMNS[key]}: {key}, {meaning}" for key, meaning in PARAMETERS.items()
-    ] + ["   const.: the same on every robot (r undefined)"]
+    lines += [f"   {_COLUMNS[key]}: {key}, {meaning}" for key, meaning in PARAMETERS.items()]
+    lines.append("   const.: the same on every robot (r undefined)")
     largest = report["largest_correlation"]
     if largest is None:
         lines.append("largest |r|: none defined (every gain or parameter constant over robots)")
@@ -470,7 +472,7 @@ def plot_explanation(report: dict[str, Any], path: str | Path) -> Path:
     import matplotlib.ticker
 
     path = Path(path)
-    if path.suffix.lower() not in _PLOT_SUFFIXES:
+    if path.suffix.lower() not in FIGURE_SUFFIXES:
         path = path / "explain.png"
     path.parent.mkdir(parents=True, exist_ok=True)
     within = report["within_lap"]
@@ -509,8 +511,13 @@ def plot_explanation(report: dict[str, Any], path: str | Path) -> Path:
             for r in report["robots"]
         ]
         key = "kp_mean_nm_rad" if name == "kp" else "kd_mean_nm_s_rad"
-        y = [r[key][j] for r in report["robots"]]
-        ax2.plot(x, y, "o", ms=4)
+        y = np.array([r[key][j] for r in report["robots"]])
+        ended = np.array([r["terminated"] for r in report["robots"]], dtype=bool)
+        x = np.asarray(x, dtype=float)
+        ax2.plot(x[~ended], y[~ended], "o", ms=4, color="C0", label="full episode")
+        if ended.any():
+            ax2.plot(x[ended], y[ended], "o", ms=4, mfc="none", color="C0", label="ended early")
+        ax2.legend(fontsize=7)
         ax2.set(
             xlabel=PARAMETERS[parameter],
             ylabel=f"episode-mean {name.capitalize()} joint {j + 1} [{_GAIN_UNITS[name]}]",

@@ -1,6 +1,6 @@
 """Bad input for every `irb140` subcommand: each must exit with code 2 and one line on stderr.
 
-Runs 191 bad command lines (info, plan, simulate, train, evaluate, demo, sweep) in a scratch
+Runs 199 bad command lines (info, plan, simulate, train, evaluate, demo, sweep) in a scratch
 folder, in this process (`irb140_env.cli.main`, fast) or one subprocess each
 (`--subprocess`, what a user sees, ~1 s a case). A case fails on a traceback (an
 exception out of `main`, or "Traceback" on stderr), an exit code other than 2, anything
@@ -250,6 +250,15 @@ def _cases() -> list[list[str]]:
         ["--policy", "pid", "--tuned", "empty.yaml"],
         ["--policy", "computed-torque", "--tuned", "garbage.yaml"],
         ["--policy", "best-fixed-gains:paper", "--tuned", "list.yaml"],
+        # --explain
+        ["--explain"],
+        ["--explain", "foo"],
+        ["--explain", "pretrained:residual"],
+        ["--explain", "orbital", "--policy", "pdplus"],
+        ["--explain", "orbital", "--plot", "a_file"],
+        ["--explain", "orbital", "--plot", "a_dir", "--laps", "0"],
+        ["--explain", "orbital", "--episodes", "0"],
+        ["--explain", "orbital", "--randomization", "foo"],
     ]
     cases += [["evaluate", *c] for c in evaluate]
     # demo

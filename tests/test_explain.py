@@ -2,6 +2,8 @@
 and against the robots' parameters, on policies whose answer is known."""
 
 import json
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -173,3 +175,13 @@ def test_bad_explain_arguments_exit_2_with_one_line(argv, message, capsys):
     assert main(["evaluate", "--laps", "1", "--episodes", "2", *argv]) == 2
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and message in err, err
+
+
+def test_the_module_imports_numpy_only():
+    code = (
+        "import sys, agents.explain; "
+        "print(sorted(m for m in ('torch', 'scipy', 'matplotlib', 'stable_baselines3') "
+        "if m in sys.modules))"
+    )
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert result.returncode == 0 and result.stdout.strip() == "[]", result
