@@ -129,6 +129,7 @@ def _robot_parameters(start: dict[str, Any], nominal: Any) -> dict[str, Any]:
         "gear_stiffness_scale": float(_mean(stiffness)),
         "gear_stiffness_scale_per_joint": [float(v) for v in stiffness],
         "delay_samples": int(sensors.delay_steps),
+        "preset": start.get("preset"),  # a mixture's draw (None: dict ranges)
     }
 
 

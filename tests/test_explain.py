@@ -123,6 +123,7 @@ def test_a_constant_policy_on_v1_has_no_spread_and_no_correlation(tmp_path, caps
     assert all(c["r"] is None for c in report["correlations"])  # NaN as JSON null
     assert report["seeds"] == [100_000, 100_002] and len(report["robots"]) == 3
     assert {r["parameters"]["delay_samples"] for r in report["robots"]} == {1}
+    assert {r["parameters"]["preset"] for r in report["robots"]} == {"paper"}
     assert figure.stat().st_size > 10_000
 
 
