@@ -6,9 +6,10 @@ all robots as one batch (`agents.evaluation.run_batch`, recording the applied ga
 `info["kp"]`, `info["kd"]` and the lap position `info["theta"]` at every step), and
 reports three views of the gains it applied:
 
-1. Within the lap: per joint, the mean Kp and Kd multiplier (applied gain / base gain)
-   in each of `bins` equal bins of the lap position θ ∈ [-π, π), averaged over the
-   robots (each robot's bin mean first, then the mean over robots), and the within-lap
+1. Within the lap: per joint, the mean ln(multiplier) of Kp and Kd (multiplier =
+   applied gain / base gain) in each of `bins` equal bins of the lap position
+   θ ∈ [-π, π), averaged over the robots (each robot's bin mean first, then the mean
+   over robots; printed as exp, the geometric-mean multiplier), and the within-lap
    spread: the standard deviation over the bins of these bin means of ln(multiplier).
    0 means the gains do not move along the lap; a spread s means the gains typically
    differ from their lap mean by a factor of about e^s.
@@ -79,6 +80,7 @@ _COLUMNS = {
 MIN_ROBOTS_FOR_CORRELATION = 3
 _GAINS = ("kp", "kd")
 _GAIN_UNITS = {"kp": "N m/rad", "kd": "N m s/rad"}
+_UNIT_SUFFIX = {"kp": "nm_rad", "kd": "nm_s_rad"}
 FIGURE_SUFFIXES = (".png", ".pdf", ".svg")
 """`plot_explanation` writes a path with one of these endings as the figure file."""
 
@@ -180,8 +182,8 @@ def analyse(
                 per_bin[i, b] = _mean(values[index == b], axis=0)
         profile = _mean(per_bin, axis=0)  # (bins, 3): the mean over robots
         within[f"log_{name}_bin_mean"] = profile
-        within[f"{name}_multiplier_bin_mean"] = np.exp(profile)
-        within[f"{name}_bin_mean_{name}"] = np.exp(profile) * base[name]
+        within[f"{name}_multiplier_bin_geomean"] = np.exp(profile)
+        within[f"{name}_bin_geomean_{_UNIT_SUFFIX[name]}"] = np.exp(profile) * base[name]
         within[f"{name}_spread_log"] = _std(profile, axis=0)  # (3,)
         within[f"{name}_spread_log_per_robot_mean"] = np.array(
             [float(_mean(_std(per_bin[:, :, j], axis=1))) for j in range(3)]
@@ -361,14 +363,15 @@ def format_explanation(report: dict[str, Any]) -> str:
         f"Kd {np.round(report['base_kd_nm_s_rad'], 3).tolist()} N m s/rad; "
         "multipliers = applied / base",
         "",
-        f"1. Within the lap: mean multiplier per θ bin ({within['bins']} bins), mean over robots",
+        f"1. Within the lap: multiplier per θ bin ({within['bins']} bins), exp of the mean "
+        "ln(multiplier) over the bin's steps, then over robots",
     ]
     header = ["θ [deg]", *(f"Kp{j}" for j in (1, 2, 3)), *(f"Kd{j}" for j in (1, 2, 3))]
     rows = []
     for b, centre in enumerate(within["theta_centres_rad"]):
         row = [f"{np.degrees(centre):+.0f}"]
         for name in _GAINS:
-            row += [_fmt(v, "{:.3g}") for v in within[f"{name}_multiplier_bin_mean"][b]]
+            row += [_fmt(v, "{:.3g}") for v in within[f"{name}_multiplier_bin_geomean"][b]]
         rows.append(row)
     spread, per_robot = ["spread"], ["per robot"]
     for name in _GAINS:
@@ -483,7 +486,7 @@ def plot_explanation(report: dict[str, Any], path: str | Path) -> Path:
         for j in range(3):
             ax1.plot(
                 centres,
-                within[f"{name}_multiplier_bin_mean"][:, j],
+                within[f"{name}_multiplier_bin_geomean"][:, j],
                 style,
                 color=f"C{j}",
                 ms=3,
@@ -494,7 +497,7 @@ def plot_explanation(report: dict[str, Any], path: str | Path) -> Path:
     ax1.yaxis.set_minor_formatter(matplotlib.ticker.FormatStrFormatter("%g"))
     ax1.set(
         xlabel="lap position θ [deg]",
-        ylabel="gain multiplier (mean over robots)",
+        ylabel="gain multiplier (geometric mean over robots)",
         title=f"{report['policy']}: gains along the lap",
     )
     ax1.grid(True, which="both", alpha=0.3)

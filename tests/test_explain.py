@@ -133,7 +133,7 @@ def test_the_shipped_gain_scheduler_schedules():
     report = explain_policy("pretrained:gains", 3, "paper", laps=1, env_id=V0)
     within = report["within_lap"]
     for name in ("kp", "kd"):
-        m = within[f"{name}_multiplier_bin_mean"]
+        m = within[f"{name}_multiplier_bin_geomean"]
         assert np.all((m >= 0.25 - 1e-9) & (m <= 4 + 1e-9))
     assert max(within["kp_spread_log"]) > 0.1
     assert report["seeds"] == [100_000, 100_002]  # the evaluation robots by default
