@@ -27,6 +27,9 @@ SHIPPED_DATA = {
     "agents/configs/ppo_gains.yaml",
     "agents/configs/ppo_gains_wide.yaml",
     "agents/configs/ppo_residual.yaml",
+    "agents/configs/ppo_gains_v1.yaml",
+    "agents/configs/ppo_residual_v1.yaml",
+    "agents/configs/ppo_gains_residual_v1.yaml",
     "agents/configs/zoo.yml",
 }
 
@@ -40,13 +43,20 @@ def test_code_finds_its_files_inside_the_package():
 
 
 def test_shipped_config_names_and_repository_paths_name_the_same_file():
-    assert shipped_configs() == ["ppo_gains", "ppo_gains_wide", "ppo_residual"]
+    assert shipped_configs() == [
+        "ppo_gains",
+        "ppo_gains_residual_v1",
+        "ppo_gains_v1",
+        "ppo_gains_wide",
+        "ppo_residual",
+        "ppo_residual_v1",
+    ]
     for name in shipped_configs():
         by_name = load_config(name)
         assert load_config(f"{name}.yaml") == by_name
         if (ROOT / "configs").is_dir():  # a clone: configs -> agents/configs
             assert load_config(f"{ROOT}/configs/{name}.yaml") == by_name
-    with pytest.raises(ValueError, match="ppo_gains, ppo_gains_wide, ppo_residual"):
+    with pytest.raises(ValueError, match="ppo_gains, ppo_gains_residual_v1, ppo_gains_v1"):
         config_path("ppo_gain")
     with pytest.raises(ValueError, match="not/here.yaml"):
         load_config("not/here.yaml")
