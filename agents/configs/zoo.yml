@@ -4,7 +4,7 @@
 #   python -m agents.zoo hyperparams --algo sac > zoo_sac.yml   # for rl_zoo3.train --conf-file
 # PPO: the settings of the shipped agents (configs/ppo_gains.yaml, ppo_residual.yaml).
 # SAC, TD3: starting points (rl-zoo3's MuJoCo settings, 300 k steps), run end to end in the
-# tests but not tuned for this env. The v1 ids start from their v0 settings (not tuned on v1).
+# tests but not tuned for this env. PPO on the v1 ids: the shipped v1 agents' settings.
 ppo:
   IRB140/CircleTracking-v0: &ppo
     n_envs: 8
@@ -27,15 +27,22 @@ ppo:
     policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-1.5)"
   IRB140/CircleTrackingGainsResidual-v0:
     <<: *ppo
-  IRB140/CircleTracking-v1:
+  # v1: the hyperparameters of configs/ppo_*_v1.yaml (the shipped v1 agents); their env
+  # (PID base, preset mixture, history) comes with --env-kwargs (README, v1 agents).
+  IRB140/CircleTracking-v1: &ppo_v1
     <<: *ppo
+    n_envs: 16
+    n_timesteps: !!float 1e6
+    n_steps: 128
+    policy_kwargs: "dict(net_arch=[128, 128], log_std_init=-1.0)"
   IRB140/CircleTrackingGains-v1:
-    <<: *ppo
+    <<: *ppo_v1
   IRB140/CircleTrackingResidual-v1:
-    <<: *ppo
-    policy_kwargs: "dict(net_arch=[64, 64], log_std_init=-1.5)"
+    <<: *ppo_v1
+    policy_kwargs: "dict(net_arch=[128, 128], log_std_init=-1.5)"
   IRB140/CircleTrackingGainsResidual-v1:
-    <<: *ppo
+    <<: *ppo_v1
+    policy_kwargs: "dict(net_arch=[128, 128], log_std_init=-1.5)"
 
 sac:
   IRB140/CircleTracking-v0: &sac
