@@ -57,20 +57,23 @@ def interval_estimate(
     """IQM and its 95 % stratified-bootstrap CI with rliable.
 
     Args:
-        scores: (n_runs,) one value per seed, or (n_runs, n_points) one curve per seed.
+        scores: (n_runs,) one value per seed, (n_runs, n_points) one curve per seed, or
+            (n_runs, n_tasks, n_points) one value per seed and task (rliable's strata:
+            each task's runs are resampled, the tasks kept).
 
     Returns:
-        iqm: (n_points,) and ci: (2, n_points) lower and upper bounds (a single value for
-        one run: the CI collapses to it).
+        iqm: (n_points,) and ci: (2, n_points) lower and upper bounds (for one run the
+        CI collapses to its IQM).
     """
     from rliable import library as rly
 
     scores = np.asarray(scores, dtype=float)
     if scores.ndim == 1:
         scores = scores[:, None]
-    if scores.shape[0] == 1:
-        return scores[0].copy(), np.repeat(scores, 2, axis=0)
-    runs = scores[:, None, :]  # (runs, tasks = 1, points)
+    runs = scores[:, None, :] if scores.ndim == 2 else scores  # (runs, tasks, points)
+    if runs.shape[0] == 1:
+        point = iqm_per_point(runs)
+        return point, np.stack([point, point])
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", FutureWarning)  # arch: RandomState -> Generator
