@@ -439,6 +439,7 @@ def compare_preset(
     seeds: Sequence[int],
     baseline: dict[str, Any],
     penalty_mm: float,
+    iqm_reps: int | None = None,
 ) -> dict[str, Any]:
     """The statistics of one preset (see the module docstring).
 
@@ -446,6 +447,8 @@ def compare_preset(
         agent: per training seed, `evaluate_policy`'s summary on the preset's robots.
         seeds: the training seeds, in the order of `agent`.
         baseline: `best_baseline`'s entry of the preset.
+        iqm_reps: resamples of the IQM's CI (default sweep_results.BOOTSTRAP_REPS;
+            rliable takes ~2 s per 10 000 at 3 seeds x 50 robots here).
     """
     from .evaluate import paired_comparison
     from .sweep_results import BOOTSTRAP_REPS, interval_estimate
@@ -465,7 +468,8 @@ def compare_preset(
         _seed_entry(int(seed), summary, row, b)
         for seed, summary, row in zip(seeds, agent, scores, strict=True)
     ]
-    iqm, ci = interval_estimate(scores[:, :, None])
+    reps = BOOTSTRAP_REPS if iqm_reps is None else int(iqm_reps)
+    iqm, ci = interval_estimate(scores[:, :, None], reps=reps)
     averaged = scores.mean(axis=0)
     ratio = ratio_interval(averaged, b)
     paired = paired_comparison(averaged, b)
@@ -487,7 +491,7 @@ def compare_preset(
             "score_iqm_mm": float(iqm[0]),
             "score_iqm_ci95_mm": [float(ci[0, 0]), float(ci[1, 0])],
             "score_iqm_method": f"rliable stratified bootstrap, seeds as runs, robots as "
-            f"tasks, {BOOTSTRAP_REPS} resamples",
+            f"tasks, {reps} resamples",
             "path_error_rms_mm_mean": float(np.mean([s["path_error_rms_mm_mean"] for s in agent])),
             "termination_rate": termination,
             "path_speed_ratio_mean": speed,

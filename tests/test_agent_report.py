@@ -270,21 +270,23 @@ def baseline_entry(scores, termination_rate=0.0) -> dict:
 def test_bar_and_intervals_on_known_numbers():
     rng = np.random.default_rng(0)
     b = rng.uniform(5.0, 15.0, 20)
-    half = compare_preset([synthetic(0.5 * b)] * 3, [0, 1, 2], baseline_entry(b), PENALTY_MM)
+    half = compare_preset([synthetic(0.5 * b)] * 3, [0, 1, 2], baseline_entry(b), PENALTY_MM, 500)
     agent = half["agent"]
     # three identical seeds at half the baseline on every robot: every resample is 0.5
     assert agent["ratio"] == pytest.approx(0.5) and agent["ratio_ci95"] == pytest.approx([0.5, 0.5])
     assert agent["score_iqm_ci95_mm"] == pytest.approx([agent["score_iqm_mm"]] * 2)
     assert agent["win_rate"] == 1.0 and half["bar"]["holds"] and half["bar"]["ratio_ci_high_ok"]
 
-    slow = compare_preset([synthetic(0.5 * b, speed=0.98)], [0], baseline_entry(b), PENALTY_MM)
+    slow = compare_preset([synthetic(0.5 * b, speed=0.98)], [0], baseline_entry(b), PENALTY_MM, 500)
     assert not slow["bar"]["speed_ok"] and not slow["bar"]["holds"]
     ended = np.zeros(20, dtype=bool)
     ended[0] = True
-    lost = compare_preset([synthetic(0.5 * b, ended=ended)], [0], baseline_entry(b), PENALTY_MM)
+    lost = compare_preset(
+        [synthetic(0.5 * b, ended=ended)], [0], baseline_entry(b), PENALTY_MM, 500
+    )
     assert lost["agent"]["ratio"] == pytest.approx((0.5 * b[1:].sum() + PENALTY_MM) / b.sum())
     assert not lost["bar"]["termination_ok"]
-    close = compare_preset([synthetic(0.8 * b)], [0], baseline_entry(b), PENALTY_MM)
+    close = compare_preset([synthetic(0.8 * b)], [0], baseline_entry(b), PENALTY_MM, 500)
     assert not close["bar"]["ratio_ok"] and close["bar"]["termination_ok"]
 
 
@@ -371,3 +373,30 @@ def test_refuses_bad_folders_and_names(runs, tmp_path, capsys):
     argv = cli(runs, baselines)
     argv[argv.index("--name") + 1] = "../x"
     assert "--name '../x'" in refused(capsys, argv)
+
+
+def test_wall_time_and_seed_ranges_from_the_runs_own_records(tmp_path):
+    import os
+
+    from agents.agent_report import TrainingRun
+    from agents.train import _continuation_seed
+
+    config = {"seed": 5, "n_envs": 4, "env_id": "IRB140/CircleTracking-v1"}
+    config["eval"] = {"seed": 10_000, "episodes": 12}
+    (tmp_path / "config.yaml").write_text("seed: 5\n")
+    (tmp_path / "model.zip").write_bytes(b"")
+    os.utime(tmp_path / "config.yaml", (1000.0, 1000.0))
+    os.utime(tmp_path / "model.zip", (1000.0, 1750.0))
+    bare = TrainingRun(tmp_path, config, None)
+    assert bare.wall_time() == (750.0, pytest.approx(bare.wall_time()[1]))
+    assert bare.wall_time()[1].startswith("file mtimes")
+    assert bare.seed_ranges() == [
+        ("training", 5, 8),
+        ("periodic evaluation", 10_000, 10_011),
+    ]
+    resumed = TrainingRun(
+        tmp_path, config, {"wall_time_s": 60.0, "resumed_from": {"timesteps": 4096}}
+    )
+    assert resumed.wall_time()[0] == 60.0 and "last session only" in resumed.wall_time()[1]
+    first = _continuation_seed(5, 4096)
+    assert resumed.seed_ranges()[-1] == ("resumed training", first, first + 3)
