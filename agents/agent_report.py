@@ -868,7 +868,7 @@ def model_card(report: dict[str, Any], bundle: str | None = None, sha256: str | 
         wall = "-" if run["wall_time_s"] is None else f"{run['wall_time_s']:.0f} s"
         lines.append(
             f"  - seed {run['seed']}: {wall} ({run['wall_time_source']}), "
-            f"{run['timesteps']} steps, torch {run['torch']}"
+            f"{run['timesteps']} steps, torch {run['torch'] or 'version not recorded'}"
         )
     walls = [r["wall_time_s"] for r in report["runs"] if r["wall_time_s"] is not None]
     if walls:
