@@ -62,9 +62,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: true
         margin: 0.206622
@@ -167,9 +167,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.067025
@@ -272,9 +272,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.312098
@@ -390,9 +390,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.04273
@@ -412,8 +412,8 @@ presets:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
         trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
+          tuned constant gains (best-fixed-gains), sigma = 1/6
         space:
           kp:
             low: 10.0
@@ -519,9 +519,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.010326
@@ -541,8 +541,8 @@ presets:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
         trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
+          tuned constant gains (best-fixed-gains), sigma = 1/6
         space:
           kp:
             low: 10.0
@@ -579,15 +579,15 @@ presets:
         action_mode: gains
         base_controller: adaptive
         kp:
-        - 186.40755969153247
-        - 960.9825610693703
-        - 1648.0584946003667
+        - 2646.7248877883058
+        - 3661.8679245074186
+        - 1029.2011270237017
         kd:
-        - 35.832965376646584
-        - 3.203515542475477
-        - 15.000314016042728
+        - 24.580610842085445
+        - 40.78370465180977
+        - 14.315838567252785
         controller_options:
-          gamma: 0.0006626917048098762
+          gamma: 1.8203041102522975e-05
       action:
       - 0.0
       - 0.0
@@ -597,30 +597,30 @@ presets:
       - 0.0
       values:
         kp:
-        - 186.40755969153247
-        - 960.9825610693703
-        - 1648.0584946003667
+        - 2646.7248877883058
+        - 3661.8679245074186
+        - 1029.2011270237017
         kd:
-        - 35.832965376646584
-        - 3.203515542475477
-        - 15.000314016042728
-        gamma: 0.0006626917048098762
+        - 24.580610842085445
+        - 40.78370465180977
+        - 14.315838567252785
+        gamma: 1.8203041102522975e-05
       effective_gains:
         kp:
-        - 186.40756
-        - 960.982561
-        - 1648.058495
+        - 2646.724888
+        - 3661.867925
+        - 1029.201127
         kd:
-        - 35.832965
-        - 3.203516
-        - 15.000314
+        - 24.580611
+        - 40.783705
+        - 14.315839
       training:
-        objective_mm_mean: 7.624608
-        path_error_rms_mm_mean: 7.624608
-        path_speed_ratio_mean: 0.99989
+        objective_mm_mean: 3.475385
+        path_error_rms_mm_mean: 3.475385
+        path_speed_ratio_mean: 0.999866
         termination_rate: 0.0
-        start_objective_mm_mean: 42.019231
-        start_path_error_rms_mm_mean: 20.485469
+        start_objective_mm_mean: 26.571717
+        start_path_error_rms_mm_mean: 26.54869
         start_values:
           kp:
           - 250.0
@@ -633,34 +633,33 @@ presets:
           gamma: 0.01
         seeds:
         - 0
-        - 7
-        robots: 8
-        laps: 1
+        - 15
+        robots: 16
+        laps: 3
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
-        margin: 0.132844
+        margin: 0.043357
         margins:
-          kp_1: 0.295386
-          kp_2: 0.460986
-          kp_3: 0.484548
-          kd_1: 0.408358
-          kd_2: 0.132844
-          kd_3: 0.308998
-          gamma: 0.303552
+          kp_1: 0.436714
+          kp_2: 0.403933
+          kp_3: 0.467911
+          kd_1: 0.365351
+          kd_2: 0.423124
+          kd_3: 0.303668
+          gamma: 0.043357
         at_bound: []
         ok: true
       search:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        trials: 150
+        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
         space:
           kp:
             low: 10.0
@@ -684,8 +683,8 @@ presets:
             values: 1
             target: option
         batched: true
-        wall_time_s: 60.4
-        seconds_per_trial: 1.006
+        wall_time_s: 4344.1
+        seconds_per_trial: 28.961
         optuna: 5.1.0
         cpu_count: 2
     orbital-adaptive:
@@ -757,9 +756,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.051144
@@ -777,8 +776,8 @@ presets:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
         trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
+          tuned constant gains (best-fixed-gains), sigma = 1/6
         space:
           kp:
             low: 10.0
@@ -864,9 +863,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: true
         margin: 0.318917
@@ -969,9 +968,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.077014
@@ -1074,9 +1073,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.312098
@@ -1192,9 +1191,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.092648
@@ -1214,8 +1213,8 @@ presets:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
         trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
+          tuned constant gains (best-fixed-gains), sigma = 1/6
         space:
           kp:
             low: 10.0
@@ -1321,9 +1320,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.189464
@@ -1343,8 +1342,8 @@ presets:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
         trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
+          tuned constant gains (best-fixed-gains), sigma = 1/6
         space:
           kp:
             low: 10.0
@@ -1441,9 +1440,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.241185
@@ -1461,8 +1460,8 @@ presets:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
         trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
+          tuned constant gains (best-fixed-gains), sigma = 1/6
         space:
           kp:
             low: 10.0
@@ -1559,9 +1558,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.052137
@@ -1579,8 +1578,8 @@ presets:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
         trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
+          tuned constant gains (best-fixed-gains), sigma = 1/6
         space:
           kp:
             low: 10.0
@@ -1666,9 +1665,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: true
         margin: 0.122148
@@ -1771,9 +1770,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.103656
@@ -1876,9 +1875,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.312098
@@ -1994,9 +1993,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.186071
@@ -2016,8 +2015,8 @@ presets:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
         trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
+          tuned constant gains (best-fixed-gains), sigma = 1/6
         space:
           kp:
             low: 10.0
@@ -2123,9 +2122,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.006008
@@ -2146,8 +2145,8 @@ presets:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
         trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
+          tuned constant gains (best-fixed-gains), sigma = 1/6
         space:
           kp:
             low: 10.0
@@ -2244,9 +2243,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.065456
@@ -2264,8 +2263,8 @@ presets:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
         trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
+          tuned constant gains (best-fixed-gains), sigma = 1/6
         space:
           kp:
             low: 10.0
@@ -2362,9 +2361,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.096345
@@ -2382,8 +2381,8 @@ presets:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
         trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
+          tuned constant gains (best-fixed-gains), sigma = 1/6
         space:
           kp:
             low: 10.0
@@ -2469,9 +2468,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: true
         margin: 0.040908
@@ -2574,9 +2573,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.150303
@@ -2679,9 +2678,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.312098
@@ -2797,9 +2796,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.040256
@@ -2819,8 +2818,8 @@ presets:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
         trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
+          tuned constant gains (best-fixed-gains), sigma = 1/6
         space:
           kp:
             low: 10.0
@@ -2926,9 +2925,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.155896
@@ -2948,8 +2947,8 @@ presets:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
         trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
+          tuned constant gains (best-fixed-gains), sigma = 1/6
         space:
           kp:
             low: 10.0
@@ -3046,9 +3045,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.151258
@@ -3066,8 +3065,8 @@ presets:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
         trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
+          tuned constant gains (best-fixed-gains), sigma = 1/6
         space:
           kp:
             low: 10.0
@@ -3164,9 +3163,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
-          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
-          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
+          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
+          counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.185594
@@ -3184,8 +3183,8 @@ presets:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
         trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
-          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
+          tuned constant gains (best-fixed-gains), sigma = 1/6
         space:
           kp:
             low: 10.0
