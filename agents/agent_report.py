@@ -624,7 +624,7 @@ def build_report(
             "seed": seeds[0],
             "seeds": [seeds[0], seeds[-1]],
             "laps": int(laps),
-            "baseline_files": dict(baseline_paths or {}),
+            "baseline_files": {k: _display_path(v) for k, v in (baseline_paths or {}).items()},
         },
         "penalty_mm": penalty_mm,
         "score_rule": SCORE_RULE.format(penalty_mm=penalty_mm),
@@ -640,7 +640,7 @@ def build_report(
         report["runs"].append(
             {
                 "seed": run.seed,
-                "folder": str(run.folder),
+                "folder": _display_path(run.folder),
                 "timesteps": summary.get("timesteps", run.config.get("timesteps")),
                 "wall_time_s": wall,
                 "wall_time_source": source,
@@ -904,6 +904,16 @@ def model_card(report: dict[str, Any], bundle: str | None = None, sha256: str | 
     return "\n".join(lines) + "\n"
 
 
+def _display_path(path: str | Path) -> str:
+    """`path` relative to the working folder when inside it (no machine's absolute
+    paths in shipped files), else as given."""
+    path = Path(path).resolve()
+    try:
+        return str(path.relative_to(Path.cwd().resolve()))
+    except ValueError:
+        return str(path)
+
+
 def write_outputs(
     report: dict[str, Any], out: str | Path, bundle_median: bool, json_path: str | Path | None
 ) -> list[Path]:
@@ -920,10 +930,15 @@ def write_outputs(
         bundle = out / f"{name}.zip"
         shutil.copyfile(source, bundle)
         sha256 = hashlib.sha256(bundle.read_bytes()).hexdigest()
-        report["median_run"]["bundle"] = {"path": str(bundle), "sha256": sha256}
+        from .policies import PRETRAINED_DIR
+
+        # How a user names it: the shipped agent by its spec, any other by its path.
+        shipped = out.resolve() == Path(PRETRAINED_DIR).resolve()
+        spec = f"pretrained:{name}" if shipped else _display_path(bundle)
+        report["median_run"]["bundle"] = {"path": spec, "sha256": sha256}
         text = json.dumps(report, indent=2)
         (out / f"evaluation_{name}.json").write_text(text)
-        (out / f"{name}.md").write_text(model_card(report, str(bundle), sha256))
+        (out / f"{name}.md").write_text(model_card(report, spec, sha256))
         written += [bundle, out / f"evaluation_{name}.json", out / f"{name}.md"]
     if json_path is not None:
         path = Path(json_path)

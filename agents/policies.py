@@ -2,7 +2,9 @@
 
 SPEC is an analytic baseline (`agents.baselines`: `orbital`, `pdplus`, `high-gain`,
 `best-fixed-gains[:<preset>]`, `computed-torque`, `orbital-computed-torque`, `pid`,
-`adaptive`, `orbital-adaptive`), a shipped agent (`pretrained:gains`, `pretrained:residual`), or a
+`adaptive`, `orbital-adaptive`), a shipped agent (`pretrained:gains`, `pretrained:residual`
+on v0; `pretrained:gains-v1`, `pretrained:residual-v1`, `pretrained:gains-residual-v1` on
+v1), or a
 path to a trained agent (training folder, rl-zoo3 run folder, bundle zip or SB3 model
 zip).
 """
@@ -16,10 +18,22 @@ from .baselines import FIXED_BASELINES, TUNED_BASELINES, is_baseline, make_basel
 from .resources import PRETRAINED as PRETRAINED_FOLDER
 from .resources import shipped_folder
 
-__all__ = ["PRETRAINED", "PRETRAINED_DIR", "SPEC_CHOICES", "resolve_policy"]
+__all__ = [
+    "PRETRAINED",
+    "PRETRAINED_V0",
+    "PRETRAINED_V1",
+    "PRETRAINED_DIR",
+    "SPEC_CHOICES",
+    "resolve_policy",
+]
 
 PRETRAINED_DIR = shipped_folder(PRETRAINED_FOLDER)
-PRETRAINED = {name: PRETRAINED_DIR / f"{name}.zip" for name in ("gains", "residual")}
+PRETRAINED_V0 = ("gains", "residual")
+"""The shipped agents of `IRB140/CircleTracking-v0` (orbital PD+ base, `paper` robots)."""
+PRETRAINED_V1 = ("gains-v1", "residual-v1", "gains-residual-v1")
+"""The shipped agents of `IRB140/CircleTracking-v1` (PID base, preset mixture, history);
+each with its model card `<name>.md` and evaluation `evaluation_<name>.json`."""
+PRETRAINED = {name: PRETRAINED_DIR / f"{name}.zip" for name in (*PRETRAINED_V0, *PRETRAINED_V1)}
 SPEC_CHOICES = [
     *FIXED_BASELINES,
     *TUNED_BASELINES,

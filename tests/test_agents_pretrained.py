@@ -8,13 +8,19 @@ import pytest
 pytest.importorskip("stable_baselines3")
 
 from agents.evaluate import run_evaluation  # noqa: E402
-from agents.policies import PRETRAINED, resolve_policy  # noqa: E402
+from agents.policies import PRETRAINED, PRETRAINED_V0, PRETRAINED_V1, resolve_policy  # noqa: E402
 
-SHIPPED = [f"pretrained:{name}" for name, path in PRETRAINED.items() if path.is_file()]
+SHIPPED = [f"pretrained:{name}" for name in PRETRAINED_V0 if PRETRAINED[name].is_file()]
+SHIPPED_V1 = [f"pretrained:{name}" for name in PRETRAINED_V1 if PRETRAINED[name].is_file()]
 
 
-def test_both_agents_are_shipped_with_config_stats_and_curve():
+def test_every_agent_is_shipped_with_config_stats_curve_and_card():
     assert SHIPPED == ["pretrained:gains", "pretrained:residual"]
+    assert SHIPPED_V1 == [f"pretrained:{name}" for name in PRETRAINED_V1]
+    for name in PRETRAINED_V1:
+        card = PRETRAINED[name].with_suffix(".md")
+        assert card.is_file(), card
+        assert (PRETRAINED[name].parent / f"evaluation_{name}.json").is_file()
     for path in PRETRAINED.values():
         assert path.stat().st_size < 1_000_000  # "small zips"
         with zipfile.ZipFile(path) as bundle:
@@ -29,6 +35,40 @@ def test_shipped_agent_env(spec, mode):
     policy = resolve_policy(spec)
     assert policy.env_kwargs["action_mode"] == mode
     assert policy.env_kwargs.get("base_controller", "orbital") == "orbital"
+
+
+@pytest.mark.parametrize(
+    "spec, mode",
+    [
+        ("pretrained:gains-v1", "gains"),
+        ("pretrained:residual-v1", "residual"),
+        ("pretrained:gains-residual-v1", "gains+residual"),
+    ],
+)
+def test_shipped_v1_agent_env(spec, mode):
+    policy = resolve_policy(spec)
+    assert policy.config.env_id == "IRB140/CircleTracking-v1"
+    assert policy.env_kwargs["action_mode"] == mode
+    assert policy.env_kwargs["base_controller"] == "pid"
+    assert policy.env_kwargs["history_steps"] > 0
+
+
+def test_shipped_v1_agents_beat_their_base_pid_on_a_few_unseen_robots():
+    """The zero action of every v1 agent is the PID tuned on `wide` (its env's kp, kd,
+    ki). On `paper` robots that PID tracks at ~6.9 mm and every shipped v1 agent at
+    1.9-3.1 mm on the 50 evaluation robots (model cards): a ratio below 0.5, so 4
+    other robots (seeds no training or tuning used) leave a wide margin at 0.8."""
+    from agents.baselines import make_baseline
+    from agents.evaluation import evaluate_policy
+
+    seeds = range(200_000, 200_004)
+    base = make_baseline("pid", "IRB140/CircleTracking-v1", "wide")
+    reference, _ = evaluate_policy(base, seeds, "paper", laps=1)
+    for spec in SHIPPED_V1:
+        summary, _ = evaluate_policy(resolve_policy(spec), seeds, "paper", laps=1)
+        assert summary["termination_rate"] == 0.0, spec
+        ratio = summary["path_error_rms_mm_mean"] / reference["path_error_rms_mm_mean"]
+        assert ratio < 0.8, (spec, ratio)
 
 
 def test_shipped_agents_beat_orbital_on_a_few_unseen_robots():
