@@ -818,6 +818,7 @@ def model_card(report: dict[str, Any], bundle: str | None = None, sha256: str | 
         "",
         "```python",
         "from agents.policies import resolve_policy",
+        "",
         f'policy = resolve_policy("{bundle or report["name"] + ".zip"}")',
         "```",
         "",
