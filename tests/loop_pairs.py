@@ -1,11 +1,12 @@
-"""Test helper: one BatchedLoop of N robots stepped beside N single ClosedLoops of the
-same controller, for the batched-equals-single tests of the stateful controllers."""
+"""Test helpers for the stateful controllers: one BatchedLoop of N robots stepped beside N
+single ClosedLoops of the same controller (batched-equals-single tests), and one
+3-lap run of a controller on a plant (`lap_run`)."""
 
 from __future__ import annotations
 
 import numpy as np
 
-from irb140_env.sim import ClosedLoop, LoopConfig, make_scenario
+from irb140_env.sim import ClosedLoop, LoopConfig, make_scenario, simulate
 from irb140_env.sim.batch import BatchedLoop
 from irb140_env.sim.scenarios import make_loop_controller
 
@@ -35,3 +36,15 @@ def batched_and_single_loops(controller_name, reference, plants, steps=60):
         for loop in singles:
             loop.step(250.0, 50.0)
     return batch, singles, start
+
+
+def lap_run(reference, name, plant, options=None):
+    """3 laps of controller `name` (with `options`) on `plant` from the nominal scenario's
+    start at the paper's gains; the SimulationResult (asserted not stopped)."""
+    config = LoopConfig()
+    start = make_scenario("nominal", reference)
+    controller = make_loop_controller(name, reference, config, options=options)
+    loop = ClosedLoop(controller, reference.joint_path.path, plant, config)
+    result = simulate(loop, reference, start.q0, start.qd0, 3, 250.0, 50.0, qdd0=start.qdd0)
+    assert result.stopped_reason is None
+    return result

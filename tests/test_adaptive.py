@@ -4,7 +4,7 @@ batched loop, reset, the env's info and options."""
 
 import numpy as np
 import pytest
-from loop_pairs import batched_and_single_loops
+from loop_pairs import batched_and_single_loops, lap_run
 
 from irb140_env.control.adaptive import (
     ADAPTIVE_OPTIONS,
@@ -15,7 +15,7 @@ from irb140_env.control.adaptive import (
 from irb140_env.envs import CircleTrackingEnv
 from irb140_env.robot import Dynamics, RobotParams
 from irb140_env.robot.regressor import link3_inertial, link3_parameters
-from irb140_env.sim import ClosedLoop, LoopConfig, make_reference, make_scenario, simulate
+from irb140_env.sim import ClosedLoop, LoopConfig, make_reference, make_scenario
 from irb140_env.sim.scenarios import make_controller, make_loop_controller
 
 NOMINAL = RobotParams.nominal()
@@ -98,16 +98,6 @@ def test_slotine_li_with_the_true_parameters(reference):
         )
         got = adaptive.compute(q, qd, time_s, kp, kd)
         assert np.abs(got - expected).max() <= 1e-9 * np.abs(expected).max()
-
-
-def lap_run(reference, name, plant, options=None):
-    config = LoopConfig()
-    start = make_scenario("nominal", reference)
-    controller = make_loop_controller(name, reference, config, options=options)
-    loop = ClosedLoop(controller, reference.joint_path.path, plant, config)
-    result = simulate(loop, reference, start.q0, start.qd0, 3, 250.0, 50.0, qdd0=start.qdd0)
-    assert result.stopped_reason is None
-    return result
 
 
 @pytest.mark.parametrize(

@@ -3,11 +3,11 @@ anti-windup, the batched loop, reset and options."""
 
 import numpy as np
 import pytest
-from loop_pairs import batched_and_single_loops
+from loop_pairs import batched_and_single_loops, lap_run
 
 from irb140_env.control.integral import PID_OPTIONS
 from irb140_env.robot import RobotParams
-from irb140_env.sim import ClosedLoop, LoopConfig, make_reference, make_scenario, simulate
+from irb140_env.sim import ClosedLoop, LoopConfig, make_reference, make_scenario
 from irb140_env.sim.scenarios import make_controller, make_loop_controller
 
 PAYLOAD = RobotParams.nominal().with_payload(5.0)  # unknown to the controllers
@@ -19,12 +19,7 @@ def reference():
 
 
 def last_lap_sync_error(reference, name, plant, options=None):
-    config = LoopConfig()
-    start = make_scenario("nominal", reference)
-    controller = make_loop_controller(name, reference, config, options=options)
-    loop = ClosedLoop(controller, reference.joint_path.path, plant, config)
-    result = simulate(loop, reference, start.q0, start.qd0, 3, 250.0, 50.0, qdd0=start.qdd0)
-    assert result.stopped_reason is None
+    result = lap_run(reference, name, plant, options)
     last = result.log.time_s >= 2 * reference.period_s
     return float(result.log.sync_error_norm[last].mean()), result
 
