@@ -50,6 +50,7 @@ __all__ = [
     "path",
     "speed",
     "theta_at",
+    "thetas_at",
     "time_at_theta",
     "velocity_at_time",
     "observe",
@@ -215,6 +216,15 @@ def theta_at(prof_theta, prof_speed, prof_accel, prof_times, time_s):
     i = _segment(prof_times, tau, prof_accel.size - 1)
     tau -= prof_times[i]
     return prof_theta[i] + prof_speed[i] * tau + 0.5 * prof_accel[i] * tau * tau + _TWO_PI * laps
+
+
+@njit(cache=True)
+def thetas_at(prof_theta, prof_speed, prof_accel, prof_times, times_s):
+    """`theta_at` of each time of times_s (K,) [s]: (K,) [rad]."""
+    out = np.empty(times_s.shape[0])
+    for k in range(times_s.shape[0]):
+        out[k] = theta_at(prof_theta, prof_speed, prof_accel, prof_times, times_s[k])
+    return out
 
 
 @njit(cache=True)

@@ -207,6 +207,7 @@ class Progress:
         self.progress_rad = np.zeros(n)  # actual, since θ0
         self._theta0 = np.zeros(n)
         self._time0_s = np.zeros(n)
+        self._planned0 = np.zeros(n)  # θ*(t0), unwrapped
         self.lag_mm = np.zeros(n)
 
     def reset(self, i: int, theta0: float, q: np.ndarray) -> None:
@@ -214,6 +215,7 @@ class Progress:
         theta = self._positions(q[None])[0]
         self._theta0[i] = theta0
         self._time0_s[i] = kernel.time_at_theta(*self._arrays, float(theta0))
+        self._planned0[i] = kernel.theta_at(*self._theta_args, self._time0_s[i])
         self.theta[i] = theta
         self.progress_rad[i] = _wrap(theta - theta0)
         self.lag_mm[i] = -self._radius_mm * self.progress_rad[i]
@@ -222,15 +224,12 @@ class Progress:
         """After a step of the robots `rows` (bool (N,)) with links at q (N, 3) and
         `steps` (N,) steps taken in their episodes: the lag (N,) [mm]."""
         theta = self._positions(q)
-        dt = self._env.dt
-        for i in np.flatnonzero(rows & np.isfinite(theta)):  # a diverged state keeps its lag
-            self.progress_rad[i] += _wrap(theta[i] - self.theta[i])
-            self.theta[i] = theta[i]
-            start = self._time0_s[i]
-            planned = kernel.theta_at(*self._theta_args, start + steps[i] * dt) - kernel.theta_at(
-                *self._theta_args, start
-            )
-            self.lag_mm[i] = self._radius_mm * (planned - self.progress_rad[i])
+        live = np.flatnonzero(rows & np.isfinite(theta))  # a diverged state keeps its lag
+        self.progress_rad[live] += _wrap(theta[live] - self.theta[live])
+        self.theta[live] = theta[live]
+        times_s = self._time0_s[live] + steps[live] * self._env.dt
+        planned = kernel.thetas_at(*self._theta_args, times_s) - self._planned0[live]
+        self.lag_mm[live] = self._radius_mm * (planned - self.progress_rad[live])
         return self.lag_mm.copy()
 
     def _positions(self, q: np.ndarray) -> np.ndarray:

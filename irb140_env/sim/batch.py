@@ -1,23 +1,17 @@
 """N closed loops stepped at once: one compiled controller call for all robots, the
-physics of all robots in one `mujoco.rollout` call on a persistent thread pool.
+physics of all robots in one compiled call (`sim.physics.Physics`: MuJoCo's `mj_step` on
+each robot's own MjData, the drives' speed clamp before every physics step, threads
+over robots).
 
 Each robot has its own compiled MjModel (its own randomised plant, written in place by
 `apply_params`), its own sensor model and noise stream, its own clock. One `step` is
 one control period for every robot, exactly what `ClosedLoop.step` does for one (same
-controller kernel, same clipping, same delay, same sensor arithmetic, the same MuJoCo
-step): measure, compute the torque, add the residual, delay, clip at the plant's
+controller kernel, same clipping, same delay, same sensor arithmetic, the same physics
+call): measure, compute the torque, add the residual, delay, clip at the plant's
 limits, hold it for `substeps` physics steps, on either plant (`LoopConfig.plant`) and
 with the drives' speed clamp when it is on. A controller with a law state (`pid`,
 `adaptive`: `control.law_state`) gets one row of that state per robot, advanced for all
-running robots at once, reset with the robot. What differs: a MuJoCo bad-acceleration
-reset inside `rollout` cannot be seen; it shows as a jump of the flange and ends the run
-by the path-error bound.
-
-The speed clamp acts per physics step (`drive.clamp_torque`); a robot whose clamp does
-not act within a period is stepped by the period's one `rollout` call, and only a
-robot whose clamp acts is stepped again from the first physics step where it acted,
-one physics step per `rollout` call: the same decisions, in the same order, as the
-single loop's.
+running robots at once, reset with the robot.
 
 The sensor noise of robot i is its own `default_rng(seed_i)` stream, drawn in blocks
 (the same numbers, in the same order, as `Measurement` draws them one sample at a time).
@@ -30,7 +24,6 @@ import os
 
 import mujoco
 import numpy as np
-from mujoco import rollout as mj_rollout
 
 from ..control import kernel
 from ..control.tracking import LawController
@@ -38,9 +31,10 @@ from ..planning.paths import ClosedPath
 from ..robot.kinematics import forward_kinematics
 from ..robot.model import apply_params, build_model, plant_indices, plant_state
 from ..robot.params import RobotParams
-from .drive import DRIVE_PARAMS, clamp_torque, drive_params
+from .drive import DRIVE_PARAMS, drive_params
 from .loop import LoopConfig
 from .measurement import MeasurementConfig, quantize
+from .physics import Physics
 
 __all__ = ["BatchedLoop"]
 
@@ -56,7 +50,7 @@ class BatchedLoop:
         n: number of robots, >= 1.
         config: timing and safety limits (its `measurement` and `seed` are per robot, see
             `set_plant`).
-        nthread: rollout threads (None: the usable cores when n >= 8, else 0 = this thread).
+        nthread: physics threads (None: the usable cores when n >= 8, else 0 = this thread).
 
     Attributes (after `reset`, arrays over robots): q, qd (N, 3) true link state, qpos,
     qvel (N, nq), (N, nv) the full plant state, time_s (N,), measured_q, measured_qd
@@ -91,19 +85,14 @@ class BatchedLoop:
             for _ in range(n)
         ]
         self.index = index = plant_indices(self.models[0])
-        self.nq, self.nv = nq, nv = self.models[0].nq, self.models[0].nv
+        self.nq, self.nv = self.models[0].nq, self.models[0].nv
         self.limits_speed = self.config.limits_speed
         if nthread is None:
             cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else 1
             nthread = cores if n >= 8 and cores > 1 else 0
         self.nthread = int(nthread)
-        self._rollout = mj_rollout.Rollout(nthread=self.nthread)
-        self._datas = [mujoco.MjData(self.models[0]) for _ in range(max(self.nthread, 1))]
+        self.physics = Physics(self.models, index, self.substeps, self.limits_speed, self.nthread)
         self._scratch = [mujoco.MjData(m) for m in self.models]
-        nstate = mujoco.mj_stateSize(self.models[0], mujoco.mjtState.mjSTATE_FULLPHYSICS)
-        self._state0 = np.zeros((n, nstate))
-        self._states = np.zeros((n, self.substeps, nstate))
-        self._control = np.zeros((n, self.substeps, 3))
         self.plant_params: list[RobotParams] = [nominal] * n
         self.tau_max_nm = np.tile(nominal.tau_max_nm, (n, 1))
         self.q_min_rad = np.tile(nominal.q_min_rad, (n, 1))
@@ -124,8 +113,7 @@ class BatchedLoop:
         self._rngs: list[np.random.Generator | None] = [None] * n
         self._noise = np.zeros((n, _NOISE_BLOCK, 3))
         self._noise_at = np.zeros(n, dtype=np.int64)
-        self.qpos = np.zeros((n, nq))
-        self.qvel = np.zeros((n, nv))
+        self.qpos, self.qvel = self.physics.qpos, self.physics.qvel
         self.q = np.zeros((n, 3))
         self.qd = np.zeros((n, 3))
         self.time_s = np.zeros(n)
@@ -192,7 +180,8 @@ class BatchedLoop:
         if q0.shape != (3,) or qd0.shape != (3,):
             raise ValueError(f"q0 and qd0 must have shape (3,), got {q0.shape}, {qd0.shape}")
         index = self.index
-        self.qpos[i], self.qvel[i] = plant_state(self.models[i], q0, qd0, qdd0, self._scratch[i])
+        qpos, qvel = plant_state(self.models[i], q0, qd0, qdd0, self._scratch[i])
+        self.physics.set_state(i, qpos, qvel)
         self.q[i], self.qd[i], self.time_s[i] = q0, qd0, float(time_s)
         self._rngs[i] = np.random.default_rng(int(self._seeds[i]))
         self._noise_at[i] = _NOISE_BLOCK
@@ -261,18 +250,12 @@ class BatchedLoop:
         self._delay_line(tau, running)
         clipped = np.minimum(np.maximum(tau, -self.tau_max_nm), self.tau_max_nm)
         saturated = (clipped != tau).any(axis=1)
-        self.last_torque_nm[running] = clipped[running]
+        rows = self._rows[running]
+        physics = self.physics
+        physics.step(clipped, rows, self._drive, self._dyn)
         self.last_saturated[running] = saturated[running]
-        nq, nv = self.nq, self.nv
-        state0 = self._state0
-        state0[:, 1 : 1 + nq], state0[:, 1 + nq : 1 + nq + nv] = self.qpos, self.qvel
-        self._control[:] = clipped[:, None, :]
-        self._roll(self.models, state0, self._control, self.substeps, self._states)
-        final = self._states[:, -1]
-        if self.limits_speed:
-            final = self._clamp_speeds(clipped, running, final.copy())
-        self.qpos[running] = final[running, 1 : 1 + nq]
-        self.qvel[running] = final[running, 1 + nq : 1 + nq + nv]
+        self.last_torque_nm[running] = physics.applied_nm[running]
+        self.last_speed_saturated[running] = physics.clamped[running]
         index = self.index
         self.q[running] = self.qpos[running][:, index.link_qpos]
         self.qd[running] = self.qvel[running][:, index.link_dof]
@@ -281,19 +264,6 @@ class BatchedLoop:
         running &= ~self.stopped
         self._measure(running)
         return ~self.stopped
-
-    def _roll(self, models, state0, control, nstep: int, states) -> None:
-        self._rollout.rollout(
-            models,
-            self._datas,
-            state0,
-            control,
-            nstep=nstep,
-            state=states,
-            sensordata=np.zeros((len(models), nstep, 0)),
-            control_spec=mujoco.mjtState.mjSTATE_CTRL.value,
-            skip_checks=True,
-        )
 
     def _delay_line(self, tau: np.ndarray, running: np.ndarray) -> None:
         """Replace each delayed robot's torque (N, 3) in place by the one computed
@@ -312,72 +282,6 @@ class BatchedLoop:
                 line[rows, 0] = line[rows, 1]
             line[rows, k - 1] = computed
 
-    def _clamp_speeds(
-        self, clipped: np.ndarray, running: np.ndarray, final: np.ndarray
-    ) -> np.ndarray:
-        """The drives' speed clamp: find each robot's first physics step of the period at
-        which the clamp acts (on the period's rollout), step those robots again from
-        there one physics step at a time with the clamped torques; returns the final
-        states (N, nstate), updates last_speed_saturated and last_torque_nm."""
-        index, nq, nv = self.index, self.nq, self.nv
-        dt = self.config.physics_timestep_s
-        substeps = self.substeps
-        first = np.full(self.n, -1)
-        out = np.empty_like(clipped)
-
-        def clamp(rows, states):
-            return clamp_torque(
-                index.flexible,
-                self._drive[rows],
-                self._dyn[rows],
-                np.ascontiguousarray(states[:, 1 : 1 + nq]),
-                np.ascontiguousarray(states[:, 1 + nq : 1 + nq + nv]),
-                index.link_qpos,
-                index.drive_qpos,
-                index.link_dof,
-                index.drive_dof,
-                np.ascontiguousarray(clipped[rows]),
-                dt,
-                out[: rows.size],
-            )
-
-        for k in range(substeps):
-            rows = self._rows[running & (first < 0)]
-            if rows.size == 0:
-                break
-            start = self._state0 if k == 0 else self._states[:, k - 1]
-            active = clamp(rows, start[rows])
-            first[rows[active]] = k
-        self.last_speed_saturated[running] = first[running] >= 0
-        redo = first >= 0
-        if not redo.any():
-            return final
-        state = np.empty_like(self._state0)
-        total = np.zeros_like(clipped)
-        for k in range(substeps):
-            joining = first == k
-            if joining.any():
-                state[joining] = (self._state0 if k == 0 else self._states[:, k - 1])[joining]
-            total[redo & (first > k)] += clipped[redo & (first > k)]
-            rows = self._rows[redo & (first <= k)]
-            if rows.size == 0:
-                continue
-            clamp(rows, state[rows])
-            applied = out[: rows.size].copy()
-            total[rows] += applied
-            step = np.empty((rows.size, 1, state.shape[1]))
-            self._roll(
-                [self.models[i] for i in rows],
-                state[rows],
-                np.ascontiguousarray(applied[:, None, :]),
-                1,
-                step,
-            )
-            state[rows] = step[:, 0]
-        final[redo] = state[redo]
-        self.last_torque_nm[redo] = total[redo] / substeps
-        return final
-
     def _check(self, running: np.ndarray) -> None:
         q = self.q
         finite = np.isfinite(self.qpos).all(axis=1) & np.isfinite(self.qvel).all(axis=1)
@@ -386,11 +290,15 @@ class BatchedLoop:
         self.path_error_m[running] = error[running]
         speed = np.abs(np.where(finite[:, None], self.qvel, 0.0)).max(axis=1)
         limit_speed, limit_error = self.config.max_speed_rad_s, self.config.max_path_error_m
-        failing = running & (~finite | (speed > limit_speed) | (error > limit_error))
+        bad = self.physics.bad_acceleration
+        failing = running & (~finite | bad | (speed > limit_speed) | (error > limit_error))
         for i in np.flatnonzero(failing):
             t = self.time_s[i]
             if not finite[i]:
                 self._stop(i, f"non-finite state at t = {t:.4f} s")
+            elif bad[i]:
+                # MuJoCo resets the state to the zero pose when the acceleration blows up.
+                self._stop(i, f"MuJoCo reported a bad acceleration at t = {t:.4f} s")
             elif speed[i] > limit_speed:
                 self._stop(
                     i,
@@ -431,6 +339,4 @@ class BatchedLoop:
         self.stopped_reason[i] = reason
 
     def close(self) -> None:
-        if self._rollout is not None:
-            self._rollout.close()
-            self._rollout = None
+        self.physics.close()

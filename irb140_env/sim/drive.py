@@ -36,7 +36,7 @@ from numba import njit
 from ..control.kernel import _rnea, pack_dynamics
 from ..robot.params import RobotParams
 
-__all__ = ["drive_params", "clamp_torque", "DRIVE_PARAMS"]
+__all__ = ["drive_params", "clamp_torque", "clamp_one", "DRIVE_PARAMS"]
 
 DRIVE_PARAMS = 21
 """Length of a robot's drive parameter row: K, D, B, F_c, J, ω_lim, τ_max (3 each)."""
@@ -88,73 +88,95 @@ def clamp_torque(
     n = command.shape[0]
     active = np.zeros(n, dtype=np.bool_)
     for i in range(n):
-        row = drive[i]
-        tau = command[i].copy()
-        if flexible:
-            for j in range(3):
-                theta, omega = qpos[i, drive_q[j]], qvel[i, drive_d[j]]
-                # The step's mean load, with the rotor speed going linearly from ω to ω_e:
-                # L0 − a (ω_e − ω), the spring at mid-step (the deflection moves at
-                # q̇ − θ̇_m) and the rotor's own speed change in the spring and dampers.
-                relative = qvel[i, link_d[j]] - omega
-                load = (
-                    row[j] * (qpos[i, link_q[j]] - theta + 0.5 * dt_s * relative)
-                    + row[3 + j] * relative
-                    - row[6 + j] * omega
-                    - row[9 + j] * _sign(omega)
-                )
-                limit = row[15 + j]
-                gain = row[12 + j] / dt_s + row[j] * dt_s / 6.0 + 0.5 * (row[3 + j] + row[6 + j])
-                predicted = omega + (tau[j] + load) / gain
-                if abs(predicted) > limit:
-                    target = limit if predicted > 0.0 else -limit
-                    tau[j] = gain * (target - omega) - load
-        else:
-            q = np.empty(3)
-            qd = np.empty(3)
-            for j in range(3):
-                q[j], qd[j] = qpos[i, link_q[j]], qvel[i, link_d[j]]
-            zero = np.zeros(3)
-            gravity = _rnea(dyn[i], q, zero, zero)
-            bias = _rnea(dyn[i], q, qd, zero)
-            mass = np.empty((3, 3))
-            for j in range(3):
-                unit = np.zeros(3)
-                unit[j] = 1.0
-                mass[:, j] = _rnea(dyn[i], q, zero, unit) - gravity
-            inverse = np.linalg.inv(mass)
-            force = tau - bias
-            for j in range(3):
-                force[j] -= row[6 + j] * qd[j] + row[9 + j] * _sign(qd[j])
-            predicted = qd + dt_s * (inverse @ force)
-            over = np.zeros(3, dtype=np.bool_)
-            count = 0
-            for j in range(3):
-                if abs(predicted[j]) > row[15 + j]:
-                    over[j] = True
-                    count += 1
-            if count > 0:
-                rows = np.empty(count, dtype=np.int64)
-                k = 0
-                for j in range(3):
-                    if over[j]:
-                        rows[k] = j
-                        k += 1
-                block = np.empty((count, count))
-                miss = np.empty(count)
-                for a in range(count):
-                    j = rows[a]
-                    target = row[15 + j] if predicted[j] > 0.0 else -row[15 + j]
-                    miss[a] = target - predicted[j]
-                    for b in range(count):
-                        block[a, b] = dt_s * inverse[j, rows[b]]
-                change = np.linalg.solve(block, miss)
-                for a in range(count):
-                    tau[rows[a]] += change[a]
+        active[i] = clamp_one(
+            flexible,
+            drive[i],
+            dyn[i],
+            qpos[i],
+            qvel[i],
+            link_q,
+            drive_q,
+            link_d,
+            drive_d,
+            command[i],
+            dt_s,
+            out[i],
+        )
+    return active
+
+
+@njit(cache=True)
+def clamp_one(flexible, row, dyn, qpos, qvel, link_q, drive_q, link_d, drive_d, command, dt_s, out):
+    """`clamp_torque` for one robot: its drive row (21,), dynamics (52,), state
+    qpos (nq,), qvel (nv,), command (3,) [N m] into out (3,) [N m]; True if the clamp
+    changed the torque."""
+    active = False
+    tau = command.copy()
+    if flexible:
         for j in range(3):
-            limit = row[18 + j]
-            value = min(max(tau[j], -limit), limit)
-            if value != command[i, j]:
-                active[i] = True
-            out[i, j] = value
+            theta, omega = qpos[drive_q[j]], qvel[drive_d[j]]
+            # The step's mean load, with the rotor speed going linearly from ω to ω_e:
+            # L0 − a (ω_e − ω), the spring at mid-step (the deflection moves at
+            # q̇ − θ̇_m) and the rotor's own speed change in the spring and dampers.
+            relative = qvel[link_d[j]] - omega
+            load = (
+                row[j] * (qpos[link_q[j]] - theta + 0.5 * dt_s * relative)
+                + row[3 + j] * relative
+                - row[6 + j] * omega
+                - row[9 + j] * _sign(omega)
+            )
+            limit = row[15 + j]
+            gain = row[12 + j] / dt_s + row[j] * dt_s / 6.0 + 0.5 * (row[3 + j] + row[6 + j])
+            predicted = omega + (tau[j] + load) / gain
+            if abs(predicted) > limit:
+                target = limit if predicted > 0.0 else -limit
+                tau[j] = gain * (target - omega) - load
+    else:
+        q = np.empty(3)
+        qd = np.empty(3)
+        for j in range(3):
+            q[j], qd[j] = qpos[link_q[j]], qvel[link_d[j]]
+        zero = np.zeros(3)
+        gravity = _rnea(dyn, q, zero, zero)
+        bias = _rnea(dyn, q, qd, zero)
+        mass = np.empty((3, 3))
+        for j in range(3):
+            unit = np.zeros(3)
+            unit[j] = 1.0
+            mass[:, j] = _rnea(dyn, q, zero, unit) - gravity
+        inverse = np.linalg.inv(mass)
+        force = tau - bias
+        for j in range(3):
+            force[j] -= row[6 + j] * qd[j] + row[9 + j] * _sign(qd[j])
+        predicted = qd + dt_s * (inverse @ force)
+        over = np.zeros(3, dtype=np.bool_)
+        count = 0
+        for j in range(3):
+            if abs(predicted[j]) > row[15 + j]:
+                over[j] = True
+                count += 1
+        if count > 0:
+            rows = np.empty(count, dtype=np.int64)
+            k = 0
+            for j in range(3):
+                if over[j]:
+                    rows[k] = j
+                    k += 1
+            block = np.empty((count, count))
+            miss = np.empty(count)
+            for a in range(count):
+                j = rows[a]
+                target = row[15 + j] if predicted[j] > 0.0 else -row[15 + j]
+                miss[a] = target - predicted[j]
+                for b in range(count):
+                    block[a, b] = dt_s * inverse[j, rows[b]]
+            change = np.linalg.solve(block, miss)
+            for a in range(count):
+                tau[rows[a]] += change[a]
+    for j in range(3):
+        limit = row[18 + j]
+        value = min(max(tau[j], -limit), limit)
+        if value != command[j]:
+            active = True
+        out[j] = value
     return active

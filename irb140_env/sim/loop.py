@@ -5,8 +5,9 @@ One `step` is one control period T: measure (sensor model), compute the torque, 
 optional residual torque, delay it by 0-2 samples, clip it at the plant's torque limits
 (counted), hold it for T / dt physics steps (RK4 at dt <= 1 ms by default), with an
 optional external push on the flange. With the drives' speed limits on, the drive's
-speed clamp (`drive.clamp_torque`) acts at every physics step (counted as speed
-saturation). A gym environment drives the same object.
+speed clamp (`drive.clamp_one`) acts at every physics step (counted as speed
+saturation). The physics of a period is `sim.physics.Physics`, the same compiled call
+the batched loop makes for N robots. A gym environment drives the same object.
 
 Plants (`LoopConfig.plant`): "rigid" (the paper's) or "flexible" (motor + gear spring +
 link per axis, see `robot.model`). On the flexible plant the encoders measure the motor
@@ -39,8 +40,9 @@ from ..robot.model import (
     plant_state,
 )
 from ..robot.params import RobotParams
-from .drive import clamp_torque, drive_params
+from .drive import drive_params
 from .measurement import Measurement, MeasurementConfig
+from .physics import Physics
 
 __all__ = ["Push", "LoopConfig", "ClosedLoop", "DEFAULT_CONTROL_PERIOD_S"]
 
@@ -181,9 +183,13 @@ class ClosedLoop:
             self.config.integrator,
             plant=self.config.plant,
         )
-        self.data = mujoco.MjData(self.model)
-        self._scratch = mujoco.MjData(self.model)
         self.index = plant_indices(self.model)
+        self.physics = Physics(
+            [self.model], self.index, self.config.substeps, self.config.limits_speed
+        )
+        self.data = self.physics.datas[0]
+        self._scratch = mujoco.MjData(self.model)
+        self._robot = np.zeros(1, dtype=np.int64)
         self.limiter = TorqueLimiter(self.plant_params.tau_max_nm)
         self._set_drive(self.plant_params)
         self._site = self.model.site("flange").id
@@ -203,7 +209,6 @@ class ClosedLoop:
         row, packed = drive_params(params, self.index.flexible)
         self._drive, self._dyn = row[None], packed[None]
         self._command = np.zeros((1, 3))
-        self._applied = np.zeros((1, 3))
         self._step_rad = params.encoder_step_rad
 
     # ------------------------------------------------------------------------- state
@@ -277,9 +282,7 @@ class ClosedLoop:
         if q0.shape != (3,) or qd0.shape != (3,):
             raise ValueError(f"q0 and qd0 must have shape (3,), got {q0.shape}, {qd0.shape}")
         qpos, qvel = plant_state(self.model, q0, qd0, qdd0, self._scratch)
-        mujoco.mj_resetData(self.model, self.data)
-        self.data.qpos[:], self.data.qvel[:] = qpos, qvel
-        mujoco.mj_forward(self.model, self.data)
+        self.physics.set_state(0, qpos, qvel)
         self.time_s = float(time_s)
         self.stopped_reason = None
         self.limiter.reset()
@@ -312,7 +315,6 @@ class ClosedLoop:
         """
         if self.stopped_reason is not None:
             return False
-        data = self.data
         q_m, qd_m = self.measured
         tau = self.controller.compute(q_m, qd_m, self.time_s, kp, kd)
         if residual_nm is not None:
@@ -333,51 +335,18 @@ class ClosedLoop:
         push = self.config.push
         if push is not None:
             self._apply_push(push)
-        if self.config.limits_speed:
-            tau = self._step_clamped(tau)
-        else:
-            data.ctrl[:] = tau
-            mujoco.mj_step(self.model, data, nstep=self._substeps)
-            self.last_speed_saturated = False
-        self.last_torque_nm = tau
+        physics = self.physics
+        self._command[0] = tau
+        physics.step(self._command, self._robot, self._drive, self._dyn)
+        clamped = bool(physics.clamped[0])
+        self.last_speed_saturated = clamped
+        self.speed_saturated_steps += clamped
+        self.last_torque_nm = physics.applied_nm[0].copy()
         self.time_s += self.period_s
         running = self._check()
         if running:  # sample the new state now: the next step and an observer share it
             self.measured = self.measurement(self.drive_q, self.drive_qd)
         return running
-
-    def _step_clamped(self, tau: np.ndarray) -> np.ndarray:
-        """The physics steps of one period with the drive's speed clamp at each; returns
-        the mean applied torque (3,) [N m]."""
-        data, index = self.data, self.index
-        command, applied = self._command, self._applied
-        command[0] = tau
-        total = np.zeros(3)
-        clamped = False
-        qpos, qvel = data.qpos[None], data.qvel[None]
-        dt = self.model.opt.timestep
-        for _ in range(self._substeps):
-            active = clamp_torque(
-                index.flexible,
-                self._drive,
-                self._dyn,
-                qpos,
-                qvel,
-                index.link_qpos,
-                index.drive_qpos,
-                index.link_dof,
-                index.drive_dof,
-                command,
-                dt,
-                applied,
-            )
-            clamped |= bool(active[0])
-            data.ctrl[:] = applied[0]
-            total += applied[0]
-            mujoco.mj_step(self.model, data)
-        self.last_speed_saturated = clamped
-        self.speed_saturated_steps += clamped
-        return total / self._substeps if clamped else tau
 
     def _apply_push(self, push: Push) -> None:
         data = self.data
@@ -398,7 +367,7 @@ class ClosedLoop:
         # still the one of the last substep's start, 1 ms earlier.
         flange = forward_kinematics(self.q, self.plant_params)
         error = self.path_error_m = float(self.path.distance(flange))
-        if data.warning[mujoco.mjtWarning.mjWARN_BADQACC].number:
+        if self.physics.bad_acceleration[0]:
             # MuJoCo resets the state to the zero pose when the acceleration blows up.
             return self._stop(f"MuJoCo reported a bad acceleration at t = {self.time_s:.4f} s")
         speed = float(np.abs(data.qvel).max())
