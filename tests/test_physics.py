@@ -1,0 +1,139 @@
+"""`sim.physics.Physics`: the compiled period of N robots is MuJoCo's own `mj_step`
+(bit for bit), the speed clamp is the one of `drive.clamp_one` evaluated before every
+physics step, threads change nothing, and a bad acceleration is reported."""
+
+import mujoco
+import numpy as np
+import pytest
+
+from irb140_env.robot import RobotParams, build_model
+from irb140_env.robot.model import plant_indices, plant_state
+from irb140_env.sim.drive import clamp_one, drive_params
+from irb140_env.sim.physics import Physics
+
+POSE = np.array([0.1, 0.4249, 0.5985])
+SUBSTEPS = 4
+
+
+def robots(plant: str, n: int, seed: int = 0):
+    """n plants of slightly different robots, each near POSE at 0.97 of its joint speed
+    limits and a command within the torque limits that pushes on (so the clamp acts)."""
+    rng = np.random.default_rng(seed)
+    nominal = RobotParams.nominal()
+    models, states, params, commands = [], [], [], []
+    for _ in range(n):
+        robot = nominal.with_link_scaled(3, mass_factor=float(rng.uniform(0.9, 1.1)))
+        model = build_model(robot, 0.001, "rk4", plant=plant)
+        data = mujoco.MjData(model)
+        q0 = POSE + rng.normal(0.0, 0.05, 3)
+        direction = rng.choice([-1.0, 1.0], 3)
+        qd0 = 0.97 * direction * robot.motor_speed_limit_rad_s / robot.gear_ratio
+        states.append(plant_state(model, q0, qd0, None, data))
+        models.append(model)
+        params.append(robot)
+        commands.append(direction * rng.uniform(0.5, 1.0, 3) * robot.tau_max_nm)
+    return models, states, params, np.array(commands)
+
+
+def rows_of(params, flexible):
+    pairs = [drive_params(p, flexible) for p in params]
+    return np.array([a for a, _ in pairs]), np.array([b for _, b in pairs])
+
+
+@pytest.mark.parametrize("plant", ["rigid", "flexible"])
+def test_one_period_is_mujoco_mj_step_bit_for_bit(plant):
+    models, states, params, command = robots(plant, 5)
+    index = plant_indices(models[0])
+    drive, dyn = rows_of(params, index.flexible)
+    physics = Physics(models, index, SUBSTEPS, limits_speed=False)
+    for i, (qpos, qvel) in enumerate(states):
+        physics.set_state(i, qpos, qvel)
+    for _ in range(25):
+        physics.step(command, np.arange(5), drive, dyn)
+    for i, (qpos, qvel) in enumerate(states):
+        data = mujoco.MjData(models[i])
+        data.qpos[:], data.qvel[:] = qpos, qvel
+        mujoco.mj_forward(models[i], data)
+        data.ctrl[:] = command[i]
+        mujoco.mj_step(models[i], data, nstep=25 * SUBSTEPS)
+        np.testing.assert_array_equal(physics.qpos[i], data.qpos)
+        np.testing.assert_array_equal(physics.qvel[i], data.qvel)
+        np.testing.assert_array_equal(physics.applied_nm[i], command[i])
+    assert not physics.clamped.any()
+
+
+@pytest.mark.parametrize("plant", ["rigid", "flexible"])
+def test_the_clamp_acts_before_every_physics_step(plant):
+    """The same period written out in Python: clamp_one on the state at each physics
+    step's start, then mj_step; equal to the bit, and the clamp does act."""
+    models, states, params, command = robots(plant, 6, seed=1)
+    index = plant_indices(models[0])
+    drive, dyn = rows_of(params, index.flexible)
+    physics = Physics(models, index, SUBSTEPS, limits_speed=True)
+    for i, (qpos, qvel) in enumerate(states):
+        physics.set_state(i, qpos, qvel)
+    physics.step(command, np.arange(6), drive, dyn)
+    dt = models[0].opt.timestep
+    for i, (qpos, qvel) in enumerate(states):
+        data = mujoco.MjData(models[i])
+        data.qpos[:], data.qvel[:] = qpos, qvel
+        mujoco.mj_forward(models[i], data)
+        applied, total, acted = np.zeros(3), np.zeros(3), False
+        for _ in range(SUBSTEPS):
+            acted |= clamp_one(
+                index.flexible, drive[i], dyn[i], data.qpos, data.qvel,
+                index.link_qpos, index.drive_qpos, index.link_dof, index.drive_dof,
+                command[i], dt, applied,
+            )  # fmt: skip
+            data.ctrl[:] = applied
+            total += applied
+            mujoco.mj_step(models[i], data)
+        np.testing.assert_array_equal(physics.qpos[i], data.qpos)
+        np.testing.assert_array_equal(physics.qvel[i], data.qvel)
+        assert physics.clamped[i] == acted
+        expected = total / SUBSTEPS if acted else command[i]
+        np.testing.assert_array_equal(physics.applied_nm[i], expected)
+    assert physics.clamped.any()  # 0.97 of the limit under >= half the torque reaches it
+
+
+def test_threads_step_the_same_robots_to_the_bit():
+    models, states, params, command = robots("flexible", 12, seed=2)
+    index = plant_indices(models[0])
+    drive, dyn = rows_of(params, True)
+    results = []
+    for nthread in (0, 3):
+        physics = Physics(models, index, SUBSTEPS, True, nthread)
+        for i, (qpos, qvel) in enumerate(states):
+            physics.set_state(i, qpos, qvel)
+        for _ in range(10):
+            physics.step(command, np.arange(12), drive, dyn)
+        results.append(physics.qvel.copy())
+        physics.close()
+    np.testing.assert_array_equal(results[0], results[1])
+
+
+def test_only_the_listed_robots_move():
+    models, states, params, command = robots("rigid", 4, seed=3)
+    index = plant_indices(models[0])
+    drive, dyn = rows_of(params, False)
+    physics = Physics(models, index, SUBSTEPS, False)
+    for i, (qpos, qvel) in enumerate(states):
+        physics.set_state(i, qpos, qvel)
+    before = physics.qpos.copy()
+    physics.step(command, np.array([1, 3]), drive, dyn)
+    np.testing.assert_array_equal(physics.qpos[[0, 2]], before[[0, 2]])
+    assert (physics.qpos[[1, 3]] != before[[1, 3]]).any(axis=1).all()
+
+
+def test_a_bad_acceleration_is_reported_and_cleared_by_set_state():
+    models, states, params, command = robots("rigid", 2, seed=4)
+    index = plant_indices(models[0])
+    drive, dyn = rows_of(params, False)
+    physics = Physics(models, index, SUBSTEPS, False)
+    for i, (qpos, qvel) in enumerate(states):
+        physics.set_state(i, qpos, qvel)
+    physics.datas[1].qfrc_applied[0] = 1e20  # q̈ > 1e10: MuJoCo resets this robot
+    physics.step(command, np.arange(2), drive, dyn)
+    assert physics.bad_acceleration.tolist() == [False, True]
+    physics.set_state(1, *states[1])
+    assert not physics.bad_acceleration[1]
