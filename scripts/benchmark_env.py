@@ -1,23 +1,29 @@
-"""Env steps per second of IRB140/CircleTracking-v0, single and batched, against
-Gymnasium's Reacher-v5 and against the physics of the same plant, all in this run.
+"""Env steps per second of IRB140/CircleTracking-v0 (rigid plant) and -v1 (flexible
+plant, drive speed clamp), single and batched, against Gymnasium's Reacher-v5 and
+against the physics of the same plant, all in this run.
 
 - Reacher-v5: Gymnasium's MuJoCo reference env (frame_skip 2), random actions, single
   and `gym.make_vec("Reacher-v5", 2, "async")` (two subprocesses).
-- raw mj_step: `mujoco.mj_step(model, data, nstep=4)` on our plant, no controller.
-- ceiling: `mujoco.rollout` of N of our plants (nstep 4, the batched env's thread pool),
-  no controller: what a batched env could reach.
-- ours: random actions (gains mode, "paper" robots) through the Gymnasium API; the
-  batched env through `gym.make_vec(..., vectorization_mode="vector_entry_point")`.
+- raw mj_step: `mujoco.mj_step(model, data, nstep=4)` on one of our plants, no
+  controller.
+- ceiling: `mujoco.rollout` of N of our plants (nstep 4, a persistent pool of the
+  usable cores' threads), no controller, no speed clamp: what a batched env built on
+  rollout could reach (issue 12's reference).
+- compiled physics: `sim.physics.Physics` (what our loops call) on N plants, no
+  controller, with the speed clamp where the plant has it: our own physics cost.
+- ours: random actions (gains mode, the version's default robots) through the Gymnasium
+  API; the batched env through `gym.make_vec(..., vectorization_mode="vector_entry_point")`.
 
 Steps/s counts robot-steps. Ratios are within this run (absolute numbers vary up to 3x
-with the machine's load).
+with the machine's load); each entry is the best of interleaved rounds.
 
-Rendering (`render_benchmark`): `rgb_array` frames per second (step + render) of ours
-against Reacher-v5's (480 x 480, Gymnasium's MujocoRenderer), same run, and against the
-previous drawing of ours (72 capsules for the circle, shadows on). Headless:
-MUJOCO_GL=egl (the default here; Mesa's software EGL on a CPU machine) or osmesa.
+Rendering (`render_benchmark`, skipped with --no-render): `rgb_array` frames per second
+(step + render) of ours against Reacher-v5's (480 x 480, Gymnasium's MujocoRenderer),
+same run, and against the previous drawing of ours (72 capsules for the circle, shadows
+on). Headless: MUJOCO_GL=egl (the default here; Mesa's software EGL on a CPU machine)
+or osmesa.
 
-Run: python scripts/benchmark_env.py [--steps N] [--threads T] [--frames N]
+Run: python scripts/benchmark_env.py [--steps N] [--threads T] [--rounds R] [--no-render]
 """
 
 from __future__ import annotations
@@ -31,11 +37,17 @@ os.environ.setdefault("MUJOCO_GL", "egl")  # read when MuJoCo creates its GL con
 import gymnasium as gym
 import mujoco
 import numpy as np
+from mujoco import rollout as mj_rollout
 
 import irb140_env  # noqa: F401  (registers the ids)
 from irb140_env.sim.batch import BatchedLoop
 
-ID = "IRB140/CircleTracking-v0"
+VERSIONS = {
+    "v0": ("IRB140/CircleTracking-v0", "rigid"),
+    "v1": ("IRB140/CircleTracking-v1", "flexible"),
+}
+SIZES = (1, 8, 64, 256)
+CEILING_SIZES = (64, 256)
 
 
 def single_rate(env: gym.Env, steps: int, seed: int = 0) -> float:
@@ -61,32 +73,73 @@ def vector_rate(env, robot_steps: int, seed: int = 0) -> float:
     return steps * env.num_envs / (time.perf_counter() - start)
 
 
-def ceiling_rate(n: int, robot_steps: int, nthread: int | None) -> float:
-    """mujoco.rollout of n of our plants (no controller), the batched env's pool."""
-    env = gym.make(ID).unwrapped
-    loop = BatchedLoop(env.controller, env.circle, n, env.loop.config, nthread)
-    state = np.zeros_like(loop._state0)
-    state[:, 1:4] = env.reference.at_theta(0.0).q
+def _batched_loop(env_id: str, n: int, nthread: int | None) -> tuple[BatchedLoop, np.ndarray]:
+    """A batched loop of n nominal plants of env_id and its start state (qpos, qvel)."""
+    env = gym.make(env_id).unwrapped
+    env.reset(seed=0)
+    loop = BatchedLoop(env.controller_for(1), env.circle, n, env.loop.config, nthread)
+    for i in range(n):
+        loop.reset(i, env.loop.q, env.loop.qd)
+    return loop, env
+
+
+def ceiling_rate(env_id: str, n: int, robot_steps: int, nthread: int | None) -> float:
+    """mujoco.rollout of n of our plants (no controller), on a pool of nthread threads."""
+    loop, _ = _batched_loop(env_id, n, nthread)
+    model = loop.models[0]
+    spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
+    state = np.zeros((n, mujoco.mj_stateSize(model, spec)))
+    for i, data in enumerate(loop.physics.datas):
+        mujoco.mj_getState(model, data, state[i], spec)
+    threads = loop.nthread if nthread is None else nthread
+    pool = mj_rollout.Rollout(nthread=threads)
+    datas = [mujoco.MjData(model) for _ in range(max(threads, 1))]
+    control = np.zeros((n, loop.substeps, model.nu))
+    states = np.zeros((n, loop.substeps, state.shape[1]))
+    sensordata = np.zeros((n, loop.substeps, 0))
     steps = max(robot_steps // n, 20)
     start = time.perf_counter()
     for _ in range(steps):
-        loop._rollout.rollout(
+        pool.rollout(
             loop.models,
-            loop._datas,
+            datas,
             state,
-            loop._control,
+            control,
             nstep=loop.substeps,
-            state=loop._states,
-            sensordata=loop._sensordata,
+            state=states,
+            sensordata=sensordata,
+            control_spec=mujoco.mjtState.mjSTATE_CTRL.value,
             skip_checks=True,
         )
     rate = steps * n / (time.perf_counter() - start)
+    pool.close()
     loop.close()
     return rate
 
 
-def raw_rate(steps: int) -> float:
-    env = gym.make(ID).unwrapped
+def physics_rate(env_id: str, n: int, robot_steps: int, nthread: int | None) -> float:
+    """`sim.physics.Physics` of n of our plants (no controller, zero torque), from the
+    start state of the ceiling's rollout: restarted every 10 periods (untimed), as the
+    rollout restarts every call, so that no robot falls into its joint limits (the
+    constraint solver would then cost more than the ceiling's free motion)."""
+    loop, _ = _batched_loop(env_id, n, nthread)
+    command, rows = np.zeros((n, 3)), np.arange(n)
+    start_qpos, start_qvel = loop.qpos.copy(), loop.qvel.copy()
+    steps, elapsed = max(robot_steps // n, 20), 0.0
+    for block in range(0, steps, 10):
+        for i in range(n):
+            loop.physics.set_state(i, start_qpos[i], start_qvel[i])
+        start = time.perf_counter()
+        for _ in range(min(10, steps - block)):
+            loop.physics.step(command, rows, loop._drive, loop._dyn)
+        elapsed += time.perf_counter() - start
+    loop.close()
+    return steps * n / elapsed
+
+
+def raw_rate(env_id: str, steps: int) -> float:
+    env = gym.make(env_id).unwrapped
+    env.reset(seed=0)
     model, data = env.loop.model, env.loop.data
     start = time.perf_counter()
     for _ in range(steps):
@@ -94,8 +147,8 @@ def raw_rate(steps: int) -> float:
     return steps / (time.perf_counter() - start)
 
 
-def batched_rate(n: int, steps: int, nthread: int | None) -> float:
-    vec = gym.make_vec(ID, num_envs=n, vectorization_mode="vector_entry_point", nthread=nthread)
+def batched_rate(env_id: str, n: int, steps: int, nthread: int | None) -> float:
+    vec = gym.make_vec(env_id, num_envs=n, vectorization_mode="vector_entry_point", nthread=nthread)
     rate = vector_rate(vec, steps)
     vec.close()
     return rate
@@ -184,22 +237,33 @@ def render_benchmark(frames: int) -> None:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=20000, help="robot-steps per entry")
-    parser.add_argument("--threads", type=int, default=None, help="rollout threads")
+    parser.add_argument("--threads", type=int, default=None, help="physics threads")
     parser.add_argument("--rounds", type=int, default=3, help="interleaved rounds (best kept)")
     parser.add_argument("--frames", type=int, default=200, help="frames per render timing")
+    parser.add_argument("--no-render", action="store_true", help="skip the rendering timing")
     args = parser.parse_args()
     steps, threads = args.steps, args.threads
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     entries = {
         "Reacher-v5 single env": lambda: single_rate(gym.make("Reacher-v5"), steps),
         'make_vec("Reacher-v5", 2, "async")': lambda: reacher_async_rate(steps),
-        "raw mj_step(nstep=4), our plant": lambda: raw_rate(steps),
-        "ceiling: mujoco.rollout of 64 plants": lambda: ceiling_rate(64, steps, threads),
-        "ceiling: mujoco.rollout of 256 plants": lambda: ceiling_rate(256, steps, threads),
-        f"{ID} single env": lambda: single_rate(gym.make(ID), steps),
     }
-    for n in (1, 8, 64, 256):
-        entries[f"{ID} batched, N = {n}"] = lambda n=n: batched_rate(n, steps, threads)
+    for version, (env_id, plant) in VERSIONS.items():
+        entries[f"{version} raw mj_step(nstep=4), {plant} plant"] = lambda e=env_id: raw_rate(
+            e, steps
+        )
+        for n in CEILING_SIZES:
+            entries[f"{version} ceiling: mujoco.rollout of {n} plants"] = lambda e=env_id, n=n: (
+                ceiling_rate(e, n, steps, threads)
+            )
+            entries[f"{version} compiled physics of {n} plants"] = lambda e=env_id, n=n: (
+                physics_rate(e, n, steps, threads)
+            )
+        entries[f"{version} single env"] = lambda e=env_id: single_rate(gym.make(e), steps)
+        for n in SIZES:
+            entries[f"{version} batched env, N = {n}"] = lambda e=env_id, n=n: batched_rate(
+                e, n, steps, threads
+            )
     # Rounds interleave the entries and keep each one's best: the machine's load moves
     # between entries, and the best of several is the least disturbed.
     rates = dict.fromkeys(entries, 0.0)
@@ -208,15 +272,26 @@ def main() -> None:
             rates[label] = max(rates[label], measure())
     reacher = rates["Reacher-v5 single env"]
     print(f"{cores} cores; robot-steps/s, best of {args.rounds} interleaved rounds")
-    print(f"{'env':<52} {'steps/s':>9} {'vs Reacher-v5':>14} {'vs ceiling':>11}")
+    print(f"{'entry':<48} {'steps/s':>9} {'vs Reacher-v5':>14} {'vs ceiling':>11}")
     for label, rate in rates.items():
-        ceiling = None
-        if label.startswith(ID):
-            size = 256 if label.endswith("256") else 64
-            ceiling = rates[f"ceiling: mujoco.rollout of {size} plants"]
-        versus = f"{rate / ceiling:10.2f}x" if ceiling else ""
-        print(f"{label:<52} {rate:9.0f} {rate / reacher:13.2f}x {versus:>11}")
-    render_benchmark(args.frames)
+        versus = ""
+        version = label.split()[0]
+        if version in VERSIONS and ("env" in label or "compiled" in label):
+            size = 256 if label.endswith("256") or label.endswith("256 plants") else 64
+            versus = f"{rate / rates[f'{version} ceiling: mujoco.rollout of {size} plants']:10.2f}x"
+        print(f"{label:<48} {rate:9.0f} {rate / reacher:13.2f}x {versus:>11}")
+    print("targets (issue 12): batched N = 64 >= 0.7x its ceiling and >= 1.0x Reacher-v5;")
+    print("single env >= 0.5x Reacher-v5")
+    for version in VERSIONS:
+        batched = rates[f"{version} batched env, N = 64"]
+        ceiling = rates[f"{version} ceiling: mujoco.rollout of 64 plants"]
+        single = rates[f"{version} single env"]
+        print(
+            f"  {version}: batched N = 64 {batched / ceiling:.2f}x ceiling, "
+            f"{batched / reacher:.2f}x Reacher-v5; single {single / reacher:.2f}x Reacher-v5"
+        )
+    if not args.no_render:
+        render_benchmark(args.frames)
 
 
 if __name__ == "__main__":

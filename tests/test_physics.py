@@ -125,7 +125,8 @@ def test_only_the_listed_robots_move():
     assert (physics.qpos[[1, 3]] != before[[1, 3]]).any(axis=1).all()
 
 
-def test_a_bad_acceleration_is_reported_and_cleared_by_set_state():
+def test_a_bad_acceleration_is_reported_and_cleared_by_set_state(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # MuJoCo appends its warning to ./MUJOCO_LOG.TXT
     models, states, params, command = robots("rigid", 2, seed=4)
     index = plant_indices(models[0])
     drive, dyn = rows_of(params, False)
