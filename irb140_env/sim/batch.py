@@ -227,16 +227,19 @@ class BatchedLoop:
         running = ~self.stopped
         tau = self._torque
         np.multiply(self.delay_steps, self._delay_per_step, out=self._delay_mask)
-        kernel.batch_torque(
-            *self.controller.kernel_args,
-            self.measured_q,
-            self.measured_qd,
-            self.time_s,
-            kp,
-            kd,
-            self._delay_mask,
-            tau,
-            self._reference,
+        self.physics.split(
+            kernel.batch_torque,
+            self.controller.kernel_args,
+            (
+                self.measured_q,
+                self.measured_qd,
+                self.time_s,
+                np.ascontiguousarray(kp),
+                np.ascontiguousarray(kd),
+                self._delay_mask,
+                tau,
+                self._reference,
+            ),
         )
         if self.state is not None:
             self.state.apply(self._reference, tau, kp, kd, running)
