@@ -22,13 +22,8 @@ import argparse  # noqa: E402
 import sys  # noqa: E402
 import time  # noqa: E402
 
-from irb140_env.sim import (  # noqa: E402
-    CONTROLLERS,
-    Experiment,
-    LoopConfig,
-    make_reference,
-    run_experiment,  # noqa: E402
-)
+from irb140_env.control import CONTROLLERS, make_reference  # noqa: E402
+from irb140_env.sim import Experiment, LoopConfig, run_experiment  # noqa: E402
 
 REPEATS = 3
 

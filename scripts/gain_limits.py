@@ -31,8 +31,8 @@ from pathlib import Path
 
 import numpy as np
 
-from irb140_env.control import PAPER_KD, PAPER_KP
-from irb140_env.sim import Experiment, LoopConfig, MeasurementConfig, make_reference, run_experiment
+from irb140_env.control import PAPER_KD, PAPER_KP, make_reference
+from irb140_env.sim import Experiment, LoopConfig, MeasurementConfig, run_experiment
 
 ROBOTS = {"nominal": ("nominal", 0.0), "link3 -10 %": ("link3-mass", -0.1)}
 ROBOTS["link3 +10 %"] = ("link3-mass", 0.1)

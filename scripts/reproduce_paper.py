@@ -30,15 +30,13 @@ import time
 from dataclasses import replace
 from pathlib import Path
 
-from irb140_env.control import PAPER_KD, PAPER_KP
+from irb140_env.control import PAPER_KD, PAPER_KP, make_controller, make_reference
 from irb140_env.robot import RobotParams
 from irb140_env.sim import (
     SWEEP_VARIATIONS,
     ClosedLoop,
     Experiment,
     LoopConfig,
-    make_controller,
-    make_reference,
     run_experiment,
     simulate,
 )

@@ -6,6 +6,7 @@ import mujoco
 import numpy as np
 import pytest
 
+from irb140_env.control import make_controller, make_reference
 from irb140_env.control.base import Controller
 from irb140_env.envs import CircleTrackingEnv
 from irb140_env.robot import Dynamics, RobotParams, build_model
@@ -15,8 +16,6 @@ from irb140_env.sim import (
     Experiment,
     LoopConfig,
     MeasurementConfig,
-    make_controller,
-    make_reference,
     make_scenario,
     run_experiment,
     simulate,

@@ -7,6 +7,7 @@ import math
 import numpy as np
 import pytest
 
+from irb140_env.control import make_controller, make_reference
 from irb140_env.robot import RobotParams
 from irb140_env.sim import (
     ClosedLoop,
@@ -14,8 +15,6 @@ from irb140_env.sim import (
     LoopConfig,
     MeasurementConfig,
     Push,
-    make_controller,
-    make_reference,
     make_scenario,
     run_experiment,
     simulate,

@@ -51,6 +51,7 @@ import numpy as np
 from ..robot.params import RobotParams
 from ..robot.regressor import Link3Regressor, link3_parameters
 from . import kernel
+from .base import DEFAULT_CONTROL_PERIOD_S
 from .law_state import LawState, check_options
 from .laws import TrackingLaw
 
@@ -236,7 +237,7 @@ class ParameterAdaptation(LawState):
         self,
         estimator: RobotParams,
         options: dict[str, Any] | None = None,
-        period_s: float = 0.004,
+        period_s: float = DEFAULT_CONTROL_PERIOD_S,
         n: int = 1,
         controller: str = "adaptive",
     ) -> None:

@@ -13,7 +13,10 @@ from abc import ABC, abstractmethod
 
 import numpy as np
 
-__all__ = ["Controller", "check_gains", "PAPER_KP", "PAPER_KD"]
+__all__ = ["Controller", "check_gains", "DEFAULT_CONTROL_PERIOD_S", "PAPER_KP", "PAPER_KD"]
+
+DEFAULT_CONTROL_PERIOD_S = 0.004
+"""The IRC5's sample time, used by the paper's experiments [s]."""
 
 PAPER_KP = 250.0
 """The paper's Kp = diag(250, 250, 250) [N m/rad for PD+]."""

@@ -12,21 +12,28 @@ would round off. A profile that is not a `SampledProfile` (the Bezier one) is sa
 on `RESAMPLE_KNOTS` knots first (h² linear between them; its lap time changes by < 1e-9
 relative). The scalar lookups run in `kernel`, the code the controllers run.
 
+`make_reference` builds (and caches) the reference of the paper's circle for a named
+planner and robot: the one every controller, scenario and env of that robot tracks.
+
 References (eq. 8 and its derivative): q* = Φ(θ), q̇* = Φ′h, q̈* = Φ″h² + Φ′ h′h.
 """
 
 from __future__ import annotations
 
 import math
+import pickle
 from typing import NamedTuple
 
 import numpy as np
 
 from ..planning.joint_path import JointPath
+from ..planning.paths import Circle
+from ..planning.planners import plan
 from ..planning.profiles import SampledProfile, VelocityProfile
+from ..robot.params import RobotParams
 from . import kernel
 
-__all__ = ["PathReference", "ReferenceState", "RESAMPLE_KNOTS"]
+__all__ = ["PathReference", "ReferenceState", "RESAMPLE_KNOTS", "make_reference"]
 
 RESAMPLE_KNOTS = 1 << 16
 
@@ -169,3 +176,24 @@ def _resample(profile: VelocityProfile) -> SampledProfile:
     speed = np.asarray(profile.speed(theta), dtype=float)
     speed[-1] = speed[0]
     return SampledProfile(profile.joint_path, theta, speed, name=profile.name)
+
+
+def make_reference(
+    planner: str = "topp", params: RobotParams | None = None, segments: int = 4096
+) -> PathReference:
+    """The paper's circle, its joint path and the named planner's profile, tabulated.
+
+    Planning takes 0.5-2 s, so the result is cached by (planner, robot, segments): every
+    env, controller and tuner candidate of one robot shares one reference, which nothing
+    modifies."""
+    key = (planner, pickle.dumps(params or RobotParams.nominal()), segments)
+    if key not in _REFERENCES:
+        if len(_REFERENCES) >= _MAX_CACHED_REFERENCES:
+            _REFERENCES.pop(next(iter(_REFERENCES)))
+        joint_path = JointPath(Circle(), params)
+        _REFERENCES[key] = PathReference(plan(planner, joint_path), segments)
+    return _REFERENCES[key]
+
+
+_REFERENCES: dict[tuple, PathReference] = {}
+_MAX_CACHED_REFERENCES = 16

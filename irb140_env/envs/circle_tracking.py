@@ -16,14 +16,15 @@ from gymnasium.error import ResetNeeded
 from gymnasium.utils import EzPickle
 
 from ..control.base import PAPER_KD, PAPER_KP
-from ..control.reference import PathReference
+from ..control.factory import CONTROLLERS
+from ..control.reference import PathReference, make_reference
 from ..planning.planners import PLANNERS
 from ..robot.kinematics import arm_geometry
 from ..robot.model import PLANTS
 from ..robot.params import RobotParams
 from ..sim.loop import DEFAULT_CONTROL_PERIOD_S, ClosedLoop, LoopConfig
 from ..sim.measurement import DELAY_STEPS, MeasurementConfig
-from ..sim.scenarios import CONTROLLERS, make_loop_controller, make_reference
+from ..sim.scenarios import make_loop_controller
 from .episode import (
     HISTORY_FRAME_SIZE,
     History,

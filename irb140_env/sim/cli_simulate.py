@@ -9,21 +9,16 @@ import time
 import numpy as np
 
 from ..argtypes import integer, number, output_dir
-from ..control.base import PAPER_KD, PAPER_KP
+from ..control.base import DEFAULT_CONTROL_PERIOD_S, PAPER_KD, PAPER_KP
+from ..control.factory import CONTROLLER_OPTIONS, CONTROLLERS
 from ..control.friction import FRICTION_MODELS
+from ..control.reference import make_reference
 from ..planning.planners import PLANNERS
 from ..robot.model import PLANTS
 from ..robot.params import RobotParams
-from .loop import DEFAULT_CONTROL_PERIOD_S, LoopConfig
+from .loop import LoopConfig
 from .measurement import DELAY_STEPS, MeasurementConfig
-from .scenarios import (
-    CONTROLLER_OPTIONS,
-    CONTROLLERS,
-    SCENARIOS,
-    Experiment,
-    make_reference,
-    run_experiment,
-)
+from .scenarios import SCENARIOS, Experiment, run_experiment
 
 __all__ = ["add_parser"]
 

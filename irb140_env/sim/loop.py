@@ -27,7 +27,7 @@ from dataclasses import dataclass, field, replace
 import mujoco
 import numpy as np
 
-from ..control.base import Controller
+from ..control.base import DEFAULT_CONTROL_PERIOD_S, Controller
 from ..control.saturation import TorqueLimiter
 from ..planning.paths import ClosedPath
 from ..robot.kinematics import forward_kinematics
@@ -45,9 +45,6 @@ from .measurement import Measurement, MeasurementConfig
 from .physics import Physics
 
 __all__ = ["Push", "LoopConfig", "ClosedLoop", "DEFAULT_CONTROL_PERIOD_S"]
-
-DEFAULT_CONTROL_PERIOD_S = 0.004
-"""The IRC5's sample time, used by the paper's experiments [s]."""
 
 
 @dataclass(frozen=True)

@@ -1,4 +1,4 @@
-"""The paper's simulation study as named scenarios and controllers.
+"""The paper's simulation study as named scenarios, and the controller of a closed loop.
 
 Scenarios (Section III-C/D of the paper):
 
@@ -11,70 +11,35 @@ Scenarios (Section III-C/D of the paper):
 - `push`: start on the orbit; a force on the flange during the second lap (default
   150 N downwards for 50 ms from a quarter of the way into lap 2).
 
-Controllers: `pdplus` (eq. 11), `orbital` (eq. 16), `computed-torque`,
-`orbital-computed-torque`, `pid` and `orbital-pid` (PD+ with integral action,
-`control.integral`), `adaptive` and `orbital-adaptive` (Slotine-Li, `control.adaptive`),
-all with the nominal estimates, a zero-order-hold compensation equal to the control
-period (plus the delay when there is one) and the simulator's friction model as
-friction compensation unless told otherwise. `controller_options` carries the extra
-settings of `pid` (`control.integral.PID_OPTIONS`) and `adaptive`
-(`control.adaptive.ADAPTIVE_OPTIONS`); the others take none.
+The controllers are `control.factory`'s (`make_controller`); `make_loop_controller` builds
+one for a closed loop's `LoopConfig` (its hold, delay and period).
 """
 
 from __future__ import annotations
 
-import pickle
 from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from ..control.adaptive import ADAPTIVE_OPTIONS, ParameterAdaptation, SlotineLiLaw
 from ..control.base import PAPER_KD, PAPER_KP
-from ..control.estimator import ModelEstimator
-from ..control.friction import make_friction
-from ..control.integral import PID_OPTIONS, IntegralAction, IntegralOptions
-from ..control.law_state import check_options
-from ..control.laws import PDPlusLaw
-from ..control.orbital import orbital
+from ..control.factory import check_controller, make_controller
 from ..control.reference import PathReference
-from ..control.tracking import LawController, TrackingController, computed_torque, pd_plus
-from ..planning.joint_path import JointPath
-from ..planning.paths import Circle
-from ..planning.planners import plan
+from ..control.tracking import LawController
 from ..robot.params import RobotParams
-from .loop import DEFAULT_CONTROL_PERIOD_S, ClosedLoop, LoopConfig, Push
+from .loop import ClosedLoop, LoopConfig, Push
 from .runner import SimulationResult, simulate
 
 __all__ = [
-    "CONTROLLERS",
-    "CONTROLLER_OPTIONS",
     "SCENARIOS",
     "SWEEP_VARIATIONS",
     "DEFAULT_INITIAL_ERROR_RAD",
     "Scenario",
-    "make_controller",
     "make_loop_controller",
     "make_scenario",
-    "make_reference",
     "Experiment",
     "run_experiment",
 ]
 
-CONTROLLERS = (
-    "pdplus",
-    "orbital",
-    "computed-torque",
-    "orbital-computed-torque",
-    "pid",
-    "orbital-pid",
-    "adaptive",
-    "orbital-adaptive",
-)
-CONTROLLER_OPTIONS: dict[str, tuple[str, ...]] = {
-    name: PID_OPTIONS if "pid" in name else ADAPTIVE_OPTIONS if "adaptive" in name else ()
-    for name in CONTROLLERS
-}
-"""The `controller_options` keys each controller accepts."""
 SCENARIOS = ("nominal", "initial-error", "link3-mass", "link3-com", "push")
 SWEEP_VARIATIONS = (-0.10, -0.05, 0.0, 0.05, 0.10)
 """The paper's Fig. 10 range, as fractions."""
@@ -107,30 +72,9 @@ class Scenario:
     qdd0: np.ndarray | None = None
 
 
-def _check_choice(kind: str, value: str, choices: tuple[str, ...]) -> None:
-    if value not in choices:
-        raise ValueError(f"unknown {kind} {value!r}; choose from {list(choices)}")
-
-
-def make_reference(
-    planner: str = "topp", params: RobotParams | None = None, segments: int = 4096
-) -> PathReference:
-    """The paper's circle, its joint path and the named planner's profile, tabulated.
-
-    Planning takes 0.5-2 s, so the result is cached by (planner, robot, segments): every
-    env, controller and tuner candidate of one robot shares one reference, which nothing
-    modifies."""
-    key = (planner, pickle.dumps(params or RobotParams.nominal()), segments)
-    if key not in _REFERENCES:
-        if len(_REFERENCES) >= _MAX_CACHED_REFERENCES:
-            _REFERENCES.pop(next(iter(_REFERENCES)))
-        joint_path = JointPath(Circle(), params)
-        _REFERENCES[key] = PathReference(plan(planner, joint_path), segments)
-    return _REFERENCES[key]
-
-
-_REFERENCES: dict[tuple, PathReference] = {}
-_MAX_CACHED_REFERENCES = 16
+def _check_scenario(name: str) -> None:
+    if name not in SCENARIOS:
+        raise ValueError(f"unknown scenario {name!r}; choose from {list(SCENARIOS)}")
 
 
 def make_scenario(
@@ -150,7 +94,7 @@ def make_scenario(
         push_force_n, push_duration_s: the push of the push scenario.
         params: the nominal robot the variations start from.
     """
-    _check_choice("scenario", name, SCENARIOS)
+    _check_scenario(name)
     params = params or RobotParams.nominal()
     start = reference.at_time(0.0)
     q0, qd0, qdd0 = start.q.copy(), start.qd.copy(), start.qdd.copy()
@@ -174,53 +118,6 @@ def make_scenario(
     return Scenario(name, params, q0, qd0, qdd0=qdd0)
 
 
-def make_controller(
-    name: str,
-    reference: PathReference,
-    hold_s: float = 0.0,
-    friction: str = "simulator",
-    estimator_params: RobotParams | None = None,
-    delay_s: float = 0.0,
-    options: dict | None = None,
-    period_s: float | None = None,
-) -> LawController:
-    """Controller `name` (one of CONTROLLERS) along `reference`, with nominal (or the
-    given) estimates, zero-order-hold compensation `hold_s` (after a known delay
-    `delay_s`) and friction compensation `friction` ("none", "static", "simulator").
-
-    Args:
-        options: `controller_options`, the keys `CONTROLLER_OPTIONS[name]` allows.
-        period_s: the control period [s] at which a `pid` or `adaptive` state advances
-            (None: `hold_s`, or the default 4 ms period without a hold).
-
-    Raises:
-        ValueError: an unknown name or option key (listing the allowed ones), a bad value.
-    """
-    _check_choice("controller", name, CONTROLLERS)
-    options = check_options(name, options, CONTROLLER_OPTIONS[name])
-    estimator = ModelEstimator(estimator_params)
-    compensation = make_friction(friction, estimator_params)
-    if period_s is None:
-        period_s = hold_s if hold_s > 0 else DEFAULT_CONTROL_PERIOD_S
-    if "pid" in name:
-        params = estimator.params
-        settings = IntegralOptions.from_dict(options, params.tau_max_nm, name)
-        state = IntegralAction(settings, params.tau_max_nm, period_s)
-        tracking = TrackingController(
-            PDPlusLaw(), reference, estimator, compensation, hold_s, delay_s, state, "pid"
-        )
-    elif "adaptive" in name:
-        state = ParameterAdaptation(estimator.params, options, period_s, controller=name)
-        law = SlotineLiLaw() if state.options["form"] == "slotine-li" else PDPlusLaw()
-        tracking = TrackingController(
-            law, reference, estimator, compensation, hold_s, delay_s, state, "adaptive"
-        )
-    else:
-        make = computed_torque if name.endswith("computed-torque") else pd_plus
-        tracking = make(reference, estimator, compensation, hold_s, delay_s)
-    return orbital(tracking) if name.startswith("orbital") else tracking
-
-
 def make_loop_controller(
     name: str,
     reference: PathReference,
@@ -233,7 +130,7 @@ def make_loop_controller(
     `config`: with `hold_compensation`, the zero-order hold of the control period is
     compensated, after the sensors' one-sample delay when `config.measurement` has one
     (a known delay); without it, the plain continuous-time law. `options`: the
-    controller's `controller_options` (see `make_controller`)."""
+    controller's `controller_options` (see `control.factory.make_controller`)."""
     hold = delay = 0.0
     if hold_compensation:
         hold = config.control_period_s
@@ -274,7 +171,7 @@ class Experiment:
 
 def run_experiment(experiment: Experiment, reference: PathReference) -> SimulationResult:
     """Build the scenario, controller and closed loop of `experiment` and simulate it."""
-    _check_choice("controller", experiment.controller, CONTROLLERS)
+    check_controller(experiment.controller)
     scenario = make_scenario(
         experiment.scenario, reference, experiment.variation, params=experiment.params
     )

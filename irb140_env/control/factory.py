@@ -1,0 +1,99 @@
+"""Named controllers built with their nominal estimates.
+
+Controllers: `pdplus` (eq. 11), `orbital` (eq. 16), `computed-torque`,
+`orbital-computed-torque`, `pid` and `orbital-pid` (PD+ with integral action,
+`control.integral`), `adaptive` and `orbital-adaptive` (Slotine-Li, `control.adaptive`),
+all with the nominal estimates, a zero-order-hold compensation equal to the control
+period (plus the delay when there is one) and the simulator's friction model as
+friction compensation unless told otherwise. `controller_options` carries the extra
+settings of `pid` (`control.integral.PID_OPTIONS`) and `adaptive`
+(`control.adaptive.ADAPTIVE_OPTIONS`); the others take none.
+
+`sim.scenarios.make_loop_controller` derives the hold, delay and period from a closed
+loop's configuration and calls `make_controller`.
+"""
+
+from __future__ import annotations
+
+from ..robot.params import RobotParams
+from .adaptive import ADAPTIVE_OPTIONS, ParameterAdaptation, SlotineLiLaw
+from .base import DEFAULT_CONTROL_PERIOD_S
+from .estimator import ModelEstimator
+from .friction import make_friction
+from .integral import PID_OPTIONS, IntegralAction, IntegralOptions
+from .law_state import check_options
+from .laws import PDPlusLaw
+from .orbital import orbital
+from .reference import PathReference
+from .tracking import LawController, TrackingController, computed_torque, pd_plus
+
+__all__ = ["CONTROLLERS", "CONTROLLER_OPTIONS", "check_controller", "make_controller"]
+
+CONTROLLERS = (
+    "pdplus",
+    "orbital",
+    "computed-torque",
+    "orbital-computed-torque",
+    "pid",
+    "orbital-pid",
+    "adaptive",
+    "orbital-adaptive",
+)
+CONTROLLER_OPTIONS: dict[str, tuple[str, ...]] = {
+    name: PID_OPTIONS if "pid" in name else ADAPTIVE_OPTIONS if "adaptive" in name else ()
+    for name in CONTROLLERS
+}
+"""The `controller_options` keys each controller accepts."""
+
+
+def check_controller(name: str) -> None:
+    """Raises ValueError unless `name` is one of CONTROLLERS (the message lists them)."""
+    if name not in CONTROLLERS:
+        raise ValueError(f"unknown controller {name!r}; choose from {list(CONTROLLERS)}")
+
+
+def make_controller(
+    name: str,
+    reference: PathReference,
+    hold_s: float = 0.0,
+    friction: str = "simulator",
+    estimator_params: RobotParams | None = None,
+    delay_s: float = 0.0,
+    options: dict | None = None,
+    period_s: float | None = None,
+) -> LawController:
+    """Controller `name` (one of CONTROLLERS) along `reference`, with nominal (or the
+    given) estimates, zero-order-hold compensation `hold_s` (after a known delay
+    `delay_s`) and friction compensation `friction` ("none", "static", "simulator").
+
+    Args:
+        options: `controller_options`, the keys `CONTROLLER_OPTIONS[name]` allows.
+        period_s: the control period [s] at which a `pid` or `adaptive` state advances
+            (None: `hold_s`, or the default 4 ms period without a hold).
+
+    Raises:
+        ValueError: an unknown name or option key (listing the allowed ones), a bad value.
+    """
+    check_controller(name)
+    options = check_options(name, options, CONTROLLER_OPTIONS[name])
+    estimator = ModelEstimator(estimator_params)
+    compensation = make_friction(friction, estimator_params)
+    if period_s is None:
+        period_s = hold_s if hold_s > 0 else DEFAULT_CONTROL_PERIOD_S
+    if "pid" in name:
+        params = estimator.params
+        settings = IntegralOptions.from_dict(options, params.tau_max_nm, name)
+        state = IntegralAction(settings, params.tau_max_nm, period_s)
+        tracking = TrackingController(
+            PDPlusLaw(), reference, estimator, compensation, hold_s, delay_s, state, "pid"
+        )
+    elif "adaptive" in name:
+        state = ParameterAdaptation(estimator.params, options, period_s, controller=name)
+        law = SlotineLiLaw() if state.options["form"] == "slotine-li" else PDPlusLaw()
+        tracking = TrackingController(
+            law, reference, estimator, compensation, hold_s, delay_s, state, "adaptive"
+        )
+    else:
+        make = computed_torque if name.endswith("computed-torque") else pd_plus
+        tracking = make(reference, estimator, compensation, hold_s, delay_s)
+    return orbital(tracking) if name.startswith("orbital") else tracking
