@@ -1,5 +1,6 @@
 """Layers and API: irb140_env imports neither agents, torch nor Stable-Baselines3 (read
-from the source, every module); `__all__` in every package; the `irb140` command is
+from the source, every module); its layers import only the ones below them (robot →
+planning → control → sim → envs); `__all__` in every package; the `irb140` command is
 assembled from irb140_env's own subcommands and the entry points of other packages."""
 
 import ast
@@ -60,6 +61,68 @@ def test_irb140_env_imports_no_upper_layer():
         for path in modules
     }
     assert {k: v for k, v in offenders.items() if v} == {}
+
+
+LAYERS = ("argtypes", "robot", "planning", "control", "sim", "envs")
+"""irb140_env's layers, lowest first (`argtypes`: the CLIs' shared argument types)."""
+
+
+def package_imports(path: Path) -> set[str]:
+    """The irb140_env modules `path` imports, relative or absolute, as dotted names under
+    irb140_env ("sim.loop", "control"), anywhere in the file."""
+    parts = path.relative_to(PACKAGE).parts[:-1]  # the package `path` is in
+    names = set()
+    for node in ast.walk(ast.parse(path.read_text(), filename=str(path))):
+        if isinstance(node, ast.ImportFrom) and node.level > 0:
+            base = parts[: len(parts) - node.level + 1]
+            module = ".".join((*base, *(node.module.split(".") if node.module else ())))
+            names.update(
+                [module] if node.module else (f"{module}.{a.name}".strip(".") for a in node.names)
+            )
+        elif (
+            isinstance(node, ast.ImportFrom)
+            and node.module
+            and node.module.startswith("irb140_env.")
+        ):
+            names.add(node.module.removeprefix("irb140_env."))
+        elif isinstance(node, ast.Import):
+            names.update(
+                a.name.removeprefix("irb140_env.")
+                for a in node.names
+                if a.name.startswith("irb140_env.")
+            )
+    return names
+
+
+def test_package_imports_resolves_relative_imports():
+    assert package_imports(PACKAGE / "sim" / "scenarios.py") >= {"control.factory", "sim.loop"}
+    assert "robot.params" in package_imports(PACKAGE / "control" / "reference.py")
+
+
+def test_layers_import_only_lower_layers():
+    offenders = {}
+    for layer in LAYERS:
+        rank = LAYERS.index(layer)
+        paths = (
+            [PACKAGE / f"{layer}.py"] if layer == "argtypes" else (PACKAGE / layer).rglob("*.py")
+        )
+        for path in paths:
+            above = sorted(
+                name
+                for name in package_imports(path)
+                if name.split(".")[0] in LAYERS and LAYERS.index(name.split(".")[0]) > rank
+            )
+            if above:
+                offenders[str(path.relative_to(PACKAGE))] = above
+    assert offenders == {}
+
+
+def test_sim_reexports_the_control_factories():
+    import irb140_env.control as control
+    import irb140_env.sim as sim
+
+    for name in ("CONTROLLERS", "make_controller", "make_reference"):
+        assert getattr(sim, name) is getattr(control, name), name
 
 
 def _packages() -> list[str]:
