@@ -4,7 +4,15 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["TorqueLimiter"]
+__all__ = ["TorqueLimiter", "saturate"]
+
+
+def saturate(tau_nm: np.ndarray, tau_max_nm: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(torques clipped to ±tau_max_nm, whether any joint of each was clipped): tau_nm
+    (..., 3) [N m] against limits broadcast to it; a non-finite torque passes unclipped
+    (NaN compares false) for the caller to detect."""
+    clipped = np.minimum(np.maximum(tau_nm, -tau_max_nm), tau_max_nm)
+    return clipped, (clipped != tau_nm).any(axis=-1)
 
 
 class TorqueLimiter:
@@ -23,7 +31,6 @@ class TorqueLimiter:
         if limits.shape != (3,) or not (np.isfinite(limits).all() and (limits > 0).all()):
             raise ValueError(f"tau_max_nm must be 3 positive numbers, got {tau_max_nm!r}")
         self.tau_max_nm = limits
-        self._low = -limits
         self.reset()
 
     def reset(self) -> None:
@@ -34,11 +41,14 @@ class TorqueLimiter:
     def __call__(self, tau_nm: np.ndarray) -> tuple[np.ndarray, bool]:
         """(clipped torque (3,) [N m], whether any joint was clipped). A non-finite torque
         is passed through unclipped for the caller to detect."""
+        clipped, saturated = saturate(tau_nm, self.tau_max_nm)
+        self.count(bool(saturated))
+        return clipped, bool(saturated)
+
+    def count(self, saturated: bool) -> None:
+        """Count one torque, clipped elsewhere (`saturate`) if `saturated`."""
         self.steps += 1
-        clipped = np.minimum(np.maximum(tau_nm, self._low), self.tau_max_nm)
-        saturated = bool((clipped != tau_nm).any())
-        self.saturated_steps += saturated
-        return clipped, saturated
+        self.saturated_steps += bool(saturated)
 
     @property
     def saturation_fraction(self) -> float:

@@ -6,7 +6,7 @@ from ..control.factory import CONTROLLERS, make_controller
 from ..control.reference import make_reference
 from .log import SimulationLog
 from .loop import DEFAULT_CONTROL_PERIOD_S, ClosedLoop, LoopConfig, Push
-from .measurement import Measurement, MeasurementConfig
+from .measurement import MeasurementConfig, SensorBank
 from .metrics import Metrics, compute_metrics
 from .runner import SimulationResult, simulate
 from .scenarios import (
@@ -26,11 +26,11 @@ __all__ = [
     "ClosedLoop",
     "Experiment",
     "LoopConfig",
-    "Measurement",
     "MeasurementConfig",
     "Metrics",
     "Push",
     "Scenario",
+    "SensorBank",
     "SimulationLog",
     "SimulationResult",
     "compute_metrics",

@@ -14,134 +14,29 @@ link per axis, see `robot.model`). On the flexible plant the encoders measure th
 angles / N (quantised by default) and the drive the rotors; `q`, `qd`, the flange, the
 path error and the divergence checks are the true links'.
 
+Everything after the controller (delay line, torque limit, drives, physics, checks,
+sensors) is `sim.plants.Plants` with one robot: the code the batched loop runs for N.
 A step never raises on a divergent simulation: it stops, sets `stopped_reason` and returns
-False (non-finite state, a joint faster than `max_speed_rad_s`, or a flange further than
-`max_path_error_m` from the path).
+False (non-finite state or torque, MuJoCo's bad-acceleration reset, a joint faster than
+`max_speed_rad_s`, or a flange further than `max_path_error_m` from the path).
 """
 
 from __future__ import annotations
 
-import math
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 
-import mujoco
 import numpy as np
 
 from ..control.base import DEFAULT_CONTROL_PERIOD_S, Controller
 from ..control.saturation import TorqueLimiter
 from ..planning.paths import ClosedPath
 from ..robot.kinematics import forward_kinematics
-from ..robot.model import (
-    DEFAULT_TIMESTEP_S,
-    PLANTS,
-    apply_params,
-    build_model,
-    plant_indices,
-    plant_state,
-)
 from ..robot.params import RobotParams
-from .drive import drive_params
-from .measurement import Measurement, MeasurementConfig
-from .physics import Physics
+from .loop_config import LoopConfig, Push
+from .measurement import MeasurementConfig
+from .plants import Plants
 
 __all__ = ["Push", "LoopConfig", "ClosedLoop", "DEFAULT_CONTROL_PERIOD_S"]
-
-
-@dataclass(frozen=True)
-class Push:
-    """An external force on the flange point during [start_s, start_s + duration_s).
-
-    Attributes:
-        start_s: start time [s], >= 0.
-        duration_s: length of the push [s], > 0.
-        force_n: force in world axes [N], shape (3,).
-    """
-
-    start_s: float
-    duration_s: float
-    force_n: tuple[float, float, float]
-
-    def __post_init__(self) -> None:
-        if not (math.isfinite(self.start_s) and self.start_s >= 0):
-            raise ValueError(f"push start_s must be >= 0, got {self.start_s}")
-        if not (math.isfinite(self.duration_s) and self.duration_s > 0):
-            raise ValueError(f"push duration_s must be > 0, got {self.duration_s}")
-        force = np.asarray(self.force_n, dtype=float)
-        if force.shape != (3,) or not np.isfinite(force).all():
-            raise ValueError(f"push force_n must be 3 finite numbers, got {self.force_n!r}")
-
-    @property
-    def end_s(self) -> float:
-        return self.start_s + self.duration_s
-
-    def active(self, time_s: float) -> bool:
-        return self.start_s <= time_s < self.end_s
-
-
-@dataclass(frozen=True)
-class LoopConfig:
-    """Timing, sensors and safety limits of the closed loop.
-
-    Attributes:
-        control_period_s: T [s]; an integer multiple of the physics step.
-        physics_timestep_s: dt [s], in (0, 0.001].
-        integrator: MuJoCo integrator of the plant ("rk4", "implicitfast", "euler").
-            RK4 by default: at 1 ms the first-order `implicitfast` (semi-implicit Euler)
-            puts ~1 mm of integration error on this lap (measured: 0.95 mm steady-state
-            max with exact models, against 0.004 mm with RK4), as large as the effect the
-            paper measures.
-        measurement: sensor model (noise, velocity estimation, delay).
-        push: optional external push on the flange.
-        seed: seed of the sensor noise.
-        max_speed_rad_s: a joint faster than this ends the run as divergent [rad/s].
-        max_path_error_m: a flange further than this from the path ends the run [m].
-        plant: "rigid" (default, the paper's) or "flexible" (see the module docstring).
-        speed_limits: the drives' speed clamp at the joint speed limits (motor limit / N);
-            None: on for the flexible plant, off for the rigid one (the paper's
-            reproduction).
-    """
-
-    control_period_s: float = DEFAULT_CONTROL_PERIOD_S
-    physics_timestep_s: float = DEFAULT_TIMESTEP_S
-    integrator: str = "rk4"
-    measurement: MeasurementConfig = field(default_factory=MeasurementConfig)
-    push: Push | None = None
-    seed: int = 0
-    max_speed_rad_s: float = 30.0
-    max_path_error_m: float = 0.3
-    plant: str = "rigid"
-    speed_limits: bool | None = None
-
-    def __post_init__(self) -> None:
-        if self.plant not in PLANTS:
-            raise ValueError(f"unknown plant {self.plant!r}; choose from {list(PLANTS)}")
-        if self.speed_limits not in (None, True, False):
-            raise ValueError(f"speed_limits must be True, False or None, got {self.speed_limits!r}")
-        dt, period = self.physics_timestep_s, self.control_period_s
-        if not (math.isfinite(dt) and 0 < dt <= 0.001):
-            raise ValueError(f"physics_timestep_s must be in (0, 0.001] s, got {dt}")
-        if not (math.isfinite(period) and period > 0):
-            raise ValueError(f"control_period_s must be > 0, got {period}")
-        ratio = period / dt
-        if round(ratio) < 1 or abs(ratio - round(ratio)) > 1e-6:
-            raise ValueError(
-                f"control_period_s = {period} must be an integer multiple of "
-                f"physics_timestep_s = {dt}"
-            )
-
-    @property
-    def substeps(self) -> int:
-        """Physics steps per control period."""
-        return int(round(self.control_period_s / self.physics_timestep_s))
-
-    @property
-    def flexible(self) -> bool:
-        return self.plant == "flexible"
-
-    @property
-    def limits_speed(self) -> bool:
-        """Whether the drives clamp the speed (resolves the None default)."""
-        return self.flexible if self.speed_limits is None else bool(self.speed_limits)
 
 
 class ClosedLoop:
@@ -172,41 +67,25 @@ class ClosedLoop:
     ) -> None:
         self.controller = controller
         self.path = path
-        self.plant_params = plant_params or RobotParams.nominal()
         self.config = config or LoopConfig()
-        self.model = build_model(
-            self.plant_params,
-            self.config.physics_timestep_s,
-            self.config.integrator,
-            plant=self.config.plant,
-        )
-        self.index = plant_indices(self.model)
-        self.physics = Physics(
-            [self.model], self.index, self.config.substeps, self.config.limits_speed
-        )
-        self.data = self.physics.datas[0]
-        self._scratch = mujoco.MjData(self.model)
-        self._robot = np.zeros(1, dtype=np.int64)
-        self.limiter = TorqueLimiter(self.plant_params.tau_max_nm)
-        self._set_drive(self.plant_params)
+        self.plants = plants = Plants(path, 1, self.config, nthread=0)
+        self.model = plants.models[0]
+        self.data = plants.physics.datas[0]
+        self.index = plants.index
+        self.period_s = self.config.control_period_s
         self._site = self.model.site("flange").id
         self._link3 = self.model.body("link3").id
-        self._substeps = self.config.substeps
-        self.period_s = self.config.control_period_s
-        self.stopped_reason: str | None = None
+        self._command = np.zeros((1, 3))
+        self._running = np.ones(1, dtype=bool)
+        self.set_plant(plant_params or RobotParams.nominal())
         self.time_s = 0.0
-        self._pending: list[np.ndarray] = []
+        self.stopped_reason: str | None = None
         self.measured = (np.zeros(3), np.zeros(3))
         self.last_torque_nm = np.zeros(3)
         self.last_saturated = False
         self.last_speed_saturated = False
         self.speed_saturated_steps = 0
-
-    def _set_drive(self, params: RobotParams) -> None:
-        row, packed = drive_params(params, self.index.flexible)
-        self._drive, self._dyn = row[None], packed[None]
-        self._command = np.zeros((1, 3))
-        self._step_rad = params.encoder_step_rad
+        self.path_error_m = 0.0
 
     # ------------------------------------------------------------------------- state
     @property
@@ -251,10 +130,6 @@ class ClosedLoop:
     ) -> None:
         """Swap the true robot (written into the compiled model in place, no recompile),
         and optionally the sensor model and its seed; takes effect at the next `reset`."""
-        apply_params(self.model, plant_params, self.data)
-        self.plant_params = plant_params
-        self.limiter = TorqueLimiter(plant_params.tau_max_nm)
-        self._set_drive(plant_params)
         changes = {}
         if measurement is not None:
             changes["measurement"] = measurement
@@ -262,6 +137,9 @@ class ClosedLoop:
             changes["seed"] = int(seed)
         if changes:
             self.config = replace(self.config, **changes)
+        self.plants.set_plant(0, plant_params, self.config.measurement, self.config.seed)
+        self.plant_params = plant_params
+        self.limiter = TorqueLimiter(plant_params.tau_max_nm)
 
     def reset(
         self,
@@ -274,24 +152,14 @@ class ClosedLoop:
         On the flexible plant the rotors start at the static gear deflection that carries
         the links' inverse dynamics at (q0, q̇0, q̈0) (`robot.model.plant_state`; q̈0 = 0
         if None)."""
-        q0 = np.asarray(q0, dtype=float)
-        qd0 = np.asarray(qd0, dtype=float)
-        if q0.shape != (3,) or qd0.shape != (3,):
-            raise ValueError(f"q0 and qd0 must have shape (3,), got {q0.shape}, {qd0.shape}")
-        qpos, qvel = plant_state(self.model, q0, qd0, qdd0, self._scratch)
-        self.physics.set_state(0, qpos, qvel)
+        plants = self.plants
+        plants.reset(0, q0, qd0, time_s, qdd0)
         self.time_s = float(time_s)
         self.stopped_reason = None
         self.limiter.reset()
         self.controller.reset()
-        sensors = self.config.measurement
-        step = self._step_rad if sensors.quantizes(self.index.flexible) else None
-        self.measurement = Measurement(
-            sensors, self.period_s, np.random.default_rng(self.config.seed), step
-        )
-        self.measured = self.measurement.reset(self.drive_q, self.drive_qd)
-        self.path_error_m = float(self.path.distance(self.data.site_xpos[self._site]))
-        self._pending = []
+        self.measured = (plants.measured_q[0].copy(), plants.measured_qd[0].copy())
+        self.path_error_m = float(plants.path_error_m[0])
         self.last_torque_nm = np.zeros(3)
         self.last_saturated = False
         self.last_speed_saturated = False
@@ -319,31 +187,29 @@ class ClosedLoop:
             if residual.shape != (3,):
                 raise ValueError(f"residual_nm must have shape (3,), got {residual.shape}")
             tau = tau + residual
-        if not np.isfinite(tau).all():
-            return self._stop(f"non-finite controller torque at t = {self.time_s:.4f} s")
-        delay = self.config.measurement.delay_steps
-        if delay:  # a line of `delay` torques, filled with the first one
-            pending = self._pending
-            if not pending:
-                pending.extend([tau] * delay)
-            pending.append(tau)
-            tau = pending.pop(0)
-        tau, self.last_saturated = self.limiter(tau)
         push = self.config.push
         if push is not None:
             self._apply_push(push)
-        physics = self.physics
+        plants = self.plants
         self._command[0] = tau
-        physics.step(self._command, self._robot, self._drive, self._dyn)
-        clamped = bool(physics.clamped[0])
+        plants.apply(self._command, self._running)
+        self.time_s = float(plants.time_s[0])
+        self.path_error_m = float(plants.path_error_m[0])
+        if plants.stopped[0]:
+            self.stopped_reason = plants.stopped_reason[0]
+            if not np.isfinite(tau).all():
+                return False  # the torque never reached the drives
+        saturated = bool(plants.last_saturated[0])
+        self.limiter.count(saturated)
+        self.last_saturated = saturated
+        self.last_torque_nm = plants.last_torque_nm[0].copy()
+        clamped = bool(plants.last_speed_saturated[0])
         self.last_speed_saturated = clamped
         self.speed_saturated_steps += clamped
-        self.last_torque_nm = physics.applied_nm[0].copy()
-        self.time_s += self.period_s
-        running = self._check()
-        if running:  # sample the new state now: the next step and an observer share it
-            self.measured = self.measurement(self.drive_q, self.drive_qd)
-        return running
+        if self.stopped_reason is not None:
+            return False
+        self.measured = (plants.measured_q[0].copy(), plants.measured_qd[0].copy())
+        return True
 
     def _apply_push(self, push: Push) -> None:
         data = self.data
@@ -354,32 +220,3 @@ class ClosedLoop:
             data.xfrc_applied[self._link3, 3:] = np.cross(lever, force)
         else:
             data.xfrc_applied[self._link3] = 0.0
-
-    def _check(self) -> bool:
-        data = self.data
-        if not (np.isfinite(data.qpos).all() and np.isfinite(data.qvel).all()):
-            self.path_error_m = math.nan
-            return self._stop(f"non-finite state at t = {self.time_s:.4f} s")
-        # The flange of the state after the step: MuJoCo's site_xpos after mj_step is
-        # still the one of the last substep's start, 1 ms earlier.
-        flange = forward_kinematics(self.q, self.plant_params)
-        error = self.path_error_m = float(self.path.distance(flange))
-        if self.physics.bad_acceleration[0]:
-            # MuJoCo resets the state to the zero pose when the acceleration blows up.
-            return self._stop(f"MuJoCo reported a bad acceleration at t = {self.time_s:.4f} s")
-        speed = float(np.abs(data.qvel).max())
-        if speed > self.config.max_speed_rad_s:
-            return self._stop(
-                f"joint speed {speed:.1f} rad/s above {self.config.max_speed_rad_s} rad/s "
-                f"at t = {self.time_s:.4f} s"
-            )
-        if error > self.config.max_path_error_m:
-            return self._stop(
-                f"path error {error * 1e3:.0f} mm above {self.config.max_path_error_m * 1e3:.0f}"
-                f" mm at t = {self.time_s:.4f} s"
-            )
-        return True
-
-    def _stop(self, reason: str) -> bool:
-        self.stopped_reason = reason
-        return False

@@ -1,9 +1,9 @@
 """What the controller sees: encoder noise and quantisation, estimated velocity, delay.
 
 The IRC5 measures motor angles, not velocities; a controller on it differentiates the
-encoder readings. `Measurement` models that chain at the control period T for the
-angles the encoders see (the link angles on the rigid plant, the motor angles / N on
-the flexible one, chosen by the loop):
+encoder readings. `SensorBank` models that chain for N robots at the control period T
+for the angles the encoders see (the link angles on the rigid plant, the motor angles /
+N on the flexible one, chosen by the loop):
 
 - positions: q_m = Q(q + n), n ~ N(0, σ²) per joint (σ = `encoder_noise_rad`), Q the
   encoder's rounding to its step 2π / 2^bits / N when quantisation is on;
@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["MeasurementConfig", "Measurement", "DELAY_STEPS", "quantize"]
+__all__ = ["MeasurementConfig", "SensorBank", "DELAY_STEPS", "quantize"]
 
 DELAY_STEPS = (0, 1, 2)
 """The computational delays a loop models [control samples]."""
@@ -78,54 +78,99 @@ def quantize(angle_rad: np.ndarray, step_rad: np.ndarray) -> np.ndarray:
     return np.round(angle_rad / step_rad) * step_rad
 
 
-class Measurement:
-    """Stateful sensor chain at a fixed sample period.
+_NOISE_BLOCK = 1024
+"""Noise samples drawn at a time per robot (the same numbers, in the same order, as one
+draw of 3 per sample)."""
+
+
+class SensorBank:
+    """The sensor chains of N robots sampled together at the control period T, each with
+    its own `MeasurementConfig`, encoder step and noise stream (`default_rng(seed)`,
+    restarted by `reset`).
 
     Args:
-        config: the sensor model.
-        period_s: sample period T [s] (the control period).
-        rng: random generator for the noise.
-        step_rad: encoder step per joint (3,) [rad] to round to, or None (no rounding).
+        n: number of robots.
+        period_s: sample period T [s].
+
+    Attributes: measured_q, measured_qd (N, 3): each robot's latest sample (q_m [rad],
+    q̇_m [rad/s]).
     """
 
-    def __init__(
-        self,
-        config: MeasurementConfig,
-        period_s: float,
-        rng: np.random.Generator,
-        step_rad: np.ndarray | None = None,
-    ) -> None:
-        self.config = config
-        self.step_rad = None if step_rad is None else np.asarray(step_rad, dtype=float)
+    def __init__(self, n: int, period_s: float) -> None:
         self.period_s = float(period_s)
-        self.rng = rng
+        self.configs: list[MeasurementConfig] = [MeasurementConfig()] * n
+        self._sigma = np.zeros(n)
+        self._alpha = np.zeros(n)
+        self._filtered = np.zeros(n, dtype=bool)
+        self._quantized = np.zeros(n, dtype=bool)
+        self._step_rad = np.ones((n, 3))
+        self._seeds = np.zeros(n, dtype=np.int64)
+        self._rngs: list[np.random.Generator | None] = [None] * n
+        self._noise = np.zeros((n, _NOISE_BLOCK, 3))
+        self._noise_at = np.zeros(n, dtype=np.int64)
+        self._q_prev = np.zeros((n, 3))
+        self.measured_q = np.zeros((n, 3))
+        self.measured_qd = np.zeros((n, 3))
+
+    def configure(
+        self, i: int, config: MeasurementConfig, step_rad: np.ndarray | None, seed: int
+    ) -> None:
+        """Robot i's sensor model, encoder step (3,) [rad] to round to (None: no
+        rounding) and noise seed; takes effect at its next `reset`."""
+        self.configs[i] = config
+        self._sigma[i] = config.encoder_noise_rad
         f_c = config.velocity_filter_hz
-        self._alpha = None if f_c is None else 1.0 - math.exp(-2 * math.pi * f_c * period_s)
-        self._q_prev = np.zeros(3)
-        self._v = np.zeros(3)
+        self._filtered[i] = f_c is not None
+        self._alpha[i] = 0.0 if f_c is None else 1.0 - math.exp(-2 * math.pi * f_c * self.period_s)
+        self._quantized[i] = step_rad is not None
+        if step_rad is not None:
+            self._step_rad[i] = step_rad
+        self._seeds[i] = int(seed)
 
-    def reset(self, q: np.ndarray, qd: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Start from the true state (filter initialised at the true q̇); returns the first
-        measurement."""
-        q_m = self._noisy(q)
-        self._q_prev = q_m
-        self._v = np.array(qd, dtype=float)
-        return q_m, self._v.copy()
+    def reset(self, i: int, q: np.ndarray, qd: np.ndarray) -> None:
+        """Restart robot i's chain (noise stream from its seed, the filter at the true
+        q̇) and take its first sample of the true (q, q̇) (3,)."""
+        self._rngs[i] = np.random.default_rng(int(self._seeds[i]))
+        self._noise_at[i] = _NOISE_BLOCK
+        q_m = np.array(q, dtype=float)
+        if self._sigma[i] > 0:
+            q_m += self._draw_noise(np.array([i]))[0]
+        if self._quantized[i]:
+            q_m = quantize(q_m, self._step_rad[i])
+        self.measured_q[i], self._q_prev[i] = q_m, q_m
+        self.measured_qd[i] = qd
 
-    def __call__(self, q: np.ndarray, qd: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(q_m [rad], q̇_m [rad/s]) for the true state (q, q̇), each (3,)."""
-        q_m = self._noisy(q)
-        if self._alpha is None:
-            self._q_prev = q_m
-            return q_m, np.array(qd, dtype=float)
-        difference = (q_m - self._q_prev) / self.period_s
-        self._q_prev = q_m
-        self._v = self._v + self._alpha * (difference - self._v)
-        return q_m, self._v.copy()
+    def sample(self, rows: np.ndarray, q: np.ndarray, qd: np.ndarray) -> None:
+        """A sample of the robots `rows` (int (K,)) at their true (q, q̇) (K, 3): the
+        positions Q(q + n), the velocities the true q̇ or the filtered backward
+        difference (module docstring)."""
+        if rows.size == 0:
+            return
+        q_m = np.array(q, dtype=float)
+        noisy = self._sigma[rows] > 0
+        if noisy.any():
+            q_m[noisy] += self._draw_noise(rows[noisy])
+        quantized = self._quantized[rows]
+        if quantized.any():
+            q_m[quantized] = quantize(q_m[quantized], self._step_rad[rows[quantized]])
+        qd_m = np.array(qd, dtype=float)
+        filtered = self._filtered[rows]
+        if filtered.any():
+            f_rows = rows[filtered]
+            difference = (q_m[filtered] - self._q_prev[f_rows]) / self.period_s
+            v = self.measured_qd[f_rows]
+            qd_m[filtered] = v + self._alpha[f_rows, None] * (difference - v)
+        self._q_prev[rows] = q_m
+        self.measured_q[rows] = q_m
+        self.measured_qd[rows] = qd_m
 
-    def _noisy(self, q: np.ndarray) -> np.ndarray:
-        sigma = self.config.encoder_noise_rad
-        q = np.array(q, dtype=float)
-        if sigma > 0:
-            q = q + self.rng.normal(0.0, sigma, 3)
-        return q if self.step_rad is None else quantize(q, self.step_rad)
+    def _draw_noise(self, rows: np.ndarray) -> np.ndarray:
+        """The next noise sample (len(rows), 3) [rad] of each listed robot (all with
+        σ > 0; a robot with σ = 0 draws nothing)."""
+        at = self._noise_at[rows]
+        for i in rows[at >= _NOISE_BLOCK]:  # a fresh block every 1024 samples
+            self._noise[i] = self._rngs[i].normal(0.0, self._sigma[i], (_NOISE_BLOCK, 3))
+            self._noise_at[i] = 0
+        at = self._noise_at[rows]
+        self._noise_at[rows] = at + 1
+        return self._noise[rows, at]
