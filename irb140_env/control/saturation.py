@@ -3,16 +3,25 @@
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
 
-__all__ = ["TorqueLimiter", "saturate"]
+__all__ = ["TorqueLimiter", "clip_torque"]
 
 
-def saturate(tau_nm: np.ndarray, tau_max_nm: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """(torques clipped to ±tau_max_nm, whether any joint of each was clipped): tau_nm
-    (..., 3) [N m] against limits broadcast to it; a non-finite torque passes unclipped
-    (NaN compares false) for the caller to detect."""
-    clipped = np.minimum(np.maximum(tau_nm, -tau_max_nm), tau_max_nm)
-    return clipped, (clipped != tau_nm).any(axis=-1)
+@njit(cache=True, nogil=True)
+def clip_torque(tau_nm, tau_max_nm, out):
+    """out (3,) = tau_nm (3,) [N m] clipped to ±tau_max_nm (3,); returns whether a joint
+    was clipped (a non-finite torque passes unclipped and counts as clipped)."""
+    clipped = False
+    for j in range(tau_nm.shape[0]):
+        value = tau_nm[j]  # NaN fails both comparisons: passed through
+        if value > tau_max_nm[j]:
+            value = tau_max_nm[j]
+        elif value < -tau_max_nm[j]:
+            value = -tau_max_nm[j]
+        out[j] = value
+        clipped |= value != tau_nm[j]
+    return clipped
 
 
 class TorqueLimiter:
@@ -41,9 +50,11 @@ class TorqueLimiter:
     def __call__(self, tau_nm: np.ndarray) -> tuple[np.ndarray, bool]:
         """(clipped torque (3,) [N m], whether any joint was clipped). A non-finite torque
         is passed through unclipped for the caller to detect."""
-        clipped, saturated = saturate(tau_nm, self.tau_max_nm)
-        self.count(bool(saturated))
-        return clipped, bool(saturated)
+        tau_nm = np.asarray(tau_nm, dtype=float)
+        clipped = np.empty(3)
+        saturated = bool(clip_torque(tau_nm, self.tau_max_nm, clipped))
+        self.count(saturated)
+        return clipped, saturated
 
     def count(self, saturated: bool) -> None:
         """Count one torque, clipped elsewhere (`saturate`) if `saturated`."""

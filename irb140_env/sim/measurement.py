@@ -18,8 +18,9 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
-__all__ = ["MeasurementConfig", "SensorBank", "DELAY_STEPS", "quantize"]
+__all__ = ["MeasurementConfig", "SensorBank", "DELAY_STEPS", "quantize", "sample_one"]
 
 DELAY_STEPS = (0, 1, 2)
 """The computational delays a loop models [control samples]."""
@@ -83,6 +84,27 @@ _NOISE_BLOCK = 1024
 draw of 3 per sample)."""
 
 
+@njit(cache=True, nogil=True)
+def sample_one(
+    q, qd, noise, noisy, quantized, step_rad, filtered, alpha, period_s, q_prev, out_q, out_qd
+):
+    """One robot's sample of its true (q, q̇) (3,): out_q = Q(q + noise) (the noise added
+    when `noisy`, rounded to step_rad when `quantized`, as `quantize`), out_qd the true q̇
+    or, when `filtered`, v + α ((q_m − q_prev) / T − v) with v = out_qd's previous value;
+    q_prev (3,) becomes q_m."""
+    for j in range(3):
+        value = q[j] + noise[j] if noisy else q[j]
+        if quantized:
+            value = np.rint(value / step_rad[j]) * step_rad[j]
+        if filtered:
+            v = out_qd[j]
+            out_qd[j] = v + alpha * ((value - q_prev[j]) / period_s - v)
+        else:
+            out_qd[j] = qd[j]
+        out_q[j] = value
+        q_prev[j] = value
+
+
 class SensorBank:
     """The sensor chains of N robots sampled together at the control period T, each with
     its own `MeasurementConfig`, encoder step and noise stream (`default_rng(seed)`,
@@ -132,37 +154,36 @@ class SensorBank:
         q̇) and take its first sample of the true (q, q̇) (3,)."""
         self._rngs[i] = np.random.default_rng(int(self._seeds[i]))
         self._noise_at[i] = _NOISE_BLOCK
-        q_m = np.array(q, dtype=float)
-        if self._sigma[i] > 0:
-            q_m += self._draw_noise(np.array([i]))[0]
-        if self._quantized[i]:
-            q_m = quantize(q_m, self._step_rad[i])
-        self.measured_q[i], self._q_prev[i] = q_m, q_m
-        self.measured_qd[i] = qd
+        noisy = bool(self._sigma[i] > 0)
+        noise = self._draw_noise(np.array([i]))[0] if noisy else np.zeros(3)
+        sample_one(
+            np.asarray(q, dtype=float), np.asarray(qd, dtype=float), noise, noisy,
+            bool(self._quantized[i]), self._step_rad[i], False, 0.0, self.period_s,
+            self._q_prev[i], self.measured_q[i], self.measured_qd[i],
+        )  # fmt: skip
 
-    def sample(self, rows: np.ndarray, q: np.ndarray, qd: np.ndarray) -> None:
-        """A sample of the robots `rows` (int (K,)) at their true (q, q̇) (K, 3): the
-        positions Q(q + n), the velocities the true q̇ or the filtered backward
-        difference (module docstring)."""
-        if rows.size == 0:
-            return
-        q_m = np.array(q, dtype=float)
-        noisy = self._sigma[rows] > 0
-        if noisy.any():
-            q_m[noisy] += self._draw_noise(rows[noisy])
-        quantized = self._quantized[rows]
-        if quantized.any():
-            q_m[quantized] = quantize(q_m[quantized], self._step_rad[rows[quantized]])
-        qd_m = np.array(qd, dtype=float)
-        filtered = self._filtered[rows]
-        if filtered.any():
-            f_rows = rows[filtered]
-            difference = (q_m[filtered] - self._q_prev[f_rows]) / self.period_s
-            v = self.measured_qd[f_rows]
-            qd_m[filtered] = v + self._alpha[f_rows, None] * (difference - v)
-        self._q_prev[rows] = q_m
-        self.measured_q[rows] = q_m
-        self.measured_qd[rows] = qd_m
+    def refill(self, rows: np.ndarray) -> None:
+        """Draw a fresh noise block for each robot of `rows` (int) with σ > 0 whose block
+        is used up, so that its next sample can be taken in compiled code."""
+        for i in rows[(self._noise_at[rows] >= _NOISE_BLOCK) & (self._sigma[rows] > 0)]:
+            self._noise[i] = self._rngs[i].normal(0.0, self._sigma[i], (_NOISE_BLOCK, 3))
+            self._noise_at[i] = 0
+
+    @property
+    def kernel_arrays(self) -> tuple:
+        """The per-robot arrays of a compiled sample (`sample_one`): σ (N,), noise blocks
+        (N, 1024, 3), next block index (N,), quantized (N,), step (N, 3), filtered (N,),
+        α (N,), the previous q_m (N, 3); they are updated in place."""
+        return (
+            self._sigma,
+            self._noise,
+            self._noise_at,
+            self._quantized,
+            self._step_rad,
+            self._filtered,
+            self._alpha,
+            self._q_prev,
+        )
 
     def _draw_noise(self, rows: np.ndarray) -> np.ndarray:
         """The next noise sample (len(rows), 3) [rad] of each listed robot (all with

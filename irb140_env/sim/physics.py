@@ -98,6 +98,62 @@ def _int32s(typingctx, address):
 
 
 @njit(cache=True, nogil=True)
+def step_robot(
+    step_function,
+    address,
+    command,
+    substeps,
+    limits_speed,
+    flexible,
+    drive,
+    dyn,
+    link_q,
+    drive_q,
+    link_d,
+    drive_d,
+    dt_s,
+    applied,
+    qpos,
+    qvel,
+):
+    """One control period of one robot: `substeps` physics steps holding command (3,)
+    [N m] (already within the torque limits), the speed clamp before each step when
+    `limits_speed`, on the MjData of address (6,) (`Physics` rows); writes the mean
+    applied torque (3,) and the final state qpos (nq,), qvel (nv,). Returns (the clamp
+    acted, MuJoCo reset the state for a bad acceleration since the last reset)."""
+    nq, nv = qpos.shape[0], qvel.shape[0]
+    model, data = address[0], address[1]
+    position = numba.carray(_doubles(address[2]), (nq,))
+    velocity = numba.carray(_doubles(address[3]), (nv,))
+    ctrl = numba.carray(_doubles(address[4]), (3,))
+    warnings = numba.carray(_int32s(address[5]), (1,))
+    torque = np.empty(3)
+    acted = False
+    for j in range(3):
+        applied[j] = 0.0
+    for _ in range(substeps):
+        if limits_speed:
+            acted |= clamp_one(
+                flexible, drive, dyn, position, velocity, link_q, drive_q, link_d, drive_d,
+                command, dt_s, torque,
+            )  # fmt: skip
+        else:
+            for j in range(3):
+                torque[j] = command[j]
+        for j in range(3):
+            ctrl[j] = torque[j]
+            applied[j] += torque[j]
+        _call_step(step_function, model, data)
+    for j in range(3):  # unclamped: the command itself, not a rounded mean
+        applied[j] = applied[j] / substeps if acted else command[j]
+    for j in range(nq):
+        qpos[j] = position[j]
+    for j in range(nv):
+        qvel[j] = velocity[j]
+    return acted, warnings[0] > 0
+
+
+@njit(cache=True, nogil=True)
 def _step_period(
     step_function,
     addresses,
@@ -119,53 +175,15 @@ def _step_period(
     qpos,
     qvel,
 ):
-    """One control period of the listed robots: `substeps` physics steps holding the
-    command (N, 3) [N m], the speed clamp before each step when `limits_speed`; writes
-    the mean applied torque (N, 3), clamped (N,), bad_acceleration (N,) and the final
-    state (N, nq), (N, nv) of each listed robot (other rows untouched)."""
-    nq, nv = qpos.shape[1], qvel.shape[1]
-    torque = np.empty(3)
+    """`step_robot` for each robot of rows (arrays over all N robots; other rows
+    untouched)."""
     for r in range(rows.shape[0]):
         i = rows[r]
-        model, data = addresses[i, 0], addresses[i, 1]
-        position = numba.carray(_doubles(addresses[i, 2]), (nq,))
-        velocity = numba.carray(_doubles(addresses[i, 3]), (nv,))
-        ctrl = numba.carray(_doubles(addresses[i, 4]), (3,))
-        warnings = numba.carray(_int32s(addresses[i, 5]), (1,))
-        acted = False
-        for j in range(3):
-            applied[i, j] = 0.0
-        for _ in range(substeps):
-            if limits_speed:
-                acted |= clamp_one(
-                    flexible,
-                    drive[i],
-                    dyn[i],
-                    position,
-                    velocity,
-                    link_q,
-                    drive_q,
-                    link_d,
-                    drive_d,
-                    command[i],
-                    dt_s,
-                    torque,
-                )
-            else:
-                for j in range(3):
-                    torque[j] = command[i, j]
-            for j in range(3):
-                ctrl[j] = torque[j]
-                applied[i, j] += torque[j]
-            _call_step(step_function, model, data)
-        for j in range(3):  # unclamped: the command itself, not a rounded mean
-            applied[i, j] = applied[i, j] / substeps if acted else command[i, j]
-        clamped[i] = acted
-        bad_acceleration[i] = warnings[0] > 0
-        for j in range(nq):
-            qpos[i, j] = position[j]
-        for j in range(nv):
-            qvel[i, j] = velocity[j]
+        clamped[i], bad_acceleration[i] = step_robot(
+            step_function, addresses[i], command[i], substeps, limits_speed, flexible,
+            drive[i], dyn[i], link_q, drive_q, link_d, drive_d, dt_s, applied[i], qpos[i],
+            qvel[i],
+        )  # fmt: skip
 
 
 # --------------------------------------------------------------------------- Python
@@ -201,7 +219,7 @@ class Physics:
         self.limits_speed = bool(limits_speed)
         n, nq, nv = len(models), models[0].nq, models[0].nv
         bad = int(mujoco.mjtWarning.mjWARN_BADQACC)
-        self._addresses = np.array(
+        self.addresses = np.array(
             [
                 (
                     m._address,
@@ -215,8 +233,8 @@ class Physics:
             ],
             dtype=np.int64,
         )
-        self._step = mj_step_address()
-        self._dt_s = float(models[0].opt.timestep)
+        self.step_function = mj_step_address()
+        self.dt_s = float(models[0].opt.timestep)
         self.qpos = np.zeros((n, nq))
         self.qvel = np.zeros((n, nv))
         self.applied_nm = np.zeros((n, 3))
@@ -240,35 +258,23 @@ class Physics:
         (N, 3) [N m] (already within the torque limits), with drive rows (N, 21) and
         dynamics (N, 52) of `drive.drive_params` for the clamp."""
         index = self.index
-        arguments = (
-            self._step,
-            self._addresses,
-            None,
-            command_nm,
-            self.substeps,
-            self.limits_speed,
-            index.flexible,
-            drive,
-            dyn,
-            index.link_qpos,
-            index.drive_qpos,
-            index.link_dof,
-            index.drive_dof,
-            self._dt_s,
-            self.applied_nm,
-            self.clamped,
-            self.bad_acceleration,
-            self.qpos,
-            self.qvel,
-        )
+        tail = (
+            command_nm, self.substeps, self.limits_speed, index.flexible, drive, dyn,
+            index.link_qpos, index.drive_qpos, index.link_dof, index.drive_dof, self.dt_s,
+            self.applied_nm, self.clamped, self.bad_acceleration, self.qpos, self.qvel,
+        )  # fmt: skip
+        self.run(_step_period, (self.step_function, self.addresses), rows, tail)
+
+    def run(self, function, head: tuple, rows: np.ndarray, tail: tuple) -> None:
+        """Call a compiled, GIL-releasing `function(*head, rows, *tail)` that treats the
+        robots of `rows` (int array) independently, the rows split over the pool's
+        threads."""
         if self._pool is None or rows.size < 2 * self.nthread:
-            _step_period(*arguments[:2], rows, *arguments[3:])
+            function(*head, rows, *tail)
             return
         chunks = np.array_split(rows, self.nthread)
-        futures = [
-            self._pool.submit(_step_period, *arguments[:2], c, *arguments[3:]) for c in chunks[1:]
-        ]
-        _step_period(*arguments[:2], chunks[0], *arguments[3:])
+        futures = [self._pool.submit(function, *head, c, *tail) for c in chunks[1:]]
+        function(*head, chunks[0], *tail)
         for future in futures:
             future.result()
 

@@ -23,18 +23,104 @@ import os
 
 import mujoco
 import numpy as np
+from numba import njit
 
-from ..control.saturation import saturate
-from ..planning.paths import ClosedPath
-from ..robot.kinematics import forward_kinematics
+from ..control.saturation import clip_torque
+from ..planning.paths import Circle, ClosedPath
+from ..robot.kinematics import arm_geometry, flange_position, forward_kinematics
 from ..robot.model import apply_params, build_model, plant_indices, plant_state
 from ..robot.params import RobotParams
 from .drive import drive_params
 from .loop_config import LoopConfig
-from .measurement import MeasurementConfig, SensorBank
-from .physics import Physics
+from .measurement import MeasurementConfig, SensorBank, sample_one
+from .physics import Physics, step_robot
 
 __all__ = ["Plants"]
+
+# The outcome of a robot's period (`_period`'s status), checked in this order.
+RUNNING, BAD_TORQUE, NOT_FINITE, BAD_ACCELERATION, TOO_FAST, TOO_FAR = range(6)
+
+
+@njit(cache=True, nogil=True)
+def _period(
+    step_function, addresses, rows, tau, delay_steps, line, filled, tau_max,
+    substeps, limits_speed, flexible, drive, dyn, link_q, drive_q, link_d, drive_d, dt_s,
+    geometry, circle, period_s, max_speed, max_error,
+    sigma, noise, noise_at, quantized, step_rad, filtered, alpha, q_prev,
+    applied, saturated, clamped, qpos, qvel, q, qd, time_s, flange, path_error, status,
+    measured_q, measured_qd,
+):  # fmt: skip
+    """One control period of each robot of rows, everything after the controller (see the
+    module docstring), over arrays of all N robots (other rows untouched): tau (N, 3)
+    [N m] becomes the delayed torque; status gets RUNNING or why the robot stopped. A
+    circle (cx, cy, cz, radius) [m] with radius <= 0 means "not a circle": the path
+    error is then left to the caller (path_error 0, no TOO_FAR)."""
+    command = np.empty(3)
+    for r in range(rows.shape[0]):
+        i = rows[r]
+        finite = True
+        for j in range(3):
+            finite &= math.isfinite(tau[i, j])
+        if not finite:
+            status[i] = BAD_TORQUE
+            continue
+        k = delay_steps[i]
+        if k > 0:  # a line of k torques, filled with the first one
+            if not filled[i]:
+                for m in range(k):
+                    line[i, m] = tau[i]
+                filled[i] = True
+            computed = tau[i].copy()
+            tau[i] = line[i, 0]
+            if k == 2:
+                line[i, 0] = line[i, 1]
+            line[i, k - 1] = computed
+        saturated[i] = clip_torque(tau[i], tau_max[i], command)
+        clamped[i], bad = step_robot(
+            step_function, addresses[i], command, substeps, limits_speed, flexible, drive[i],
+            dyn[i], link_q, drive_q, link_d, drive_d, dt_s, applied[i], qpos[i], qvel[i],
+        )  # fmt: skip
+        for j in range(3):
+            q[i, j], qd[i, j] = qpos[i, link_q[j]], qvel[i, link_d[j]]
+        time_s[i] += period_s
+        finite, speed = True, 0.0
+        for value in qpos[i]:
+            finite &= math.isfinite(value)
+        for value in qvel[i]:
+            finite &= math.isfinite(value)
+            speed = max(speed, abs(value))
+        error = math.nan
+        if finite:
+            x, y, z = flange_position(geometry, q[i, 0], q[i, 1], q[i, 2])
+            flange[i, 0], flange[i, 1], flange[i, 2] = x, y, z
+            error = 0.0
+            if circle[3] > 0.0:
+                rho = math.hypot(x - circle[0], y - circle[1])
+                error = math.hypot(rho - circle[3], z - circle[2])
+        path_error[i] = error
+        if not finite:
+            status[i] = NOT_FINITE
+        elif bad:
+            status[i] = BAD_ACCELERATION
+        elif speed > max_speed:
+            status[i] = TOO_FAST
+        elif error > max_error:
+            status[i] = TOO_FAR
+        else:
+            status[i] = RUNNING
+            drive_position = np.empty(3)
+            drive_velocity = np.empty(3)
+            for j in range(3):
+                drive_position[j], drive_velocity[j] = qpos[i, drive_q[j]], qvel[i, drive_d[j]]
+            at = noise_at[i]
+            noisy = sigma[i] > 0.0
+            if noisy:
+                noise_at[i] = at + 1
+            sample_one(
+                drive_position, drive_velocity, noise[i, min(at, noise.shape[1] - 1)], noisy,
+                quantized[i], step_rad[i], filtered[i], alpha[i], period_s, q_prev[i],
+                measured_q[i], measured_qd[i],
+            )  # fmt: skip
 
 
 class Plants:
@@ -111,6 +197,11 @@ class Plants:
         self.stopped = np.zeros(n, dtype=bool)
         self.stopped_reason: list[str | None] = [None] * n
         self._rows = np.arange(n)
+        self._status = np.zeros(n, dtype=np.int64)
+        self._flange = np.zeros((n, 3))
+        self._geometry = arm_geometry(nominal)  # kinematic dimensions are facts: shared
+        circle = path if isinstance(path, Circle) else None
+        self._circle = np.array([*circle.center_m, circle.radius_m]) if circle else np.zeros(4)
         for i in range(n):
             self.set_plant(i, nominal, config.measurement, config.seed)
 
@@ -165,75 +256,48 @@ class Plants:
         """One control period of the robots `running` (bool (N,)) under the commanded
         torques tau (N, 3) [N m] (changed in place by the delay line): a robot with a
         non-finite torque stops; the others are delayed, clipped, stepped, checked and
-        sampled. Stopped robots stay where they stopped until their `reset`."""
-        bad = running & ~np.isfinite(tau).all(axis=1)
-        if bad.any():
-            for i in np.flatnonzero(bad):
-                self._stop(i, f"non-finite controller torque at t = {self.time_s[i]:.4f} s")
-            running = running & ~bad
-        self._delay_line(tau, running)
-        clipped, saturated = saturate(tau, self.tau_max_nm)
-        physics = self.physics
-        physics.step(clipped, self._rows[running], self._drive, self._dyn)
-        self.last_saturated[running] = saturated[running]
-        self.last_torque_nm[running] = physics.applied_nm[running]
-        self.last_speed_saturated[running] = physics.clamped[running]
-        index = self.index
-        self.q[running] = self.qpos[running][:, index.link_qpos]
-        self.qd[running] = self.qvel[running][:, index.link_dof]
-        self.time_s[running] += self.period_s
-        self._check(running)
-        running = running & ~self.stopped
+        sampled (one compiled call, its robots split over the physics threads). Stopped
+        robots stay where they stopped until their `reset`."""
         rows = self._rows[running]
-        self.sensor_bank.sample(
-            rows, self.qpos[rows][:, index.drive_qpos], self.qvel[rows][:, index.drive_dof]
-        )
+        bank, physics, index, config = self.sensor_bank, self.physics, self.index, self.config
+        bank.refill(rows)
+        error_limit = config.max_path_error_m if self._circle[3] > 0 else math.inf
+        tail = (
+            tau, self.delay_steps, self._line, self._line_filled, self.tau_max_nm,
+            self.substeps, self.limits_speed, index.flexible, self._drive, self._dyn,
+            index.link_qpos, index.drive_qpos, index.link_dof, index.drive_dof,
+            physics.dt_s, self._geometry, self._circle, self.period_s,
+            config.max_speed_rad_s, error_limit, *bank.kernel_arrays,
+            physics.applied_nm, self.last_saturated, self.last_speed_saturated,
+            self.qpos, self.qvel, self.q, self.qd, self.time_s, self._flange,
+            self.path_error_m, self._status, self.measured_q, self.measured_qd,
+        )  # fmt: skip
+        physics.run(_period, (physics.step_function, physics.addresses), rows, tail)
+        self.last_torque_nm[rows] = physics.applied_nm[rows]
+        if self._circle[3] <= 0:  # a path the kernel cannot measure: its error here
+            error = self.path.distance(self._flange[rows])
+            finite = self._status[rows] != NOT_FINITE
+            self.path_error_m[rows] = np.where(finite, error, math.nan)
+            far = finite & (self._status[rows] == RUNNING) & (error > config.max_path_error_m)
+            self._status[rows[far]] = TOO_FAR
+        for i in rows[self._status[rows] != RUNNING]:
+            self._stop(i, self._reason(i))
 
-    def _delay_line(self, tau: np.ndarray, running: np.ndarray) -> None:
-        """Replace each delayed robot's torque (N, 3) in place by the one computed
-        `delay_steps` periods ago (the first one until its line has filled)."""
-        line, filled = self._line, self._line_filled
-        for k in (1, 2):
-            rows = running & (self.delay_steps == k)
-            if not rows.any():
-                continue
-            new = rows & ~filled
-            line[new, :k] = tau[new][:, None, :]
-            filled |= rows
-            computed = tau[rows]
-            tau[rows] = line[rows, 0]
-            if k == 2:
-                line[rows, 0] = line[rows, 1]
-            line[rows, k - 1] = computed
-
-    def _check(self, running: np.ndarray) -> None:
-        q = self.q
-        finite = np.isfinite(self.qpos).all(axis=1) & np.isfinite(self.qvel).all(axis=1)
-        error = self.path.distance(forward_kinematics(np.where(finite[:, None], q, 0.0)))
-        error = np.where(finite, error, math.nan)
-        self.path_error_m[running] = error[running]
-        speed = np.abs(np.where(finite[:, None], self.qvel, 0.0)).max(axis=1)
-        limit_speed, limit_error = self.config.max_speed_rad_s, self.config.max_path_error_m
-        bad = self.physics.bad_acceleration
-        failing = running & (~finite | bad | (speed > limit_speed) | (error > limit_error))
-        for i in np.flatnonzero(failing):
-            t = self.time_s[i]
-            if not finite[i]:
-                self._stop(i, f"non-finite state at t = {t:.4f} s")
-            elif bad[i]:
-                # MuJoCo resets the state to the zero pose when the acceleration blows up.
-                self._stop(i, f"MuJoCo reported a bad acceleration at t = {t:.4f} s")
-            elif speed[i] > limit_speed:
-                self._stop(
-                    i,
-                    f"joint speed {speed[i]:.1f} rad/s above {limit_speed} rad/s at t = {t:.4f} s",
-                )
-            else:
-                self._stop(
-                    i,
-                    f"path error {error[i] * 1e3:.0f} mm above {limit_error * 1e3:.0f} mm at "
-                    f"t = {t:.4f} s",
-                )
+    def _reason(self, i: int) -> str:
+        """Why robot i stopped in its last period (its `_status`)."""
+        status, t, config = self._status[i], self.time_s[i], self.config
+        if status == BAD_TORQUE:
+            return f"non-finite controller torque at t = {t:.4f} s"
+        if status == NOT_FINITE:
+            return f"non-finite state at t = {t:.4f} s"
+        if status == BAD_ACCELERATION:  # MuJoCo resets the state to the zero pose
+            return f"MuJoCo reported a bad acceleration at t = {t:.4f} s"
+        if status == TOO_FAST:
+            speed = float(np.abs(self.qvel[i]).max())
+            limit = config.max_speed_rad_s
+            return f"joint speed {speed:.1f} rad/s above {limit} rad/s at t = {t:.4f} s"
+        error_mm, limit_mm = 1e3 * self.path_error_m[i], 1e3 * config.max_path_error_m
+        return f"path error {error_mm:.0f} mm above {limit_mm:.0f} mm at t = {t:.4f} s"
 
     def _stop(self, i: int, reason: str) -> None:
         self.stopped[i] = True
