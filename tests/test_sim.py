@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from irb140_env.control import make_controller, make_reference
+from irb140_env.planning.paths import ClosedPath
 from irb140_env.robot import RobotParams
 from irb140_env.sim import (
     ClosedLoop,
@@ -223,3 +224,48 @@ def test_non_finite_torque_stops_the_loop(reference):
     assert not loop.step(250.0, 50.0, np.array([np.nan, 0.0, 0.0]))
     assert "non-finite controller torque" in loop.stopped_reason
     assert not loop.step(250.0, 50.0)  # stays stopped
+
+
+class _NotACircle(ClosedPath):
+    """The paper's circle behind the generic ClosedPath interface (not a `Circle`), so
+    that the loop measures its path error in Python, not in the compiled period."""
+
+    def __init__(self, circle):
+        self.circle = circle
+
+    def position(self, theta):
+        return self.circle.position(theta)
+
+    def derivative(self, theta):
+        return self.circle.derivative(theta)
+
+    def second_derivative(self, theta):
+        return self.circle.second_derivative(theta)
+
+    def project(self, p):
+        return self.circle.project(p)
+
+    def distance(self, p):
+        return self.circle.distance(p)
+
+
+def test_a_path_that_is_not_a_circle_gets_the_same_error_and_stop(reference):
+    """The generic path's distance (numpy) against the compiled circle distance: the
+    same path error to 1e-12 m on a lap, and the same path-error stop when it diverges."""
+    start = reference.at_time(0.0)
+    circle = reference.joint_path.path
+    for kp, kd in ((250.0, 50.0), (1e5, 0.0)):  # the second is unstable (see above)
+        errors, reasons = [], []
+        for path in (circle, _NotACircle(circle)):
+            loop = ClosedLoop(make_controller("orbital", reference, 0.004), path)
+            loop.reset(start.q, start.qd)
+            trace = []
+            for _ in range(int(3 * reference.period_s / 0.004)):  # 3 laps
+                if not loop.step(kp, kd):
+                    break
+                trace.append(loop.path_error_m)
+            errors.append(np.array(trace))
+            reasons.append(loop.stopped_reason)
+        np.testing.assert_allclose(errors[0], errors[1], rtol=0, atol=1e-12)
+        assert reasons[0] == reasons[1]
+    assert reasons[0] is not None and "path error" in reasons[0]

@@ -455,7 +455,7 @@ def _torque_one(
     return tau
 
 
-@njit(cache=True, nogil=True)  # nogil: `sim.physics.Physics.split` runs chunks on threads
+@njit(cache=True)
 def batch_torque(
     law,
     orbital,

@@ -1,5 +1,5 @@
 """N closed loops of one law-based controller stepped at once: one compiled controller
-call for all robots (`control.kernel.batch_torque`, split over the physics threads),
+call for all robots (`control.kernel.batch_torque`),
 then `sim.plants.Plants` for everything after it (delay line, torque limit, the drives'
 speed clamp and MuJoCo's `mj_step` on each robot's own MjData in one compiled call,
 the checks, the sensors).
@@ -91,19 +91,17 @@ class BatchedLoop(Plants):
         running = ~self.stopped
         tau = self._torque
         np.multiply(self.delay_steps, self._delay_per_step, out=self._delay_mask)
-        self.physics.split(
-            kernel.batch_torque,
-            self.controller.kernel_args,
-            (
-                self.measured_q,
-                self.measured_qd,
-                self.time_s,
-                np.ascontiguousarray(kp),
-                np.ascontiguousarray(kd),
-                self._delay_mask,
-                tau,
-                self._reference,
-            ),
+        # One thread: the law costs ~1.5 µs a robot, less than handing a block to the pool.
+        kernel.batch_torque(
+            *self.controller.kernel_args,
+            self.measured_q,
+            self.measured_qd,
+            self.time_s,
+            kp,
+            kd,
+            self._delay_mask,
+            tau,
+            self._reference,
         )
         if self.state is not None:
             self.state.apply(self._reference, tau, kp, kd, running)

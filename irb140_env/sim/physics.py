@@ -278,24 +278,6 @@ class Physics:
         for future in futures:
             future.result()
 
-    def split(self, function, constant: tuple, per_robot: tuple) -> None:
-        """Call a compiled, GIL-releasing `function(*constant, *per_robot)` over the pool:
-        each thread gets a contiguous block of robots, i.e. the same rows of every array
-        of `per_robot` (each (N, ...)); `function` must treat robots independently."""
-        n = per_robot[0].shape[0]
-        if self._pool is None or n < 2 * self.nthread:
-            function(*constant, *per_robot)
-            return
-        bounds = np.linspace(0, n, self.nthread + 1).astype(int)
-        blocks = [
-            tuple(a[lo:hi] for a in per_robot)
-            for lo, hi in zip(bounds[:-1], bounds[1:], strict=True)
-        ]
-        futures = [self._pool.submit(function, *constant, *block) for block in blocks[1:]]
-        function(*constant, *blocks[0])
-        for future in futures:
-            future.result()
-
     def close(self) -> None:
         if self._pool is not None:
             self._pool.shutdown()
