@@ -346,6 +346,39 @@ def _evaluation_callback(
     return PeriodicEval()
 
 
+UPDATE_THREADS = 2
+"""torch's threads in a policy update (at most the usable cores); 1 while the envs step."""
+
+
+def _torch_threads_callback():
+    """torch on `UPDATE_THREADS` threads in the policy update, when the envs are idle (a
+    1024-sample minibatch update of the 64x64 MLP: 0.064 s on 2 threads against 0.109 s
+    on 1), and on 1 thread while they step (a forward pass of one vector step is fastest
+    on one thread, and the cores are the physics threads')."""
+    import os
+
+    import torch
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else 1
+    threads = max(1, min(UPDATE_THREADS, cores))
+
+    class TorchThreads(BaseCallback):
+        def _on_rollout_start(self) -> None:
+            torch.set_num_threads(1)
+
+        def _on_rollout_end(self) -> None:
+            torch.set_num_threads(threads)
+
+        def _on_step(self) -> bool:
+            return True
+
+        def _on_training_end(self) -> None:
+            torch.set_num_threads(1)
+
+    return TorchThreads()
+
+
 def _stop_on_signal(guard: _SignalGuard):
     from stable_baselines3.common.callbacks import BaseCallback
 
@@ -685,7 +718,7 @@ def _train(
         _continue_monitor(out / "monitor")
     (out / "monitor").mkdir(exist_ok=True)
     (out / "config.yaml").write_text(yaml.safe_dump(config.to_dict(), sort_keys=False))
-    torch.set_num_threads(1)  # 2 cores: leave the other to the env subprocesses
+    torch.set_num_threads(1)  # the envs' cores while they step (see _torch_threads_callback)
 
     tensorboard = str(out / "tb")
     venv = make_vec_env(
@@ -766,6 +799,7 @@ def _learn_and_finish(
         _checkpoint_callback(config.checkpoint_every(), checkpoints, venv_norm),
         periodic,
         TaskTelemetryCallback(),
+        _torch_threads_callback(),
         _stop_on_signal(guard),
     ]
     start_steps = model.num_timesteps
