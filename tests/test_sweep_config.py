@@ -42,7 +42,7 @@ def test_shipped_sweeps_load():
     assert config.hyperparameters["learning_rate"] == 0.001
     assert config.env_kwargs["laps"] == 1 and config.n_envs == 2
     gains = load_sweep(CONFIGS / "sweep_seeds_gains.yaml")
-    shipped = yaml.safe_load((CONFIGS / "ppo_gains.yaml").read_text())
+    shipped = yaml.safe_load((CONFIGS / "ppo_gains_n8.yaml").read_text())
     assert gains.n_configurations() == 1 and len(gains.seeds) == 5
     assert gains.seeds[0] == shipped["seed"], "seed 0 is the shipped agent's training run"
     assert gains.timesteps == shipped["timesteps"]

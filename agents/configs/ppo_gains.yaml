@@ -1,13 +1,16 @@
 description: >-
-  PPO gain scheduler on orbital PD+ (the shipped pretrained:gains): per-joint Kp, Kd
-  multipliers 4**a, robots randomised per the paper (link-3 mass and COM +-10 %).
+  PPO gain scheduler on orbital PD+: per-joint Kp, Kd multipliers 4**a, robots randomised
+  per the paper (link-3 mass and COM +-10 %). The same 2 048 samples a rollout and 10
+  epochs as the shipped pretrained:gains (ppo_gains_n8.yaml), collected from 64 batched
+  robots x 32 steps and used in minibatches of 1 024: 1.2 M steps in under 4 minutes on
+  2 cores (README, "Training speed").
 algorithm: PPO
 env_id: IRB140/CircleTracking-v0
 env_kwargs:
   action_mode: gains
   base_controller: orbital
   randomization: paper
-n_envs: 8
+n_envs: 64
 vec_env: batched
 normalize: {norm_obs: true, norm_reward: true, clip_obs: 10.0}
 timesteps: 1200000
@@ -16,8 +19,8 @@ policy: MlpPolicy
 policy_kwargs: {net_arch: [64, 64], log_std_init: -1.0}
 hyperparameters:
   learning_rate: 0.0003
-  n_steps: 256
-  batch_size: 256
+  n_steps: 32
+  batch_size: 1024
   n_epochs: 10
   gamma: 0.99
   gae_lambda: 0.95

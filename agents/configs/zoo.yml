@@ -2,7 +2,7 @@
 # each in rl-zoo3's per-algorithm format (env id -> hyperparameters).
 #   python -m agents.zoo train --algo ppo --env IRB140/CircleTracking-v0   # picks `ppo:`
 #   python -m agents.zoo hyperparams --algo sac > zoo_sac.yml   # for rl_zoo3.train --conf-file
-# PPO: the settings of the shipped agents (configs/ppo_gains.yaml, ppo_residual.yaml).
+# PPO: the settings of the shipped agents (configs/ppo_gains_n8.yaml, ppo_residual.yaml).
 # SAC, TD3: starting points (rl-zoo3's MuJoCo settings, 300 k steps), run end to end in the
 # tests but not tuned for this env. PPO on the v1 ids: the shipped v1 agents' settings.
 ppo:
