@@ -32,6 +32,7 @@ from .episode import (
     actions_to_commands,
     draw_start,
     observations,
+    path_state,
     rewards,
     rewards_v1,
     total_reward,
@@ -519,18 +520,13 @@ class CircleTrackingEnv(gym.Env, EzPickle):
         return self._history.observe(base, torque, np.array([pushed]))[0]
 
     def _info(self, path_error_mm: float) -> dict[str, Any]:
-        data = self.loop.data
-        theta = math.atan2(
-            float(data.site_xpos[0, 1] - self._center[1]),
-            float(data.site_xpos[0, 0] - self._center[0]),
-        )
-        sync = self.loop.q - self.reference.path(theta)[0]
+        theta, sync_error = path_state(self, self.loop.q[None])
         info = {} if self._progress is None else {"lag_mm": float(self._progress.lag_mm[0])}
         return {
             **info,
             "path_error_mm": path_error_mm,
-            "sync_error": math.sqrt(float(sync @ sync)),
-            "theta": theta,
+            "sync_error": float(sync_error[0]),
+            "theta": float(theta[0]),
             "lap": int(self.loop.time_s // self.profile.period_s),
             "time_s": self.loop.time_s,
             "torque_nm": self.loop.last_torque_nm.copy(),

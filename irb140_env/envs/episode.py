@@ -233,11 +233,17 @@ class Progress:
         return self.lag_mm.copy()
 
     def _positions(self, q: np.ndarray) -> np.ndarray:
-        env = self._env
-        out = np.empty((q.shape[0], 8))
-        coef, theta_knots, _, b, accel, _ = env.reference.kernel_arrays
-        kernel.observe(env._geometry, env._center, coef, theta_knots, b, accel, q, out)
-        return out[:, 0]
+        return path_state(self._env, q)[0]
+
+
+def path_state(env: CircleTrackingEnv, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """(θ = Pr(q) (N,) [rad], the sync error |q − Φ(θ)| (N,) [rad]) of links at q (N, 3):
+    where each robot is along the path and how far its joints are from the path's."""
+    out = np.empty((q.shape[0], 8))
+    coef, theta_knots, _, b, accel, _ = env.reference.kernel_arrays
+    kernel.observe(env._geometry, env._center, coef, theta_knots, b, accel, q, out)
+    sync = q - out[:, 2:5]
+    return out[:, 0], np.sqrt(np.einsum("ij,ij->i", sync, sync))
 
 
 HISTORY_FRAME_SIZE = 9

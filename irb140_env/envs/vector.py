@@ -34,7 +34,6 @@ from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode
 from gymnasium.vector.utils import batch_space
 
-from ..control import kernel
 from ..sim.batch import BatchedLoop
 from .circle_tracking import CircleTrackingEnv
 from .circle_tracking_v1 import CircleTrackingEnvV1
@@ -44,6 +43,7 @@ from .episode import (
     actions_to_commands,
     draw_start,
     observations,
+    path_state,
     rewards,
     rewards_v1,
     total_reward,
@@ -226,17 +226,13 @@ class CircleTrackingVectorEnv(gym.vector.VectorEnv):
 
     def _info(self, path_error_mm: np.ndarray) -> dict[str, Any]:
         env, loop = self.env, self.loop
-        n = self.num_envs
-        path = np.empty((n, 8))
-        coef, theta_knots, _, b, accel, _ = env.reference.kernel_arrays
-        kernel.observe(env._geometry, env._center, coef, theta_knots, b, accel, loop.q, path)
-        sync = loop.q - path[:, 2:5]
+        theta, sync_error = path_state(env, loop.q)
         lag = {} if self._progress is None else {"lag_mm": self._progress.lag_mm.copy()}
         return {
             **lag,
             "path_error_mm": path_error_mm,
-            "sync_error": np.sqrt(np.einsum("ij,ij->i", sync, sync)),
-            "theta": path[:, 0],
+            "sync_error": sync_error,
+            "theta": theta,
             "lap": np.floor(loop.time_s / env.profile.period_s).astype(np.int64),
             "time_s": loop.time_s.copy(),
             "torque_nm": loop.last_torque_nm.copy(),
