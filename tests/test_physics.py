@@ -40,6 +40,18 @@ def rows_of(params, flexible):
     return np.array([a for a, _ in pairs]), np.array([b for _, b in pairs])
 
 
+def started(plant, n, seed, limits_speed, nthread=0):
+    """(Physics of `robots(plant, n, seed)` at their start states, its states, commands,
+    drive rows, dynamics)."""
+    models, states, params, command = robots(plant, n, seed)
+    index = plant_indices(models[0])
+    drive, dyn = rows_of(params, index.flexible)
+    physics = Physics(models, index, SUBSTEPS, limits_speed, nthread)
+    for i, (qpos, qvel) in enumerate(states):
+        physics.set_state(i, qpos, qvel)
+    return physics, states, command, drive, dyn
+
+
 @pytest.mark.parametrize("plant", ["rigid", "flexible"])
 def test_one_period_is_mujoco_mj_step_bit_for_bit(plant):
     models, states, params, command = robots(plant, 5)
@@ -97,14 +109,9 @@ def test_the_clamp_acts_before_every_physics_step(plant):
 
 
 def test_threads_step_the_same_robots_to_the_bit():
-    models, states, params, command = robots("flexible", 12, seed=2)
-    index = plant_indices(models[0])
-    drive, dyn = rows_of(params, True)
     results = []
     for nthread in (0, 3):
-        physics = Physics(models, index, SUBSTEPS, True, nthread)
-        for i, (qpos, qvel) in enumerate(states):
-            physics.set_state(i, qpos, qvel)
+        physics, _, command, drive, dyn = started("flexible", 12, 2, True, nthread)
         for _ in range(10):
             physics.step(command, np.arange(12), drive, dyn)
         results.append(physics.qvel.copy())
@@ -113,12 +120,7 @@ def test_threads_step_the_same_robots_to_the_bit():
 
 
 def test_only_the_listed_robots_move():
-    models, states, params, command = robots("rigid", 4, seed=3)
-    index = plant_indices(models[0])
-    drive, dyn = rows_of(params, False)
-    physics = Physics(models, index, SUBSTEPS, False)
-    for i, (qpos, qvel) in enumerate(states):
-        physics.set_state(i, qpos, qvel)
+    physics, _, command, drive, dyn = started("rigid", 4, 3, limits_speed=False)
     before = physics.qpos.copy()
     physics.step(command, np.array([1, 3]), drive, dyn)
     np.testing.assert_array_equal(physics.qpos[[0, 2]], before[[0, 2]])
@@ -127,12 +129,7 @@ def test_only_the_listed_robots_move():
 
 def test_a_bad_acceleration_is_reported_and_cleared_by_set_state(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)  # MuJoCo appends its warning to ./MUJOCO_LOG.TXT
-    models, states, params, command = robots("rigid", 2, seed=4)
-    index = plant_indices(models[0])
-    drive, dyn = rows_of(params, False)
-    physics = Physics(models, index, SUBSTEPS, False)
-    for i, (qpos, qvel) in enumerate(states):
-        physics.set_state(i, qpos, qvel)
+    physics, states, command, drive, dyn = started("rigid", 2, 4, limits_speed=False)
     physics.datas[1].qfrc_applied[0] = 1e20  # q̈ > 1e10: MuJoCo resets this robot
     physics.step(command, np.arange(2), drive, dyn)
     assert physics.bad_acceleration.tolist() == [False, True]
