@@ -66,7 +66,9 @@ def test_shipped_config_names_and_repository_paths_name_the_same_file():
         assert load_config(f"{name}.yaml") == by_name
         if (ROOT / "configs").is_dir():  # a clone: configs -> agents/configs
             assert load_config(f"{ROOT}/configs/{name}.yaml") == by_name
-    with pytest.raises(ValueError, match="ppo_gains, ppo_gains_n8, ppo_gains_residual_v1, ppo_gains_v1"):
+    with pytest.raises(
+        ValueError, match="ppo_gains, ppo_gains_n8, ppo_gains_residual_v1, ppo_gains_v1"
+    ):
         config_path("ppo_gain")
     with pytest.raises(ValueError, match="not/here.yaml"):
         load_config("not/here.yaml")

@@ -63,7 +63,7 @@ class LoopConfig:
         seed: seed of the sensor noise.
         max_speed_rad_s: a joint faster than this ends the run as divergent [rad/s].
         max_path_error_m: a flange further than this from the path ends the run [m].
-        plant: "rigid" (default, the paper's) or "flexible" (see the module docstring).
+        plant: "rigid" (default, the paper's) or "flexible" (see `sim.loop`).
         speed_limits: the drives' speed clamp at the joint speed limits (motor limit / N);
             None: on for the flexible plant, off for the rigid one (the paper's
             reproduction).
