@@ -273,8 +273,11 @@ class Plants:
             self.path_error_m, self._status, self.measured_q, self.measured_qd,
         )  # fmt: skip
         physics.run(_period, (physics.step_function, physics.addresses), rows, tail)
-        self.last_torque_nm[rows] = physics.applied_nm[rows]
+        stepped = rows[self._status[rows] != BAD_TORQUE]
+        self.last_torque_nm[stepped] = physics.applied_nm[stepped]
         if self._circle[3] <= 0:  # a path the kernel cannot measure: its error here
+            # (a robot stopped here was sampled by the kernel; a stopped robot's sample
+            # is never used)
             error = self.path.distance(self._flange[rows])
             finite = self._status[rows] != NOT_FINITE
             self.path_error_m[rows] = np.where(finite, error, math.nan)
