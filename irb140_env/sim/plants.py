@@ -276,8 +276,8 @@ class Plants:
         stepped = rows[self._status[rows] != BAD_TORQUE]
         self.last_torque_nm[stepped] = physics.applied_nm[stepped]
         if self._circle[3] <= 0:  # a path the kernel cannot measure: its error here
-            # (a robot stopped here was sampled by the kernel; a stopped robot's sample
-            # is never used)
+            # (a robot stopped here was sampled by the kernel, unlike one the kernel
+            # stops: its last sensor sample is one period newer)
             error = self.path.distance(self._flange[rows])
             finite = self._status[rows] != NOT_FINITE
             self.path_error_m[rows] = np.where(finite, error, math.nan)
