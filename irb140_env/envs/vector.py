@@ -1,5 +1,6 @@
 """`CircleTrackingVectorEnv`: N robots of `CircleTrackingEnv` in one process, stepped as one
-batch (`sim.batch.BatchedLoop`: one compiled controller call, one `mujoco.rollout` call).
+batch (`sim.batch.BatchedLoop`: one compiled controller call, one compiled period of all
+robots' plants, `sim.plants`).
 
 `gym.make_vec(id, num_envs=N, vectorization_mode="vector_entry_point", **kwargs)` builds
 it for every registered id (the default mode for these ids). Robot i draws its robots

@@ -119,9 +119,9 @@ def build_model(
     # No geom collides (contype 0), so collision detection is skipped outright. The
     # constraint solver (the joints' frictionloss) runs to rounding from a cold start:
     # a step then depends on the state and torque alone, not on the warm start a
-    # previous step left in MjData, which is what stepping many robots on a few shared
-    # MjData (mujoco.rollout's threads) needs. At the default tolerance (1e-8) the warm
-    # start moved a 300-step trajectory by up to 1.5e-6 rad.
+    # previous step left in MjData (a period is reproducible from the state, whichever
+    # MjData ran it). At the default tolerance (1e-8) the warm start moved a 300-step
+    # trajectory by up to 1.5e-6 rad.
     spec.option.disableflags |= (
         mujoco.mjtDisableBit.mjDSBL_CONTACT | mujoco.mjtDisableBit.mjDSBL_WARMSTART
     )
