@@ -154,3 +154,29 @@ def test_sb3_adapter_terminal_observations_and_time_limit(tmp_path):
         assert infos[i]["episode"]["l"] == steps  # VecMonitor's episode statistics
     assert list(tmp_path.glob("*.monitor.csv"))
     venv.close()
+
+
+def test_physics_threads_change_nothing():
+    """12 v1 robots (flexible plant, speed clamp, delay, quantised encoders, autoresets)
+    stepped on the calling thread and on a pool of 3 threads (blocks of 4 robots each):
+    the same observations, rewards and ends to the bit."""
+    results = []
+    for nthread in (0, 3):
+        vec = gym.make_vec(
+            "IRB140/CircleTracking-v1",
+            num_envs=12,
+            vectorization_mode="vector_entry_point",
+            nthread=nthread,
+            laps=1,
+        )
+        assert vec.unwrapped.loop.physics.nthread == max(nthread, 1)
+        vec.action_space.seed(3)
+        actions = [vec.action_space.sample() for _ in range(400)]
+        trace = [vec.reset(seed=50)[0]]
+        for action in actions:
+            observation, reward, terminated, truncated, _ = vec.step(action)
+            trace += [observation, reward, terminated, truncated]
+        vec.close()
+        results.append(trace)
+    for a, b in zip(*results, strict=True):
+        np.testing.assert_array_equal(a, b)
