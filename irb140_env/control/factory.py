@@ -3,11 +3,15 @@
 Controllers: `pdplus` (eq. 11), `orbital` (eq. 16), `computed-torque`,
 `orbital-computed-torque`, `pid` and `orbital-pid` (PD+ with integral action,
 `control.integral`), `adaptive` and `orbital-adaptive` (Slotine-Li, `control.adaptive`),
+and the flexible-joint controllers `deflection` / `orbital-deflection` (static deflection
+compensation) and `spong` / `orbital-spong` (Spong's full flexible-joint feed-forward on
+a smoothed timing law), PD on the motor side (PID with `ki`, `control.flexible`),
 all with the nominal estimates, a zero-order-hold compensation equal to the control
 period (plus the delay when there is one) and the simulator's friction model as
 friction compensation unless told otherwise. `controller_options` carries the extra
-settings of `pid` (`control.integral.PID_OPTIONS`) and `adaptive`
-(`control.adaptive.ADAPTIVE_OPTIONS`); the others take none.
+settings of `pid` (`control.integral.PID_OPTIONS`), `adaptive`
+(`control.adaptive.ADAPTIVE_OPTIONS`) and the flexible-joint controllers (`smoothing_s`
+and the integral action's keys, `ki` defaulting to 0: PD); the others take none.
 
 `sim.scenarios.make_loop_controller` derives the hold, delay and period from a closed
 loop's configuration and calls `make_controller`.
@@ -19,15 +23,22 @@ from ..robot.params import RobotParams
 from .adaptive import ADAPTIVE_OPTIONS, ParameterAdaptation, SlotineLiLaw
 from .base import DEFAULT_CONTROL_PERIOD_S
 from .estimator import ModelEstimator
+from .flexible import DEFAULT_SMOOTHING_S, FLEXIBLE_OPTIONS, FlexibleFeedforward
 from .friction import make_friction
 from .integral import PID_OPTIONS, IntegralAction, IntegralOptions
-from .law_state import check_options
-from .laws import PDPlusLaw
+from .law_state import check_flag, check_options
+from .laws import PDLaw, PDPlusLaw
 from .orbital import orbital
 from .reference import PathReference
 from .tracking import LawController, TrackingController, computed_torque, pd_plus
 
-__all__ = ["CONTROLLERS", "CONTROLLER_OPTIONS", "check_controller", "make_controller"]
+__all__ = [
+    "CONTROLLERS",
+    "CONTROLLER_OPTIONS",
+    "FLEXIBLE_CONTROLLERS",
+    "check_controller",
+    "make_controller",
+]
 
 CONTROLLERS = (
     "pdplus",
@@ -38,9 +49,26 @@ CONTROLLERS = (
     "orbital-pid",
     "adaptive",
     "orbital-adaptive",
+    "deflection",
+    "orbital-deflection",
+    "spong",
+    "orbital-spong",
 )
+FLEXIBLE_CONTROLLERS = {
+    "deflection": "static",
+    "orbital-deflection": "static",
+    "spong": "full",
+    "orbital-spong": "full",
+}
+"""The flexible-joint controllers and their feed-forward order (`control.flexible`)."""
 CONTROLLER_OPTIONS: dict[str, tuple[str, ...]] = {
-    name: PID_OPTIONS if "pid" in name else ADAPTIVE_OPTIONS if "adaptive" in name else ()
+    name: FLEXIBLE_OPTIONS + PID_OPTIONS
+    if name in FLEXIBLE_CONTROLLERS
+    else PID_OPTIONS
+    if "pid" in name
+    else ADAPTIVE_OPTIONS
+    if "adaptive" in name
+    else ()
     for name in CONTROLLERS
 }
 """The `controller_options` keys each controller accepts."""
@@ -80,7 +108,28 @@ def make_controller(
     compensation = make_friction(friction, estimator_params)
     if period_s is None:
         period_s = hold_s if hold_s > 0 else DEFAULT_CONTROL_PERIOD_S
-    if "pid" in name:
+    if name in FLEXIBLE_CONTROLLERS:
+        params = estimator.params
+        integral_options = {key: value for key, value in options.items() if key in PID_OPTIONS}
+        integral_options.setdefault("ki", 0.0)
+        settings = IntegralOptions.from_dict(integral_options, params.tau_max_nm, name)
+        integral = (
+            IntegralAction(settings, params.tau_max_nm, period_s) if settings.ki.any() else None
+        )
+        state = FlexibleFeedforward(
+            reference,
+            params,
+            FLEXIBLE_CONTROLLERS[name],
+            options.get("smoothing_s", DEFAULT_SMOOTHING_S),
+            period_s,
+            integral,
+            knows_plant=check_flag("oracle", options.get("oracle", False)),
+        )
+        base = name.removeprefix("orbital-")
+        tracking = TrackingController(
+            PDLaw(), reference, estimator, compensation, hold_s, delay_s, state, base
+        )
+    elif "pid" in name:
         params = estimator.params
         settings = IntegralOptions.from_dict(options, params.tau_max_nm, name)
         state = IntegralAction(settings, params.tau_max_nm, period_s)

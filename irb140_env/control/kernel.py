@@ -14,7 +14,8 @@ arrays, costs ~20x more per robot at the sizes here, measured by
 - M̂ v, Ĉ(q, q̇) w and Ĝ from a recursive Newton-Euler pass on the estimator's
   parameters (armature included; Ĉ in Christoffel form by
   Ĉ(q, q̇) w = ¼ [c(q, q̇ + w) − c(q, q̇ − w)], the form PD+ needs);
-- the laws PD+ (eq. 11), Slotine-Li (PD+ on the reference velocity q̇r = q̇* − Λe,
+- the laws PD (no model terms: the feedback of `control.flexible`), PD+ (eq. 11),
+  Slotine-Li (PD+ on the reference velocity q̇r = q̇* − Λe,
   Λ = Kd⁻¹Kp, which is PD+ with q̇*, q̈* replaced by q̇r, q̈r) and computed torque,
   time-based (eq. 12) or orbital (eq. 16);
 - the zero-order-hold compensation (mean reference acceleration over the hold);
@@ -39,6 +40,7 @@ __all__ = [
     "LAW_PDPLUS",
     "LAW_COMPUTED_TORQUE",
     "LAW_SLOTINE_LI",
+    "LAW_PD",
     "REFERENCE_COLUMNS",
     "STATE_COLUMNS",
     "FRICTION_NONE",
@@ -55,12 +57,16 @@ __all__ = [
     "velocity_at_time",
     "observe",
     "pack_dynamics",
+    "inverse_dynamics",
     "friction",
 ]
 
 LAW_PDPLUS = 0
 LAW_COMPUTED_TORQUE = 1
 LAW_SLOTINE_LI = 2
+LAW_PD = 3
+"""τ = −Kp e − Kd ė, no model terms: the feedback of a law whose feed-forward a law state
+adds (the flexible-joint controllers, `control.flexible`)."""
 REFERENCE_COLUMNS = 10
 """(q*, q̇*, q̈*, θ): what every caller of `batch_torque` gets per robot."""
 STATE_COLUMNS = 22
@@ -176,6 +182,17 @@ def _rnea(dyn, q, qd, qdd):
             force = forces[i]
         tau[i] = (moment[2] if i == 0 else moment[1]) + dyn[48 + i] * qdd[i]
     return tau
+
+
+@njit(cache=True)
+def inverse_dynamics(dyn, q, qd, qdd):
+    """M(q) q̈ + C(q, q̇) q̇ + G(q) (+ the packed armature's J q̈) [N m] of K states,
+    q, q̇, q̈ (K, 3) [rad, rad/s, rad/s²] -> (K, 3), by the kernel's Newton-Euler pass.
+    dyn: packed (`pack_dynamics`)."""
+    out = np.empty(q.shape)
+    for k in range(q.shape[0]):
+        out[k] = _rnea(dyn, q[k], qd[k], qdd[k])
+    return out
 
 
 def pack_dynamics(params) -> np.ndarray:
@@ -441,6 +458,10 @@ def _torque_one(
         tau = feedforward + 0.25 * (plus - minus)
         for j in range(3):
             tau[j] -= kp[j] * e[j] + kd[j] * ed[j]
+    elif law == LAW_PD:
+        tau = np.empty(3)
+        for j in range(3):
+            tau[j] = -(kp[j] * e[j] + kd[j] * ed[j])
     else:
         command = np.array(
             (

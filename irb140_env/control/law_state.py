@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["LawState", "check_options"]
+__all__ = ["LawState", "check_flag", "check_options"]
 
 
 class LawState(ABC):
@@ -79,3 +79,14 @@ def check_options(controller: str, options: dict[str, Any] | None, allowed: tupl
             f"allowed: {accepted}"
         )
     return dict(options)
+
+
+def check_flag(name: str, value: Any) -> bool:
+    """A `controller_options` boolean.
+
+    Raises:
+        ValueError: anything but True or False.
+    """
+    if not isinstance(value, bool):
+        raise ValueError(f"controller option {name} must be true or false, got {value!r}")
+    return value

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from . import kernel
 
-__all__ = ["TrackingLaw", "PDPlusLaw", "ComputedTorqueLaw"]
+__all__ = ["TrackingLaw", "PDLaw", "PDPlusLaw", "ComputedTorqueLaw"]
 
 
 class TrackingLaw:
@@ -25,6 +25,15 @@ class TrackingLaw:
 
     name: str
     code: int
+
+
+class PDLaw(TrackingLaw):
+    """Plain PD on the error, τ = −Kp e − Kd ė [N m], with no model terms: the feedback
+    of the flexible-joint controllers, whose feed-forward and motor reference a law state
+    adds (`control.flexible`)."""
+
+    name = "pd"
+    code = kernel.LAW_PD
 
 
 class PDPlusLaw(TrackingLaw):

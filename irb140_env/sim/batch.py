@@ -72,10 +72,13 @@ class BatchedLoop(Plants):
         time_s: float = 0.0,
         qdd0: np.ndarray | None = None,
     ) -> None:
-        """`Plants.reset` of robot i, and its row of the law state."""
+        """`Plants.reset` of robot i, and its row of the law state (which, for a law that
+        knows the plant, gets robot i's true parameters)."""
         super().reset(i, q0, qd0, time_s, qdd0)
         if self.state is not None:
             self.state.reset(i)
+            if getattr(self.state, "knows_plant", False):  # an oracle: the true model
+                self.state.set_robot_params(i, self.plant_params[i])
 
     def state_info(self) -> dict[str, np.ndarray]:
         """The controller state's quantities over robots (`LawState.info`; empty for a

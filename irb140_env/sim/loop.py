@@ -158,6 +158,9 @@ class ClosedLoop:
         self.stopped_reason = None
         self.limiter.reset()
         self.controller.reset()
+        state = getattr(self.controller, "state", None)
+        if getattr(state, "knows_plant", False):  # an oracle: the law gets the true model
+            state.set_robot_params(0, plants.plant_params[0])
         self.measured = (plants.measured_q[0].copy(), plants.measured_qd[0].copy())
         self.path_error_m = float(plants.path_error_m[0])
         self.last_torque_nm = np.zeros(3)
