@@ -9,10 +9,12 @@ preset (`agents.evaluation.evaluate_policy`, one batch per run and preset), and 
 with the best tuned analytic baseline of that preset on the same robots, read from the
 baseline evaluation `evaluation_v<N>_<preset>.json` (`scripts/evaluate_baselines.py`).
 
-Score of an episode (`SCORE_RULE`): its RMS path error [mm]; a terminated episode scores
-the env's termination bound `path_error_limit_mm` (100 mm), the error at which it stopped
-(a finished episode never scores more; the bound is also what the baseline tuning
-charges for a lost robot). The best baseline of a preset is the tuned baseline
+Score of an episode: the benchmark's one score (`irb140_env.envs.score`, `SCORE_RULE`),
+the same the baseline tuner minimises: its RMS path error [mm], plus the env's
+termination bound `path_error_limit_mm` (100 mm) for every 1 % of speed/plan below 0.99
+(capped at the bound); a terminated episode scores the bound. A report without per-episode
+speed ratios (an older baseline evaluation) is scored at the plan's speed. The best
+baseline of a preset is the tuned baseline
 (`agents.baselines.TUNED_BASELINES`) with the lowest mean score there.
 
 Statistics per preset (lower is better):
@@ -62,6 +64,9 @@ from typing import Any
 
 import numpy as np
 
+from irb140_env.envs.score import MIN_SPEED_RATIO, episode_scores
+from irb140_env.envs.score import SCORE_RULE as BENCHMARK_SCORE_RULE
+
 __all__ = [
     "SCORE_RULE",
     "BAR_RATIO",
@@ -72,7 +77,7 @@ __all__ = [
     "check_evaluation_seeds",
     "baseline_file",
     "load_baseline_report",
-    "episode_scores",
+    "report_scores",
     "best_baseline",
     "ratio_interval",
     "evaluate_runs",
@@ -85,9 +90,8 @@ __all__ = [
     "main",
 ]
 
-SCORE_RULE = (
-    "score of an episode = its RMS path error [mm]; a terminated episode scores the env's "
-    "termination bound path_error_limit_mm ({penalty_mm:g} mm)"
+SCORE_RULE = "score of an episode = " + BENCHMARK_SCORE_RULE.replace(
+    "{min_speed_ratio:g}", f"{MIN_SPEED_RATIO:g}"
 )
 BEST_BASELINE_RULE = (
     "best baseline of a preset = the tuned baseline ({names}) with the lowest mean score "
@@ -289,15 +293,20 @@ def load_baseline_report(
     return report
 
 
-def episode_scores(
-    rms_mm: Sequence[float], terminated: Sequence[bool], penalty_mm: float
-) -> np.ndarray:
-    """(episodes,) scores [mm]: the RMS path error, `penalty_mm` for a terminated one."""
-    rms = np.asarray(rms_mm, dtype=float)
-    ended = np.asarray(terminated, dtype=bool)
-    if rms.shape != ended.shape:
-        raise ValueError(f"{rms.shape[0]} RMS values but {ended.shape[0]} termination flags")
-    return np.where(ended, float(penalty_mm), rms)
+def report_scores(entry: dict[str, Any], penalty_mm: float) -> np.ndarray:
+    """(episodes,) scores [mm] of one policy's evaluation summary (`evaluate_policy`'s,
+    or a JSON report's entry): the benchmark's score from its per-episode RMS path error,
+    termination flags and, where recorded, speed ratios.
+
+    Raises:
+        ValueError: lists of different lengths.
+    """
+    return episode_scores(
+        entry["path_error_rms_mm_per_episode"],
+        entry["terminated_per_episode"],
+        entry.get("path_speed_ratio_per_episode"),
+        penalty_mm=penalty_mm,
+    )
 
 
 def best_baseline(report: dict[str, Any], penalty_mm: float) -> dict[str, Any]:
@@ -318,10 +327,9 @@ def best_baseline(report: dict[str, Any], penalty_mm: float) -> dict[str, Any]:
         if name not in TUNED_BASELINES:
             continue
         try:
-            rms, ended = entry["path_error_rms_mm_per_episode"], entry["terminated_per_episode"]
+            scores = report_scores(entry, penalty_mm)
         except KeyError as missing:
             raise ValueError(f"{name}: no {missing} in the baseline report") from None
-        scores = episode_scores(rms, ended, penalty_mm)
         if scores.size != episodes:
             raise ValueError(f"{name}: {scores.size} episodes listed, the report says {episodes}")
         candidates[name], entries[name] = scores, entry
@@ -454,14 +462,7 @@ def compare_preset(
     from .sweep_results import BOOTSTRAP_REPS, interval_estimate
 
     b = np.asarray(baseline["scores_mm"], dtype=float)
-    scores = np.array(
-        [
-            episode_scores(
-                s["path_error_rms_mm_per_episode"], s["terminated_per_episode"], penalty_mm
-            )
-            for s in agent
-        ]
-    )  # (seeds, robots)
+    scores = np.array([report_scores(s, penalty_mm) for s in agent])  # (seeds, robots)
     if scores.shape[1] != b.size:
         raise ValueError(f"{scores.shape[1]} agent episodes but {b.size} baseline episodes")
     per_seed = [
@@ -561,9 +562,6 @@ def evaluate_runs(
             summary, episodes = evaluate_policy(
                 policy, seeds, randomization=preset, laps=laps, env_id=run.env_id
             )
-            summary["path_speed_ratio_per_episode"] = [
-                round(float(e.path_speed_ratio), 6) for e in episodes
-            ]
             summary["wall_time_s"] = round(time.perf_counter() - started, 1)
             per_preset[preset] = summary
             if log is not None:

@@ -14,6 +14,13 @@ Each baseline is a constant action on an env with a given base controller and ga
 | `orbital-computed-torque` | orbital computed torque | tuned | zero |
 | `pid`, `orbital-pid` | PD+ with integral action (and orbital) | tuned Kp, Kd, Ki | zero |
 | `adaptive`, `orbital-adaptive` | link-3 adaptation (and orbital) | tuned Kp, Kd, Γ scale | zero |
+| `deflection`, `orbital-deflection` | static deflection compensation (motor PD+I) | tuned | zero |
+| `spong`, `orbital-spong` | Spong's flexible-joint feed-forward (motor PD+I) | tuned | zero |
+| `oracle` | `spong` with each robot's true parameters | tuned | zero |
+
+The flexible-joint ones tune Kp, Kd, Ki per joint and the smoothing σ
+(`irb140_env.control.flexible`). On v1 every tuned baseline also tunes the reference's
+`speed_scale` (0.985-1), priced by the score's speed rule (`agents.tuning.SPEED_SCALE`).
 
 The tuned values come from the version's tuned file (`configs/baselines_v<N>.yaml`,
 written by `scripts/tune_baselines.py`, see `agents.tuning`), the entry of the evaluated
@@ -60,6 +67,11 @@ TUNED_BASELINES = (
     "orbital-pid",
     "adaptive",
     "orbital-adaptive",
+    "deflection",
+    "orbital-deflection",
+    "spong",
+    "orbital-spong",
+    "oracle",
 )
 HIGH_GAIN_KP = (1e5, 1e5, 2e4)
 HIGH_GAIN_KD = (600.0, 600.0, 150.0)

@@ -27,6 +27,8 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from irb140_env.envs.score import CHATTER_LIMIT, speed_ratio
+
 __all__ = [
     "Policy",
     "EpisodeMetrics",
@@ -70,6 +72,8 @@ class EpisodeMetrics:
     termination_reason: str | None
     # Fraction of steps in which the drives' speed clamp acted (0 with the clamp off).
     speed_saturation: float = 0.0
+    # RMS torque change per control period as a share of τ_max (`envs.score`): chatter.
+    torque_increment: float = 0.0
     trace_m: np.ndarray | None = field(default=None, repr=False)  # flange xyz (steps, 3)
     # `run_batch(record=...)`: the recorded info arrays, each (steps, ...), and "start":
     # the robot's `info["starts"]` entry (plant_params, sensors, theta0, ...).
@@ -132,7 +136,9 @@ def run_episode(env, policy: Policy, seed: int, record_trace: bool = False) -> E
     """Run one deterministic episode on the robot drawn by `reset(seed=seed)`."""
     observation, info = env.reset(seed=int(seed))
     theta_previous = float(info["theta"])
+    theta0 = float(info.get("theta0", theta_previous))
     progress_rad = 0.0
+    increment_sq, torque_previous = 0.0, None
     tau_max = np.asarray(info["plant_params"].tau_max_nm, dtype=float)
     path, sync, torque_sq, ratio, saturated, trace = [], [], [], 0.0, 0, []
     speed_saturated = 0
@@ -150,6 +156,9 @@ def run_episode(env, policy: Policy, seed: int, record_trace: bool = False) -> E
         theta_previous = info["theta"]
         torque = np.asarray(info["torque_nm"], dtype=float)
         torque_sq.append(float(np.mean(torque**2)))
+        if torque_previous is not None:
+            increment_sq += float(np.sum(((torque - torque_previous) / tau_max) ** 2))
+        torque_previous = torque
         ratio = max(ratio, float(np.max(np.abs(torque) / tau_max)))
         saturated += bool(info["torque_saturation"])
         speed_saturated += bool(_speed_saturated(info, env.loop))
@@ -171,6 +180,8 @@ def run_episode(env, policy: Policy, seed: int, record_trace: bool = False) -> E
         saturated,
         speed_saturated,
         progress_rad,
+        theta0,
+        increment_sq,
         bool(terminated),
         reason,
         np.asarray(trace) if record_trace else None,
@@ -187,14 +198,17 @@ def _metrics(
     saturated: int,
     speed_saturated: int,
     progress_rad: float,
+    theta0: float,
+    increment_sq: float,
     terminated: bool,
     reason: str | None,
     trace: np.ndarray | None,
 ) -> EpisodeMetrics:
     """The metrics of one episode from its per-step path error [mm], sync error [rad],
-    mean squared torque [N² m²] (each (steps,)) and counts."""
+    mean squared torque [N² m²] (each (steps,)), counts, the progress [rad] from the
+    start's plan position θ0 [rad] and the sum of squared torque increments (share of
+    τ_max, over steps and joints)."""
     steps = len(path)
-    planned_rad = 2 * np.pi * steps * env.dt / env.profile.period_s
     return EpisodeMetrics(
         seed=int(seed),
         steps=steps,
@@ -204,10 +218,11 @@ def _metrics(
         torque_rms_nm=float(np.sqrt(np.mean(torque_sq))),
         torque_max_ratio=float(ratio),
         torque_saturation=float(saturated / steps),
-        path_speed_ratio=float(progress_rad / planned_rad),
+        path_speed_ratio=speed_ratio(progress_rad, env.plan, theta0, steps * env.dt),
         terminated=bool(terminated),
         termination_reason=reason,
         speed_saturation=float(speed_saturated / steps),
+        torque_increment=float(np.sqrt(increment_sq / (3 * max(steps - 1, 1)))),
         trace_m=trace,
     )
 
@@ -235,7 +250,9 @@ def run_batch(
     starts = info["starts"]
     tau_max = np.array([s["plant_params"].tau_max_nm for s in starts], dtype=float)
     theta_previous = np.array([float(s["theta0"]) for s in starts])
+    theta0 = theta_previous.copy()
     progress_rad = np.zeros(n)
+    increment_sq, torque_previous = np.zeros(n), None
     path, sync, torque_sq = [], [], []
     ratio, saturated, speed_saturated = np.zeros(n), np.zeros(n, int), np.zeros(n, int)
     steps = np.zeros(n, dtype=int)
@@ -259,6 +276,10 @@ def run_batch(
         theta_previous = theta
         torque = np.asarray(info["torque_nm"], dtype=float)
         torque_sq.append(np.mean(torque**2, axis=1))
+        if torque_previous is not None:
+            change = np.sum(((torque - torque_previous) / tau_max) ** 2, axis=1)
+            increment_sq += np.where(active, change, 0.0)
+        torque_previous = torque
         ratio = np.where(active, np.maximum(ratio, np.max(np.abs(torque) / tau_max, axis=1)), ratio)
         saturated += active & np.asarray(info["torque_saturation"], dtype=bool)
         speed_saturated += active & np.asarray(_speed_saturated(info, loop), dtype=bool)
@@ -281,6 +302,8 @@ def run_batch(
             saturated[i],
             speed_saturated[i],
             progress_rad[i],
+            theta0[i],
+            increment_sq[i],
             terminated[i],
             reasons[i],
             None,
@@ -397,9 +420,13 @@ def summarize(name: str, episodes: Sequence[EpisodeMetrics]) -> dict[str, Any]:
         "speed_saturation_mean": float(np.mean([e.speed_saturation for e in episodes])),
         "path_speed_ratio_mean": float(np.mean([e.path_speed_ratio for e in episodes])),
         "path_speed_ratio_min": float(min(e.path_speed_ratio for e in episodes)),
+        "torque_increment_mean": float(np.mean([e.torque_increment for e in episodes])),
+        "chattering_rate": float(np.mean([e.torque_increment > CHATTER_LIMIT for e in episodes])),
         "termination_rate": float(np.mean([e.terminated for e in episodes])),
         "path_error_rms_mm_per_episode": [round(float(v), 6) for v in rms],
         "terminated_per_episode": [bool(e.terminated) for e in episodes],
+        "path_speed_ratio_per_episode": [round(float(e.path_speed_ratio), 6) for e in episodes],
+        "torque_increment_per_episode": [round(float(e.torque_increment), 6) for e in episodes],
         "termination_reasons": sorted(
             {e.termination_reason for e in episodes if e.termination_reason}
         ),

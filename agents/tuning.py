@@ -57,11 +57,13 @@ import math
 import os
 import time
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+from irb140_env.envs.score import MIN_SPEED_RATIO, SCORE_RULE, episode_scores
 
 from .resources import CONFIGS, shipped_file
 
@@ -92,6 +94,10 @@ the bound."""
 TUNED_FILE_FORMAT = 1
 PID_INTEGRAL_KEY = "ki"
 """`controller_options` keys of the `pid` and adaptive base controllers."""
+ORACLE_KEY = "oracle"
+"""The flexible-joint controllers' option that gives them each robot's true model."""
+SMOOTHING_KEY = "smoothing_s"
+"""The flexible-joint controllers' σ of the timing law's smoothing [s]."""
 ADAPTATION_GAIN_KEY = "gamma"
 """Γ's scale: `irb140_env.control.adaptive` multiplies it by each parameter's squared
 half-range (default 0.01), so it is dimensionless."""
@@ -144,6 +150,15 @@ class SearchSpace:
     base_controller: str
     parameters: tuple[Parameter, ...]
     require_interior: bool = False
+    fixed_options: dict[str, Any] = field(default_factory=dict)
+    """`controller_options` every candidate carries (e.g. the oracle's true model)."""
+    search_from_start: bool = False
+    """CMA-ES's initial mean at the start values (else the box centre): for a space whose
+    centre is far from any stable controller."""
+
+    def with_parameter(self, parameter: Parameter) -> SearchSpace:
+        """This space with one more searched parameter."""
+        return replace(self, parameters=(*self.parameters, parameter))
 
     def trial_names(self, per_joint_env: bool) -> list[tuple[Parameter, int, str]]:
         """(parameter, value index, Optuna parameter name) for every searched number."""
@@ -172,7 +187,7 @@ class SearchSpace:
     def candidate(self, values: dict[str, Any]) -> tuple[dict[str, Any], np.ndarray]:
         """(env kwargs, constant gain action (6,)) of tuned values."""
         env_kwargs: dict[str, Any] = {"base_controller": self.base_controller}
-        options: dict[str, Any] = {}
+        options: dict[str, Any] = dict(self.fixed_options)
         action = np.zeros(6)
         for p in self.parameters:
             value = values[p.name]
@@ -235,6 +250,33 @@ for _name, _extra in (
     ("orbital-adaptive", _GAMMA),
 ):
     SEARCH_SPACES[_name] = SearchSpace(_name, _name, (*_PD, _extra))
+# Flexible-joint controllers: PD (+ I) on the motor around the flexible feed-forward,
+# which carries the load. The rotor (J = 0.1-0.3 kg m², link units) behind a one-sample
+# delay and the hold (~6 ms of dead time) holds a loop crossover of ~100 rad/s at most:
+# Kp from 30 to 3e4 N m/rad puts sqrt(Kp / J) between 10 and 550 rad/s, Kd from 0.3 to
+# 300 N m s/rad puts Kd / J between 1 and 3000 /s, both ends beyond what holds. Start:
+# Kp 1000, Kd 10 (a soft loop, measured stable on every v1 preset), no integral to speak
+# of, the feed-forward's default smoothing σ = 3 ms (tuned with the gains, 1-20 ms).
+_FLEXIBLE = (
+    Parameter("kp", 30.0, 3.0e4, "N m/rad", "env", start=1000.0),
+    Parameter("kd", 0.3, 300.0, "N m s/rad", "env", start=10.0),
+    Parameter(PID_INTEGRAL_KEY, 0.1, 3.0e4, "N m/(rad s)", "option", start=1.0),
+    Parameter(SMOOTHING_KEY, 1e-3, 2e-2, "s", "option", per_joint=False, start=3e-3),
+)
+for _name in ("deflection", "orbital-deflection", "spong", "orbital-spong"):
+    SEARCH_SPACES[_name] = SearchSpace(_name, _name, _FLEXIBLE, search_from_start=True)
+SEARCH_SPACES["oracle"] = SearchSpace(
+    "oracle", "spong", _FLEXIBLE, fixed_options={ORACLE_KEY: True}, search_from_start=True
+)
+"""`oracle`: Spong's feed-forward of each robot's *true* parameters (and its own delay),
+tuned like the others: the benchmark's lower bound on error."""
+SPEED_SCALE = Parameter(
+    "speed_scale", 0.985, 1.0, "1", "env", per_joint=False, log=False, start=1.0
+)
+"""The reference's speed as a share of the plan's (the v1 env's `speed_scale`), searched
+with every baseline of an env that has it: the time-optimal lap leaves the drives no
+speed margin, and the score's speed rule (speed/plan against the unscaled plan) prices
+the time a slower reference costs, so every baseline may buy the same margin."""
 
 
 class BoundaryOptimum(RuntimeError):
@@ -266,27 +308,34 @@ def training_seeds(robots: int, first_seed: int = 0) -> list[int]:
     return list(range(int(first_seed), last + 1))
 
 
-MIN_SPEED_RATIO = 0.99
-"""The slowest progress (speed/plan) a tuned baseline may drive at unpenalised: the bar
-the agents must meet (an orbital law does not hold the clock, so gains that make the
-robot crawl would otherwise buy path accuracy with time, as the v1 reward forbids)."""
-
-
 def episode_score(episode: Any, penalty_mm: float, min_speed_ratio: float = MIN_SPEED_RATIO):
-    """One episode's objective [mm]: `penalty_mm` if it terminated, else its RMS path error
-    plus `penalty_mm` for every 1 % of speed/plan below `min_speed_ratio` (capped at
-    `penalty_mm`: a crawling robot counts as a lost one, never worse)."""
-    if episode.terminated:
-        return penalty_mm
-    shortfall = max(0.0, min_speed_ratio - getattr(episode, "path_speed_ratio", 1.0))
-    return min(penalty_mm, episode.path_error_rms_mm + penalty_mm * shortfall / 0.01)
+    """One episode's objective [mm]: the benchmark's score (`irb140_env.envs.score`)."""
+    return float(
+        episode_scores(
+            [episode.path_error_rms_mm],
+            [episode.terminated],
+            [getattr(episode, "path_speed_ratio", 1.0)],
+            penalty_mm=penalty_mm,
+            min_speed_ratio=min_speed_ratio,
+        )[0]
+    )
 
 
 def penalized_mean_rms(
     episodes: list, penalty_mm: float, min_speed_ratio: float = MIN_SPEED_RATIO
 ) -> float:
-    """Mean over episodes of `episode_score` [mm]."""
-    return float(np.mean([episode_score(e, penalty_mm, min_speed_ratio) for e in episodes]))
+    """Mean over episodes of the benchmark's score [mm] (`irb140_env.envs.score`)."""
+    return float(
+        np.mean(
+            episode_scores(
+                [e.path_error_rms_mm for e in episodes],
+                [e.terminated for e in episodes],
+                [getattr(e, "path_speed_ratio", 1.0) for e in episodes],
+                penalty_mm=penalty_mm,
+                min_speed_ratio=min_speed_ratio,
+            )
+        )
+    )
 
 
 def minimize(
@@ -297,10 +346,13 @@ def minimize(
     start: dict[str, float] | None = None,
     log: Callable[[str], None] | None = None,
     warm_start: dict[str, float] | None = None,
+    patience: int | None = None,
 ) -> Any:
     """Optuna's CMA-ES on `objective(params)` over `space` {name: (low, high, log)}:
     `trials` evaluations, trial 0 at `start` (if given). With `warm_start`, trial 1 is
-    there and CMA-ES's initial mean too (else the box centre). Returns the study."""
+    there and CMA-ES's initial mean too (else the box centre). With `patience`, the
+    search ends early once the best value has not improved for that many trials.
+    Returns the study."""
     import optuna
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
@@ -326,7 +378,16 @@ def minimize(
             )
         return value
 
-    study.optimize(wrapped, n_trials=int(trials))
+    def stop_when_stale(study: Any, trial: Any) -> None:
+        if patience is None:
+            return
+        best = study.best_trial.number
+        if trial.number - best >= patience:
+            if log is not None:
+                log(f"no improvement for {patience} trials: stopped at {trial.number + 1}")
+            study.stop()
+
+    study.optimize(wrapped, n_trials=int(trials), callbacks=[stop_when_stale])
     return study
 
 
@@ -342,6 +403,11 @@ def _warm_start(
 ) -> dict[str, float] | None:
     """Optuna params at `gains` ({"kp", "kd"} in PD+'s units) for a space that searches
     PD+'s "env" `kp`, `kd`; None otherwise (or without gains)."""
+    if space.search_from_start:
+        params = space.start(per_joint_env)
+        if SPEED_SCALE.name in params:  # CMA-ES's mean inside the box, not on its bound
+            params[SPEED_SCALE.name] = 0.5 * (SPEED_SCALE.low + SPEED_SCALE.high)
+        return params
     if gains is None or space.base_controller not in WARM_STARTED_CONTROLLERS:
         return None
     params = space.start(per_joint_env)
@@ -370,6 +436,7 @@ def tune(
     batch: bool = True,
     log: Callable[[str], None] | None = print,
     warm_start_gains: dict[str, Any] | None = None,
+    patience: int | None = None,
 ) -> dict[str, Any]:
     """Tune `baseline` (one of `SEARCH_SPACES`) on `preset`'s training robots of `env_id`.
 
@@ -381,6 +448,8 @@ def tune(
             start point, and CMA-ES's initial mean, with every other parameter at its
             start (clipped into the box). So a controller that contains PD+ (pid,
             adaptive) starts where tuned PD+ ended and can only match or improve on it.
+        patience: end the search once the best score has not improved for this many
+            trials (None: run every trial).
 
     Returns:
         The tuned-file entry (see the module docstring); `check_interior` checks it.
@@ -405,6 +474,8 @@ def tune(
     start_kwargs, start_action = space.candidate(space.values(space.start(per_joint), per_joint))
     probe = make_env({**fixed, **start_kwargs, **run_kwargs}, cache=False, env_id=env_id)
     penalty_mm = float(probe.path_error_limit_mm)
+    if hasattr(probe, "speed_scale") and SPEED_SCALE.name not in fixed:
+        space = space.with_parameter(SPEED_SCALE)
     probe.close()
 
     from .baselines import ConstantPolicy
@@ -443,6 +514,7 @@ def tune(
             start=space.start(per_joint),
             log=(lambda line: log(f"{baseline} on {preset}: {line}")) if log else None,
             warm_start=_warm_start(space, per_joint, warm_start_gains),
+            patience=patience,
         )
     finally:
         runner.close()
@@ -475,9 +547,7 @@ def tune(
             "init": "orbit",
             "penalty_mm": penalty_mm,
             "min_speed_ratio": MIN_SPEED_RATIO,
-            "objective": "mean over robots of the RMS path error [mm], plus penalty_mm for "
-            "every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a "
-            "terminated episode counts as penalty_mm (the env's path_error_limit_mm)",
+            "objective": SCORE_RULE.format(penalty_mm=penalty_mm, min_speed_ratio=MIN_SPEED_RATIO),
         },
         "interior": _interior(space, values, per_joint),
         "search": {
@@ -485,11 +555,16 @@ def tune(
             "sampler_seed": int(sampler_seed),
             "trials": int(trials),
             "start": (
-                "trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6"
+                "trial 0 = the start values; trial 1 and CMA-ES's initial mean = the start "
+                "values (speed_scale at its range's centre), sigma = 1/6"
+                if space.search_from_start
+                else "trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6"
                 if warm_start_gains is None or space.base_controller not in WARM_STARTED_CONTROLLERS
                 else "trial 0 = the start values; trial 1 and CMA-ES's initial mean = the "
                 "preset's tuned constant gains (best-fixed-gains), sigma = 1/6"
             ),
+            "patience": patience,
+            "trials_run": len(history),
             "space": space.describe(per_joint),
             "batched": bool(batched_runs and all(batched_runs)),
             "wall_time_s": round(wall_s, 1),

@@ -17,7 +17,7 @@ without (a reused env, as best-fixed-gains' constant actions run), and prints th
 ratio.
 
 Run: python scripts/tune_baselines.py [--env-id ID] [--preset P ...] [--baseline B ...]
-     [--trials N] [--robots N] [--laps N] [--sampler-seed S] [--env-kwargs JSON]
+     [--trials N] [--patience N] [--robots N] [--laps N] [--sampler-seed S] [--env-kwargs JSON]
      [--out FILE] [--measure]
 """
 
@@ -117,6 +117,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--preset", action="append", default=None)
     parser.add_argument("--baseline", action="append", default=None, choices=list(SEARCH_SPACES))
     parser.add_argument("--trials", type=int, default=200, help="candidates per baseline")
+    parser.add_argument(
+        "--patience",
+        type=int,
+        default=None,
+        help="stop a search once its best has not improved for this many trials",
+    )
     parser.add_argument("--robots", type=int, default=16, help="training robots")
     parser.add_argument("--first-seed", type=int, default=0)
     parser.add_argument("--laps", type=int, default=3)
@@ -153,6 +159,7 @@ def main(argv: list[str] | None = None) -> int:
                 batch=not args.no_batch,
                 log=None if args.quiet else print,
                 warm_start_gains=_tuned_constant_gains(out, preset),
+                patience=args.patience,
             )
             training, interior = result["training"], result["interior"]
             print(

@@ -18,10 +18,10 @@ pytest.importorskip("stable_baselines3")
 from agents import agent_report  # noqa: E402
 from agents.agent_report import (  # noqa: E402
     compare_preset,
-    episode_scores,
     main,
     median_run,
     ratio_interval,
+    report_scores,
 )
 from agents.config import TrainConfig, load_config  # noqa: E402
 from agents.resources import CONFIGS, shipped_file  # noqa: E402
@@ -173,11 +173,7 @@ def test_ratio_is_the_agents_mean_score_over_the_baselines(bundled):
         for seed in SEEDS:
             summary = report["evaluations"][str(seed)][preset]
             assert summary["episodes"] == ROBOTS and summary["batched"]
-            scores = episode_scores(
-                summary["path_error_rms_mm_per_episode"],
-                summary["terminated_per_episode"],
-                PENALTY_MM,
-            )
+            scores = report_scores(summary, PENALTY_MM)
             per_seed.append(scores)
         per_seed = np.array(per_seed)
         agent = entry["agent"]
