@@ -157,6 +157,7 @@ def test_irb140_assembles_own_and_entry_point_subcommands():
         "info",
         "plan",
         "simulate",
+        "benchmark",
         "demo",
         "evaluate",
         "sweep",

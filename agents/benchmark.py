@@ -1,0 +1,237 @@
+"""`irb140 benchmark`: the benchmark's table in one command.
+
+Every tuned baseline (`agents.baselines.TUNED_BASELINES`, the oracle among them), orbital
+PD+ at the paper's gains (the paper's reference) and the shipped agents of the env's
+version run on the same evaluation robots of every preset (`reset(seed=S + i)`,
+i < `episodes`, S = 100000 by default: disjoint from every training, tuning and
+validation seed), and are ranked by the benchmark's one score (`irb140_env.envs.score`).
+Per preset:
+
+- the best baseline: the tuned baseline, the oracle excepted, with the lowest mean score;
+- each policy's mean score, its ratio to the best baseline's, termination rate,
+  speed/plan, torque increment (chatter, share of τ_max a period) and chattering share;
+- `gap_closed`: the share of the best-baseline-to-oracle gap a policy closes,
+  (best − policy) / (best − oracle): 0 at the best baseline, 1 at the oracle.
+
+A name the env or the tuned file cannot build (e.g. an untuned baseline) is listed under
+`skipped` with the reason. The JSON (`--json`) keeps every per-episode figure.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from collections.abc import Callable, Sequence
+from typing import Any
+
+from irb140_env.argtypes import integer, output_file
+from irb140_env.envs.score import CHATTER_LIMIT, MIN_SPEED_RATIO, SCORE_RULE, episode_scores
+
+__all__ = ["ORACLE", "REFERENCE", "run_benchmark", "format_benchmark", "add_benchmark_parser"]
+
+ORACLE = "oracle"
+REFERENCE = "orbital"
+"""Orbital PD+ at the paper's gains: the paper's controller, shown for reference."""
+
+
+def _agents(env_id: str) -> list[str]:
+    from .env_versions import env_version
+    from .resources import PRETRAINED, shipped_folder
+
+    version = env_version(env_id)
+    suffix = f"-v{version}" if version > 0 else ""
+    folder = shipped_folder(PRETRAINED)
+    names = sorted(p.stem for p in folder.iterdir() if p.suffix == ".zip")
+    return [f"pretrained:{n}" for n in names if (n.endswith(suffix) if suffix else "-v" not in n)]
+
+
+def run_benchmark(
+    presets: Sequence[str] | None = None,
+    *,
+    env_id: str | None = None,
+    episodes: int = 50,
+    seed: int = 100_000,
+    laps: int = 3,
+    tuned_file: str | None = None,
+    agents: Sequence[str] | None = None,
+    log: Callable[[str], None] | None = None,
+) -> dict[str, Any]:
+    """The benchmark report (module docstring) as a JSON-ready dict.
+
+    Args:
+        presets: the presets (default: every one of the version's).
+        agents: policy specs of the agents (default: the shipped ones of the version).
+
+    Raises:
+        ValueError: an unknown preset or env id, or no tuned baseline that builds.
+    """
+    from .baselines import TUNED_BASELINES
+    from .env_versions import PRESETS_BY_VERSION, check_preset, env_version, latest_env_id
+    from .evaluate import run_evaluation
+    from .evaluation import make_env
+    from .policies import resolve_policy
+
+    env_id = env_id or latest_env_id()
+    version = env_version(env_id)
+    presets = list(
+        presets or [p for p in PRESETS_BY_VERSION[version] if p not in ("none", "nominal")]
+    )
+    for preset in presets:
+        check_preset(env_id, preset)
+    agents = list(_agents(env_id) if agents is None else agents)
+    penalty_mm = float(make_env({"laps": 1}, env_id=env_id).path_error_limit_mm)
+    report: dict[str, Any] = {
+        "env_id": env_id,
+        "episodes": int(episodes),
+        "seeds": [int(seed), int(seed) + int(episodes) - 1],
+        "laps": int(laps),
+        "penalty_mm": penalty_mm,
+        "score_rule": SCORE_RULE.format(penalty_mm=penalty_mm, min_speed_ratio=MIN_SPEED_RATIO),
+        "chatter_limit": CHATTER_LIMIT,
+        "presets": {},
+    }
+    for preset in presets:
+        started = time.perf_counter()
+        specs, skipped = [], {}
+        for name in [REFERENCE, *TUNED_BASELINES, *agents]:
+            try:
+                policy = resolve_policy(name, env_id, preset, tuned_file)
+                make_env({**policy.env_kwargs, "laps": 1}, env_id=env_id)
+                specs.append(name)
+            except ValueError as error:
+                skipped[name] = str(error)
+        evaluation, _ = run_evaluation(
+            specs,
+            episodes,
+            preset,
+            seed,
+            laps=laps,
+            traces=0,
+            progress=False,
+            env_id=env_id,
+            tuned_file=tuned_file,
+        )
+        report["presets"][preset] = _rank(evaluation["policies"], specs, penalty_mm, skipped)
+        report["presets"][preset]["wall_time_s"] = round(time.perf_counter() - started, 1)
+        if log is not None:
+            log(f"{preset}: {len(specs)} policies in {time.perf_counter() - started:.0f} s")
+    return report
+
+
+def _rank(
+    entries: list[dict[str, Any]], specs: list[str], penalty_mm: float, skipped: dict[str, str]
+) -> dict[str, Any]:
+    from .baselines import TUNED_BASELINES
+
+    rows = []
+    for spec, entry in zip(specs, entries, strict=True):
+        scores = episode_scores(
+            entry["path_error_rms_mm_per_episode"],
+            entry["terminated_per_episode"],
+            entry["path_speed_ratio_per_episode"],
+            penalty_mm=penalty_mm,
+        )
+        rows.append(
+            {
+                "policy": spec,
+                "kind": "oracle"
+                if spec == ORACLE
+                else "baseline"
+                if spec in TUNED_BASELINES or spec == REFERENCE
+                else "agent",
+                "score_mm_mean": float(scores.mean()),
+                "scores_mm": [round(float(s), 6) for s in scores],
+                **{k: v for k, v in entry.items() if k != "policy"},
+            }
+        )
+    tuned = [r for r in rows if r["kind"] == "baseline" and r["policy"] != REFERENCE]
+    if not tuned:
+        raise ValueError(f"no tuned baseline builds: {skipped}")
+    best = min(tuned, key=lambda r: r["score_mm_mean"])
+    oracle = next((r for r in rows if r["kind"] == "oracle"), None)
+    for row in rows:
+        row["ratio_to_best_baseline"] = row["score_mm_mean"] / best["score_mm_mean"]
+        if oracle is not None and best["score_mm_mean"] > oracle["score_mm_mean"]:
+            gap = best["score_mm_mean"] - oracle["score_mm_mean"]
+            row["gap_closed"] = (best["score_mm_mean"] - row["score_mm_mean"]) / gap
+    return {
+        "best_baseline": best["policy"],
+        "best_baseline_score_mm": best["score_mm_mean"],
+        "oracle_score_mm": None if oracle is None else oracle["score_mm_mean"],
+        "policies": rows,
+        "skipped": skipped,
+    }
+
+
+def format_benchmark(report: dict[str, Any]) -> str:
+    """The report as one plain-text table a preset, at most 100 columns wide."""
+    lines = [
+        f"{report['env_id']}: {report['episodes']} robots (seeds "
+        f"{report['seeds'][0]}-{report['seeds'][1]}), {report['laps']} laps; "
+        "score [mm], lower is better"
+    ]
+    header = (
+        f"{'policy':<30} {'score':>8} {'/best':>6} {'gap':>6} {'term':>5} "
+        f"{'speed':>6} {'dτ/τmax':>8} {'chat.':>5}"
+    )
+    for preset, entry in report["presets"].items():
+        lines += [
+            "",
+            f"{preset}: best baseline {entry['best_baseline']} "
+            f"({entry['best_baseline_score_mm']:.3f} mm)",
+            header,
+        ]
+        for row in sorted(entry["policies"], key=lambda r: r["score_mm_mean"]):
+            gap = row.get("gap_closed")
+            lines.append(
+                f"{row['policy'].removeprefix('pretrained:'):<30.30} "
+                f"{row['score_mm_mean']:>8.3f} {row['ratio_to_best_baseline']:>6.3f} "
+                f"{'' if gap is None else f'{gap:.2f}':>6} {row['termination_rate']:>5.2f} "
+                f"{row['path_speed_ratio_mean']:>6.3f} {row['torque_increment_mean']:>8.3f} "
+                f"{row['chattering_rate']:>5.2f}"
+            )
+        for name, why in entry["skipped"].items():
+            lines.append(f"  skipped {name}: {why}")
+    return "\n".join(lines)
+
+
+def add_benchmark_parser(subparsers) -> None:
+    """`irb140 benchmark` (see the module docstring)."""
+    import irb140_env
+
+    parser = subparsers.add_parser(
+        "benchmark",
+        help="every tuned baseline, the oracle and the shipped agents on every preset",
+        description=__doc__.split("\n\n")[1].replace("\n", " "),
+    )
+    parser.add_argument("--env-id", choices=list(irb140_env.ENV_IDS), default=None, metavar="ID")
+    parser.add_argument("--preset", action="append", default=None, metavar="PRESET")
+    parser.add_argument(
+        "--episodes", type=integer(1, "an integer in [1, 1000]", 1000), default=50, metavar="N"
+    )
+    parser.add_argument("--seed", type=integer(0, "an integer >= 0"), default=100_000)
+    parser.add_argument("--laps", type=integer(1, "an integer in [1, 10]", 10), default=3)
+    parser.add_argument("--tuned", default=None, metavar="FILE", help="tuned baselines file")
+    parser.add_argument("--agent", action="append", default=None, metavar="SPEC")
+    parser.add_argument("--json", type=output_file, default=None, metavar="FILE")
+    parser.set_defaults(handler=_benchmark)
+
+
+def _benchmark(args: argparse.Namespace) -> int:
+    from .evaluate import write_json
+
+    report = run_benchmark(
+        args.preset,
+        env_id=args.env_id,
+        episodes=args.episodes,
+        seed=args.seed,
+        laps=args.laps,
+        tuned_file=args.tuned,
+        agents=args.agent,
+        log=print,
+    )
+    print(format_benchmark(report))
+    if args.json:
+        write_json(report, args.json)
+        print(f"wrote {args.json}")
+    return 0
