@@ -265,6 +265,14 @@ _FLEXIBLE = (
 )
 for _name in ("deflection", "orbital-deflection", "spong", "orbital-spong"):
     SEARCH_SPACES[_name] = SearchSpace(_name, _name, _FLEXIBLE, search_from_start=True)
+ADAPTATION_RATE_KEY = "adaptation_rate"
+_ADAPTATION_RATE = Parameter(
+    ADAPTATION_RATE_KEY, 0.01, 30.0, "1/s", "option", per_joint=False, start=1.0
+)
+for _name in ("spong-adaptive", "orbital-spong-adaptive"):
+    SEARCH_SPACES[_name] = SearchSpace(
+        _name, _name, (*_FLEXIBLE, _ADAPTATION_RATE), search_from_start=True
+    )
 SEARCH_SPACES["oracle"] = SearchSpace(
     "oracle", "spong", _FLEXIBLE, fixed_options={ORACLE_KEY: True}, search_from_start=True
 )

@@ -164,3 +164,34 @@ def test_the_time_optimal_lap_leaves_the_drives_no_speed_margin(reference):
     # A 6 kg payload (ABB's rating) needs more than τ_max on this lap, planned unloaded.
     loaded = NOMINAL.with_payload(6.0, np.array([0.0, 0.0, 0.05]))
     assert robot_feasibility(loaded, slowest_reference(reference)).torque_ratio.max() > 1.0
+
+
+def test_the_adaptive_feed_forward_learns_an_unknown_forearm_mass(reference):
+    # Link 3 is 10 % heavier than the model: Spong's feed-forward misses its torques
+    # and excites the gear modes (8.7 mm measured over laps 2-6); estimating the payload
+    # and link masses online from the feedback torque removes most of it (2.2 mm). The
+    # five directions are not separately identifiable along one path (the estimate
+    # spreads over link 2, link 3 and the payload), so the test asks for the torque
+    # model, not the parameters: the error must fall below 0.4 of the non-adaptive.
+    loop = LoopConfig(
+        plant="flexible",
+        speed_limits=False,
+        measurement=MeasurementConfig(encoder_quantization=False),
+    )
+    errors, estimates = {}, {}
+    for name in ("spong", "spong-adaptive"):
+        experiment = Experiment(
+            controller=name,
+            scenario="link3-mass",
+            variation=0.1,
+            laps=6,
+            kp=1000.0,
+            kd=10.0,
+            loop=loop,
+        )
+        result = run_experiment(experiment, reference)
+        errors[name] = result.metrics.path_error_rms_mm
+        estimates[name] = result.controller_state
+    assert errors["spong-adaptive"] < 0.4 * errors["spong"]
+    assert estimates["spong-adaptive"]["link3_mass_estimate"] > 0.2  # heavier, in 10 % units
+    assert not estimates["spong"]  # no estimate without adaptation

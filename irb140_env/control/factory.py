@@ -4,10 +4,11 @@ Controllers: `pdplus` (eq. 11), `orbital` (eq. 16), `computed-torque`,
 `orbital-computed-torque`, `pid` and `orbital-pid` (PD+ with integral action,
 `control.integral`), `adaptive` and `orbital-adaptive` (Slotine-Li, `control.adaptive`),
 and the flexible-joint controllers `deflection` / `orbital-deflection` (static deflection
-compensation) and `spong` / `orbital-spong` (Spong's full flexible-joint feed-forward on
-a smoothed timing law), PD on the motor side (PID with `ki`, `control.flexible`),
-all with the nominal estimates, a zero-order-hold compensation equal to the control
-period (plus the delay when there is one) and the simulator's friction model as
+compensation), `spong` / `orbital-spong` (Spong's full flexible-joint feed-forward on
+a smoothed timing law) and `spong-adaptive` / `orbital-spong-adaptive` (the same with an
+online estimate of the payload and link masses), PD on the motor side (PID with `ki`,
+`control.flexible`), all with the nominal estimates, a zero-order-hold compensation
+equal to the control period (plus the delay when there is one) and the simulator's friction model as
 friction compensation unless told otherwise. `controller_options` carries the extra
 settings of `pid` (`control.integral.PID_OPTIONS`), `adaptive`
 (`control.adaptive.ADAPTIVE_OPTIONS`) and the flexible-joint controllers (`smoothing_s`
@@ -23,7 +24,13 @@ from ..robot.params import RobotParams
 from .adaptive import ADAPTIVE_OPTIONS, ParameterAdaptation, SlotineLiLaw
 from .base import DEFAULT_CONTROL_PERIOD_S
 from .estimator import ModelEstimator
-from .flexible import DEFAULT_SMOOTHING_S, FLEXIBLE_OPTIONS, FlexibleFeedforward
+from .flexible import (
+    DEFAULT_ADAPTATION_RATE,
+    DEFAULT_SMOOTHING_S,
+    FLEXIBLE_OPTIONS,
+    FlexibleFeedforward,
+    check_rate,
+)
 from .friction import make_friction
 from .integral import PID_OPTIONS, IntegralAction, IntegralOptions
 from .law_state import check_flag, check_options
@@ -53,12 +60,16 @@ CONTROLLERS = (
     "orbital-deflection",
     "spong",
     "orbital-spong",
+    "spong-adaptive",
+    "orbital-spong-adaptive",
 )
 FLEXIBLE_CONTROLLERS = {
     "deflection": "static",
     "orbital-deflection": "static",
     "spong": "full",
     "orbital-spong": "full",
+    "spong-adaptive": "full",
+    "orbital-spong-adaptive": "full",
 }
 """The flexible-joint controllers and their feed-forward order (`control.flexible`)."""
 CONTROLLER_OPTIONS: dict[str, tuple[str, ...]] = {
@@ -124,6 +135,11 @@ def make_controller(
             period_s,
             integral,
             knows_plant=check_flag("oracle", options.get("oracle", False)),
+            adaptation_rate=check_rate(
+                options.get(
+                    "adaptation_rate", DEFAULT_ADAPTATION_RATE if "adaptive" in name else 0.0
+                )
+            ),
         )
         base = name.removeprefix("orbital-")
         tracking = TrackingController(

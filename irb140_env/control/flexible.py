@@ -65,14 +65,35 @@ __all__ = [
     "FlexibleTrajectory",
     "flexible_trajectory",
     "FlexibleFeedforward",
+    "ADAPTED_PARAMETERS",
+    "parameter_directions",
 ]
 
 FLEXIBLE_ORDERS = ("static", "full")
-FLEXIBLE_OPTIONS = ("smoothing_s", "oracle")
+FLEXIBLE_OPTIONS = ("smoothing_s", "oracle", "adaptation_rate")
 """`controller_options` keys of the flexible-joint controllers (besides the integral
 action's, `control.integral.PID_OPTIONS`): σ of the timing law's smoothing [s], and
 `oracle` (bool, default false): the feed-forward of each robot's true parameters instead
-of the nominal ones, the benchmark's lower bound (the delay each robot's own already)."""
+of the nominal ones, the benchmark's lower bound (the delay each robot's own already);
+`adaptation_rate` (γ [1/s], default 0, `DEFAULT_ADAPTATION_RATE` for the adaptive
+controllers): the online estimate of `ADAPTED_PARAMETERS` (`FlexibleFeedforward`)."""
+DEFAULT_ADAPTATION_RATE = 1.0
+"""γ [1/s]: a constant model error decays in about a second, three laps."""
+
+
+def check_rate(value: Any) -> float:
+    """`adaptation_rate` as a float >= 0.
+
+    Raises:
+        ValueError: not a finite number >= 0.
+    """
+    if isinstance(value, bool) or not isinstance(value, int | float) or not value >= 0:
+        raise ValueError(f"adaptation_rate must be a number >= 0 [1/s], got {value!r}")
+    if not math.isfinite(value):
+        raise ValueError(f"adaptation_rate must be finite, got {value!r}")
+    return float(value)
+
+
 DEFAULT_SMOOTHING_S = 0.003
 """σ of the Gaussian that rounds the timing law [s]: the rounded lap's speed stays within
 the plan's; the feed-forward's band then ends near 1 / (2π σ) ≈ 50 Hz, below the gear
@@ -218,20 +239,71 @@ def flexible_trajectory(
     )
 
 
+ADAPTED_PARAMETERS = (
+    ("payload_kg", "payload mass at the flange [kg]", 0.0, 8.0),
+    ("payload_moment", "payload first moment along the tool, in 1 kg at 0.1 m", -2.0, 12.0),
+    ("link2_mass", "link-2 mass and inertia, in 10 % of nominal", -3.0, 3.0),
+    ("link3_mass", "link-3 mass and inertia, in 10 % of nominal", -3.0, 3.0),
+    ("link3_com", "link-3 COM vector, in 10 % of nominal", -3.0, 3.0),
+)
+"""The unknowns of `spong-adaptive`: (name, unit, low, high) of each estimate, a
+deviation from the model's parameters (the bounds are a projection: the estimate never
+leaves them)."""
+
+
+def parameter_directions(params: RobotParams) -> list[tuple[RobotParams, RobotParams]]:
+    """(moved, base) models per `ADAPTED_PARAMETERS` entry, in their order: one unit of
+    the parameter is the feed-forward of `moved` minus that of `base`."""
+    payload = params.payload
+    mass = float(payload.mass_kg)
+    moment = mass * np.asarray(payload.com_m, dtype=float)
+
+    def carrying(extra_kg: float, extra_moment_kg_m: tuple[float, float, float]) -> RobotParams:
+        total = mass + extra_kg
+        com = (moment + np.asarray(extra_moment_kg_m)) / total
+        return params.with_payload(total, com, payload.inertia_kg_m2)
+
+    heavier = carrying(1.0, (0.0, 0.0, 0.0))
+    return [
+        (heavier, params),
+        (carrying(1.0, (0.0, 0.0, 0.1)), heavier),
+        (params.with_link_scaled(2, mass_factor=1.1), params),
+        (params.with_link_scaled(3, mass_factor=1.1), params),
+        (params.with_link_scaled(3, com_factor=1.1), params),
+    ]
+
+
 class FlexibleFeedforward(LawState):
     """The flexible-joint feed-forward as a law state over N robots (module docstring).
+
+    With `adaptation_rate` γ > 0 (`spong-adaptive`), each robot also estimates the
+    deviations p̂ (N, 5) of `ADAPTED_PARAMETERS` from the model, and its feed-forward is
+    that of the model moved by p̂. The table is affine in them (θ_d and u_ff are linear in
+    the link inertial parameters, which the directions move linearly to first order), so
+    it is the model's table plus p̂_k times the change one unit of parameter k makes, B_k.
+    The estimate follows the feedback torque, which near the path is the model error seen
+    through the feed-forward's regressor Y_k = ∂u_ff/∂p_k (B_k's torque columns):
+
+        ṗ̂_k = γ · Y_kᵀ τ_fb / ⟨|Y_k|²⟩,   τ_fb = Kp (θ_d − q̂) + Kd (θ̇_d − q̂̇)
+
+    (⟨|Y_k|²⟩ its mean over the lap, so that γ [1/s] is the rate at which a constant
+    error decays), projected onto the bounds, reset to 0 (the model) at every reset: a
+    desired-compensation adaptation law (N. Sadegh, R. Horowitz, "Stability and robustness
+    analysis of a class of adaptive controllers for robotic manipulators", Int. J.
+    Robotics Research 9(3), 1990) on the motor side.
 
     Args:
         reference: the path reference the kernel evaluates.
         params: the model of every robot (its `set_robot_params` replaces one robot's).
         order: "static" or "full".
         smoothing_s: σ of the timing law's smoothing [s].
-        period_s: the control period [s] (for the integral action).
+        period_s: the control period [s] (the integral action and the adaptation).
         integral: an optional integral action on the motor error q̂ − θ_d (one row per
             robot, `control.integral.IntegralAction`), or None for PD.
         n: number of robots.
         knows_plant: the oracle: the loops give each robot's row its true parameters at
             every reset (`set_robot_params`), so the feed-forward is the true robot's.
+        adaptation_rate: γ [1/s], 0 for none.
     """
 
     def __init__(
@@ -244,8 +316,13 @@ class FlexibleFeedforward(LawState):
         integral: LawState | None = None,
         n: int = 1,
         knows_plant: bool = False,
-        _table: np.ndarray | None = None,
+        adaptation_rate: float = 0.0,
+        _tables: tuple[np.ndarray, np.ndarray | None] | None = None,
     ) -> None:
+        if not (math.isfinite(adaptation_rate) and adaptation_rate >= 0.0):
+            raise ValueError(f"adaptation_rate must be >= 0 [1/s], got {adaptation_rate!r}")
+        if knows_plant and adaptation_rate > 0.0:
+            raise ValueError("an oracle knows its robot: it takes no adaptation_rate")
         self.reference = reference
         self.params = params
         self.order = order
@@ -256,16 +333,35 @@ class FlexibleFeedforward(LawState):
             integral = integral.resized(self.n)
         self.integral = integral
         self.knows_plant = bool(knows_plant)
+        self.adaptation_rate = float(adaptation_rate)
         self._row_params: list[RobotParams | None] = [None] * self.n
-        if _table is None:
-            _table = flexible_trajectory(
-                reference, params, order=order, smoothing_s=smoothing_s
-            ).table()
-        self._shared = _table
+        if _tables is None:
+            table = self._table_of(params)
+            basis = None
+            if self.adaptation_rate > 0.0:
+                basis = np.stack(
+                    [
+                        self._table_of(moved) - (table if base is params else self._table_of(base))
+                        for moved, base in parameter_directions(params)
+                    ]
+                )
+            _tables = (table, basis)
+        self._shared, self._basis = _tables
         self._tables: np.ndarray | None = None  # (n, samples, 9) once a robot has its own
-        self._scale = _table.shape[0] / (2.0 * math.pi)
+        self._scale = self._shared.shape[0] / (2.0 * math.pi)
         self._rows = np.arange(self.n)
         self._motor_reference = None
+        self.estimate = np.zeros((self.n, len(ADAPTED_PARAMETERS)))
+        if self._basis is not None:
+            regressor_sq = np.einsum("ksj,ksj->k", self._basis[..., 6:9], self._basis[..., 6:9])
+            self._gain = self.adaptation_rate / (regressor_sq / self._basis.shape[1])
+            self._low = np.array([b[2] for b in ADAPTED_PARAMETERS])
+            self._high = np.array([b[3] for b in ADAPTED_PARAMETERS])
+
+    def _table_of(self, params: RobotParams) -> np.ndarray:
+        return flexible_trajectory(
+            self.reference, params, order=self.order, smoothing_s=self.smoothing_s
+        ).table()
 
     def resized(self, n: int) -> FlexibleFeedforward:
         return FlexibleFeedforward(
@@ -277,7 +373,8 @@ class FlexibleFeedforward(LawState):
             None if self.integral is None else self.integral.resized(n),
             n,
             self.knows_plant,
-            _table=self._shared,
+            self.adaptation_rate,
+            _tables=(self._shared, self._basis),
         )
 
     def set_robot_params(self, row: int, params: RobotParams) -> None:
@@ -288,33 +385,43 @@ class FlexibleFeedforward(LawState):
         self._row_params[row] = params
         if self._tables is None:
             self._tables = np.repeat(self._shared[None], self.n, axis=0)
-        self._tables[row] = flexible_trajectory(
-            self.reference, params, order=self.order, smoothing_s=self.smoothing_s
-        ).table()
+        self._tables[row] = self._table_of(params)
 
     def reset(self, rows=None) -> None:
+        self.estimate[slice(None) if rows is None else rows] = 0.0
         if self.integral is not None:
             self.integral.reset(rows)
 
-    def lookup(self, theta: np.ndarray) -> np.ndarray:
-        """(θ_d, θ̇_d, u_ff) at the plan phases θ (N,) [rad]: (N, 9)."""
+    def _interpolate(self, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         samples = self._shared.shape[0]
         position = ((theta + math.pi) % (2.0 * math.pi)) * self._scale
         position = np.where(np.isfinite(position), position, 0.0)
         low = np.minimum(position.astype(np.int64), samples - 1)
-        weight = (position - low)[:, None]
-        high = (low + 1) % samples
+        return low, (low + 1) % samples, (position - low)[:, None]
+
+    def lookup(self, theta: np.ndarray) -> np.ndarray:
+        """(θ_d, θ̇_d, u_ff) at the plan phases θ (N,) [rad] for the current estimates:
+        (N, 9)."""
+        low, high, weight = self._interpolate(theta)
         if self._tables is None:
             table = self._shared
-            return table[low] * (1.0 - weight) + table[high] * weight
-        rows = self._rows[: theta.shape[0]]
-        return self._tables[rows, low] * (1.0 - weight) + self._tables[rows, high] * weight
+            row = table[low] * (1.0 - weight) + table[high] * weight
+        else:
+            rows = self._rows[: theta.shape[0]]
+            row = self._tables[rows, low] * (1.0 - weight) + self._tables[rows, high] * weight
+        if self._basis is not None:
+            basis = self._basis[:, low] * (1.0 - weight) + self._basis[:, high] * weight
+            row += np.einsum("nk,kns->ns", self.estimate[: theta.shape[0]], basis)
+        return row
 
     def apply(self, kernel_out, tau, kp, kd, active=None) -> None:
-        row = self.lookup(kernel_out[:, 9])
+        theta = kernel_out[:, 9]
+        row = self.lookup(theta)
         tau += row[:, 6:9]
         tau += kp * (row[:, 0:3] - kernel_out[:, 0:3])
         tau += kd * (row[:, 3:6] - kernel_out[:, 3:6])
+        if self._basis is not None:
+            self._adapt(theta, row, kernel_out, kp, kd, active)
         if self.integral is None:
             return
         if self._motor_reference is None or self._motor_reference.shape != kernel_out.shape:
@@ -324,5 +431,22 @@ class FlexibleFeedforward(LawState):
         motor[:, 0:6] = row[:, 0:6]  # the integral acts on q̂ − θ_d, not on q̂ − q*
         self.integral.apply(motor, tau, kp, kd, active)
 
+    def _adapt(self, theta, row, kernel_out, kp, kd, active) -> None:
+        feedback = kp * (row[:, 0:3] - kernel_out[:, 10:13]) + kd * (
+            row[:, 3:6] - kernel_out[:, 13:16]
+        )
+        low, high, weight = self._interpolate(theta)
+        basis = self._basis[:, low, 6:9] * (1.0 - weight) + self._basis[:, high, 6:9] * weight
+        rate = self._gain * np.einsum("knj,nj->nk", basis, feedback)
+        updated = np.clip(self.estimate + self.period_s * rate, self._low, self._high)
+        rows = np.isfinite(updated).all(axis=1)
+        if active is not None:
+            rows &= active
+        self.estimate[rows] = updated[rows]
+
     def info(self) -> dict[str, Any]:
-        return {} if self.integral is None else self.integral.info()
+        out = {} if self.integral is None else dict(self.integral.info())
+        if self._basis is not None:
+            for k, (name, *_rest) in enumerate(ADAPTED_PARAMETERS):
+                out[f"{name}_estimate"] = self.estimate[:, k].copy()
+        return out
