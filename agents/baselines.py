@@ -16,7 +16,7 @@ Each baseline is a constant action on an env with a given base controller and ga
 | `adaptive`, `orbital-adaptive` | link-3 adaptation (and orbital) | tuned Kp, Kd, Γ scale | zero |
 | `deflection`, `orbital-deflection` | static deflection compensation (motor PD+I) | tuned | zero |
 | `spong`, `orbital-spong` | Spong's flexible-joint feed-forward (motor PD+I) | tuned | zero |
-| `spong-adaptive`, `orbital-spong-adaptive` | `spong` + online payload, link masses | tuned | zero |
+| `spong-adaptive`, `orbital-spong-adaptive` | `spong`, payload and masses learnt | tuned | zero |
 | `oracle` | `spong` with each robot's true parameters | tuned | zero |
 
 The flexible-joint ones tune Kp, Kd, Ki per joint and the smoothing σ
