@@ -155,6 +155,9 @@ class SearchSpace:
     search_from_start: bool = False
     """CMA-ES's initial mean at the start values (else the box centre): for a space whose
     centre is far from any stable controller."""
+    warm_from: str | None = None
+    """The baseline whose tuned values (of the same preset) are this space's warm start:
+    a controller that extends it starts where it ended and can only match or improve."""
 
     def with_parameter(self, parameter: Parameter) -> SearchSpace:
         """This space with one more searched parameter."""
@@ -271,7 +274,11 @@ _ADAPTATION_RATE = Parameter(
 )
 for _name in ("spong-adaptive", "orbital-spong-adaptive"):
     SEARCH_SPACES[_name] = SearchSpace(
-        _name, _name, (*_FLEXIBLE, _ADAPTATION_RATE), search_from_start=True
+        _name,
+        _name,
+        (*_FLEXIBLE, _ADAPTATION_RATE),
+        search_from_start=True,
+        warm_from=_name.removesuffix("-adaptive"),
     )
 SEARCH_SPACES["oracle"] = SearchSpace(
     "oracle", "spong", _FLEXIBLE, fixed_options={ORACLE_KEY: True}, search_from_start=True
@@ -407,10 +414,22 @@ def _best(study: Any) -> float:
 
 
 def _warm_start(
-    space: SearchSpace, per_joint_env: bool, gains: dict[str, Any] | None
+    space: SearchSpace,
+    per_joint_env: bool,
+    gains: dict[str, Any] | None,
+    values: dict[str, Any] | None = None,
 ) -> dict[str, float] | None:
-    """Optuna params at `gains` ({"kp", "kd"} in PD+'s units) for a space that searches
-    PD+'s "env" `kp`, `kd`; None otherwise (or without gains)."""
+    """Optuna params at `values` (the tuned values of `space.warm_from`: every parameter
+    they hold, the others at their start), else at `gains` ({"kp", "kd"} in PD+'s units)
+    for a space that searches PD+'s "env" `kp`, `kd`, else at the start for a space that
+    searches from it; None otherwise."""
+    if values is not None and space.warm_from is not None:
+        params = space.start(per_joint_env)
+        for p, j, name in space.trial_names(per_joint_env):
+            if p.name in values:
+                value = np.atleast_1d(np.asarray(values[p.name], dtype=float))
+                params[name] = float(np.clip(value[min(j, value.size - 1)], p.low, p.high))
+        return params
     if space.search_from_start:
         params = space.start(per_joint_env)
         if SPEED_SCALE.name in params:  # CMA-ES's mean inside the box, not on its bound
@@ -445,6 +464,7 @@ def tune(
     log: Callable[[str], None] | None = print,
     warm_start_gains: dict[str, Any] | None = None,
     patience: int | None = None,
+    warm_start_values: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
     """Tune `baseline` (one of `SEARCH_SPACES`) on `preset`'s training robots of `env_id`.
 
@@ -458,6 +478,8 @@ def tune(
             adaptive) starts where tuned PD+ ended and can only match or improve on it.
         patience: end the search once the best score has not improved for this many
             trials (None: run every trial).
+        warm_start_values: the preset's tuned values of `SEARCH_SPACES[baseline].warm_from`
+            (its tuned file entry's `values`): trial 1 and CMA-ES's initial mean.
 
     Returns:
         The tuned-file entry (see the module docstring); `check_interior` checks it.
@@ -521,7 +543,7 @@ def tune(
             seed=sampler_seed,
             start=space.start(per_joint),
             log=(lambda line: log(f"{baseline} on {preset}: {line}")) if log else None,
-            warm_start=_warm_start(space, per_joint, warm_start_gains),
+            warm_start=_warm_start(space, per_joint, warm_start_gains, warm_start_values),
             patience=patience,
         )
     finally:
@@ -563,7 +585,10 @@ def tune(
             "sampler_seed": int(sampler_seed),
             "trials": int(trials),
             "start": (
-                "trial 0 = the start values; trial 1 and CMA-ES's initial mean = the start "
+                f"trial 0 = the start values; trial 1 and CMA-ES's initial mean = the "
+                f"preset's tuned {space.warm_from} values, sigma = 1/6"
+                if warm_start_values is not None and space.warm_from is not None
+                else "trial 0 = the start values; trial 1 and CMA-ES's initial mean = the start "
                 "values (speed_scale at its range's centre), sigma = 1/6"
                 if space.search_from_start
                 else "trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6"

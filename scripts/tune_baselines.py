@@ -101,6 +101,21 @@ def _tuned_constant_gains(path: Path, preset: str) -> dict | None:
     return None if entry is None else entry.get("effective_gains")
 
 
+def _tuned_values(paths: list[Path], preset: str, baseline: str | None) -> dict | None:
+    """The preset's tuned values of `baseline` from the first of `paths` that has them
+    (the warm start of a baseline that extends it, e.g. spong-adaptive from spong)."""
+    if baseline is None:
+        return None
+    from agents.tuning import load_tuned
+
+    for path in paths:
+        if path.exists():
+            entry = load_tuned(path).get("presets", {}).get(preset, {}).get(baseline)
+            if entry is not None:
+                return entry.get("values")
+    return None
+
+
 def main(argv: list[str] | None = None) -> int:
     from agents.env_versions import latest_env_id, tuning_presets_for
     from agents.tuning import (
@@ -132,6 +147,14 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--no-batch", action="store_true", help="one episode after the other")
     parser.add_argument("--measure", action="store_true", help="time one candidate and exit")
     parser.add_argument("--quiet", action="store_true", help="no line per trial")
+    parser.add_argument(
+        "--warm-file",
+        action="append",
+        default=[],
+        metavar="FILE",
+        help="tuned files to read a warm start from (besides --out), e.g. spong's for "
+        "spong-adaptive",
+    )
     args = parser.parse_args(argv)
     env_id = args.env_id or latest_env_id()
     presets = args.preset or list(tuning_presets_for(env_id))
@@ -160,6 +183,9 @@ def main(argv: list[str] | None = None) -> int:
                 log=None if args.quiet else print,
                 warm_start_gains=_tuned_constant_gains(out, preset),
                 patience=args.patience,
+                warm_start_values=_tuned_values(
+                    [out, *map(Path, args.warm_file)], preset, SEARCH_SPACES[name].warm_from
+                ),
             )
             training, interior = result["training"], result["interior"]
             print(

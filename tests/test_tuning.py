@@ -257,3 +257,49 @@ def test_warm_start_is_tried_and_centres_cma_for_pd_plus_family():
     assert params["ki_1"] == SEARCH_SPACES["pid"].start(True)["ki_1"]
     assert _warm_start(SEARCH_SPACES["computed-torque"], True, gains) is None
     assert _warm_start(SEARCH_SPACES["pid"], True, None) is None
+
+
+def test_spong_adaptive_starts_where_tuned_spong_ended():
+    from agents.tuning import SEARCH_SPACES, _warm_start
+
+    space = SEARCH_SPACES["spong-adaptive"]
+    assert space.warm_from == "spong"
+    spong = {
+        "kp": [2000.0, 3000.0, 900.0],
+        "kd": [20.0, 15.0, 4.0],
+        "ki": [1.0] * 3,
+        "smoothing_s": 0.004,
+        "speed_scale": 0.995,
+    }
+    params = _warm_start(space, True, None, spong)
+    assert [params[f"kp_{j}"] for j in (1, 2, 3)] == spong["kp"]
+    assert params["smoothing_s"] == 0.004
+    assert params["adaptation_rate"] == 1.0  # not spong's: at its own start
+    # Without spong's values the flexible spaces search from their own start.
+    assert _warm_start(space, True, None)["kp_1"] == 1000.0
+
+
+def test_the_speed_rule_measures_a_slowed_reference_against_the_plan():
+    # speed_scale 0.98 slows the reference the base controller follows; the score's
+    # speed/plan compares the robot's progress with the unscaled plan's, so the slower
+    # lap costs 100 mm per 1 % below 0.99 (capped at a lost robot's 100 mm).
+    from agents.baselines import make_baseline
+    from agents.evaluation import make_env, run_episode
+    from irb140_env.envs.score import episode_scores
+
+    env_id = "IRB140/CircleTracking-v1"
+    policy = make_baseline("orbital", env_id)
+    # Spong's feed-forward holds the clock within ~1 mm on the nominal robot (a phase error
+    # of ~1e-3 / 0.2 m over a 2π lap: 1e-3 relative).
+    kwargs = {**policy.env_kwargs, "base_controller": "spong", "kp": 1000.0, "kd": 10.0}
+    env = make_env(
+        {**kwargs, "randomization": "nominal", "laps": 1, "speed_scale": 0.98},
+        cache=False,
+        env_id=env_id,
+    )
+    metrics = run_episode(env, policy, seed=0)
+    assert metrics.path_speed_ratio == pytest.approx(0.98, abs=2e-3)
+    score = episode_scores(
+        [metrics.path_error_rms_mm], [False], [metrics.path_speed_ratio], penalty_mm=100.0
+    )[0]
+    assert score == pytest.approx(100.0)
