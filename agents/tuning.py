@@ -636,7 +636,10 @@ def _interior(space: SearchSpace, values: dict[str, Any], per_joint: bool) -> di
         value = values[p.name] if p.size(per_joint) == 1 else values[p.name][j]
         f = p.fraction(value)
         margins[name] = round(float(min(f, 1.0 - f)), 6)
-    at_bound = [name for name, m in margins.items() if m < MIN_INTERIOR_MARGIN]
+    # speed_scale = 1 (the plan's own speed) is a choice, not a range's artefact
+    at_bound = [
+        name for name, m in margins.items() if m < MIN_INTERIOR_MARGIN and name != SPEED_SCALE.name
+    ]
     return {
         "required": space.require_interior,
         "margin": min(margins.values()),
