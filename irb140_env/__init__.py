@@ -5,9 +5,11 @@ Importing the package registers the environments (Gymnasium >= 1.0 reads no entr
 points), so `gym.make("irb140_env:IRB140/CircleTracking-v1")` works in a fresh
 interpreter: Gymnasium imports `irb140_env` for the part before the colon. Two versions
 are registered: v1 (the realistic plant, `CircleTrackingEnvV1`) and v0 (unchanged,
-`CircleTrackingEnv`), each with its Gains / Residual / GainsResidual variants. Every id
-has `max_episode_steps` = 639 (3 laps at the default 4 ms step); `irb140_env.make` fits
-the TimeLimit to other `laps` or control periods.
+`CircleTrackingEnv`), each with its Gains / Residual / GainsResidual variants. Every
+id's entry point puts the env in a `TimeLimit` at its own `max_steps` (639 = 3 laps at
+the default 4 ms step; 1 064 with `laps=5`), through `gym.make` and `gym.make_vec` alike;
+the ids are registered without `max_episode_steps`, so that no second, fixed limit cuts
+an episode short (`irb140_env.making`).
 """
 
 import warnings
@@ -63,5 +65,6 @@ for _env_id, _kwargs in ENV_IDS.items():
             entry_point=_entry,
             vector_entry_point=_vector_entry,
             kwargs=_kwargs,
-            max_episode_steps=DEFAULT_MAX_EPISODE_STEPS,
+            # None: the entry point's TimeLimit follows laps / control_period_s / planner
+            max_episode_steps=None,
         )

@@ -1,10 +1,16 @@
 """Make the registered envs with the right episode length, in this process or in
 worker processes that never imported `irb140_env`.
 
-- `make(env_id, **kwargs)`: `gym.make` whose `TimeLimit` truncates at the env's own
-  `max_steps` (ceil(laps x lap period / dt)), so `laps=`, `control_period_s=` or
-  `planner=` change the episode length as they should; the registered
-  `max_episode_steps` (639) fits the default arguments only.
+- The registered entry points (`circle_tracking_v0`, `circle_tracking_v1`) wrap the env
+  in a `TimeLimit` at its own `max_steps` (ceil(laps x lap period / dt)), so that
+  `gym.make(id, laps=5)` and `gym.make_vec(id, n, laps=5)` end at 1 064 steps, not at a
+  registered number that fits the default arguments only. The ids are registered
+  without `max_episode_steps` (None): `gym.make` adds no second `TimeLimit`, and
+  `gym.make(id).spec.max_episode_steps` is the env's own length (639 by default).
+  Through `gym.make`, `max_episode_steps=N` can only shorten an episode (the inner
+  limit still ends it at `max_steps`); `make(id, max_episode_steps=N)` sets it to N.
+- `make(env_id, **kwargs)`: `gym.make` with the standard wrapper order and one
+  `TimeLimit`, at the env's `max_steps` or at an explicit `max_episode_steps`.
 - `importable_id(env_id)`: the `"irb140_env:"`-prefixed id, which makes Gymnasium import
   the package (and with it the registration) in a fresh process.
 - `make_vec_env(env_id, num_envs, ...)`: a Gymnasium vector env of `make` in each
@@ -19,6 +25,7 @@ Gymnasium only: no torch or Stable-Baselines3 here.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import importlib
 from typing import Any
@@ -27,6 +34,7 @@ import gymnasium as gym
 
 __all__ = [
     "ENTRY_POINTS",
+    "ENV_CLASSES",
     "ENV_IDS",
     "LATEST_ENV_ID",
     "PACKAGE_PREFIX",
@@ -50,14 +58,17 @@ ENV_IDS: dict[str, dict[str, Any]] = {
     )
 }
 LATEST_ENV_ID = "IRB140/CircleTracking-v1"
-# Per version: (entry_point, vector_entry_point) of its ids.
+# Per version: the env class ("module:name") of its ids.
+ENV_CLASSES: dict[int, str] = {
+    0: "irb140_env.envs.circle_tracking:CircleTrackingEnv",
+    1: "irb140_env.envs.circle_tracking_v1:CircleTrackingEnvV1",
+}
+# Per version: (entry_point, vector_entry_point) of its ids: the env in a TimeLimit at
+# its own max_steps (below), and the batched env (which truncates at its max_steps).
 ENTRY_POINTS: dict[int, tuple[str, str]] = {
-    0: (
-        "irb140_env.envs.circle_tracking:CircleTrackingEnv",
-        "irb140_env.envs.vector:CircleTrackingVectorEnv",
-    ),
+    0: ("irb140_env.making:circle_tracking_v0", "irb140_env.envs.vector:CircleTrackingVectorEnv"),
     1: (
-        "irb140_env.envs.circle_tracking_v1:CircleTrackingEnvV1",
+        "irb140_env.making:circle_tracking_v1",
         "irb140_env.envs.vector:CircleTrackingVectorEnvV1",
     ),
 }
@@ -92,24 +103,63 @@ def env_class(env_id: str) -> type:
     Raises:
         ValueError: not one of this package's ids (lists them).
     """
-    module, name = ENTRY_POINTS[env_version(env_id)][0].split(":")
+    return _load(ENV_CLASSES[env_version(env_id)])
+
+
+def _load(path: str) -> Any:
+    module, name = path.split(":")
     return getattr(importlib.import_module(module), name)
 
 
-def make(env_id: str = "IRB140/CircleTracking-v0", **kwargs: Any) -> gym.Env:
-    """`gym.make(env_id, **kwargs)` with `TimeLimit(env, env.unwrapped.max_steps)`.
+class FittedEnvCreator:
+    """The registered entry point of one version's ids: `creator(**kwargs)` is the env
+    of that version in `TimeLimit(env, env.max_steps)`, so every argument that changes
+    the episode's length (`laps`, `control_period_s`, `planner`) changes the limit too.
 
-    An explicit `max_episode_steps=N` is passed on to `gym.make` unchanged (N = -1: no
-    TimeLimit). The wrappers are gym.make's (PassiveEnvChecker, OrderEnforcing,
-    TimeLimit), so `env.spec.max_episode_steps` is the episode length.
+    `metadata` is the env class's (read by `gym.make` for `render_mode`); the class is
+    imported on first use, so that registering the ids does not import MuJoCo.
+    """
+
+    def __init__(self, version: int) -> None:
+        self.version = version
+
+    @property
+    def metadata(self) -> dict[str, Any]:
+        return _load(ENV_CLASSES[self.version]).metadata
+
+    def __call__(self, **kwargs: Any) -> gym.Env:
+        env = _load(ENV_CLASSES[self.version])(**kwargs)
+        # looked up now: rl-zoo3 replaces gym.wrappers.TimeLimit with its patched one
+        return gym.wrappers.TimeLimit(env, env.max_steps)
+
+    def __repr__(self) -> str:
+        return f"irb140_env.making:circle_tracking_v{self.version}"
+
+
+circle_tracking_v0 = FittedEnvCreator(0)
+circle_tracking_v1 = FittedEnvCreator(1)
+
+
+def _raw_spec(env_id: str) -> gym.envs.registration.EnvSpec:
+    """The registered spec of `env_id` with the bare env class as its entry point."""
+    spec = gym.envs.registry[importable_id(env_id).removeprefix(PACKAGE_PREFIX)]
+    return dataclasses.replace(spec, entry_point=ENV_CLASSES[env_version(env_id)])
+
+
+def make(env_id: str = "IRB140/CircleTracking-v0", **kwargs: Any) -> gym.Env:
+    """`gym.make(env_id, **kwargs)` with one `TimeLimit(env, env.unwrapped.max_steps)`.
+
+    An explicit `max_episode_steps=N` sets the limit to N, longer or shorter than
+    `max_steps` (N = -1: no TimeLimit). The wrappers are gym.make's (PassiveEnvChecker,
+    OrderEnforcing, TimeLimit), so `env.spec.max_episode_steps` is the episode length.
 
     Raises:
         ValueError: an unknown id or a bad env argument.
     """
-    env_id = importable_id(env_id)
+    spec = _raw_spec(env_id)
     if "max_episode_steps" in kwargs:
-        return gym.make(env_id, **kwargs)
-    env = gym.make(env_id, max_episode_steps=-1, **kwargs)
+        return gym.make(spec, **kwargs)
+    env = gym.make(spec, max_episode_steps=-1, **kwargs)
     return gym.wrappers.TimeLimit(env, env.unwrapped.max_steps)
 
 
@@ -125,8 +175,7 @@ def make_vec_env(
     `"vector_entry_point"` (the batched `CircleTrackingVectorEnv`, one process).
     `vector_kwargs` go to `AsyncVectorEnv` / `SyncVectorEnv` (e.g. `context="spawn"`) or
     to the batched env (`autoreset_mode`, `nthread`). Episodes end at the env's own
-    `max_steps` unless `env_kwargs` gives `max_episode_steps` (gym.make_vec alone would
-    pass the registered 639 to the batched env, whatever `laps`).
+    `max_steps` unless `env_kwargs` gives `max_episode_steps` (as `gym.make_vec` does).
 
     Raises:
         ValueError: an unknown id or mode, or `num_envs` < 1.
@@ -145,7 +194,7 @@ def make_vec_env(
             importable_id(env_id),
             num_envs=num_envs,
             vectorization_mode="vector_entry_point",
-            **{"max_episode_steps": None, **env_kwargs, **vector_kwargs},
+            **{**env_kwargs, **vector_kwargs},
         )
     env_fns = [functools.partial(make, env_id, **env_kwargs) for _ in range(num_envs)]
     if vectorization_mode == "async":

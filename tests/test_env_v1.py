@@ -44,7 +44,8 @@ def test_v1_ids_are_registered_with_their_time_limit_and_render_fps(env_id):
     env = gym.make(env_id)
     assert isinstance(env.unwrapped, CircleTrackingEnvV1) and env.unwrapped.version == 1
     # 3 planned laps of 0.850779 s at 4 ms: ceil(638.08) = 639, as v0
-    assert gym.spec(env_id).max_episode_steps == env.unwrapped.max_steps == 639
+    assert env.spec.max_episode_steps == env.unwrapped.max_steps == 639
+    assert gym.spec(env_id).max_episode_steps is None  # the entry point fits the limit
     assert env.metadata["render_fps"] == round(1 / env.unwrapped.dt) == 250
     assert irb140_env.env_version(env_id) == 1
     assert irb140_env.env_class(env_id) is CircleTrackingEnvV1

@@ -1,6 +1,8 @@
-"""Gymnasium conventions on every id: the registered TimeLimit truncates (episode length
-unchanged: 3 laps of the 0.8508 s lap at 4 ms = 639 steps), render_fps = 1 / dt, the
-MujocoEnv-style camera arguments, and vector envs whose workers find the ids."""
+"""Gymnasium conventions on every id: the registered entry point's TimeLimit truncates
+at the env's own length (3 laps of the 0.8508 s lap at 4 ms = 639 steps by default,
+following `laps`, `control_period_s`, `planner` through gym.make and gym.make_vec),
+render_fps = 1 / dt, the MujocoEnv-style camera arguments, and vector envs whose workers
+find the ids."""
 
 import math
 import os
@@ -36,8 +38,9 @@ def test_registered_limit_is_the_env_episode_length(env_id):
     env = gym.make(env_id)
     # ceil(3 laps x 0.850779 s / 0.004 s) = ceil(638.08) = 639, as before the TimeLimit
     expected = math.ceil(3 * env.unwrapped.profile.period_s / env.unwrapped.dt - 1e-9)
-    assert gym.spec(env_id).max_episode_steps == expected == 639
-    assert env.spec.max_episode_steps == env.unwrapped.max_steps == expected
+    # no fixed registered number: the entry point's TimeLimit is the env's own length
+    assert gym.spec(env_id).max_episode_steps is None
+    assert env.spec.max_episode_steps == env.unwrapped.max_steps == expected == 639
     assert irb140_env.DEFAULT_MAX_EPISODE_STEPS == DEFAULT_MAX_EPISODE_STEPS == expected
     assert env.metadata["render_fps"] * env.unwrapped.dt == 1
     assert env.metadata["render_fps"] == 250
@@ -73,12 +76,60 @@ def test_the_env_itself_never_truncates_and_warns_past_its_end():
         ({"planner": "bezier", "laps": 1}, 228),  # ceil(0.910945 / 0.004)
     ],
 )
-def test_make_fits_the_time_limit_to_laps_period_and_planner(kwargs, steps):
-    env = irb140_env.make(IDS[0], randomization="none", **kwargs)
+@pytest.mark.parametrize("maker", [irb140_env.make, gym.make], ids=["irb140_env", "gym"])
+def test_make_fits_the_time_limit_to_laps_period_and_planner(kwargs, steps, maker):
+    env = maker(IDS[0], randomization="none", **kwargs)
     assert env.spec.max_episode_steps == env.unwrapped.max_steps == steps
     length, _, terminated, truncated = run_to_the_end(env)
     assert (length, terminated, truncated) == (steps, False, True)
     assert env.metadata["render_fps"] * env.unwrapped.dt == pytest.approx(1.0)
+
+
+@pytest.mark.parametrize("env_id", ["IRB140/CircleTracking-v0", "IRB140/CircleTracking-v1"])
+def test_gym_make_runs_five_laps_to_the_end(env_id):
+    """gym.make(id, laps=5) used to stop silently at the registered 639 steps."""
+    env = gym.make(env_id, laps=5, randomization="none" if "-v0" in env_id else "nominal")
+    # ceil(5 laps x 0.850779 s / 0.004 s) = ceil(1063.47) = 1064
+    assert env.spec.max_episode_steps == env.unwrapped.max_steps == 1064
+    length, _, terminated, truncated = run_to_the_end(env)
+    assert (length, terminated, truncated) == (1064, False, True)
+
+
+@pytest.mark.parametrize("env_id", IDS)
+def test_every_id_fits_its_time_limit_through_gym_make_and_make_vec(env_id):
+    """Each id (v0, v1; Gains, Residual, GainsResidual): the limit follows laps and
+    control_period_s in gym.make and in all three gym.make_vec modes."""
+    assert gym.make(env_id).spec.max_episode_steps == 639
+    kwargs = {"laps": 5, "control_period_s": 0.008}  # ceil(5 x 0.850779 / 0.008) = 532
+    assert gym.make(env_id, **kwargs).spec.max_episode_steps == 532
+    batched = gym.make_vec(env_id, num_envs=2, **kwargs)  # the vector_entry_point
+    assert batched.max_steps == 532
+    batched.close()
+    synced = gym.make_vec(env_id, num_envs=1, vectorization_mode="sync", laps=5)
+    assert synced.envs[0].spec.max_episode_steps == 1064
+    synced.close()
+
+
+def test_speed_scale_keeps_the_planned_length_and_an_explicit_limit_shortens():
+    env = gym.make(IDS[4], laps=5, speed_scale=0.5)  # v1: the planned lap counts
+    assert env.spec.max_episode_steps == env.unwrapped.max_steps == 1064
+    short = gym.make(IDS[0], randomization="none", max_episode_steps=50)
+    assert short.spec.max_episode_steps == 50 and run_to_the_end(short)[0] == 50
+
+
+@pytest.mark.parametrize("mode", ["vector_entry_point", "sync"])
+def test_gym_make_vec_runs_five_laps_to_the_end(mode):
+    envs = gym.make_vec(IDS[4], num_envs=1, vectorization_mode=mode, laps=5)
+    try:
+        envs.reset(seed=0)
+        zero = np.zeros(envs.action_space.shape, np.float32)
+        steps, terminated, truncated = 0, [False], [False]
+        while not (terminated[0] or truncated[0]) and steps < 2000:
+            _, _, terminated, truncated, _ = envs.step(zero)
+            steps += 1
+        assert (steps, terminated[0], truncated[0]) == (1064, False, True)
+    finally:
+        envs.close()
 
 
 def test_make_keeps_an_explicit_limit_and_rejects_foreign_ids():

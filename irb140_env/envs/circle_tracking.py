@@ -3,6 +3,7 @@ under orbital PD+ (or PD+), with actions that schedule its gains and/or add torq
 
 from __future__ import annotations
 
+import copy
 import math
 import os
 from dataclasses import replace
@@ -61,7 +62,7 @@ __all__ = [
 BASE_CONTROLLERS = CONTROLLERS  # orbital PD+, PD+ and the two computed-torque variants
 ACTION_MODES = ("gains", "residual", "gains+residual")
 INITS = ("orbit", "perturbed")
-# The registered ids' TimeLimit: 3 laps of the time-optimal lap (0.8508 s) at 4 ms,
+# The default episode length: 3 laps of the time-optimal lap (0.8508 s) at 4 ms,
 # ceil(3 * 0.8508 / 0.004) = 639 (tested equal to `CircleTrackingEnv().max_steps`).
 DEFAULT_MAX_EPISODE_STEPS = 639
 # The free camera of `render()` (MjvCamera fields); `default_camera_config` overrides keys.
@@ -140,12 +141,12 @@ class CircleTrackingEnv(gym.Env, EzPickle):
     ## Episode End
 
     - Truncation by Gymnasium's `TimeLimit` after `max_steps` = ceil(`laps` x lap period /
-      `dt`) steps: every registered id has `max_episode_steps` = 639 (3 laps of the 0.8508 s
-      time-optimal lap at 4 ms), which `gym.make` applies. The env itself never truncates.
-      Arguments that change the length (`laps`, `control_period_s`, `planner`) need the
-      matching limit: `irb140_env.make(id, laps=1)` sets it from the env (`max_steps`),
-      or pass `gym.make(id, laps=1, max_episode_steps=213)`. An env stepped past
-      `max_steps` warns once.
+      `dt`) steps: 639 by default (3 laps of the 0.8508 s time-optimal lap at 4 ms), 1 064
+      with `laps=5`. Every registered id's entry point applies it at the env's own
+      `max_steps`, so `gym.make(id, laps=5)`, `gym.make_vec(id, n, laps=5)` and
+      `irb140_env.make(id, laps=5)` all end there (`control_period_s` and `planner` as
+      well). The env itself never truncates; one stepped past `max_steps` (built without
+      `gym.make`) warns once.
     - Termination (`terminated`, with `info["termination_reason"]`): path error above
       `path_error_limit_mm` ("path_error"), a joint at its position limit ("joint_limit"),
       or a divergent simulation ("diverged: ...").
@@ -192,7 +193,8 @@ class CircleTrackingEnv(gym.Env, EzPickle):
     - v1: `CircleTrackingEnvV1` (`IRB140/CircleTracking-v1`): the realistic plant, a
       bounded reward with a lag term, log-scale gains over 1/16x-64x, the v1 presets.
     - v0: initial release (irb140-env 0.1). Within v0: truncation moved from the env to
-      the registered TimeLimit (same 639-step episode), `render_fps` = 1 / `dt`, the
+      a TimeLimit (same 639-step episode), registered at the env's own `max_steps` (it was
+      a fixed 639, which cut `laps` > 3 short under `gym.make`), `render_fps` = 1 / `dt`, the
       camera arguments and `render_shadows`; `kp`, `kd` may be given per joint.
     """
 
@@ -381,10 +383,14 @@ class CircleTrackingEnv(gym.Env, EzPickle):
         self.sensors = MeasurementConfig()
         self._steps = 0
         self._reset_done = False
+        self._episode_rng: np.random.Generator | None = None  # np_random at this episode's draw
+        self._episode_actions: list[np.ndarray] = []  # the clipped actions since its reset
 
     # ------------------------------------------------------------------------ gym API
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         super().reset(seed=seed)
+        self._episode_rng = copy.deepcopy(self.np_random)
+        self._episode_actions = []
         start = draw_start(self, self.np_random)
         self.plant_params, self.sensors = start["plant_params"], start["sensors"]
         self.loop.set_plant(self.plant_params, self.sensors, start["sensor_seed"])
@@ -408,6 +414,7 @@ class CircleTrackingEnv(gym.Env, EzPickle):
         )
         running = self.loop.step(kp[0], kd[0], None if residual is None else residual[0])
         self._steps += 1
+        self._episode_actions.append(action)
         self._previous_action[:] = action
         path_error_mm = 1e3 * self.loop.path_error_m  # computed once, by the loop
         reason = self._termination_reason(running, path_error_mm)
@@ -424,6 +431,46 @@ class CircleTrackingEnv(gym.Env, EzPickle):
         if self.render_mode == "human":
             self.render()
         return self._observe(pushed=True), reward, terminated, truncated, info
+
+    # --------------------------------------------------------------- pickle and copy
+    def __getstate__(self) -> dict[str, Any]:
+        """What `pickle` and `copy.deepcopy` keep: the constructor's arguments (EzPickle)
+        and the episode so far, as the random generator at its reset and the clipped
+        actions (k, n) since. The simulation state itself is never copied: the compiled
+        physics reaches each robot's MjData by address, so a copied MjData would still be
+        stepped through the original's memory."""
+        state = EzPickle.__getstate__(self)
+        if self._reset_done:
+            state["_episode"] = {
+                "rng": self._episode_rng,
+                "actions": [action.copy() for action in self._episode_actions],
+                "np_random_seed": self._np_random_seed,
+                "warned_past_end": self._warned_past_end,
+            }
+        return state
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        """A new env from the constructor's arguments that replays the episode (the same
+        reset draw, the same actions): it continues bit-identically to the original
+        (observations, rewards, infos). Costs the episode's steps so far (~1.5 ms each)."""
+        state = dict(state)
+        episode = state.pop("_episode", None)
+        EzPickle.__setstate__(self, state)
+        if episode is not None:
+            self._replay(episode)
+
+    def _replay(self, episode: dict[str, Any]) -> None:
+        render_mode, self.render_mode = self.render_mode, None  # no frames while replaying
+        try:
+            self.np_random = copy.deepcopy(episode["rng"])
+            self.reset()
+            self._warned_past_end = True  # the original warned already, or will
+            for action in episode["actions"]:
+                self.step(action)
+        finally:
+            self.render_mode = render_mode
+        self._np_random_seed = episode["np_random_seed"]
+        self._warned_past_end = episode["warned_past_end"]
 
     # ----------------------------------------------------------------------- helpers
     def _clip_action(self, action) -> np.ndarray:
@@ -504,9 +551,8 @@ class CircleTrackingEnv(gym.Env, EzPickle):
         self._warned_past_end = True
         gym.logger.warn(
             f"CircleTrackingEnv stepped past its episode end: max_steps={self.max_steps} "
-            f"(laps={self.laps}, dt={self.dt} s); a registered id truncates at "
-            f"{DEFAULT_MAX_EPISODE_STEPS}. Make it with irb140_env.make(id, ...), or pass "
-            f"gym.make(..., max_episode_steps={self.max_steps})."
+            f"(laps={self.laps}, dt={self.dt} s). gym.make(id, ...) truncates there; a bare "
+            f"env needs TimeLimit(env, max_episode_steps={self.max_steps})."
         )
 
     def _observe(self, pushed: bool = False) -> np.ndarray:

@@ -122,9 +122,10 @@ class CircleTrackingEnvV1(CircleTrackingEnv):
     ## Episode End
 
     - Truncation by Gymnasium's `TimeLimit` at `max_steps` = ceil(`laps` x planned lap
-      period / `dt`): every registered v1 id has `max_episode_steps` = 639 (3 laps at
-      4 ms); `irb140_env.make(id, laps=1)` fits the limit to other lengths (the planned
-      lap counts, whatever `speed_scale`). The env itself never truncates.
+      period / `dt`): 639 by default (3 laps at 4 ms), applied by every registered v1
+      id's entry point at the env's own `max_steps`, so `gym.make(id, laps=5)` and
+      `gym.make_vec(id, n, laps=5)` end at 1 064 steps (the planned lap counts, whatever
+      `speed_scale`). The env itself never truncates.
     - Termination (`info["termination_reason"]`): path error above
       `path_error_limit_mm` ("path_error"), a joint at its position limit
       ("joint_limit"), or a divergent simulation ("diverged: ...").
@@ -190,8 +191,8 @@ class CircleTrackingEnvV1(CircleTrackingEnv):
       now be per joint. The bounded reward above, with a lag term against the plan
       (v0: −path error per step, nothing against lagging, −(remaining steps) x 100 on a
       termination); the lag in the observation. The v1 presets (`nominal`, `paper`,
-      `wide`, `industrial`, `held-out`). `speed_scale`. Registered with the same
-      `max_episode_steps` (639) as v0.
+      `wide`, `industrial`, `held-out`). `speed_scale`. The same episode length (639 steps
+      by default) as v0.
     - v0: see `CircleTrackingEnv` (unchanged, still registered).
     """
 
