@@ -195,6 +195,17 @@ class CircleTrackingVectorEnv(gym.vector.VectorEnv):
             observation = np.where(done[:, None], self._observe(), observation)
         return observation, reward, terminated, truncated, info
 
+    def __getstate__(self) -> dict[str, Any]:
+        """Refused: `pickle` and `copy.deepcopy` would copy the robots' MjData, which the
+        compiled physics keeps stepping through the original's addresses (the copy would
+        move the original's robots, or freed memory)."""
+        raise TypeError(
+            f"{type(self).__name__} cannot be pickled or copied (its compiled physics reaches "
+            "each robot's MjData by address); build another with gym.make_vec(id, num_envs, "
+            "**kwargs) and reset it with the same seed, or copy single envs (CircleTrackingEnv "
+            "pickles mid-episode)"
+        )
+
     def close_extras(self, **kwargs: Any) -> None:
         self.loop.close()
         self.env.close()
