@@ -1,12 +1,15 @@
 """Learning baselines for the IRB 140 circle-tracking env: analytic baselines as policies,
 a Stable-Baselines3 factory driven by YAML configs, training, evaluation and the demo.
 
+`load_pretrained(name) -> (model, env)` runs a shipped agent (`agents.loading`).
+
 Importing `agents` imports neither torch nor Stable-Baselines3; `agents.factory`,
-`agents.train` and trained policies do.
+`agents.train`, trained policies and `load_pretrained` do.
 """
 
 from .baselines import BASELINES, ConstantPolicy, make_baseline
 from .config import ALGORITHMS, TrainConfig, load_config
+from .loading import load_pretrained
 
 __all__ = [
     "BASELINES",
@@ -15,4 +18,5 @@ __all__ = [
     "ALGORITHMS",
     "TrainConfig",
     "load_config",
+    "load_pretrained",
 ]

@@ -102,3 +102,35 @@ def test_acceptance_50_unseen_robots(randomization):
         assert entry["termination_rate"] <= orbital["termination_rate"]
         if randomization == "paper":  # on `wide` every policy, orbital too, saturates
             assert entry["torque_saturation_mean"] == 0.0
+
+
+@pytest.mark.parametrize("name", PRETRAINED_V1)
+def test_load_pretrained_gives_the_agent_and_its_evaluated_env(name):
+    import json
+
+    from agents import load_pretrained
+
+    model, env = load_pretrained(name)
+    evaluation = json.loads((PRETRAINED[name].parent / f"evaluation_{name}.json").read_text())
+    built = json.loads(json.dumps(env.unwrapped._ezpickle_kwargs, default=list))
+    assert built == evaluation["env_arguments"]  # every argument, as evaluated
+    assert env.spec.max_episode_steps == 639
+    assert model.normalizer is not None  # the training's VecNormalize statistics
+    obs, _ = env.reset(seed=100_000)
+    action, _ = model.predict(obs)
+    assert action.shape == env.action_space.shape and np.abs(action).max() <= 1.0
+    _, reward, terminated, _, info = env.step(action)
+    assert 0.0 <= reward <= 1.0 and not terminated and info["path_error_mm"] < 10.0
+    env.close()
+
+
+def test_load_pretrained_overrides_env_arguments_and_refuses_bad_ones():
+    from agents import load_pretrained
+
+    _, env = load_pretrained("pretrained:gains-v1", randomization="industrial", laps=1)
+    assert env.unwrapped.randomization_name == "industrial"
+    assert env.spec.max_episode_steps == 213
+    with pytest.raises(ValueError, match="unknown pretrained agent 'gains-v2'; choose from"):
+        load_pretrained("gains-v2")
+    with pytest.raises(ValueError, match="observes with shape \\(94,\\) but env_kwargs"):
+        load_pretrained("gains-v1", history_steps=0)
