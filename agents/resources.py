@@ -6,7 +6,7 @@ clone, from `pip install .` and from a wheel:
 | folder | files |
 |---|---|
 | `agents/configs/` | training configs, sweeps (`sweep_*.yaml`), best-fixed gains, the tuned |
-|   | baselines (`baselines_v<N>.yaml`, `agents.tuning`), `zoo.yml` |
+|   | baselines (`baselines_v<N>.yaml`, `agents.tuning`), rl-zoo3's `zoo_<algo>.yml` |
 | `agents/pretrained/` | the shipped agents (`gains.zip`, `residual.zip`) and their evaluations |
 
 In a clone, the repository's `configs` is a link to `agents/configs`, so that
@@ -38,7 +38,7 @@ NOT_TRAINING = ("best_fixed_gains.yaml",)
 
 def is_training_config(name: str) -> bool:
     """Whether the shipped file `name` is a training config (not a sweep, the
-    best-fixed-gains grid search, a tuned-baselines file or zoo.yml)."""
+    best-fixed-gains grid search, a tuned-baselines file or an rl-zoo3 zoo_<algo>.yml)."""
     return (
         name.endswith(".yaml")
         and name not in NOT_TRAINING

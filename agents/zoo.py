@@ -5,9 +5,13 @@ Launcher, `python -m agents.zoo COMMAND [rl-zoo3 arguments]`, COMMAND one of
 `train`, `enjoy`, `record_video`: runs `python -m rl_zoo3.COMMAND` after importing
 `irb140_env` (so `record_video`, which has no `--gym-packages`, finds the ids) and after
 adding `irb140_env` to the forkserver's preloaded modules (so that `--vec-env subproc`
-workers find them too). `train` without `--conf-file` gets the `--algo` section of the
-shipped `agents/configs/zoo.yml`. A fourth command, `hyperparams --algo ALGO`, prints that
-section in rl-zoo3's format, for `python -m rl_zoo3.train --conf-file`.
+workers find them too). `train` gives rl-zoo3's evaluation env the conf file's
+`env_kwargs` (which rl-zoo3 2.9.2 passes to the training env only). `train` without
+`--conf-file` gets the shipped hyperparameters of
+`--algo`, `agents/configs/zoo_<algo>.yml` (`ZOO_FILES`): files in rl-zoo3's own format
+(env id -> hyperparameters, with `env_kwargs` for the v1 agents' env) that
+`python -m rl_zoo3.train --conf-file` reads as they are. A fourth command,
+`hyperparams --algo ALGO`, prints one.
 
 An rl-zoo3 run folder (`logs/<algo>/<env>_<n>/`, holding `<env>.zip` and `<env>/` with
 `args.yml`, `config.yml`, `vecnormalize.pkl`) is read by `zoo_run_members`, which
@@ -27,29 +31,42 @@ from .resources import CONFIGS, shipped_file
 
 __all__ = [
     "COMMANDS",
-    "ZOO_FILE",
+    "ZOO_ALGOS",
+    "ZOO_FILES",
     "hyperparams",
     "is_zoo_run",
+    "zoo_file",
     "zoo_run_members",
     "main",
 ]
 
 COMMANDS = ("train", "enjoy", "record_video")
-ZOO_FILE = shipped_file(CONFIGS, "zoo.yml")
+ZOO_ALGOS = ("ppo", "sac", "td3")
+ZOO_FILES = {algo: shipped_file(CONFIGS, f"zoo_{algo}.yml") for algo in ZOO_ALGOS}
+"""algo -> its shipped rl-zoo3 hyperparameter file (a `--conf-file` for rl_zoo3.train)."""
+
+
+def zoo_file(algo: str) -> Path:
+    """The shipped rl-zoo3 hyperparameter file of `algo` (ppo, sac, td3).
+
+    Raises:
+        ValueError: an algorithm without a file (lists those shipped).
+    """
+    if algo.lower() not in ZOO_FILES:
+        raise ValueError(f"no rl-zoo3 hyperparameters for {algo!r}; shipped: {list(ZOO_FILES)}")
+    return ZOO_FILES[algo.lower()]
 
 
 def hyperparams(algo: str) -> dict[str, dict[str, Any]]:
-    """The shipped rl-zoo3 hyperparameters of `algo` (ppo, sac, td3): env id -> settings.
+    """The shipped rl-zoo3 hyperparameters of `algo` (ppo, sac, td3): env id -> settings
+    (rl-zoo3's keys, `policy_kwargs` and `normalize` as the strings it evaluates).
 
     Raises:
-        ValueError: an algorithm without a section (lists those shipped).
+        ValueError: an algorithm without a file (lists those shipped).
     """
     import yaml
 
-    sections = yaml.safe_load(ZOO_FILE.read_text())
-    if algo.lower() not in sections:
-        raise ValueError(f"no rl-zoo3 hyperparameters for {algo!r}; shipped: {list(sections)}")
-    return sections[algo.lower()]
+    return yaml.safe_load(zoo_file(algo).read_text())
 
 
 # ------------------------------------------------------------------------ run folders
@@ -88,8 +105,8 @@ def zoo_run_members(path: str | Path) -> dict[str, bytes]:
     rl-zoo3 run folder, in the member format of `agents.factory.load_trained`.
 
     The model is `<run>/<env>.zip` (the final one), else `best_model.zip`. The config's
-    env kwargs are the registered id's (its action mode) updated by the run's
-    `--env-kwargs`.
+    env kwargs are the registered id's (its action mode) updated by the hyperparameter
+    file's `env_kwargs`, then by the run's `--env-kwargs` (as rl-zoo3 builds its env).
 
     Raises:
         ValueError: not a run folder, no model in it, or an env id of another package.
@@ -112,7 +129,11 @@ def zoo_run_members(path: str | Path) -> dict[str, bytes]:
     model = next((m for m in models if m.is_file()), None)
     if model is None:
         raise ValueError(f"{path}: no model ({models[0].name} or best_model.zip) in this folder")
-    env_kwargs = {**irb140_env.ENV_IDS[env_id], **(args.get("env_kwargs") or {})}
+    env_kwargs = {
+        **irb140_env.ENV_IDS[env_id],
+        **(config.get("env_kwargs") or {}),
+        **(args.get("env_kwargs") or {}),
+    }
     train_config = {
         "algorithm": str(args["algo"]).upper(),
         "description": f"rl-zoo3 run {path}",
@@ -150,15 +171,31 @@ def _argument(argv: list[str], flag: str) -> str | None:
 
 
 def _shipped_conf_file(argv: list[str]) -> list[str]:
-    """`--conf-file <log folder>/zoo_<algo>.yml`, written from the shipped zoo.yml."""
+    """`--conf-file <the shipped zoo_<algo>.yml>`."""
+    return ["--conf-file", str(zoo_file(_argument(argv, "--algo") or "ppo"))]
+
+
+def _eval_env_kwargs(argv: list[str]) -> list[str]:
+    """`--eval-env-kwargs` with the conf file's `env_kwargs` of `--env`, unless the command
+    line gives env kwargs itself: rl-zoo3 2.9.2 builds its evaluation env without the
+    file's `env_kwargs` (the shipped v1 entries: 25 observations instead of the agent's
+    97, a crash at the first evaluation)."""
     import yaml
 
-    algo = (_argument(argv, "--algo") or "ppo").lower()
-    folder = Path(_argument(argv, "-f") or _argument(argv, "--log-folder") or "logs")
-    folder.mkdir(parents=True, exist_ok=True)
-    conf = folder / f"zoo_{algo}.yml"
-    conf.write_text(yaml.safe_dump(hyperparams(algo), sort_keys=False))
-    return ["--conf-file", str(conf)]
+    if _argument(argv, "--env-kwargs") or _argument(argv, "--eval-env-kwargs"):
+        return []
+    conf = _argument(argv, "--conf-file") or _argument(argv, "-conf")
+    env_id = _argument(argv, "--env")
+    if conf is None or env_id is None or Path(conf).suffix not in (".yml", ".yaml"):
+        return []
+    try:
+        settings = yaml.safe_load(Path(conf).read_text()).get(env_id) or {}
+    except (OSError, AttributeError, yaml.YAMLError):
+        return []  # rl-zoo3 reports a missing or bad file itself
+    env_kwargs = settings.get("env_kwargs") or {}
+    if not env_kwargs:
+        return []
+    return ["--eval-env-kwargs", *(f"{key}:{value!r}" for key, value in env_kwargs.items())]
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -172,12 +209,12 @@ def main(argv: list[str] | None = None) -> int:
     command, rest = argv[0], argv[1:]
     try:
         if command == "hyperparams":
-            import yaml
-
-            print(yaml.safe_dump(hyperparams(_argument(rest, "--algo") or "ppo"), sort_keys=False))
+            print(zoo_file(_argument(rest, "--algo") or "ppo").read_text(), end="")
             return 0
         if command == "train" and _argument(rest, "--conf-file") is None:
             rest += _shipped_conf_file(rest)
+        if command == "train":
+            rest += _eval_env_kwargs(rest)
     except ValueError as error:
         print(f"python -m agents.zoo {command}: error: {error}", file=sys.stderr)
         return 2

@@ -15,7 +15,7 @@ from agents.baselines import BEST_FIXED_GAINS_FILE, load_best_fixed_gains
 from agents.config import load_config
 from agents.policies import PRETRAINED
 from agents.resources import config_path, shipped_configs
-from agents.zoo import ZOO_FILE
+from agents.zoo import ZOO_FILES
 
 ROOT = Path(__file__).resolve().parent.parent
 SHIPPED_DATA = {
@@ -39,13 +39,15 @@ SHIPPED_DATA = {
     "agents/configs/ppo_gains_v1.yaml",
     "agents/configs/ppo_residual_v1.yaml",
     "agents/configs/ppo_gains_residual_v1.yaml",
-    "agents/configs/zoo.yml",
+    "agents/configs/zoo_ppo.yml",
+    "agents/configs/zoo_sac.yml",
+    "agents/configs/zoo_td3.yml",
 }
 
 
 def test_code_finds_its_files_inside_the_package():
     package = Path(irb140_env.__file__).resolve().parent.parent / "agents"
-    for path in (*PRETRAINED.values(), BEST_FIXED_GAINS_FILE, ZOO_FILE):
+    for path in (*PRETRAINED.values(), BEST_FIXED_GAINS_FILE, *ZOO_FILES.values()):
         assert path.is_file(), path
         assert path.resolve().is_relative_to(package.resolve()), path
     assert load_best_fixed_gains()["action"]

@@ -1,6 +1,7 @@
-"""rl-zoo3 end to end: the shipped hyperparameters, `python -m agents.zoo train`, rl-zoo3's
-own `enjoy` on the trained run, the run folder evaluated by `irb140 evaluate`; slow:
-record_video, a small --optimize with sqlite storage, SAC and TD3."""
+"""rl-zoo3 end to end: the shipped hyperparameter files (rl-zoo3's own per-algorithm
+format), raw `python -m rl_zoo3.train --conf-file` on them, `python -m agents.zoo train`,
+rl-zoo3's own `enjoy` on the trained runs, the run folders evaluated by `irb140 evaluate`;
+slow: record_video, a small --optimize with sqlite storage, SAC and TD3."""
 
 import inspect
 import os
@@ -16,9 +17,10 @@ pytest.importorskip("rl_zoo3")
 import irb140_env  # noqa: E402
 from agents.evaluate import run_evaluation  # noqa: E402
 from agents.policies import resolve_policy  # noqa: E402
-from agents.zoo import hyperparams, is_zoo_run, main, zoo_run_members  # noqa: E402
+from agents.zoo import ZOO_FILES, hyperparams, is_zoo_run, main, zoo_run_members  # noqa: E402
 
 ENV_ID = "IRB140/CircleTracking-v0"
+V1_ID = "IRB140/CircleTrackingGainsResidual-v1"
 # rl-zoo3's own keys (ExperimentManager._preprocess_hyperparams pops them); every other
 # key must be a constructor argument of the SB3 algorithm.
 ZOO_KEYS = {"n_envs", "n_timesteps", "normalize", "noise_type", "noise_std", "env_kwargs"}
@@ -87,9 +89,10 @@ def test_zoo_train_writes_rl_zoo3_run_folder(ppo_run):
     params = run / "IRB140-CircleTracking-v0"
     for name in ("args.yml", "config.yml", "vecnormalize.pkl"):
         assert (params / name).is_file(), name
-    # the shipped PPO section, written beside the logs and used as --conf-file
-    used = yaml.safe_load((folder / "logs" / "zoo_ppo.yml").read_text())
-    assert used == hyperparams("ppo")
+    # the shipped PPO file itself, passed as --conf-file
+    args = yaml.load((params / "args.yml").read_text(), Loader=yaml.UnsafeLoader)
+    assert args["conf_file"] == str(ZOO_FILES["ppo"])
+    assert not (folder / "logs" / "zoo_ppo.yml").exists()
     assert is_zoo_run(run) and not is_zoo_run(folder)
 
 
@@ -183,18 +186,23 @@ def test_zoo_run_for_another_env_is_refused(tmp_path):
 @pytest.mark.parametrize(
     "env_id, config",
     [
+        ("IRB140/CircleTracking-v1", "ppo_gains_v1"),
         ("IRB140/CircleTrackingGains-v1", "ppo_gains_v1"),
         ("IRB140/CircleTrackingResidual-v1", "ppo_residual_v1"),
         ("IRB140/CircleTrackingGainsResidual-v1", "ppo_gains_residual_v1"),
     ],
 )
 def test_zoo_v1_hyperparameters_are_the_shipped_configs(env_id, config):
-    """rl-zoo3 users get the settings the shipped v1 agents were trained with."""
+    """rl-zoo3 users get the settings and the env the shipped v1 agents were trained with."""
     from agents.config import load_config
     from agents.resources import CONFIGS, shipped_file
 
-    zoo = yaml.safe_load(shipped_file(CONFIGS, "zoo.yml").read_text())["ppo"][env_id]
+    zoo = hyperparams("ppo")[env_id]
     shipped = load_config(shipped_file(CONFIGS, f"{config}.yaml"))
+    # the registered id's action mode (the plain id's: the default, gains) and the file's
+    # env_kwargs: the config's whole env
+    env_kwargs = {"action_mode": "gains", **irb140_env.ENV_IDS[env_id], **zoo["env_kwargs"]}
+    assert env_kwargs == shipped.env_constructor_kwargs()
     assert zoo["n_envs"] == shipped.n_envs
     assert zoo["n_timesteps"] == shipped.timesteps
     for name, value in shipped.hyperparameters.items():
@@ -206,3 +214,57 @@ def test_zoo_v1_hyperparameters_are_the_shipped_configs(env_id, config):
     # rl-zoo3 evaluates this string itself
     policy_kwargs = eval(zoo["policy_kwargs"], {"__builtins__": {}}, {"dict": dict})  # noqa: S307
     assert policy_kwargs == shipped.policy_kwargs
+
+
+def test_shipped_files_are_in_rl_zoo3_format():
+    """One file per algorithm, env id -> hyperparameters, as rl-zoo3's own
+    hyperparams/<algo>.yml: the keys rl-zoo3 looks the --env up by."""
+    for algo, path in ZOO_FILES.items():
+        assert path.name == f"zoo_{algo}.yml" and path.is_file()
+        settings = yaml.safe_load(path.read_text())
+        assert set(settings) == set(irb140_env.ENV_IDS)
+        for values in settings.values():
+            assert isinstance(values["policy_kwargs"], str)  # rl-zoo3 evals the string
+            assert isinstance(values["normalize"], str) and "n_timesteps" in values
+
+
+@pytest.fixture(scope="module")
+def raw_zoo_run(tmp_path_factory):
+    """rl-zoo3's own train on the shipped PPO file, untouched (64 robots, one 4 096-step
+    rollout): the v1 gains+residual agent's env and settings."""
+    folder = tmp_path_factory.mktemp("raw_zoo")
+    args = ["--algo", "ppo", "--env", V1_ID, "--gym-packages", "irb140_env"]
+    args += ["--conf-file", str(ZOO_FILES["ppo"]), "-n", "2048", "-f", "logs", "--seed", "0"]
+    result = zoo(*args, "--num-threads", "1", cwd=folder, module="rl_zoo3.train")
+    assert result.returncode == 0, result.stderr[-3000:]
+    (run,) = (folder / "logs" / "ppo").glob("IRB140-CircleTrackingGainsResidual-v1_*")
+    return folder, run
+
+
+def test_raw_rl_zoo3_train_reads_the_shipped_file_and_builds_the_v1_env(raw_zoo_run):
+    _, run = raw_zoo_run
+    assert (run / "IRB140-CircleTrackingGainsResidual-v1.zip").is_file()
+    policy = resolve_policy(str(run))  # the env of the file's env_kwargs: spaces checked
+    assert policy.model.observation_space.shape == (97,)  # 25 + 8 frames x 9
+    assert policy.model.n_envs == 64 and policy.model.n_steps == 64
+    assert policy.env_kwargs["base_controller"] == "computed-torque"
+    assert policy.env_kwargs["history_steps"] == 8
+
+
+def test_raw_rl_zoo3_enjoy_plays_the_run(raw_zoo_run):
+    folder, _ = raw_zoo_run
+    args = ["--algo", "ppo", "--env", V1_ID, "--gym-packages", "irb140_env", "-f", "logs"]
+    result = zoo(*args, "--no-render", "-n", "639", cwd=folder, module="rl_zoo3.enjoy")
+    assert result.returncode == 0, result.stderr[-3000:]
+    assert "Episode Length 639" in result.stdout
+
+
+def test_launcher_gives_the_eval_env_the_file_env_kwargs(tmp_path):
+    """rl-zoo3 2.9.2 alone builds its evaluation env without the file's env_kwargs (25
+    observations against the agent's 97: a crash at the first evaluation)."""
+    args = ["train", "--algo", "ppo", "--env", V1_ID, "-n", "2048", "-f", "logs"]
+    args += ["--seed", "0", "--num-threads", "1", "--eval-freq", "2048", "--eval-episodes", "1"]
+    args += ["--hyperparams", "n_envs:2", "n_steps:64", "batch_size:64"]
+    result = zoo(*args, cwd=tmp_path)
+    assert result.returncode == 0, result.stderr[-3000:]
+    assert "Eval num_timesteps=" in result.stdout  # evaluated, on the agent's env
