@@ -452,7 +452,7 @@ class CircleTrackingEnv(gym.Env, EzPickle):
     def __setstate__(self, state: dict[str, Any]) -> None:
         """A new env from the constructor's arguments that replays the episode (the same
         reset draw, the same actions): it continues bit-identically to the original
-        (observations, rewards, infos). Costs the episode's steps so far (~1.5 ms each)."""
+        (observations, rewards, infos). Costs the episode's steps so far (~1 ms each)."""
         state = dict(state)
         episode = state.pop("_episode", None)
         EzPickle.__setstate__(self, state)
