@@ -14,9 +14,9 @@ Each baseline is a constant action on an env with a given base controller and ga
 | `orbital-computed-torque` | orbital computed torque | tuned | zero |
 | `pid`, `orbital-pid` | PD+ with integral action (and orbital) | tuned Kp, Kd, Ki | zero |
 | `adaptive`, `orbital-adaptive` | link-3 adaptation (and orbital) | tuned Kp, Kd, Γ scale | zero |
-| `deflection`, `orbital-deflection` | static deflection compensation (motor PD+I) | tuned | zero |
+| `deflection` | static deflection compensation (motor PD+I) | tuned | zero |
 | `spong`, `orbital-spong` | Spong's flexible-joint feed-forward (motor PD+I) | tuned | zero |
-| `spong-adaptive`, `orbital-spong-adaptive` | `spong`, payload and masses learnt | tuned | zero |
+| `spong-adaptive` | `spong`, payload and link masses learnt online | tuned | zero |
 | `oracle` | `spong` with each robot's true parameters | tuned | zero |
 
 The flexible-joint ones tune Kp, Kd, Ki per joint and the smoothing σ
@@ -69,11 +69,9 @@ TUNED_BASELINES = (
     "adaptive",
     "orbital-adaptive",
     "deflection",
-    "orbital-deflection",
     "spong",
     "orbital-spong",
     "spong-adaptive",
-    "orbital-spong-adaptive",
     "oracle",
 )
 HIGH_GAIN_KP = (1e5, 1e5, 2e4)
