@@ -369,3 +369,39 @@ def test_render_without_an_opengl_context_says_which_mujoco_gl_to_try():
     assert result.stdout.startswith("ERROR"), result.stdout + result.stderr
     for backend in ("MUJOCO_GL=glfw", "egl", "osmesa", "glfw (a display)"):
         assert backend in result.stdout
+
+
+RENDER_AGAIN_WITHOUT_DISPLAY = """
+from irb140_env.envs import CircleTrackingEnv
+errors = []
+for _ in range(2):  # the same env twice, then another env
+    env = CircleTrackingEnv(randomization="none", render_mode="rgb_array")
+    env.reset(seed=0)
+    for _ in range(2):
+        try:
+            env.render()
+            print("RENDERED")
+        except RuntimeError as error:
+            errors.append(str(error))
+    env.close()
+print(len(errors), len(set(errors)))
+"""
+
+
+def test_render_after_a_failed_opengl_start_raises_again_instead_of_aborting():
+    """Retrying GLFW after it failed aborts the interpreter (SIGABRT, exit 134); the
+    failure is remembered and the same error raised at every later render()."""
+    environment = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    environment["MUJOCO_GL"] = "glfw"
+    result = subprocess.run(
+        [sys.executable, "-c", RENDER_AGAIN_WITHOUT_DISPLAY],
+        capture_output=True,
+        text=True,
+        env=environment,
+        cwd=Path(__file__).resolve().parents[1],
+        timeout=120,
+    )
+    if "RENDERED" in result.stdout:
+        pytest.skip("glfw rendered without a display here")
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert result.stdout.split() == ["4", "1"]  # four refusals, one message

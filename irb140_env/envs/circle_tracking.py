@@ -645,20 +645,32 @@ class CircleTrackingEnv(gym.Env, EzPickle):
             self._viewer = None
 
 
+_OPENGL_FAILURES: dict[str, str] = {}
+"""The message of each OpenGL initialisation (by `make`'s name) that failed in this
+process: MUJOCO_GL is read once, at `import mujoco`, so a retry cannot succeed, and
+retrying GLFW after its failure aborts the interpreter (SIGABRT in libc++)."""
+
+
 def _opengl(make, *args):
     """`make(*args)` (a renderer or a viewer); a missing OpenGL context becomes one
-    RuntimeError that says which `MUJOCO_GL` values to try."""
+    RuntimeError that says which `MUJOCO_GL` values to try, raised again without a
+    retry at every later call in this process (any env)."""
+    key = getattr(make, "__qualname__", repr(make))
+    if key in _OPENGL_FAILURES:
+        raise RuntimeError(_OPENGL_FAILURES[key])
     try:
         return make(*args)
     except ValueError:  # a bad argument, not a missing context
         raise
     except Exception as error:  # mujoco.FatalError, a GLFW or PyOpenGL error
         backend = os.environ.get("MUJOCO_GL") or "unset (glfw)"
-        raise RuntimeError(
+        message = (
             f"rendering needs an OpenGL context and MUJOCO_GL={backend} gave none "
             f"({type(error).__name__}: {error}); set MUJOCO_GL before starting Python to "
             "egl (headless), osmesa (headless, CPU, needs libosmesa6) or glfw (a display)"
-        ) from error
+        )
+        _OPENGL_FAILURES[key] = message
+        raise RuntimeError(message) from error
 
 
 def _check_image_size(width: int, height: int, model: mujoco.MjModel) -> None:
