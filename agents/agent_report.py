@@ -51,7 +51,6 @@ import json
 import os
 import platform
 import re
-import shutil
 import sys
 import time
 import warnings
@@ -929,7 +928,9 @@ def write_outputs(
         out.mkdir(parents=True, exist_ok=True)
         source = Path(report["median_run"]["folder"]) / "agent.zip"
         bundle = out / f"{name}.zip"
-        shutil.copyfile(source, bundle)
+        from irb140_env.files import copy_file, write_text
+
+        copy_file(source, bundle)
         sha256 = hashlib.sha256(bundle.read_bytes()).hexdigest()
         from .policies import PRETRAINED_DIR
 
@@ -938,13 +939,15 @@ def write_outputs(
         spec = f"pretrained:{name}" if shipped else _display_path(bundle)
         report["median_run"]["bundle"] = {"path": spec, "sha256": sha256}
         text = json.dumps(report, indent=2)
-        (out / f"evaluation_{name}.json").write_text(text)
-        (out / f"{name}.md").write_text(model_card(report, spec, sha256))
+        write_text(out / f"evaluation_{name}.json", text)
+        write_text(out / f"{name}.md", model_card(report, spec, sha256))
         written += [bundle, out / f"evaluation_{name}.json", out / f"{name}.md"]
     if json_path is not None:
         path = Path(json_path)
         path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(text)
+        from irb140_env.files import write_text
+
+        write_text(path, text)
         written.append(path)
     return written
 

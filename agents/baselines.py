@@ -324,7 +324,9 @@ def _main(argv: list[str] | None = None) -> int:
         "# minimising the mean RMS path error on the training robots (reset seeds listed).\n"
         "# Regenerate: python -m agents.baselines --search\n"
     )
-    Path(args.out).write_text(header + yaml.safe_dump(result, sort_keys=False))
+    from irb140_env.files import write_text
+
+    write_text(args.out, header + yaml.safe_dump(result, sort_keys=False))
     print(yaml.safe_dump(result, sort_keys=False))
     return 0
 

@@ -10,9 +10,10 @@
 
 from __future__ import annotations
 
-import json
 import time
 from pathlib import Path
+
+from irb140_env.files import write_json
 
 from .evaluate import format_table, plot_evaluation, run_evaluation
 from .policies import PRETRAINED
@@ -77,7 +78,7 @@ def run_demo(
     report["planners"] = {name: {"period_s": p.period_s} for name, p in profiles.items()}
     report["figures"] = figures
     report["wall_time_s"] = round(time.perf_counter() - start, 1)
-    (out / "report.json").write_text(json.dumps(report, indent=2))
+    write_json(out / "report.json", report)
     print(f"3. Wrote {out}/report.json and the figures:")
     for path in figures:
         print(f"   {path}")

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -213,7 +212,9 @@ def plot_evaluation(
     ax.grid(True, which="both", alpha=0.3)
     fig.tight_layout()
     paths = [folder / "path_error_distribution.png"]
-    fig.savefig(paths[0], dpi=90)
+    from irb140_env.files import save_figure
+
+    save_figure(fig, paths[0], dpi=90)
     plt.close(fig)
 
     from irb140_env.planning.paths import Circle
@@ -244,7 +245,7 @@ def plot_evaluation(
     ax2.legend(fontsize=7, loc="upper right")
     fig.tight_layout()
     paths.append(folder / "example_traces.png")
-    fig.savefig(paths[1], dpi=90)
+    save_figure(fig, paths[1], dpi=90)
     plt.close(fig)
     return paths
 
@@ -252,7 +253,9 @@ def plot_evaluation(
 def write_json(report: dict[str, Any], path: str | Path) -> None:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(report, indent=2))
+    from irb140_env.files import write_json as write_atomically
+
+    write_atomically(path, report)
 
 
 def paired_comparison(

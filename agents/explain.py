@@ -37,7 +37,6 @@ and matplotlib for the figure load when used; a trained policy brings its own to
 
 from __future__ import annotations
 
-import json
 import math
 import warnings
 from collections.abc import Sequence
@@ -45,6 +44,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+from irb140_env.files import save_figure, write_json
 
 __all__ = [
     "SCHEDULING_MODES",
@@ -461,7 +462,7 @@ def write_explanation(report: dict[str, Any], path: str | Path) -> None:
     """The whole report as JSON (NaN written as null)."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(_jsonable(report), indent=2))
+    write_json(path, _jsonable(report))
 
 
 def plot_explanation(report: dict[str, Any], path: str | Path) -> Path:
@@ -529,6 +530,6 @@ def plot_explanation(report: dict[str, Any], path: str | Path) -> Path:
         )
         ax2.grid(True, alpha=0.3)
     fig.tight_layout()
-    fig.savefig(path, dpi=90)
+    save_figure(fig, path, dpi=90)
     plt.close(fig)
     return path

@@ -33,6 +33,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from irb140_env.files import write_json
+
 from .config import TrainConfig
 from .sweep_config import SweepSpec, apply_overrides, variant_id
 
@@ -401,7 +403,7 @@ def run_sweep(
             tuner = tune.Tuner.restore(str(experiment), trainable=fn, resume_errored=True)
         else:
             out.mkdir(parents=True, exist_ok=True)
-            saved.write_text(json.dumps(spec.to_dict(), indent=2))
+            write_json(saved, spec.to_dict())
             tuner = tune.Tuner(
                 fn,
                 param_space=_param_space(spec),

@@ -10,12 +10,13 @@ for every sweep metric.
 
 from __future__ import annotations
 
-import json
 import warnings
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+from irb140_env import files
 
 from .sweep import SweepRun, TrialRecord
 
@@ -228,8 +229,7 @@ def format_table(report: dict[str, Any]) -> str:
 def write_json(report: dict[str, Any], path: str | Path) -> Path:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(report, indent=2))
-    return path
+    return files.write_json(path, report)
 
 
 def plot_learning_curves(run: SweepRun, path: str | Path) -> Path:
@@ -265,6 +265,8 @@ def plot_learning_curves(run: SweepRun, path: str | Path) -> Path:
     fig.tight_layout()
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path, dpi=90)
-    plt.close(fig)
+    try:
+        files.save_figure(fig, path, dpi=90)
+    finally:
+        plt.close(fig)
     return path

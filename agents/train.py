@@ -30,9 +30,8 @@ from __future__ import annotations
 
 import copy
 import csv
-import json
+import io
 import math
-import os
 import re
 import shutil
 import signal
@@ -45,6 +44,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+from irb140_env.files import replace_atomically, save_figure, write_json, write_text
 
 from .config import RESUME_KEYS, TrainConfig, load_config
 
@@ -196,25 +197,20 @@ def find_checkpoint(path: str | Path, normalize: bool = True) -> _Checkpoint:
     return _Checkpoint(model, stats if normalize else None, steps, _run_of(model.parent))
 
 
-def _replace_atomically(write: Callable[[Path], None], path: Path) -> None:
-    tmp = path.with_name(f".{path.name}.tmp")
-    write(tmp)
-    os.replace(tmp, path)
-
-
 def _save_model(model, path: Path) -> None:
-    def write(tmp: Path) -> None:
-        with tmp.open("wb") as file:
-            model.save(file)
+    replace_atomically(path, model.save)
 
-    _replace_atomically(write, path)
+
+def _save_stats(venv_norm, path: Path) -> None:
+    """VecNormalize statistics, atomically (`VecNormalize.save` on the temporary path)."""
+    replace_atomically(path, lambda file: venv_norm.save(file.name))
 
 
 def _save_pair(model, venv_norm, model_path: Path, stats_path: Path) -> None:
     """Model and statistics, each atomically, the statistics first: a model file
     exists only with its statistics."""
     if venv_norm is not None:
-        _replace_atomically(lambda tmp: venv_norm.save(str(tmp)), stats_path)
+        _save_stats(venv_norm, stats_path)
     _save_model(model, model_path)
 
 
@@ -254,13 +250,11 @@ def _read_evaluations(path: Path, up_to: float = math.inf) -> list[dict[str, flo
 
 
 def _write_evaluations(path: Path, rows: list[dict[str, float]]) -> None:
-    def write(tmp: Path) -> None:
-        with tmp.open("w", newline="") as f:
-            writer = csv.DictWriter(f, fieldnames=EVAL_COLUMNS, extrasaction="ignore")
-            writer.writeheader()
-            writer.writerows(rows)
-
-    _replace_atomically(write, path)
+    text = io.StringIO(newline="")
+    writer = csv.DictWriter(text, fieldnames=EVAL_COLUMNS, extrasaction="ignore")
+    writer.writeheader()
+    writer.writerows(rows)
+    write_text(path, text.getvalue())
 
 
 def _evaluation_callback(
@@ -451,8 +445,10 @@ def plot_learning_curve(out: Path, title: str) -> Path:
 
     fig = learning_curve_figure(Path(out), title)
     path = Path(out) / "learning_curve.png"
-    fig.savefig(path, dpi=80)
-    plt.close(fig)
+    try:
+        save_figure(fig, path, dpi=80)
+    finally:
+        plt.close(fig)
     return path
 
 
@@ -460,14 +456,13 @@ def write_bundle(out: Path) -> Path:
     """agent.zip: model, normalisation, config, learning curve, evaluations, summary."""
     path = out / "agent.zip"
 
-    def write(tmp: Path) -> None:
-        with zipfile.ZipFile(tmp, "w", compression=zipfile.ZIP_DEFLATED) as archive:
+    def write(file) -> None:
+        with zipfile.ZipFile(file, "w", compression=zipfile.ZIP_DEFLATED) as archive:
             for name in BUNDLED_FILES:
                 if (out / name).is_file():
                     archive.write(out / name, name)
 
-    _replace_atomically(write, path)
-    return path
+    return replace_atomically(path, write)
 
 
 # --------------------------------------------------------------------- run folders
@@ -721,7 +716,7 @@ def _train(
     if checkpoint is not None:
         _continue_monitor(out / "monitor")
     (out / "monitor").mkdir(exist_ok=True)
-    (out / "config.yaml").write_text(yaml.safe_dump(config.to_dict(), sort_keys=False))
+    write_text(out / "config.yaml", yaml.safe_dump(config.to_dict(), sort_keys=False))
     torch.set_num_threads(1)  # the envs' cores while they step (see _torch_threads_callback)
 
     tensorboard = str(out / "tb")
@@ -870,7 +865,7 @@ def _learn_and_finish(
         ],
         "torch": torch.__version__,
     }
-    (out / "summary.json").write_text(json.dumps(summary, indent=2))
+    write_json(out / "summary.json", summary)
     plot_learning_curve(out, f"{config.algorithm} {config.env_kwargs.get('action_mode', '')}")
     write_bundle(out)
     return summary

@@ -634,9 +634,9 @@ def _merge(path: Path, result: dict[str, Any]) -> dict[str, Any]:
         "# and baseline, the gains minimising the mean RMS path error on the training\n"
         "# robots. Regenerate: python scripts/tune_baselines.py (see the README).\n"
     )
-    scratch = path.with_name(path.name + ".tmp")
-    scratch.write_text(header + yaml.safe_dump(_plain(data), sort_keys=False))
-    scratch.replace(path)
+    from irb140_env.files import write_text
+
+    write_text(path, header + yaml.safe_dump(_plain(data), sort_keys=False))
     return data
 
 

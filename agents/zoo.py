@@ -23,6 +23,8 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from irb140_env.files import write_text
+
 from .resources import CONFIGS, shipped_file
 
 __all__ = [
@@ -157,7 +159,7 @@ def _shipped_conf_file(argv: list[str]) -> list[str]:
     folder = Path(_argument(argv, "-f") or _argument(argv, "--log-folder") or "logs")
     folder.mkdir(parents=True, exist_ok=True)
     conf = folder / f"zoo_{algo}.yml"
-    conf.write_text(yaml.safe_dump(hyperparams(algo), sort_keys=False))
+    write_text(conf, yaml.safe_dump(hyperparams(algo), sort_keys=False))
     return ["--conf-file", str(conf)]
 
 

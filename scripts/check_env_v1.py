@@ -23,7 +23,6 @@ from __future__ import annotations
 
 import argparse
 import collections
-import json
 import sys
 import time
 from pathlib import Path
@@ -33,6 +32,7 @@ import numpy as np
 
 import irb140_env  # noqa: F401  (registers the ids)
 from irb140_env.envs import PRESETS_V1
+from irb140_env.files import write_json, write_text
 
 V1, V0 = "IRB140/CircleTracking-v1", "IRB140/CircleTracking-v0"
 RIGID = "v1 rigid"
@@ -169,8 +169,8 @@ def main() -> int:
     ]
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    (out / "check_env_v1.md").write_text("\n".join(lines) + "\n")
-    (out / "check_env_v1.json").write_text(json.dumps(results, indent=2))
+    write_text(out / "check_env_v1.md", "\n".join(lines) + "\n")
+    write_json(out / "check_env_v1.json", results)
     print("\n".join(lines))
     print(f"wrote {out}/check_env_v1.md, check_env_v1.json")
     return 0

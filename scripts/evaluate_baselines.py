@@ -30,6 +30,7 @@ import time
 from pathlib import Path
 
 from agents.baselines import FIXED_BASELINES, TUNED_BASELINES
+from irb140_env.files import write_text
 
 BASELINE_ORDER = FIXED_BASELINES + TUNED_BASELINES
 PAIRED = BASELINE_ORDER[4:]
@@ -180,7 +181,7 @@ def main(argv: list[str] | None = None) -> int:
     print(text)
     if args.markdown:
         args.markdown.parent.mkdir(parents=True, exist_ok=True)
-        args.markdown.write_text(text)
+        write_text(args.markdown, text)
         print(f"wrote {args.markdown}")
     return 0
 

@@ -24,7 +24,6 @@ python scripts/gain_limits.py [--out DIR] [--laps N] [--points-per-octave K]
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 from pathlib import Path
@@ -32,6 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from irb140_env.control import PAPER_KD, PAPER_KP, make_reference
+from irb140_env.files import save_figure, write_json, write_text
 from irb140_env.sim import Experiment, LoopConfig, MeasurementConfig, run_experiment
 
 ROBOTS = {"nominal": ("nominal", 0.0), "link3 -10 %": ("link3-mass", -0.1)}
@@ -189,11 +189,11 @@ def main() -> int:
     axes[0].legend()
     fig.suptitle("Orbital PD+, flexible plant, one-sample delay (unstable points left out)")
     fig.tight_layout()
-    fig.savefig(out / "gain_limits.png", dpi=120)
+    save_figure(fig, out / "gain_limits.png", dpi=120)
     plt.close(fig)
 
-    (out / "gain_limits.md").write_text("\n".join(md) + "\n")
-    (out / "gain_limits.json").write_text(json.dumps({"runs": runs, "summary": summary}, indent=2))
+    write_text(out / "gain_limits.md", "\n".join(md) + "\n")
+    write_json(out / "gain_limits.json", {"runs": runs, "summary": summary})
     print("\n".join(md))
     print(f"wrote {out}/gain_limits.md, gain_limits.json, gain_limits.png")
     return 0

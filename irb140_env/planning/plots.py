@@ -6,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..files import save_figure
 from .joint_path import JointPath
 from .profiles import VelocityProfile, velocity_bound
 
@@ -73,7 +74,7 @@ def plot_planning(
 
 def _save(fig, path: Path) -> Path:
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    save_figure(fig, path, dpi=120)
     import matplotlib.pyplot as plt
 
     plt.close(fig)

@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..files import save_figure
 from .log import SimulationLog
 
 __all__ = ["plot_run", "plot_sync_error_sweep"]
@@ -60,7 +61,7 @@ def plot_run(log: SimulationLog, directory: str | Path, stem: str, title: str = 
     fig.suptitle(title)
     fig.tight_layout()
     written.append(directory / f"{stem}_task.png")
-    fig.savefig(written[-1], dpi=110)
+    save_figure(fig, written[-1], dpi=110)
     plt.close(fig)
 
     fig, ax = plt.subplots(figsize=(7, 4.5))
@@ -73,7 +74,7 @@ def plot_run(log: SimulationLog, directory: str | Path, stem: str, title: str = 
     ax.set_title(title or "joint space")
     fig.tight_layout()
     written.append(directory / f"{stem}_joint.png")
-    fig.savefig(written[-1], dpi=110)
+    save_figure(fig, written[-1], dpi=110)
     plt.close(fig)
 
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(7, 5.5), sharex=True)
@@ -86,7 +87,7 @@ def plot_run(log: SimulationLog, directory: str | Path, stem: str, title: str = 
     ax1.set_title(title)
     fig.tight_layout()
     written.append(directory / f"{stem}_errors.png")
-    fig.savefig(written[-1], dpi=110)
+    save_figure(fig, written[-1], dpi=110)
     plt.close(fig)
     return written
 
@@ -109,6 +110,6 @@ def plot_sync_error_sweep(
     ax.set_title(title)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=110)
+    save_figure(fig, path, dpi=110)
     plt.close(fig)
     return path
