@@ -15,6 +15,8 @@ from pathlib import Path
 
 from irb140_env.argtypes import integer, output_dir, output_file
 
+from .config import MAX_SEED, MAX_TIMESTEPS
+
 __all__ = ["add_train_parser", "add_evaluate_parser", "add_demo_parser"]
 
 RANDOMIZATIONS = ("none", "paper", "wide")
@@ -22,6 +24,8 @@ RANDOMIZATIONS = ("none", "paper", "wide")
 
 _positive_int = integer(1, what="an integer >= 1")
 _non_negative_int = integer(0, what="an integer >= 0")
+_timesteps = integer(1, f"a number of env steps in [1, {MAX_TIMESTEPS}]", MAX_TIMESTEPS)
+_seed = integer(0, f"a seed in [0, {MAX_SEED}]", MAX_SEED)
 
 MAX_LAPS = 1000
 MAX_EPISODE_LAPS = 10_000
@@ -60,14 +64,14 @@ def add_train_parser(subparsers) -> None:
     )
     parser.add_argument(
         "--timesteps",
-        type=_positive_int,
+        type=_timesteps,
         default=None,
         metavar="N",
         help="total env steps (default: the config's)",
     )
     parser.add_argument(
         "--seed",
-        type=_non_negative_int,
+        type=_seed,
         default=None,
         metavar="S",
         help="training seed (default: the config's)",
@@ -137,17 +141,29 @@ def _train_or_raise(args: argparse.Namespace) -> int:
         out = run
     else:
         out = Path("runs") / config_path.stem
-    from .train import train
+    import warnings
 
-    summary = train(
-        config,
-        out,
-        timesteps=args.timesteps,
-        seed=args.seed,
-        resume=args.resume,
-        overwrite=args.overwrite,
-        progress_bar=not args.no_progress,
-    )
+    from .train import CheckpointSkipped, train
+
+    with warnings.catch_warnings():
+        default = warnings.showwarning
+
+        def show(message, category, *args, **kwargs) -> None:
+            if issubclass(category, CheckpointSkipped):  # one line, as the errors
+                print(f"irb140 train: warning: {message}", file=sys.stderr)
+            else:
+                default(message, category, *args, **kwargs)
+
+        warnings.showwarning = show
+        summary = train(
+            config,
+            out,
+            timesteps=args.timesteps,
+            seed=args.seed,
+            resume=args.resume,
+            overwrite=args.overwrite,
+            progress_bar=not args.no_progress,
+        )
     _ignore_signals()  # the run is complete
     print(json.dumps(summary, indent=2))
     print(f"wrote {out}/model.zip, vecnormalize.pkl, config.yaml, learning_curve.png, agent.zip")
@@ -215,7 +231,7 @@ def add_evaluate_parser(subparsers) -> None:
     )
     parser.add_argument(
         "--seed",
-        type=_non_negative_int,
+        type=_seed,
         default=EVALUATE_SEED,
         metavar="S",
         help=f"first robot seed (default {EVALUATE_SEED}, disjoint from training and tuning)",

@@ -47,6 +47,8 @@ __all__ = [
     "TrainConfig",
     "load_config",
     "EVALUATE_SEED",
+    "MAX_SEED",
+    "MAX_TIMESTEPS",
     "PERIODIC_EVAL_SEED",
     "RESUME_KEYS",
     "linear_schedule_start",
@@ -55,6 +57,10 @@ __all__ = [
 ALGORITHMS = ("PPO", "SAC", "TD3", "RecurrentPPO")
 VEC_ENVS = ("batched", "subproc", "dummy")
 EVALUATE_SEED = 100_000
+MAX_SEED = 2**32 - 1
+"""The largest training seed: numpy's global seed (SB3 seeds it) is 32-bit."""
+MAX_TIMESTEPS = 10**10
+"""The most env steps a run may ask for: ~60 days at 2 000 steps/s."""
 PERIODIC_EVAL_SEED = 10_000
 _KEYS = {
     "algorithm",
@@ -159,9 +165,14 @@ def linear_schedule_start(value: Any) -> float | None:
     return start if math.isfinite(start) and start > 0 else None
 
 
-def _positive_int(source: str, name: str, value: Any, minimum: int = 1) -> None:
-    if not _is_int(value) or value < minimum:
-        what = "a positive integer" if minimum == 1 else f"an integer >= {minimum}"
+def _positive_int(
+    source: str, name: str, value: Any, minimum: int = 1, maximum: int | None = None
+) -> None:
+    if not _is_int(value) or value < minimum or (maximum is not None and value > maximum):
+        if maximum is not None:
+            what = f"an integer in [{minimum}, {maximum}]"
+        else:
+            what = "a positive integer" if minimum == 1 else f"an integer >= {minimum}"
         raise ValueError(f"{source}: {name} must be {what}, got {value!r}")
 
 
@@ -238,11 +249,11 @@ class TrainConfig:
             raise ValueError(
                 f"{source}: unknown vec_env {self.vec_env!r}; choose from {list(VEC_ENVS)}"
             )
-        for name in ("n_envs", "timesteps"):
-            _positive_int(source, name, getattr(self, name))
+        _positive_int(source, "n_envs", self.n_envs)
+        _positive_int(source, "timesteps", self.timesteps, maximum=MAX_TIMESTEPS)
         if self.checkpoint_freq is not None:
             _positive_int(source, "checkpoint_freq", self.checkpoint_freq)
-        _positive_int(source, "seed", self.seed, minimum=0)
+        _positive_int(source, "seed", self.seed, minimum=0, maximum=MAX_SEED)
         if not isinstance(self.description, str):
             raise ValueError(f"{source}: description must be text")
         self._validate_env(source)

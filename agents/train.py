@@ -10,10 +10,22 @@ Output folder (a *run folder*)::
     best_model.zip  best_vecnormalize.pkl  checkpoints/  monitor/  tb/
 
 Runs are never mixed: `train` refuses a non-empty folder unless it resumes that run or
-`overwrite` clears it first. Checkpoints (`checkpoints/rl_model_N_steps.zip` with
+`overwrite` clears it first. A refused train leaves the file system as it found it: every
+check, the envs and the model included (their monitor files go to a staging folder),
+comes before the folder is cleared, its history set aside or config.yaml written.
+
+Runs end whole or not at all: every file is written atomically (`irb140_env.files`), and
+the final model, statistics, learning curve, agent.zip and summary.json are made in a
+staging folder and renamed into place, summary.json last; a failure on the way leaves
+the previous ones (a resumed run's earlier bundle) untouched. A folder with a
+summary.json holds a finished run whose files are all of the summary's step count.
+
+Checkpoints (`checkpoints/rl_model_N_steps.zip` with
 `rl_model_vecnormalize_N_steps.pkl`, SB3's names) are written under temporary names and
 renamed, statistics first and model last, so a model file always has its statistics:
-an interrupted write leaves only `.tmp` files, which resuming ignores. Ctrl-C or
+an interrupted write leaves only `.tmp` files, which resuming ignores and removes, and
+`overwrite` clears. Resuming a run folder skips a newest checkpoint whose files are
+truncated or damaged (`CheckpointSkipped` warning) for the newest whole one. Ctrl-C or
 SIGTERM stops at the next env step, saves such a checkpoint and raises
 `TrainingInterrupted` (the CLI prints one line and exits 130); a second Ctrl-C stops at
 once, leaving the latest complete checkpoint.
@@ -32,11 +44,14 @@ import copy
 import csv
 import io
 import math
+import os
 import re
+import secrets
 import shutil
 import signal
 import threading
 import time
+import warnings
 import zipfile
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -45,13 +60,21 @@ from typing import Any
 
 import numpy as np
 
-from irb140_env.files import replace_atomically, save_figure, write_json, write_text
+from irb140_env.files import (
+    WriteError,
+    is_temp_file,
+    replace_atomically,
+    save_figure,
+    write_json,
+    write_text,
+)
 
-from .config import RESUME_KEYS, TrainConfig, load_config
+from .config import MAX_SEED, MAX_TIMESTEPS, RESUME_KEYS, TrainConfig, load_config
 
 __all__ = [
     "train",
     "TrainingInterrupted",
+    "CheckpointSkipped",
     "find_checkpoint",
     "plot_learning_curve",
     "write_bundle",
@@ -164,10 +187,33 @@ def _run_of(folder: Path) -> Path | None:
     return folder.parent if folder.name == "checkpoints" else None
 
 
+class CheckpointSkipped(UserWarning):
+    """A run's newer checkpoint is truncated or damaged; an older one is resumed."""
+
+
+def _readable(model: Path, stats: Path | None) -> bool:
+    """Whether a checkpoint's files are whole: the model a zip whose members pass their
+    CRC check and include SB3's `data`, the statistics a pickle that loads."""
+    import pickle
+
+    try:
+        with zipfile.ZipFile(model) as archive:
+            if "data" not in archive.namelist() or archive.testzip() is not None:
+                return False
+        if stats is not None:
+            with stats.open("rb") as f:
+                pickle.load(f)
+    except Exception:  # BadZipFile, EOFError, UnpicklingError, OSError, ...
+        return False
+    return True
+
+
 def find_checkpoint(path: str | Path, normalize: bool = True) -> _Checkpoint:
     """The checkpoint to resume from: `path` itself (a checkpoint zip) or, for a run
     folder (or its `checkpoints/`), its latest complete checkpoint (a model zip with its
-    VecNormalize statistics when `normalize`).
+    VecNormalize statistics when `normalize`). A newer checkpoint whose files are
+    truncated or damaged (a disk that filled up, a copy cut short) is skipped with a
+    `CheckpointSkipped` warning naming it.
 
     Raises:
         ValueError: nothing there, or no complete checkpoint.
@@ -180,9 +226,23 @@ def find_checkpoint(path: str | Path, normalize: bool = True) -> _Checkpoint:
             match = _CHECKPOINT.match(file.name)
             if match and (not normalize or _stats_path(file).is_file()):
                 complete.append((int(match.group(1)), file))
+        complete.sort(reverse=True)  # newest first
+        damaged = []
+        while complete:
+            newest = complete[0][1]
+            if _readable(newest, _stats_path(newest) if normalize else None):
+                break
+            damaged.append(complete.pop(0)[1].name)
+        if damaged:
+            warnings.warn(
+                f"{folder}: skipped {', '.join(damaged)} (truncated or damaged)"
+                + (f"; resuming from {complete[0][1].name}" if complete else ""),
+                CheckpointSkipped,
+                stacklevel=2,
+            )
         if not complete:
             raise ValueError(f"{path}: no complete checkpoint (rl_model_N_steps.zip) to resume")
-        steps, model = max(complete)
+        steps, model = complete[0]
     elif path.is_file():
         if path.suffix != ".zip":
             raise ValueError(f"{path}: not a checkpoint (expected a .zip or a run folder)")
@@ -398,6 +458,11 @@ def _monitor_episodes(folder: Path) -> tuple[np.ndarray, np.ndarray]:
         frame = load_results(str(folder))
     except LoadMonitorResultsError:
         return np.zeros(0), np.zeros(0)
+    except (ValueError, OSError, KeyError, AssertionError) as error:  # a damaged file
+        first = str(error).splitlines()[0] if str(error) else ""
+        raise ValueError(
+            f"{folder}: unreadable monitor file(s) ({error.__class__.__name__}: {first})"
+        ) from None
     if frame.empty:
         return np.zeros(0), np.zeros(0)
     steps, reward = ts2xy(frame, X_TIMESTEPS)
@@ -439,12 +504,13 @@ def learning_curve_figure(out: Path, title: str):
     return fig
 
 
-def plot_learning_curve(out: Path, title: str) -> Path:
-    """learning_curve.png (see `learning_curve_figure`)."""
+def plot_learning_curve(out: Path, title: str, path: Path | None = None) -> Path:
+    """learning_curve.png of the run folder `out` (see `learning_curve_figure`), at
+    `path` (default `out`/learning_curve.png)."""
     import matplotlib.pyplot as plt
 
     fig = learning_curve_figure(Path(out), title)
-    path = Path(out) / "learning_curve.png"
+    path = Path(out) / "learning_curve.png" if path is None else Path(path)
     try:
         save_figure(fig, path, dpi=80)
     finally:
@@ -452,21 +518,69 @@ def plot_learning_curve(out: Path, title: str) -> Path:
     return path
 
 
-def write_bundle(out: Path) -> Path:
-    """agent.zip: model, normalisation, config, learning curve, evaluations, summary."""
-    path = out / "agent.zip"
+def write_bundle(out: Path, staged: Path | None = None) -> Path:
+    """agent.zip: model, normalisation, config, learning curve, evaluations, summary,
+    each from `staged` (a folder of the files about to replace the run's) if there,
+    else from the run folder `out`; written into `staged` if given, else into `out`."""
+    out = Path(out)
+    path = (out if staged is None else Path(staged)) / "agent.zip"
 
     def write(file) -> None:
         with zipfile.ZipFile(file, "w", compression=zipfile.ZIP_DEFLATED) as archive:
             for name in BUNDLED_FILES:
-                if (out / name).is_file():
-                    archive.write(out / name, name)
+                source = out / name if staged is None else Path(staged) / name
+                if not source.is_file():
+                    source = out / name
+                if source.is_file():
+                    archive.write(source, name)
 
     return replace_atomically(path, write)
 
 
+# What the end of a run replaces, summary.json last: a run folder with a summary.json
+# is finished, and its files are all of the summary's step count.
+_FINAL_FILES = ("model.zip", "vecnormalize.pkl", "learning_curve.png", "agent.zip", "summary.json")
+
+
+def _write_final_files(
+    out: Path, model, venv_norm, summary: dict[str, Any], title: str, checkpoint: Path
+) -> None:
+    """The run's final files, whole or not at all: written into a staging folder in
+    `out` (any failure removes it and leaves the previous files as they were, a resumed
+    run's earlier bundle included), then renamed into place, summary.json last.
+
+    Raises:
+        ValueError: one line, the cause and how to finish the run (its final
+            `checkpoint` is complete) with `--resume`.
+    """
+    staged = out / f".final.{secrets.token_hex(4)}.tmp"
+    try:
+        staged.mkdir()
+        _save_pair(model, venv_norm, staged / "model.zip", staged / "vecnormalize.pkl")
+        write_json(staged / "summary.json", summary)
+        plot_learning_curve(out, title, staged / "learning_curve.png")
+        write_bundle(out, staged)
+        (out / "summary.json").unlink(missing_ok=True)  # unfinished until the last rename
+        for name in _FINAL_FILES:
+            if (staged / name).is_file():
+                os.replace(staged / name, out / name)
+    except (OSError, ValueError) as error:
+        cause = str(error)
+        if isinstance(error, WriteError) and error.path.parent == staged:  # name its place
+            cause = str(WriteError(out / error.path.name, error.errno, error.strerror))
+        raise ValueError(
+            f"{cause} (training is done and its checkpoint {checkpoint.name} complete: "
+            f"once that is fixed, finish the run with --resume {out})"
+        ) from error
+    finally:
+        shutil.rmtree(staged, ignore_errors=True)
+
+
 # --------------------------------------------------------------------- run folders
-def _prepare_fresh(out: Path, overwrite: bool) -> None:
+def _check_fresh(out: Path, overwrite: bool) -> None:
+    """Refuse a fresh run into `out` unless it is empty, or `overwrite` and it holds
+    only what a run writes (temporary files of an interrupted write included).
+    Changes nothing: `_clear` clears it once the run's setup succeeded."""
     if out.exists() and not out.is_dir():
         raise ValueError(f"--out {out} is a file, not a folder")
     if not out.is_dir() or not any(out.iterdir()):
@@ -477,13 +591,36 @@ def _prepare_fresh(out: Path, overwrite: bool) -> None:
             "--overwrite, or choose another --out"
         )
     foreign = sorted(p.name for p in out.iterdir() if p.name not in RUN_FILES)
+    foreign = [name for name in foreign if not is_temp_file(name)]
     if foreign:
         raise ValueError(
             f"{out} holds files a training run does not write ({foreign[:3]}); "
             "refusing to clear it with --overwrite"
         )
+
+
+def _clear(out: Path, keep: Path) -> None:
+    """Empty the run folder `out` (`--overwrite`), all but `keep`."""
     for child in out.iterdir():
-        shutil.rmtree(child) if child.is_dir() else child.unlink()
+        if child != keep:
+            shutil.rmtree(child) if child.is_dir() else child.unlink()
+
+
+def _make_folder(out: Path) -> list[Path]:
+    """Create `out` and its missing parents; returns those created, outermost first."""
+    missing = [folder for folder in (out, *out.parents) if not folder.exists()][::-1]
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as error:
+        raise ValueError(f"cannot create the run folder {out}: {error.strerror}") from None
+    return missing
+
+
+def _undo(staging: Path, created: list[Path]) -> None:
+    """A refused setup: remove what it made (its staging folder, the folders created)."""
+    shutil.rmtree(staging, ignore_errors=True)
+    for folder in reversed(created):
+        shutil.rmtree(folder, ignore_errors=True)
 
 
 def _compare_configs(config: TrainConfig, run: Path, checkpoint: Path) -> int | None:
@@ -560,9 +697,15 @@ def _continue_monitor(monitor: Path) -> None:
             file.rename(monitor / f"{match.group(1)}.{k}.monitor.csv")
 
 
-def _prepare_resume(
-    config: TrainConfig, out: Path, resume: str | Path
-) -> tuple[_Checkpoint, list[dict[str, float]]]:
+@dataclass
+class _Resume:
+    checkpoint: _Checkpoint
+    rows: list[dict[str, float]]  # the evaluation rows up to the checkpoint
+    same_run: bool  # `out` is the checkpoint's own run folder
+
+
+def _check_resume(config: TrainConfig, out: Path, resume: str | Path) -> _Resume:
+    """Refuse a resume that cannot continue (see `train`); changes nothing."""
     checkpoint = find_checkpoint(resume, normalize=config.normalize is not None)
     run = checkpoint.run
     run_timesteps = None if run is None else _compare_configs(config, run, checkpoint.model)
@@ -576,28 +719,39 @@ def _prepare_resume(
         )
     same_run = run is not None and out.resolve() == run.resolve()
     if same_run:
-        latest = find_checkpoint(run, normalize=config.normalize is not None)
+        with warnings.catch_warnings():  # find_checkpoint(resume) has told
+            warnings.simplefilter("ignore", CheckpointSkipped)
+            latest = find_checkpoint(run, normalize=config.normalize is not None)
         if latest.steps > checkpoint.steps:
             raise ValueError(
                 f"{checkpoint.model} is older than the run's latest checkpoint "
                 f"{latest.model.name}; resume the run folder, or resume into a new --out"
             )
+    elif out.exists() and not out.is_dir():
+        raise ValueError(f"--out {out} is a file, not a folder")
     elif out.is_dir() and any(out.iterdir()):
         raise ValueError(
             f"{out} already holds files; resume into the checkpoint's own run folder or an "
             "empty --out"
         )
     up_to = checkpoint.steps if checkpoint.steps >= 0 else math.inf
-    rows = []
-    if run is not None:
-        rows = _read_evaluations(run / "evaluations.csv", up_to)
-        if not same_run:  # carry the history over
-            (out / "monitor").mkdir(parents=True, exist_ok=True)
-            for file in (run / "monitor").glob("*.monitor.csv"):
-                shutil.copy2(file, out / "monitor" / file.name)
+    rows = [] if run is None else _read_evaluations(run / "evaluations.csv", up_to)
+    return _Resume(checkpoint, rows, same_run)
+
+
+def _commit_resume(resume: _Resume, out: Path) -> None:
+    """The resumed run's history in `out`: the earlier monitor files copied over (into a
+    new folder) and set aside (`_continue_monitor`); temporary files of an interrupted
+    write removed."""
+    checkpoint = resume.checkpoint
+    if checkpoint.run is not None and not resume.same_run:  # carry the history over
+        (out / "monitor").mkdir(parents=True, exist_ok=True)
+        for file in (checkpoint.run / "monitor").glob("*.monitor.csv"):
+            shutil.copy2(file, out / "monitor" / file.name)
     for tmp in checkpoint.model.parent.glob(".*.tmp"):  # left by an interrupted write
-        tmp.unlink()
-    return checkpoint, rows
+        if tmp.is_file():
+            tmp.unlink()
+    _continue_monitor(out / "monitor")
 
 
 def _continuation_seed(seed: int, steps: int) -> int:
@@ -607,9 +761,13 @@ def _continuation_seed(seed: int, steps: int) -> int:
     return int(np.random.SeedSequence([seed, max(steps, 0)]).generate_state(1)[0] >> 1)
 
 
-def _positive(name: str, value: Any, minimum: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < minimum:
-        raise ValueError(f"{name} must be an integer >= {minimum}, got {value!r}")
+def _integer(name: str, value: Any, minimum: int, maximum: int) -> int:
+    if (
+        isinstance(value, bool)
+        or not isinstance(value, (int, np.integer))
+        or not minimum <= value <= maximum
+    ):
+        raise ValueError(f"{name} must be an integer in [{minimum}, {maximum}], got {value!r}")
     return int(value)
 
 
@@ -691,20 +849,21 @@ def _train(
 ) -> dict[str, Any]:
     config = copy.deepcopy(config)
     if timesteps is not None:
-        config.timesteps = _positive("timesteps", timesteps, 1)
+        config.timesteps = _integer("timesteps", timesteps, 1, MAX_TIMESTEPS)
     if seed is not None:
-        config.seed = _positive("seed", seed, 0)
+        config.seed = _integer("seed", seed, 0, MAX_SEED)
     if resume is not None and overwrite:
         raise ValueError("--resume continues a run and --overwrite replaces it: give one")
-    checkpoint, rows = None, []
+    # Every refusal comes before the folder changes: first the checks that need no env,
+    # then the envs and the model, built with their monitor files in a staging folder;
+    # only then is the folder cleared (--overwrite) or its history set aside (--resume).
+    resumed = None
     if resume is not None:
-        checkpoint, rows = _prepare_resume(config, out, resume)
+        resumed = _check_resume(config, out, resume)
     else:
-        _prepare_fresh(out, overwrite)
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as error:
-        raise ValueError(f"cannot create the run folder {out}: {error.strerror}") from None
+        _check_fresh(out, overwrite)
+    checkpoint = None if resumed is None else resumed.checkpoint
+    rows = [] if resumed is None else resumed.rows
 
     import torch
     import yaml
@@ -712,21 +871,19 @@ def _train(
 
     from .factory import algorithm_class, build_model, make_vec_env
 
-    out.mkdir(parents=True, exist_ok=True)
-    if checkpoint is not None:
-        _continue_monitor(out / "monitor")
-    (out / "monitor").mkdir(exist_ok=True)
-    write_text(out / "config.yaml", yaml.safe_dump(config.to_dict(), sort_keys=False))
-    torch.set_num_threads(1)  # the envs' cores while they step (see _torch_threads_callback)
-
-    tensorboard = str(out / "tb")
-    venv = make_vec_env(
-        config,
-        seed=None if checkpoint is None else _continuation_seed(config.seed, checkpoint.steps),
-        monitor_dir=str(out / "monitor"),
-    )
-    venv_norm = None
+    created = _make_folder(out)
+    staging = out / f".monitor.{secrets.token_hex(4)}.tmp"
+    venv = None
     try:
+        staging.mkdir()
+        torch.set_num_threads(1)  # the envs' cores while they step (_torch_threads_callback)
+        tensorboard = str(out / "tb")
+        venv = make_vec_env(
+            config,
+            seed=None if checkpoint is None else _continuation_seed(config.seed, checkpoint.steps),
+            monitor_dir=str(staging),
+        )
+        venv_norm = None
         if checkpoint is not None:
             _check_spaces(checkpoint, venv)
             if checkpoint.vecnormalize is not None:
@@ -748,6 +905,23 @@ def _train(
                 kwargs.setdefault("gamma", config.hyperparameters.get("gamma", 0.99))
                 venv = venv_norm = VecNormalize(venv, **kwargs)
             model = build_model(config, venv, tensorboard_log=tensorboard, verbose=verbose)
+    except BaseException:
+        if venv is not None:
+            venv.close()
+        _undo(staging, created)
+        raise
+    try:
+        # Accepted: now the folder changes. The monitor files stay open across the
+        # rename (same folder, same file system).
+        if resumed is not None:
+            _commit_resume(resumed, out)
+        elif overwrite:
+            _clear(out, keep=staging)
+        (out / "monitor").mkdir(exist_ok=True)
+        for file in sorted(staging.iterdir()):
+            file.rename(out / "monitor" / file.name)
+        staging.rmdir()
+        write_text(out / "config.yaml", yaml.safe_dump(config.to_dict(), sort_keys=False))
         return _learn_and_finish(
             config,
             out,
@@ -843,7 +1017,6 @@ def _learn_and_finish(
     model.logger.dump(model.num_timesteps)
     model.logger.close()  # flushes the event files
 
-    _save_pair(model, venv_norm, out / "model.zip", out / "vecnormalize.pkl")
     summary = {
         "algorithm": config.algorithm,
         "env_id": config.env_id,
@@ -865,7 +1038,6 @@ def _learn_and_finish(
         ],
         "torch": torch.__version__,
     }
-    write_json(out / "summary.json", summary)
-    plot_learning_curve(out, f"{config.algorithm} {config.env_kwargs.get('action_mode', '')}")
-    write_bundle(out)
+    title = f"{config.algorithm} {config.env_kwargs.get('action_mode', '')}"
+    _write_final_files(out, model, venv_norm, summary, title, final_checkpoint)
     return summary
