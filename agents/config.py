@@ -35,9 +35,12 @@ Importing this module imports neither torch nor Stable-Baselines3; validating a 
 
 from __future__ import annotations
 
+import collections.abc
 import copy
 import inspect
 import math
+import types
+import typing
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -136,6 +139,64 @@ def _is_number(value: Any) -> bool:
     )
 
 
+def _accepts(annotation: Any, value: Any) -> bool | None:
+    """Whether the YAML `value` (null, bool, int, float, text, list or mapping) has the
+    type `annotation` of a constructor parameter; None when that cannot be told."""
+    origin = typing.get_origin(annotation)
+    if origin in (typing.Union, types.UnionType):
+        verdicts = [_accepts(member, value) for member in typing.get_args(annotation)]
+        if True in verdicts:
+            return True
+        return None if None in verdicts else False
+    simple = {
+        type(None): lambda v: v is None,
+        bool: lambda v: isinstance(v, bool),
+        int: _is_int,
+        float: _is_number,
+        str: lambda v: isinstance(v, str),
+        dict: lambda v: isinstance(v, dict),
+        list: lambda v: isinstance(v, list),
+    }
+    check = simple.get(origin or annotation)
+    if check is not None:
+        return check(value)
+    if origin in (tuple, type, collections.abc.Callable) or annotation is type:
+        return False  # no YAML value is a tuple, a class or a function
+    return None
+
+
+def _describe(annotation: Any) -> list[str]:
+    """What YAML values `annotation` accepts, in words ("a number", "null", ...)."""
+    origin = typing.get_origin(annotation)
+    if origin in (typing.Union, types.UnionType):
+        return [w for member in typing.get_args(annotation) for w in _describe(member)]
+    words = {
+        type(None): "null",
+        bool: "true or false",
+        int: "an integer",
+        float: "a number",
+        str: "text",
+        dict: "a mapping",
+        list: "a list",
+    }
+    word = words.get(origin or annotation)
+    return [] if word is None else [word]
+
+
+def _check_types(source: str, section: str, data: dict[str, Any], function, skip=()) -> None:
+    """Each value of `data` against the annotation of `function`'s parameter of its name
+    (SB3's constructors are annotated), before SB3 would fail on it with a traceback."""
+    parameters = inspect.signature(function).parameters
+    for name, value in data.items():
+        if name in skip or name not in parameters:
+            continue
+        annotation = parameters[name].annotation
+        if annotation is inspect.Parameter.empty or _accepts(annotation, value) is not False:
+            continue
+        allowed = " or ".join(_describe(annotation)) or "a value YAML cannot hold"
+        raise ValueError(f"{source}: {section}.{name} must be {allowed}, got {value!r}")
+
+
 def _check_keys(source: str, section: str, data: dict[str, Any], allowed: set[str]) -> None:
     unknown = sorted(set(data) - allowed)
     if unknown:
@@ -163,6 +224,20 @@ def linear_schedule_start(value: Any) -> float | None:
     except ValueError:
         return None
     return start if math.isfinite(start) and start > 0 else None
+
+
+def _auto(value: str, allow_start: bool) -> bool:
+    """SB3's automatic entropy settings: "auto", or (`allow_start`) "auto_<x>", x > 0 the
+    initial coefficient."""
+    if value == "auto":
+        return True
+    if not (allow_start and value.startswith("auto_")):
+        return False
+    try:
+        start = float(value.removeprefix("auto_"))
+    except ValueError:
+        return False
+    return math.isfinite(start) and start > 0
 
 
 def _positive_int(
@@ -324,6 +399,16 @@ class TrainConfig:
                     f"{source}: hyperparameters.{name} must be a number in (0, 1], "
                     f"got {hyper[name]!r}"
                 )
+        _check_types(source, "hyperparameters", hyper, cls.__init__, skip=_SCHEDULABLE)
+        for name, what in (
+            ("ent_coef", "'auto' or 'auto_<number > 0>'"),
+            ("target_entropy", "'auto'"),
+        ):
+            value = hyper.get(name)
+            if isinstance(value, str) and not _auto(value, allow_start=name == "ent_coef"):
+                raise ValueError(
+                    f"{source}: hyperparameters.{name} must be a number or {what}, got {value!r}"
+                )
         if "action_noise_std" in hyper and not (
             _is_number(hyper["action_noise_std"]) and hyper["action_noise_std"] >= 0
         ):
@@ -372,11 +457,30 @@ class TrainConfig:
         if "activation_fn" in self.policy_kwargs:
             name = self.policy_kwargs["activation_fn"]
             module = getattr(torch.nn, name, None) if isinstance(name, str) else None
-            if not (isinstance(module, type) and issubclass(module, torch.nn.Module)):
+            if not (
+                isinstance(module, type)
+                and issubclass(module, torch.nn.Module)
+                and module.__module__ == torch.nn.modules.activation.__name__
+            ):
                 raise ValueError(
                     f"{source}: policy_kwargs.activation_fn must name a torch.nn activation "
                     f"(e.g. 'Tanh', 'ReLU'), got {name!r}"
                 )
+        if "optimizer_class" in self.policy_kwargs:
+            name = self.policy_kwargs["optimizer_class"]
+            optimizer = getattr(torch.optim, name, None) if isinstance(name, str) else None
+            if not (isinstance(optimizer, type) and issubclass(optimizer, torch.optim.Optimizer)):
+                raise ValueError(
+                    f"{source}: policy_kwargs.optimizer_class must name a torch.optim "
+                    f"optimizer (e.g. 'Adam', 'RMSprop'), got {name!r}"
+                )
+        _check_types(
+            source,
+            "policy_kwargs",
+            self.policy_kwargs,
+            policy_cls.__init__,
+            skip=("net_arch", "activation_fn", "optimizer_class"),
+        )
 
     def _validate_net_arch(self, source: str, net_arch: Any) -> None:
         def layers_ok(layers: Any) -> bool:

@@ -148,6 +148,10 @@ def build_model(
         import torch
 
         policy_kwargs["activation_fn"] = getattr(torch.nn, policy_kwargs["activation_fn"])
+    if "optimizer_class" in policy_kwargs and isinstance(policy_kwargs["optimizer_class"], str):
+        import torch
+
+        policy_kwargs["optimizer_class"] = getattr(torch.optim, policy_kwargs["optimizer_class"])
     return cls(
         config.policy,
         env,
