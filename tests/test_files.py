@@ -193,3 +193,19 @@ def test_cli_a_failed_write_exits_2_with_one_line_naming_the_file(
     assert err[0].startswith(f"irb140 plan: error: cannot write figs{os.sep}")
     assert err[0].endswith(f".png: {NO_SPACE}")
     assert _listing(figs) == []
+
+
+def test_cli_evaluate_json_on_a_full_disk_keeps_the_previous_report(
+    tmp_path, monkeypatch, capsys, failing_fsync
+):
+    pytest.importorskip("stable_baselines3")
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "r.json").write_text('{"previous": true}')
+    argv = ["evaluate", "--policy", "orbital", "--episodes", "1", "--laps", "1", "--no-progress"]
+    argv += ["--json", "r.json"]
+    code = main(argv)
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2
+    assert err == [f"irb140 evaluate: error: cannot write r.json: {NO_SPACE}"]
+    assert (tmp_path / "r.json").read_text() == '{"previous": true}'
+    assert _listing(tmp_path) == ["r.json"]
