@@ -7,6 +7,9 @@ either the previous file, byte for byte, or the complete new one; never a half-w
 file. On any failure the temporary file is removed, and an OSError is raised again as a
 `WriteError` naming the destination: ``cannot write FILE: No space left on device``.
 
+Not through here: the logs that grow while a training runs, written by the libraries
+(SB3's `*.monitor.csv`, TensorBoard's event files), which are appended, not replaced.
+
 Only the standard library here: this is the bottom of the layering (`agents` and the
 scripts use it too; it imports neither).
 """
