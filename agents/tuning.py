@@ -362,12 +362,14 @@ def minimize(
     log: Callable[[str], None] | None = None,
     warm_start: dict[str, float] | None = None,
     patience: int | None = None,
+    stall_above: float = math.inf,
 ) -> Any:
     """Optuna's CMA-ES on `objective(params)` over `space` {name: (low, high, log)}:
     `trials` evaluations, trial 0 at `start` (if given). With `warm_start`, trial 1 is
     there and CMA-ES's initial mean too (else the box centre). With `patience`, the
-    search ends early once the best value has not improved for that many trials.
-    Returns the study."""
+    search ends early once the best value has not improved for that many trials, unless
+    the best is still >= `stall_above` (e.g. the score of a lost robot). Returns the
+    study."""
     import optuna
 
     optuna.logging.set_verbosity(optuna.logging.WARNING)
@@ -394,8 +396,8 @@ def minimize(
         return value
 
     def stop_when_stale(study: Any, trial: Any) -> None:
-        if patience is None:
-            return
+        if patience is None or study.best_value >= stall_above:
+            return  # nothing found yet that keeps every robot: keep searching
         best = study.best_trial.number
         if trial.number - best >= patience:
             if log is not None:
@@ -419,11 +421,11 @@ def _warm_start(
     gains: dict[str, Any] | None,
     values: dict[str, Any] | None = None,
 ) -> dict[str, float] | None:
-    """Optuna params at `values` (the tuned values of `space.warm_from`: every parameter
-    they hold, the others at their start), else at `gains` ({"kp", "kd"} in PD+'s units)
-    for a space that searches PD+'s "env" `kp`, `kd`, else at the start for a space that
-    searches from it; None otherwise."""
-    if values is not None and space.warm_from is not None:
+    """Optuna params at `values` (tuned values: of `space.warm_from`, or the baseline's own
+    earlier tuning; every parameter they hold, the others at their start), else at
+    `gains` ({"kp", "kd"} in PD+'s units) for a space that searches PD+'s "env" `kp`,
+    `kd`, else at the start for a space that searches from it; None otherwise."""
+    if values is not None:
         params = space.start(per_joint_env)
         for p, j, name in space.trial_names(per_joint_env):
             if p.name in values:
@@ -465,6 +467,7 @@ def tune(
     warm_start_gains: dict[str, Any] | None = None,
     patience: int | None = None,
     warm_start_values: dict[str, Any] | None = None,
+    warm_start_source: str | None = None,
 ) -> dict[str, Any]:
     """Tune `baseline` (one of `SEARCH_SPACES`) on `preset`'s training robots of `env_id`.
 
@@ -478,8 +481,10 @@ def tune(
             adaptive) starts where tuned PD+ ended and can only match or improve on it.
         patience: end the search once the best score has not improved for this many
             trials (None: run every trial).
-        warm_start_values: the preset's tuned values of `SEARCH_SPACES[baseline].warm_from`
-            (its tuned file entry's `values`): trial 1 and CMA-ES's initial mean.
+        warm_start_values: tuned values (a tuned file entry's `values`: of
+            `SEARCH_SPACES[baseline].warm_from`, or of the baseline's own earlier tuning):
+            trial 1 and CMA-ES's initial mean.
+        warm_start_source: where `warm_start_values` come from, for the tuned file.
 
     Returns:
         The tuned-file entry (see the module docstring); `check_interior` checks it.
@@ -545,6 +550,7 @@ def tune(
             log=(lambda line: log(f"{baseline} on {preset}: {line}")) if log else None,
             warm_start=_warm_start(space, per_joint, warm_start_gains, warm_start_values),
             patience=patience,
+            stall_above=penalty_mm,
         )
     finally:
         runner.close()
@@ -585,9 +591,9 @@ def tune(
             "sampler_seed": int(sampler_seed),
             "trials": int(trials),
             "start": (
-                f"trial 0 = the start values; trial 1 and CMA-ES's initial mean = the "
-                f"preset's tuned {space.warm_from} values, sigma = 1/6"
-                if warm_start_values is not None and space.warm_from is not None
+                "trial 0 = the start values; trial 1 and CMA-ES's initial mean = the "
+                f"preset's tuned {warm_start_source or space.warm_from} values, sigma = 1/6"
+                if warm_start_values is not None
                 else "trial 0 = the start values; trial 1 and CMA-ES's initial mean = the start "
                 "values (speed_scale at its range's centre), sigma = 1/6"
                 if space.search_from_start

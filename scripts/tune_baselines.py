@@ -155,6 +155,12 @@ def main(argv: list[str] | None = None) -> int:
         help="tuned files to read a warm start from (besides --out), e.g. spong's for "
         "spong-adaptive",
     )
+    parser.add_argument(
+        "--warm-self",
+        action="store_true",
+        help="warm-start each baseline from its own earlier tuning in --warm-file (a "
+        "re-tuning that can only match or improve on it)",
+    )
     args = parser.parse_args(argv)
     env_id = args.env_id or latest_env_id()
     presets = args.preset or list(tuning_presets_for(env_id))
@@ -169,6 +175,12 @@ def main(argv: list[str] | None = None) -> int:
     started = time.perf_counter()
     for preset in presets:
         for name in baselines:
+            warm_source = SEARCH_SPACES[name].warm_from
+            warm_values = _tuned_values([out, *map(Path, args.warm_file)], preset, warm_source)
+            if args.warm_self:
+                own = _tuned_values(list(map(Path, args.warm_file)), preset, name)
+                if own is not None:
+                    warm_values, warm_source = own, f"{name} (earlier tuning)"
             result = tune(
                 name,
                 preset,
@@ -183,9 +195,8 @@ def main(argv: list[str] | None = None) -> int:
                 log=None if args.quiet else print,
                 warm_start_gains=_tuned_constant_gains(out, preset),
                 patience=args.patience,
-                warm_start_values=_tuned_values(
-                    [out, *map(Path, args.warm_file)], preset, SEARCH_SPACES[name].warm_from
-                ),
+                warm_start_values=warm_values,
+                warm_start_source=warm_source,
             )
             training, interior = result["training"], result["interior"]
             print(
