@@ -1,0 +1,126 @@
+"""The tables of `docs/bar.md`, rendered from the shipped files, never typed.
+
+- the budgets: every tuned baseline x preset of the tuned file
+  (`configs/baselines_v<N>.yaml`): robots, laps, trials run of the budget, patience,
+  warm start, training score;
+- the results: `irb140 benchmark`'s JSON (`pretrained/benchmark_v<N>.json`), per preset
+  every policy's score on the evaluation robots, its ratio to the best baseline, the share
+  of the baseline-to-oracle gap it closes, terminations, speed/plan and chatter.
+
+`render(page, tuned, benchmark)` replaces the text between each pair of markers
+``<!-- begin NAME -->`` / ``<!-- end NAME -->`` of the page (NAME: budgets, results);
+`python -m agents.bar_tables` rewrites `docs/bar.md` in place (atomically), and a test
+fails when the committed page differs from what this renders.
+"""
+
+from __future__ import annotations
+
+import re
+import sys
+from pathlib import Path
+from typing import Any
+
+__all__ = ["budgets_table", "results_table", "render", "main"]
+
+_MARKERS = "<!-- begin {name} -->\n(.*?)<!-- end {name} -->"
+
+
+def budgets_table(tuned: dict[str, Any]) -> str:
+    """Markdown: one row per preset and tuned baseline of a tuned file's data."""
+    rows = [
+        "| preset | baseline | robots x laps | trials run / budget | patience | start | "
+        "training score [mm] |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for preset, entries in tuned["presets"].items():
+        for name, entry in entries.items():
+            training, search = entry["training"], entry.get("search", {})
+            start = search.get("start", "")
+            warm = re.search(r"preset's tuned (.+?) values", start)
+            rows.append(
+                f"| {preset} | {name} | {training['robots']} x {training['laps']} | "
+                f"{search.get('trials_run', search.get('trials'))} / {search.get('trials')} | "
+                f"{search.get('patience') or '-'} | {warm.group(1) if warm else 'own start'} | "
+                f"{training['objective_mm_mean']:.3f} |"
+            )
+    return "\n".join(rows) + "\n"
+
+
+def results_table(benchmark: dict[str, Any]) -> str:
+    """Markdown: per preset, every policy of an `irb140 benchmark` report by score."""
+    lines = [
+        f"{benchmark['env_id']}, {benchmark['episodes']} evaluation robots per preset (reset "
+        f"seeds {benchmark['seeds'][0]}-{benchmark['seeds'][1]}), {benchmark['laps']} laps; "
+        f"{benchmark['score_rule']}.",
+        "",
+    ]
+    for preset, entry in benchmark["presets"].items():
+        lines += [
+            f"**{preset}**: best baseline `{entry['best_baseline']}` "
+            f"({entry['best_baseline_score_mm']:.3f} mm)"
+            + (
+                ""
+                if entry.get("oracle_score_mm") is None
+                else f", oracle {entry['oracle_score_mm']:.3f} mm"
+            ),
+            "",
+            "| policy | kind | score [mm] | / best baseline | gap closed | term. | "
+            "speed/plan | Δτ/τmax | chattering |",
+            "|---|---|---|---|---|---|---|---|---|",
+        ]
+        for row in sorted(entry["policies"], key=lambda r: r["score_mm_mean"]):
+            gap = row.get("gap_closed")
+            lines.append(
+                f"| `{row['policy']}` | {row['kind']} | {row['score_mm_mean']:.3f} | "
+                f"{row['ratio_to_best_baseline']:.3f} | "
+                f"{'-' if gap is None else f'{gap:.2f}'} | {row['termination_rate']:.2f} | "
+                f"{row['path_speed_ratio_mean']:.3f} | {row['torque_increment_mean']:.3f} | "
+                f"{row['chattering_rate']:.2f} |"
+            )
+        lines.append("")
+    return "\n".join(lines)
+
+
+def render(page: str, tuned: dict[str, Any], benchmark: dict[str, Any] | None) -> str:
+    """`page` with its marked sections re-rendered (see the module docstring)."""
+    sections = {"budgets": budgets_table(tuned)}
+    if benchmark is not None:
+        sections["results"] = results_table(benchmark)
+    for name, text in sections.items():
+        pattern = re.compile(_MARKERS.format(name=name), re.S)
+        if not pattern.search(page):
+            raise ValueError(f"the page has no <!-- begin {name} --> ... <!-- end {name} -->")
+        page = pattern.sub(
+            lambda _m, name=name, text=text: f"<!-- begin {name} -->\n{text}<!-- end {name} -->",
+            page,
+        )
+    return page
+
+
+def inputs(env_id: str = "IRB140/CircleTracking-v1") -> tuple[dict, dict | None]:
+    """(the shipped tuned file's data, the shipped benchmark report or None) of `env_id`."""
+    import json
+
+    from .env_versions import env_version
+    from .resources import PRETRAINED, shipped_folder
+    from .tuning import load_tuned, tuned_file_for
+
+    path = shipped_folder(PRETRAINED) / f"benchmark_v{env_version(env_id)}.json"
+    benchmark = json.loads(path.read_text()) if path.is_file() else None
+    return load_tuned(tuned_file_for(env_id)), benchmark
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Rewrite the page (default docs/bar.md) from the shipped files."""
+    from irb140_env.files import write_text
+
+    args = sys.argv[1:] if argv is None else argv
+    page = Path(args[0] if args else "docs/bar.md")
+    tuned, benchmark = inputs()
+    write_text(page, render(page.read_text(), tuned, benchmark))
+    print(f"wrote {page}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

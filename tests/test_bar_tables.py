@@ -1,0 +1,27 @@
+"""docs/bar.md's tables are rendered from the shipped tuned file and benchmark report:
+re-rendering the committed page changes nothing, and a changed report changes it."""
+
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+
+from agents.bar_tables import inputs, render
+
+PAGE = Path(__file__).resolve().parents[1] / "docs" / "bar.md"
+
+
+def test_the_committed_page_is_what_the_shipped_files_render():
+    tuned, benchmark = inputs()
+    page = PAGE.read_text()
+    assert render(page, tuned, benchmark) == page, "run: python -m agents.bar_tables"
+
+
+def test_a_changed_tuning_changes_the_page():
+    tuned, benchmark = inputs()
+    changed = copy.deepcopy(tuned)
+    preset = next(iter(changed["presets"]))
+    entry = next(iter(changed["presets"][preset].values()))
+    entry["training"]["objective_mm_mean"] += 1.0
+    page = PAGE.read_text()
+    assert render(page, changed, benchmark) != page
