@@ -141,10 +141,16 @@ EXPECTED_ERRORS = (ValueError, RuntimeError, OSError, EOFError, MemoryError, zip
 
 def main(argv: Sequence[str] | None = None) -> int:
     """Run `irb140 ARGV`. Returns the exit code: 0, or 2 with one line on stderr for any
-    expected failure (never a traceback), 130 on Ctrl-C."""
-    args = build_parser().parse_args(argv)
-    prefix = f"irb140 {args.command}"
+    expected failure (never a traceback), 130 on Ctrl-C.
+
+    Ctrl-C is caught from the first line on: building the parser imports the plugins'
+    modules (torch, SB3, Ray: seconds), and a Ctrl-C then is one line too."""
+    argv = sys.argv[1:] if argv is None else list(argv)
+    command = next((word for word in argv if not word.startswith("-")), None)
+    prefix = f"irb140 {command}" if command else "irb140"
     try:
+        args = build_parser().parse_args(argv)
+        prefix = f"irb140 {args.command}"
         return args.handler(args)
     except BrokenPipeError:  # `irb140 info | head`: the reader left, not an error of ours
         devnull = os.open(os.devnull, os.O_WRONLY)

@@ -106,7 +106,7 @@ def test_a_read_only_folder_is_refused(scratch, capsys):
         (["plan", "--payload", "1000"], "--payload: expected a payload in [0, 100] kg"),
         (["plan", "--payload", "-1"], "--payload: expected a payload in [0, 100] kg"),
         (["info", "--payload", "1e300"], "--payload: expected a payload in [0, 100] kg"),
-        (["plan", "--radius", "0.001"], "--radius: expected a radius >= 0.005 m"),
+        (["plan", "--radius", "0.001"], "--radius: expected a radius in [0.005, 1] m"),
         (["evaluate", "--policy", "orbital", "--laps", "5000"], "laps in [1, 1000]"),
         (["evaluate", "--policy", "orbital", "--episodes", "20000"], "episodes in [1, 10000]"),
         (

@@ -21,10 +21,20 @@ __all__ = ["add_parser"]
 
 
 MIN_RADIUS_M = 5e-3  # topp finds no profile on a 1 mm circle (numerics)
+MAX_RADIUS_M = 1.0
+"""The flange reaches at most 0.805 m from axis 2, 0.875 m from axis 1: no horizontal
+circle of a larger radius is reachable. Bounding it here keeps 1e308 from overflowing
+the inverse kinematics (a page of RuntimeWarnings before the error)."""
+MAX_CENTER_M = 2.0
+"""|x0|, |y0|, |z0| [m]: beyond the reach by far, but no overflow."""
 
 _fraction = number(0.0, 1.0, strict_low=True, what="a fraction in (0, 1]")
-_finite = number()
-_radius = number(MIN_RADIUS_M, what=f"a radius >= {MIN_RADIUS_M:g} m")
+_coordinate = number(
+    -MAX_CENTER_M, MAX_CENTER_M, what=f"a coordinate in [-{MAX_CENTER_M:g}, {MAX_CENTER_M:g}] m"
+)
+_radius = number(
+    MIN_RADIUS_M, MAX_RADIUS_M, what=f"a radius in [{MIN_RADIUS_M:g}, {MAX_RADIUS_M:g}] m"
+)
 _payload = number(0.0, MAX_PAYLOAD_KG, what=f"a payload in [0, {MAX_PAYLOAD_KG:g}] kg")
 
 
@@ -52,7 +62,7 @@ def add_parser(subparsers) -> None:
     )
     parser.add_argument(
         "--center",
-        type=_finite,
+        type=_coordinate,
         nargs=3,
         default=(0.65, 0.0, 0.3),
         metavar=("X", "Y", "Z"),

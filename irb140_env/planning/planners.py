@@ -45,6 +45,17 @@ def plan(
         raise ValueError(f"unknown constraints {constraints!r}; choose from {list(CONSTRAINTS)}")
     if params is not None:
         joint_path = JointPath(joint_path.path, params)
+    if name == "topp" and constraints == "velocity" and (torque_margin is not None or payload_kg):
+        given = ", ".join(
+            f"{key} {value:g}"
+            for key, value in (("payload_kg", payload_kg), ("torque_margin", torque_margin))
+            if value
+        )
+        raise ValueError(
+            f"topp with constraints 'velocity' takes no torque limits, got {given}: "
+            "payload_kg (--payload) and torque_margin (--torque-margin) need constraints "
+            "'velocity+torque'"
+        )
     if name == "topp":
         return topp_profile(
             joint_path,

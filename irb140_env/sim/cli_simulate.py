@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import time
 
 import numpy as np
@@ -218,8 +219,19 @@ def add_parser(subparsers) -> None:
 
 
 def _check_timing(args: argparse.Namespace) -> None:
-    """The periods in the user's units, before any work."""
+    """The periods in the user's units, and --delay against --delay-samples, before any
+    work."""
     ratio = args.control_period / args.physics_step
+    if not math.isfinite(ratio):  # a 1e-320 s step: inf, which round() cannot take
+        raise ValueError(
+            f"--physics-step {args.physics_step:g} s is {ratio:.3g} physics steps per "
+            f"--control-period {args.control_period:g} s; at most {MAX_PHYSICS_STEPS:,}"
+        )
+    if args.delay and args.delay_samples is not None and args.delay_samples != 1:
+        raise ValueError(
+            f"--delay (one sample) conflicts with --delay-samples {args.delay_samples}; "
+            "give one of them"
+        )
     if round(ratio) < 1 or abs(ratio - round(ratio)) > 1e-6:
         raise ValueError(
             f"--control-period {args.control_period:g} s must be a whole multiple of "
