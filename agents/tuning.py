@@ -63,6 +63,7 @@ from typing import Any
 
 import numpy as np
 
+from irb140_env.control.law_state import number_array
 from irb140_env.envs.score import MIN_SPEED_RATIO, SCORE_RULE, episode_scores
 
 from .resources import CONFIGS, shipped_file
@@ -710,9 +711,12 @@ def load_tuned(path: str | Path) -> dict[str, Any]:
             where = f"{path}: presets.{preset}.{baseline}"
             if not isinstance(entry, dict) or not isinstance(entry.get("env_kwargs"), dict):
                 raise ValueError(f"{where}: needs env_kwargs (a mapping)")
-            action = np.asarray(entry.get("action", []), dtype=float)
-            if action.shape != (6,) or not np.all(np.abs(action) <= 1):
-                raise ValueError(f"{where}: needs action, 6 gain exponents in [-1, 1]")
+            given = entry.get("action")
+            action = number_array(given, (6,)) if isinstance(given, list) else None
+            if action is None or not np.all(np.abs(action) <= 1):
+                raise ValueError(
+                    f"{where}: needs action, 6 gain exponents in [-1, 1], got {given!r}"
+                )
     return data
 
 

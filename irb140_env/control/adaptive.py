@@ -52,7 +52,7 @@ from ..robot.params import RobotParams
 from ..robot.regressor import Link3Regressor, link3_parameters
 from . import kernel
 from .base import DEFAULT_CONTROL_PERIOD_S
-from .law_state import LawState, check_options
+from .law_state import LawState, check_options, number_array
 from .laws import TrackingLaw
 
 __all__ = [
@@ -189,8 +189,8 @@ def _check_options(options: dict[str, Any] | None, controller: str) -> dict[str,
     if form not in FORMS:
         raise ValueError(f"unknown form {form!r}; choose from {list(FORMS)}")
     gamma = options.get("gamma", DEFAULT_GAMMA)
-    array = None if isinstance(gamma, str | bool) else np.asarray(gamma, dtype=float)
-    if array is None or array.ndim > 1 or array.size not in (1, 10):
+    array = number_array(gamma, (1, 10))
+    if array is None:
         raise ValueError(f"gamma must be one number or 10 (per parameter), got {gamma!r}")
     if not (np.isfinite(array).all() and (array >= 0).all()):
         raise ValueError(f"gamma must be >= 0 and finite, got {gamma!r}")
@@ -202,10 +202,10 @@ def _check_options(options: dict[str, Any] | None, controller: str) -> dict[str,
     ):
         raise ValueError(f"payload_max_kg must be a number >= 0 [kg], got {payload!r}")
     scale = options.get("mass_scale_range", DEFAULT_MASS_SCALE_RANGE)
-    try:
-        lo, hi = (float(v) for v in scale)
-    except (TypeError, ValueError):
-        raise ValueError(f"mass_scale_range must be (low, high), got {scale!r}") from None
+    pair = number_array(scale, (2,)) if isinstance(scale, list | tuple) else None
+    if pair is None:
+        raise ValueError(f"mass_scale_range must be (low, high), got {scale!r}")
+    lo, hi = (float(v) for v in pair)
     if not (0 < lo <= 1 <= hi < math.inf):
         raise ValueError(f"mass_scale_range must satisfy 0 < low <= 1 <= high, got {scale!r}")
     return {

@@ -29,7 +29,7 @@ from typing import Any
 
 import numpy as np
 
-from .law_state import LawState, check_options
+from .law_state import LawState, check_options, number_array
 
 __all__ = [
     "ANTI_WINDUP",
@@ -57,8 +57,8 @@ DEFAULT_TRACKING_TIME_S = 0.05
 
 
 def _per_joint(name: str, value: Any, allow_inf: bool = False) -> np.ndarray:
-    array = np.asarray(value, dtype=float) if not isinstance(value, str) else None
-    if array is None or array.ndim > 1 or array.size not in (1, 3):
+    array = number_array(value, (1, 3))
+    if array is None:
         raise ValueError(f"{name} must be one number or 3 (per joint), got {value!r}")
     array = np.broadcast_to(array.reshape(-1), (3,)).copy()
     finite = np.isfinite(array) | (allow_inf & (array == np.inf))

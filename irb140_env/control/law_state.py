@@ -12,12 +12,13 @@ robots.
 
 from __future__ import annotations
 
+import numbers
 from abc import ABC, abstractmethod
 from typing import Any
 
 import numpy as np
 
-__all__ = ["LawState", "check_flag", "check_options"]
+__all__ = ["LawState", "check_flag", "check_options", "number_array"]
 
 
 class LawState(ABC):
@@ -59,6 +60,19 @@ class LawState(ABC):
     def info(self) -> dict[str, np.ndarray]:
         """Quantities worth logging, each an array with N leading rows (default none)."""
         return {}
+
+
+def number_array(value: Any, sizes: tuple[int, ...]) -> np.ndarray | None:
+    """`value` (a number, or a flat list of `sizes` numbers) as a float array of its
+    shape; None for anything else: a string, a bool (JSON `true` is no number, though
+    float(True) is 1.0), a nested list or another size."""
+    array = np.asarray(value, dtype=object)
+    items = array.reshape(-1).tolist() if array.ndim <= 1 else []
+    if len(items) not in sizes or not all(
+        isinstance(item, numbers.Real) and not isinstance(item, bool | np.bool_) for item in items
+    ):
+        return None
+    return array.astype(float)
 
 
 def check_options(controller: str, options: dict[str, Any] | None, allowed: tuple[str, ...]):
