@@ -284,6 +284,13 @@ def _evaluate(args: argparse.Namespace) -> int:
         raise ValueError("give --policy SPEC (repeat for several) or --explain SPEC")
     if args.plot and Path(args.plot).is_file():
         raise ValueError(f"--plot: expected a folder, got {args.plot!r} (an existing file)")
+    from .explain import FIGURE_SUFFIXES
+
+    if args.plot and Path(args.plot).suffix.lower() in FIGURE_SUFFIXES:
+        raise ValueError(
+            f"--plot: expected a folder, got {args.plot!r} (a figure file is for --explain; "
+            "without it --plot writes several figures into a folder)"
+        )
     from .baselines import is_baseline
     from .env_versions import check_preset, latest_env_id
 

@@ -73,12 +73,29 @@ def resolve_policies(
                 f"policy {spec} was trained on {own}; evaluate it with --env-id "
                 f"{bare_id(own)} (not {env_id})"
             )
+        _check_action_mode(spec, policy, own, env_id)
     preset = randomization if isinstance(randomization, str) else None
     policies = [
         trained[spec] if spec in trained else resolve_policy(spec, env_id, preset, tuned_file)
         for spec in specs
     ]
     return env_id, policies
+
+
+def _check_action_mode(spec: str, policy: Any, own: str, env_id: str) -> None:
+    """Refuse an env id whose action mode (Gains, Residual, GainsResidual) is not the
+    agent's: its actions have another size and meaning there."""
+    import irb140_env
+
+    wanted = irb140_env.ENV_IDS[env_id].get("action_mode")
+    env_kwargs = getattr(policy, "env_kwargs", None) or {}
+    acts = env_kwargs.get("action_mode", irb140_env.ENV_IDS[own].get("action_mode", "gains"))
+    if wanted is not None and wanted != acts:
+        shape = getattr(getattr(getattr(policy, "model", None), "action_space", None), "shape", "")
+        raise ValueError(
+            f"policy {spec} acts in action_mode {acts!r} (actions of shape {shape}); "
+            f"{env_id} takes {wanted!r} actions: evaluate it with --env-id {own}"
+        )
 
 
 def run_evaluation(

@@ -233,8 +233,13 @@ def _read_members(path: Path) -> dict[str, bytes]:
     except zipfile.BadZipFile:
         raise ValueError(f"{path}: not a valid zip file (corrupted or wrong format)") from None
     members = {"model.zip": path.read_bytes()}
+    # The statistics saved with this model first: best_model.zip's are
+    # best_vecnormalize.pkl (agents.train), not the final vecnormalize.pkl beside it.
+    own = [path.stem + "_vecnormalize.pkl"]
+    if path.stem.endswith("_model"):
+        own.insert(0, path.stem.removesuffix("_model") + "_vecnormalize.pkl")
     for name, candidates in (
-        ("vecnormalize.pkl", ["vecnormalize.pkl", path.stem + "_vecnormalize.pkl"]),
+        ("vecnormalize.pkl", [*own, "vecnormalize.pkl"]),
         ("config.yaml", ["config.yaml"]),
     ):
         for candidate in candidates:

@@ -103,13 +103,16 @@ def output_dir(text: str) -> str:
 
 @_os_errors_as_argument_errors
 def output_file(text: str) -> str:
-    """An argparse type for a file to write: refused if it is a folder, is read-only or
-    its folder cannot be created (checked before any work; nothing is created)."""
+    """An argparse type for a file to write: refused if it is a folder, is read-only, is
+    a link to nothing or its folder cannot be created (checked before any work; nothing
+    is created)."""
     path = Path(text)
     if not text.strip():
         raise argparse.ArgumentTypeError("expected a file, got an empty path")
     if path.is_dir() or text.endswith(("/", os.sep)):
         raise argparse.ArgumentTypeError(f"expected a file, got {text!r} (a folder)")
+    if path.is_symlink() and not path.exists():  # written after the work: check now
+        raise argparse.ArgumentTypeError(f"cannot write {text!r}: a broken link")
     if path.exists() and not os.access(path, os.W_OK):
         raise argparse.ArgumentTypeError(f"cannot write {text!r} (permission denied)")
     try:
