@@ -1,6 +1,6 @@
 """Bad input for every `irb140` subcommand: each must exit with code 2 and one line on stderr.
 
-Runs 199 bad command lines (info, plan, simulate, train, evaluate, demo, sweep) in a scratch
+Runs 212 bad command lines (info, plan, simulate, train, evaluate, demo, sweep) in a scratch
 folder, in this process (`irb140_env.cli.main`, fast) or one subprocess each
 (`--subprocess`, what a user sees, ~1 s a case). A case fails on a traceback (an
 exception out of `main`, or "Traceback" on stderr), an exit code other than 2, anything
@@ -70,6 +70,9 @@ FIXTURE_FILES = {
     "a_file": "not a folder\n",
     "notes.txt": "not a model\n",
     "corrupt.zip": "PK\x03\x04 this is not a zip archive",
+    "tuned_not_a_number.yaml": "format: 1\nenv_id: IRB140/CircleTracking-v1\npresets:\n"
+    "  paper:\n    best-fixed-gains:\n      env_kwargs: {action_mode: gains}\n"
+    "      action: [abc, 0, 0, 0, 0, 0]\n",
 }
 # Sweeps: the shipped smoke sweep with one thing wrong each.
 SMOKE_SWEEP = """\
@@ -106,6 +109,7 @@ def make_fixtures(folder: Path) -> None:
         archive.writestr("config.yaml", GOOD_CONFIG)
         archive.writestr("model.zip", b"not a model")
     (folder / "loop").symlink_to("loop")  # a link to itself
+    (folder / "dangling.json").symlink_to("gone/report.json")  # a link to nothing
 
 
 def _cases() -> list[list[str]]:
@@ -145,6 +149,10 @@ def _cases() -> list[list[str]]:
         ["--plot", "loop/sub"],
         ["--plot", LONG_NAME],
         ["--json", "extra"],
+        ["--radius", "1e308"],
+        ["--center", "1e308", "0", "0"],
+        ["--constraints", "velocity", "--payload", "5"],
+        ["--constraints", "velocity", "--torque-margin", "0.5"],
     ]
     cases += [["plan", *c] for c in plan]
     # simulate
@@ -177,6 +185,10 @@ def _cases() -> list[list[str]]:
         ["--laps", "1000", "--control-period", "0.001"],
         ["--laps", "1000", "--physics-step", "0.0005"],
         ["--delay", "extra"],
+        ["--physics-step", "1e-320"],
+        ["--delay", "--delay-samples", "0"],
+        ["--controller", "pid", "--controller-options", '{"ki": true}'],
+        ["--controller", "pid", "--controller-options", '{"ki": ["abc"]}'],
     ]
     cases += [["simulate", *c] for c in simulate]
     # train (validation of configs and runs: see issue 14, items 1-2)
@@ -250,6 +262,10 @@ def _cases() -> list[list[str]]:
         ["--policy", "pid", "--tuned", "empty.yaml"],
         ["--policy", "computed-torque", "--tuned", "garbage.yaml"],
         ["--policy", "best-fixed-gains:paper", "--tuned", "list.yaml"],
+        ["--policy", "best-fixed-gains:paper", "--tuned", "tuned_not_a_number.yaml"],
+        ["--policy", "orbital", "--plot", "x.png"],
+        ["--policy", "orbital", "--json", "dangling.json"],
+        ["--policy", "pretrained:gains-v1", "--env-id", "IRB140/CircleTrackingResidual-v1"],
         # --explain
         ["--explain"],
         ["--explain", "foo"],
