@@ -58,6 +58,7 @@ from typing import Any
 
 import numpy as np
 
+from ..argtypes import MAX_PAYLOAD_KG
 from ..robot.params import RobotParams
 from ..sim.measurement import DELAY_STEPS, MeasurementConfig
 from .validation import check_integer, check_real
@@ -84,6 +85,20 @@ DRAWS_V1 = DRAWS_V0 + 7
 """... and of the v1 fields after them (gear stiffness 3, payload COM 3, delay range)."""
 MAX_PAYLOAD_COM_M = 1.0
 """Bound on |payload COM| per axis [m]: more than twice the forearm's reach."""
+MAX_SCALE = 10.0
+"""Bound on every factor (masses, COMs, friction, armature, gear stiffness): 10x the
+nominal value is far beyond any manufacturing spread or model error; 1e9 x a link's COM
+or mass makes the simulation diverge instead of testing a controller."""
+MAX_ENCODER_NOISE_RAD = 1e-2
+"""Bound on the encoder noise's standard deviation [rad]: 0.57 deg, about 8 mm at the
+flange at the arm's 0.8 m reach, forty times the paper circle's 0.2 mm errors; a real
+encoder's noise is far below that (a 17-bit encoder's step is 4.8e-5 rad a motor turn).
+100 rad is no encoder. (`irb140 simulate --encoder-noise` takes up to 0.1 rad: a stress
+test of one run, not a training distribution.)"""
+MIN_SCALE = 1e-3
+"""Floor of the factors that must not vanish: a link mass, the gear stiffness (zero would
+uncouple motor and link) and the armature (a rotor without inertia: the simulation
+diverged with armature_scale (0, 0))."""
 
 
 @dataclass(frozen=True)
@@ -107,6 +122,11 @@ class Randomization:
         delay_steps: (low, high) computational delay in control samples, an integer drawn
             uniformly from low..high (each in 0..2), or None for `delay_probability`'s
             rule; not together with a non-zero `delay_probability`. v1 field.
+
+    Physical bounds (ValueError beyond them): every factor <= MAX_SCALE (10 x nominal),
+    link masses, armature and gear stiffness >= MIN_SCALE; payload <= 100 kg (as the
+    CLI's `--payload`, 16 x the rated 6 kg), its COM within 1 m of the flange; encoder
+    noise <= MAX_ENCODER_NOISE_RAD (0.01 rad). See each constant for why.
     """
 
     link_mass_scale: tuple[Range, Range, Range] = (_ONE, _ONE, _ONE)
@@ -130,28 +150,22 @@ class Randomization:
             if items is None or len(items) != 3:
                 what = "flange axis (x, y, z)" if name == "payload_com_m" else "link"
                 raise ValueError(f"{name} needs one (low, high) range per {what}, got {ranges!r}")
-            low_bound = 1e-3 if "mass" in name else None
             if name == "payload_com_m":
-                checked = tuple(
-                    _check_range(name, r, -MAX_PAYLOAD_COM_M, MAX_PAYLOAD_COM_M) for r in items
-                )
-            else:
-                checked = tuple(_check_range(name, r, low_bound=low_bound) for r in items)
+                bounds = (-MAX_PAYLOAD_COM_M, MAX_PAYLOAD_COM_M)
+            else:  # a COM scaled by 0 sits on the joint: allowed; a massless link is not
+                bounds = (MIN_SCALE if "mass" in name else 0.0, MAX_SCALE)
+            checked = tuple(_check_range(name, r, *bounds) for r in items)
             object.__setattr__(self, name, checked)
-        for name, low_bound in (
-            ("payload_kg", 0.0),
-            ("coulomb_scale", 0.0),
-            ("viscous_scale", 0.0),
-            ("armature_scale", 0.0),
-            ("encoder_noise_rad", 0.0),
+        for name, low_bound, high_bound in (
+            ("payload_kg", 0.0, MAX_PAYLOAD_KG),
+            ("coulomb_scale", 0.0, MAX_SCALE),
+            ("viscous_scale", 0.0, MAX_SCALE),
+            ("armature_scale", MIN_SCALE, MAX_SCALE),
+            ("encoder_noise_rad", 0.0, MAX_ENCODER_NOISE_RAD),
+            ("gear_stiffness_scale", MIN_SCALE, MAX_SCALE),
         ):
-            object.__setattr__(self, name, _check_range(name, getattr(self, name), low_bound))
-        # A stiffness of zero would uncouple motor and link; 1e-3 of nominal is the floor.
-        object.__setattr__(
-            self,
-            "gear_stiffness_scale",
-            _check_range("gear_stiffness_scale", self.gear_stiffness_scale, 1e-3),
-        )
+            value = _check_range(name, getattr(self, name), low_bound, high_bound)
+            object.__setattr__(self, name, value)
         if self.delay_steps is not None:
             object.__setattr__(self, "delay_steps", _check_delay_range(self.delay_steps))
         object.__setattr__(
