@@ -128,7 +128,11 @@ class FittedEnvCreator:
         return _load(ENV_CLASSES[self.version]).metadata
 
     def __call__(self, **kwargs: Any) -> gym.Env:
-        env = _load(ENV_CLASSES[self.version])(**kwargs)
+        from .envs.validation import check_known
+
+        env_class = _load(ENV_CLASSES[self.version])
+        check_known(env_class, kwargs)
+        env = env_class(**kwargs)
         # looked up now: rl-zoo3 replaces gym.wrappers.TimeLimit with its patched one
         return gym.wrappers.TimeLimit(env, env.max_steps)
 

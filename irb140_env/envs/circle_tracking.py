@@ -48,6 +48,7 @@ from .validation import (
     check_gains,
     check_integer,
     check_real,
+    check_seed,
 )
 
 __all__ = [
@@ -388,7 +389,8 @@ class CircleTrackingEnv(gym.Env, EzPickle):
 
     # ------------------------------------------------------------------------ gym API
     def reset(self, *, seed: int | None = None, options: dict | None = None):
-        super().reset(seed=seed)
+        # a NumPy integer as the batch takes it; a float or a bool refused (ValueError)
+        super().reset(seed=None if seed is None else check_seed(seed))
         self._episode_rng = copy.deepcopy(self.np_random)
         self._episode_actions = []
         start = draw_start(self, self.np_random)

@@ -4,6 +4,7 @@ number or an overflowing integer included)."""
 
 from __future__ import annotations
 
+import inspect
 import math
 import numbers
 from collections.abc import Iterable
@@ -18,6 +19,8 @@ __all__ = [
     "check_action",
     "check_gains",
     "check_gain_range",
+    "check_seed",
+    "check_known",
 ]
 
 
@@ -77,6 +80,27 @@ def check_integer(name: str, value: Any, low: int | None = None, high: int | Non
     if (low is not None and number < low) or (high is not None and number > high):
         raise ValueError(f"{name} must be {allowed}, got {_short(value)}")
     return number
+
+
+def check_known(env_class: type, kwargs: dict[str, Any], extra: Iterable[str] = ()) -> None:
+    """Refuse keyword arguments that `env_class` (or the wrapper, `extra`) does not take:
+    a ValueError listing the allowed ones, where Python's TypeError lists none."""
+    allowed = [*inspect.signature(env_class).parameters, *extra]
+    unknown = sorted(str(key) for key in kwargs if key not in allowed)
+    if unknown:
+        raise ValueError(
+            f"unknown argument(s) {unknown} of {env_class.__name__}; choose from {sorted(allowed)}"
+        )
+
+
+def check_seed(seed: Any, name: str = "seed") -> int:
+    """A `reset` seed as an int >= 0: a Python or NumPy integer (not a bool, not a float,
+    which would be truncated)."""
+    if isinstance(seed, bool | np.bool_) or not isinstance(seed, numbers.Integral):
+        raise ValueError(f"{name} must be an integer >= 0 or None, got {_short(seed)}")
+    if seed < 0:
+        raise ValueError(f"{name} must be an integer >= 0 or None, got {_short(seed)}")
+    return int(seed)
 
 
 def check_gains(name: str, value: Any, unit: str = "") -> np.ndarray:

@@ -31,6 +31,7 @@ from typing import Any
 
 import gymnasium as gym
 import numpy as np
+from gymnasium.error import ClosedEnvironmentError, ResetNeeded
 from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode
 from gymnasium.vector.utils import batch_space
@@ -49,8 +50,12 @@ from .episode import (
     rewards_v1,
     total_reward,
 )
+from .validation import check_action, check_integer, check_known, check_seed
 
 __all__ = ["CircleTrackingVectorEnv", "CircleTrackingVectorEnvV1", "AUTORESET_MODES"]
+
+MAX_NTHREAD = 256
+"""Bound on `nthread`: more physics threads than any machine's cores only cost memory."""
 
 AUTORESET_MODES = {"next_step": AutoresetMode.NEXT_STEP, "same_step": AutoresetMode.SAME_STEP}
 
@@ -78,9 +83,16 @@ class CircleTrackingVectorEnv(gym.vector.VectorEnv):
         max_episode_steps: int | None = None,
         **kwargs: Any,
     ) -> None:
-        if int(num_envs) != num_envs or num_envs < 1:
-            raise ValueError(f"num_envs must be a positive integer, got {num_envs!r}")
-        mode = AUTORESET_MODES.get(autoreset_mode, autoreset_mode)
+        num_envs = check_integer("num_envs", num_envs, low=1)
+        if nthread is not None:  # 0: this thread (sim.batch.BatchedLoop)
+            nthread = check_integer("nthread", nthread, low=0, high=MAX_NTHREAD)
+        if max_episode_steps is not None:
+            max_episode_steps = check_integer("max_episode_steps", max_episode_steps, low=1)
+        check_known(
+            self.env_class, kwargs, ("num_envs", "autoreset_mode", "nthread", "max_episode_steps")
+        )
+        known = isinstance(autoreset_mode, str | AutoresetMode)
+        mode = AUTORESET_MODES.get(autoreset_mode, autoreset_mode) if known else None
         if mode not in AUTORESET_MODES.values():
             raise ValueError(
                 f"unknown autoreset_mode {autoreset_mode!r}; choose from {list(AUTORESET_MODES)}"
@@ -95,10 +107,6 @@ class CircleTrackingVectorEnv(gym.vector.VectorEnv):
         self.single_action_space = env.action_space
         self.observation_space = batch_space(env.observation_space, n)
         self.action_space = batch_space(env.action_space, n)
-        if max_episode_steps is not None and (
-            int(max_episode_steps) != max_episode_steps or max_episode_steps < 1
-        ):
-            raise ValueError(f"max_episode_steps must be >= 1, got {max_episode_steps!r}")
         self.max_steps = env.max_steps if max_episode_steps is None else int(max_episode_steps)
         # One kernel for all robots: a delayed robot's mask turns on the one-sample delay
         # compensation of the delay-aware controller, as the single env's swap does.
@@ -112,35 +120,36 @@ class CircleTrackingVectorEnv(gym.vector.VectorEnv):
         self._history = History(n, env.history_steps) if env.history_steps else None
         self.plant_params = [env.nominal] * n
         self.starts: list[dict[str, Any] | None] = [None] * n
+        self._reset_done = self._closed = False
 
     # ------------------------------------------------------------------------ gym API
     def reset(self, *, seed: int | list[int] | None = None, options: dict | None = None):
         """Reset every robot; seed s seeds robot i with s + i (a list: one seed each).
         info["starts"] lists each robot's drawn plant, sensors and start."""
+        if self._closed:
+            raise ClosedEnvironmentError(f"{type(self).__name__} is closed; make another")
         if seed is not None:
-            seeds = (
-                list(seed)
-                if isinstance(seed, list | tuple)
-                else [seed + i for i in range(self.num_envs)]
-            )
+            if isinstance(seed, list | tuple):
+                seeds = [check_seed(s, f"seed[{i}]") for i, s in enumerate(seed)]
+            else:
+                seeds = [check_seed(seed) + i for i in range(self.num_envs)]
             if len(seeds) != self.num_envs:
                 raise ValueError(f"need {self.num_envs} seeds, got {len(seeds)}")
-            self._rngs = [seeding.np_random(int(s))[0] for s in seeds]
+            self._rngs = [seeding.np_random(s)[0] for s in seeds]
         for i in range(self.num_envs):
             self._reset_robot(i)
         self._autoreset[:] = False
+        self._reset_done = True
         info = {"starts": list(self.starts)}
         return self._observe(), info
 
     def step(self, actions):
-        actions = np.asarray(actions, dtype=np.float64)
-        if actions.shape != self.action_space.shape:
-            raise ValueError(
-                f"actions must have shape {self.action_space.shape}, got {actions.shape}"
-            )
-        if not np.isfinite(actions).all():
-            raise ValueError("actions must be finite")
-        actions = np.clip(actions, -1.0, 1.0)
+        if self._closed:
+            raise ResetNeeded(f"{type(self).__name__} is closed; make another")
+        if not self._reset_done:
+            raise ResetNeeded("call reset() before step() (the batch has no robots yet)")
+        # the single env's check (complex, string and object arrays refused)
+        actions = np.clip(check_action(actions, self.action_space.shape), -1.0, 1.0)
         loop, env = self.loop, self.env
         restarting = self._autoreset.copy()
         for i in np.flatnonzero(restarting):
@@ -207,6 +216,7 @@ class CircleTrackingVectorEnv(gym.vector.VectorEnv):
         )
 
     def close_extras(self, **kwargs: Any) -> None:
+        self._closed = True
         self.loop.close()
         self.env.close()
 
