@@ -17,7 +17,7 @@ from irb140_env.argtypes import integer, output_dir, output_file
 
 from .config import MAX_SEED, MAX_TIMESTEPS
 
-__all__ = ["add_train_parser", "add_evaluate_parser", "add_demo_parser"]
+__all__ = ["add_train_parser", "add_evaluate_parser", "add_demo_parser", "shipped_agents"]
 
 RANDOMIZATIONS = ("none", "paper", "wide")
 
@@ -171,6 +171,20 @@ def _train_or_raise(args: argparse.Namespace) -> int:
 
 
 # -------------------------------------------------------------------------- evaluate
+def shipped_agents() -> dict[int, list[str]]:
+    """The shipped agents' specs (`pretrained:<name>`) per env version, from the zips in
+    `agents/pretrained/` (a name ending in `-v<N>` is of version N, any other of v0)."""
+    import re
+
+    from .resources import PRETRAINED, shipped_folder
+
+    agents: dict[int, list[str]] = {}
+    for path in sorted(shipped_folder(PRETRAINED).glob("*.zip")):
+        match = re.search(r"-v(\d+)$", path.stem)
+        agents.setdefault(int(match.group(1)) if match else 0, []).append(f"pretrained:{path.stem}")
+    return dict(sorted(agents.items()))
+
+
 def add_evaluate_parser(subparsers) -> None:
     import irb140_env
 
@@ -179,15 +193,19 @@ def add_evaluate_parser(subparsers) -> None:
     from .env_versions import PRESETS_BY_VERSION, latest_env_id
 
     presets = "; ".join(f"v{v}: {', '.join(names)}" for v, names in PRESETS_BY_VERSION.items())
+    agents = "; ".join(f"v{v}: {', '.join(names)}" for v, names in shipped_agents().items())
     parser = subparsers.add_parser(
         "evaluate",
         help="evaluate policies on the same seeded randomised robots",
         description="Evaluate each --policy on the robots reset(seed=S+i), i < N, of one env "
         f"version, as one batch per policy. SPEC: {', '.join(FIXED_BASELINES)}, "
         f"{', '.join(TUNED_BASELINES)}, best-fixed-gains:<preset> (tuned baselines read "
-        "configs/baselines_v<N>.yaml, or --tuned), pretrained:gains, pretrained:residual, "
-        "or a path to a trained agent (training folder, rl-zoo3 run folder "
-        "logs/<algo>/<env>_<n>, agent.zip bundle or SB3 model zip). --explain SPEC instead "
+        "configs/baselines_v<N>.yaml, or --tuned), a shipped agent "
+        f"({agents}), or a path to a trained agent (training folder, rl-zoo3 run folder "
+        "logs/<algo>/<env>_<n>, agent.zip bundle or SB3 model zip). Each is ranked by the "
+        "benchmark's score against a reference evaluated on the same robots (/ref): on v1 "
+        "the preset's best tuned baseline (every tuned baseline but the oracle runs to find "
+        "it), on v0 orbital PD+. --explain SPEC instead "
         "reports how a gain-scheduling policy's gains vary along the lap, between the robots "
         "and with the robots' parameters.",
     )
@@ -257,6 +275,13 @@ def add_evaluate_parser(subparsers) -> None:
         help="write the path-error distribution and example traces here (--explain: a "
         "figure, DIR/explain.png or a FILE ending .png, .pdf or .svg)",
     )
+    parser.add_argument(
+        "--reference",
+        default=None,
+        metavar="SPEC",
+        help="compare with this policy instead (default: the best tuned baseline on v1, "
+        "orbital PD+ on v0; a given SPEC skips evaluating the other tuned baselines)",
+    )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
     parser.set_defaults(handler=_evaluate)
 
@@ -289,7 +314,7 @@ def _evaluate(args: argparse.Namespace) -> int:
 
     if args.env_id is not None or all(is_baseline(spec) for spec in args.policy):
         check_preset(args.env_id or latest_env_id(), args.randomization)  # before any work
-    from .evaluate import format_table, plot_evaluation, run_evaluation, write_json
+    from .evaluate import BEST_TUNED, format_table, plot_evaluation, run_evaluation, write_json
 
     report, per_policy = run_evaluation(
         args.policy,
@@ -301,6 +326,7 @@ def _evaluate(args: argparse.Namespace) -> int:
         progress=not args.no_progress,
         env_id=args.env_id,
         tuned_file=args.tuned,
+        reference=BEST_TUNED if args.reference is None else args.reference,
     )
     print(format_table(report))
     if args.json:
@@ -313,6 +339,8 @@ def _evaluate(args: argparse.Namespace) -> int:
 
 
 def _explain(args: argparse.Namespace) -> int:
+    if args.reference is not None:
+        raise ValueError(f"--explain explains one policy; leave out --reference {args.reference}")
     if args.policy:
         raise ValueError(
             f"--explain {args.explain} explains one policy; leave out --policy "

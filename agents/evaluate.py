@@ -8,33 +8,93 @@ from typing import Any
 
 import numpy as np
 
+from irb140_env.envs.score import MIN_SPEED_RATIO, SCORE_RULE, episode_scores
+
 from .evaluation import EpisodeMetrics, evaluate_policy
 from .policies import resolve_policy
 
 __all__ = [
     "run_evaluation",
     "resolve_policies",
+    "reference_candidates",
+    "short_name",
     "format_table",
     "plot_evaluation",
     "write_json",
     "paired_comparison",
 ]
 
+TABLE_WIDTH = 100
+"""The printed table's width limit [characters]."""
+ORBITAL = "orbital"
+"""Orbital PD+ at the paper's gains: v0's reference (v0 has few tuned baselines)."""
+BEST_TUNED = "best-tuned"
+"""`run_evaluation(reference=...)`'s default on v1 and later: the best tuned baseline."""
 TABLE_COLUMNS = (
-    ("policy", "policy", "{}"),
-    ("path_error_rms_mm_mean", "RMS path [mm]", "{:.3f}"),
+    ("score_mm_mean", "score", "{:.3f}"),
+    ("ratio_to_reference", "/ref", "{:.3f}"),
+    ("path_error_rms_mm_mean", "RMS", "{:.3f}"),
     ("path_error_rms_mm_std", "± std", "{:.3f}"),
-    ("path_error_rms_mm_median", "median", "{:.3f}"),
-    ("path_error_max_mm_worst", "max [mm]", "{:.2f}"),
-    ("sync_error_rms_mean", "sync [rad]", "{:.2e}"),
-    ("torque_rms_mean", "τ RMS [N m]", "{:.1f}"),
-    ("torque_max_ratio_worst", "max|τ|/τmax", "{:.2f}"),
+    ("path_error_max_mm_worst", "max", "{:.2f}"),
+    ("path_speed_ratio_mean", "speed", "{:.3f}"),
+    ("termination_rate", "term.", "{:.2f}"),
     ("torque_saturation_mean", "τ sat.", "{:.3f}"),
     ("speed_saturation_mean", "q̇ sat.", "{:.3f}"),
-    ("path_speed_ratio_mean", "speed/plan", "{:.3f}"),
-    ("termination_rate", "term.", "{:.2f}"),
-    ("improvement_vs_orbital", "vs orbital", "{:+.1%}"),
 )
+"""(key, title, format) of the printed columns after the policy's; the JSON keeps the
+rest (median, sync error, torques, chatter, per-episode figures)."""
+GENERIC_STEMS = ("agent", "model", "best_model")
+"""File stems that say nothing: such a file is named by its folder."""
+
+
+def short_name(spec: str) -> str:
+    """A policy's name in tables: `pretrained:` dropped; a path its folder's name (a
+    folder, or a file called agent.zip, model.zip or best_model.zip) or its file stem."""
+    if spec.startswith("pretrained:"):
+        return spec.removeprefix("pretrained:")
+    from .baselines import is_baseline
+
+    if is_baseline(spec):
+        return spec
+    path = Path(spec)
+    if path.suffix == ".zip":
+        return path.parent.name if path.stem in GENERIC_STEMS and path.parent.name else path.stem
+    return path.name or spec
+
+
+def _labels(specs: Sequence[str]) -> list[str]:
+    """`short_name` of each spec, a repeated one numbered (#2, #3, ...)."""
+    labels, seen = [], {}
+    for spec in specs:
+        label = short_name(spec)
+        seen[label] = seen.get(label, 0) + 1
+        labels.append(label if seen[label] == 1 else f"{label}#{seen[label]}")
+    return labels
+
+
+def reference_candidates(
+    env_id: str, randomization: Any, tuned_file: str | Path | None = None
+) -> tuple[list[str], dict[str, str]]:
+    """The tuned baselines (`agents.baselines.TUNED_BASELINES`, the oracle excluded) that
+    resolve and build for `randomization` on `env_id` (as `irb140 benchmark` keeps them),
+    and the others with the reason each does not (a mixture or dict of ranges has no
+    tuned entry: none then)."""
+    from .baselines import TUNED_BASELINES
+    from .evaluation import make_env
+
+    names, skipped = [], {}
+    for name in TUNED_BASELINES:
+        if name == "oracle":
+            continue
+        try:
+            if not isinstance(randomization, str):
+                raise ValueError("tuned values are per preset; this randomization is none")
+            policy = resolve_policy(name, env_id, randomization, tuned_file)
+            make_env({**policy.env_kwargs, "laps": 1}, env_id=env_id)
+            names.append(name)
+        except ValueError as error:
+            skipped[name] = str(error)
+    return names, skipped
 
 
 def resolve_policies(
@@ -92,42 +152,74 @@ def run_evaluation(
     env_id: str | None = None,
     tuned_file: str | Path | None = None,
     batch: bool = True,
+    reference: str | None = BEST_TUNED,
 ) -> tuple[dict[str, Any], dict[str, list[EpisodeMetrics]]]:
     """Evaluate every SPEC on the robots `reset(seed=seed + i)`, i < episodes, of
     `env_id` (see `resolve_policies`), as one batch per policy where its base controller
-    allows (`traces` robots run in the single env to record their flange trace).
+    allows (`traces` robots run in the single env to record their flange trace), and
+    compare each with a reference on the same robots by the benchmark's score
+    (`irb140_env.envs.score.episode_scores`, penalty the env's `path_error_limit_mm`).
 
-    `improvement_vs_orbital` = 1 − mean RMS path error / orbital PD+'s on the same robots
-    (orbital PD+ is evaluated too if it is not among the specs; it is then not listed).
+    `reference`: `BEST_TUNED` (default) — on v1 and later the preset's best tuned
+    baseline: every baseline of `reference_candidates` is evaluated on the same robots
+    and the one of lowest mean score is the reference; on v0 (few tuned baselines), and
+    where none builds, orbital PD+. Another SPEC: that policy. None: no reference.
+    A reference not among `specs` is evaluated too, its entry kept in
+    `report["reference"]["entry"]` (`report["policies"]` holds the specs' alone, in
+    their order) and printed first by `format_table`; every candidate's mean score,
+    RMS, speed/plan and termination rate are in `report["reference"]["candidates"]`.
+
+    Each entry gains `score_mm_mean`, `scores_mm` (per robot), `label` (its short name,
+    `short_name`) and `ratio_to_reference` (its mean score over the reference's);
+    `improvement_vs_orbital` (1 − mean RMS path error / orbital PD+'s) where orbital PD+
+    ran (always on v0, on v1 when it is among `specs`).
 
     Raises:
         ValueError: an unknown policy, preset or env id, or a bad model file (resolved
             before any episode).
     """
+    from .env_versions import env_version
+    from .evaluation import make_env
+
     if episodes < 1:
         raise ValueError(f"--episodes must be >= 1, got {episodes}")
     specs = list(dict.fromkeys(specs))
-    extra_orbital = "orbital" not in specs
-    env_id, policies = resolve_policies(
-        [*specs, "orbital"] if extra_orbital else specs, env_id, randomization, tuned_file
-    )
+    env_id, policies = resolve_policies(specs, env_id, randomization, tuned_file)
+    candidates, skipped, rule = [], {}, None
+    if reference == BEST_TUNED:
+        if env_version(env_id) >= 1:
+            candidates, skipped = reference_candidates(env_id, randomization, tuned_file)
+            rule = f"the best tuned baseline of {randomization!r} by mean score"
+        if not candidates:
+            candidates = [ORBITAL]
+            rule = "orbital PD+ at the paper's gains" + (
+                "" if env_version(env_id) == 0 else " (no tuned baseline builds)"
+            )
+    elif reference is not None:
+        candidates, rule = [reference], "given"
+    extra = [name for name in candidates if name not in specs]
+    if extra:
+        _, more = resolve_policies(extra, env_id, randomization, tuned_file)
+        policies += more
+    names = [*specs, *extra]
     seeds = [seed + i for i in range(episodes)]
+    penalty_mm = float(make_env({"laps": 1}, env_id=env_id).path_error_limit_mm)
     bar = None
     if progress:
         from tqdm import tqdm
 
         bar = tqdm(total=episodes * len(policies), desc="evaluate", unit="ep", leave=False)
-    entries, per_policy = [], {}
+    entries, per_policy = {}, {}
     try:
-        for policy in policies:
+        for name, policy in zip(names, policies, strict=True):
             if bar is not None:
-                bar.set_postfix_str(policy.name)
+                bar.set_postfix_str(short_name(policy.name))
             summary, metrics = evaluate_policy(
                 policy,
                 seeds,
                 randomization=randomization,
                 laps=laps,
-                record_traces=traces,
+                record_traces=traces if name in specs else 0,
                 progress=None if bar is None else (lambda: bar.update(1)),
                 env_id=env_id,
                 batch=batch,
@@ -136,17 +228,33 @@ def run_evaluation(
             for key in ("tuned_on", "note"):
                 if getattr(policy, key, None) is not None:
                     summary[key] = getattr(policy, key)
-            entries.append(summary)
-            per_policy[policy.name] = metrics
+            scores = episode_scores(
+                summary["path_error_rms_mm_per_episode"],
+                summary["terminated_per_episode"],
+                summary["path_speed_ratio_per_episode"],
+                penalty_mm=penalty_mm,
+            )
+            summary["score_mm_mean"] = float(scores.mean())
+            summary["scores_mm"] = [round(float(s), 6) for s in scores]
+            entries[name] = summary
+            per_policy[name] = metrics
     finally:
         if bar is not None:
             bar.close()
-    orbital = next(e for e in entries if e["policy"] == "orbital")["path_error_rms_mm_mean"]
-    for entry in entries:
-        entry["improvement_vs_orbital"] = 1.0 - entry["path_error_rms_mm_mean"] / orbital
-    if extra_orbital:
-        entries = [e for e in entries if e["policy"] != "orbital"]
-        per_policy.pop("orbital")
+    best = min(candidates, key=lambda n: entries[n]["score_mm_mean"]) if candidates else None
+    listed = ([best] if best in extra else []) + specs
+    for label, name in zip(_labels(listed), listed, strict=True):
+        entries[name]["label"] = label
+        if best is not None:
+            reference_score = entries[best]["score_mm_mean"]
+            ratio = entries[name]["score_mm_mean"] / reference_score if reference_score else 1.0
+            entries[name]["ratio_to_reference"] = ratio
+    orbital = entries[ORBITAL]["path_error_rms_mm_mean"] if ORBITAL in entries else None
+    if orbital is not None:
+        for name in listed:
+            entries[name]["improvement_vs_orbital"] = (
+                1.0 - entries[name]["path_error_rms_mm_mean"] / orbital
+            )
     report = {
         "env_id": env_id,
         "episodes": episodes,
@@ -154,35 +262,106 @@ def run_evaluation(
         "seed": seed,
         "seeds": [seeds[0], seeds[-1]],
         "laps": laps,
-        "orbital_path_error_rms_mm_mean": orbital,
-        "policies": entries,
+        "penalty_mm": penalty_mm,
+        "score_rule": SCORE_RULE.format(penalty_mm=penalty_mm, min_speed_ratio=MIN_SPEED_RATIO),
+        "reference": None
+        if best is None
+        else {
+            "policy": best,
+            "label": entries[best]["label"],
+            "rule": rule,
+            "score_mm_mean": entries[best]["score_mm_mean"],
+            "listed": best in specs,
+            # the reference's own entry where it is not among the policies
+            "entry": None if best in specs else entries[best],
+            "candidates": {
+                name: {
+                    key: entries[name][key]
+                    for key in (
+                        "score_mm_mean",
+                        "path_error_rms_mm_mean",
+                        "path_speed_ratio_mean",
+                        "termination_rate",
+                    )
+                }
+                for name in candidates
+            },
+            "skipped": skipped,
+        },
+        "policies": [entries[name] for name in specs],
     }
-    return report, per_policy
+    if orbital is not None:
+        report["orbital_path_error_rms_mm_mean"] = orbital
+    return report, {name: per_policy[name] for name in specs}
 
 
-def format_table(report: dict[str, Any]) -> str:
-    header = [title for _, title, _ in TABLE_COLUMNS]
-    rows = [
-        [fmt.format(entry[key]) for key, _, fmt in TABLE_COLUMNS] for entry in report["policies"]
+def _width(text: str) -> int:
+    """Printed width of `text` (combining marks, as in q̇, take no column)."""
+    import unicodedata
+
+    return sum(not unicodedata.combining(c) for c in text)
+
+
+def _pad(text: str, width: int, left: bool) -> str:
+    fill = " " * max(0, width - _width(text))
+    return text + fill if left else fill + text
+
+
+def _cut(text: str, width: int) -> str:
+    return text if _width(text) <= width else text[: max(1, width - 1)] + "…"
+
+
+def format_table(report: dict[str, Any], width: int = TABLE_WIDTH) -> str:
+    """The report as a plain-text table at most `width` characters wide: one row per
+    policy (its short name, cut with … where needed), the reference named above it."""
+    import textwrap
+
+    reference = report.get("reference")
+    shown = list(report["policies"])
+    if reference and reference.get("entry"):
+        shown.insert(0, {**reference["entry"], "reference": True})
+    columns = [c for c in TABLE_COLUMNS if all(c[0] in e for e in shown)]
+    rows = [[fmt.format(e[key]) for key, _, fmt in columns] for e in shown]
+    widths = [
+        max(_width(title), *(_width(r[i]) for r in rows)) for i, (_, title, _) in enumerate(columns)
     ]
-    widths = [max(len(h), *(len(r[i]) for r in rows)) for i, h in enumerate(header)]
-    lines = [
+    names = [e.get("label", short_name(e["policy"])) for e in shown]
+    names = [f"{n} *" if e.get("reference") else n for n, e in zip(names, shown, strict=True)]
+    # the header's combining marks (q̇) take no column but a character: fit both counts
+    marks = sum(len(title) - _width(title) for _, title, _ in columns)
+    room = width - sum(widths) - 2 * len(widths) - marks
+    name_width = max(6, min(room, max(_width("policy"), *(_width(n) for n in names))))
+
+    def line(first: str, cells: list[str]) -> str:
+        parts = [_pad(_cut(first, name_width), name_width, True)]
+        parts += [_pad(c, w, False) for c, w in zip(cells, widths, strict=True)]
+        return "  ".join(parts).rstrip()
+
+    wrap = textwrap.TextWrapper(width=width, subsequent_indent="  ")
+    lines = wrap.wrap(
         f"{report.get('env_id', '')}: {report['episodes']} robots, "
         f"randomization={report['randomization']!r}, seeds "
-        f"{report['seeds'][0]}..{report['seeds'][1]}, {report['laps']} laps each",
-        "  ".join(
-            h.ljust(w) if i == 0 else h.rjust(w)
-            for i, (h, w) in enumerate(zip(header, widths, strict=True))
-        ),
-    ]
-    for row in rows:
-        lines.append(
-            "  ".join(
-                c.ljust(w) if i == 0 else c.rjust(w)
-                for i, (c, w) in enumerate(zip(row, widths, strict=True))
-            )
+        f"{report['seeds'][0]}..{report['seeds'][1]}, {report['laps']} laps each"
+    )
+    if reference:
+        candidates = len(reference.get("candidates", {}))
+        among = f"; of {candidates} evaluated on these robots" if candidates > 1 else ""
+        added = bool(reference.get("entry"))
+        lines += wrap.wrap(
+            f"reference (/ref): {reference['label']}, {reference['rule']} "
+            f"({reference['score_mm_mean']:.3f} mm{among})"
+            + ("; * = added as the reference" if added else "")
         )
-    lines += [f"note: {e['policy']}: {e['note']}" for e in report["policies"] if e.get("note")]
+    lines += wrap.wrap(
+        "score, RMS (± std over robots), max: path error [mm] (score: the benchmark's, "
+        "lower is better); speed: progress over the plan's; term.: share terminated; "
+        "τ sat., q̇ sat.: share of steps at the torque limit, at the drives' speed clamp"
+    )
+    lines.append(line("policy", [title for _, title, _ in columns]))
+    lines += [line(n, r) for n, r in zip(names, rows, strict=True)]
+    for entry, name in zip(shown, names, strict=True):
+        if entry.get("note"):
+            lines += wrap.wrap(f"note: {name}: {entry['note']}")
     return "\n".join(lines)
 
 
@@ -200,10 +379,13 @@ def plot_evaluation(
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     names = list(per_policy)
+    label = {e["policy"]: e.get("label", short_name(e["policy"])) for e in report["policies"]}
     fig, ax = plt.subplots(figsize=(1.6 + 1.3 * len(names), 3.8))
     data = [[e.path_error_rms_mm for e in per_policy[n]] for n in names]
     ax.boxplot(data, showmeans=True)
-    ax.set_xticks(range(1, len(names) + 1), names, rotation=20, ha="right")
+    ax.set_xticks(
+        range(1, len(names) + 1), [label.get(n, n) for n in names], rotation=20, ha="right"
+    )
     ax.set_yscale("log")
     ax.set(
         ylabel="RMS path error per robot [mm]",
@@ -231,11 +413,11 @@ def plot_evaluation(
             continue
         t = np.arange(1, len(episode.trace_m) + 1) * 0.004
         error_mm = np.array([circle.distance(p) for p in episode.trace_m]) * 1e3
-        ax1.plot(t, error_mm, lw=1, label=name)
+        ax1.plot(t, error_mm, lw=1, label=label.get(name, name))
         dx, dy = episode.trace_m[:, 0] - x0, episode.trace_m[:, 1] - y0
         radius = np.hypot(dx, dy)
         scale = (r + magnify * (radius - r)) / np.maximum(radius, 1e-9)
-        ax2.plot(x0 + dx * scale, y0 + dy * scale, lw=1, label=name)
+        ax2.plot(x0 + dx * scale, y0 + dy * scale, lw=1, label=label.get(name, name))
     ax1.set(xlabel="time [s]", ylabel="path error [mm]", title=f"robot seed {report['seeds'][0]}")
     ax1.set_yscale("log")
     ax1.grid(True, alpha=0.3)
