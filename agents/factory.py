@@ -22,6 +22,10 @@ import numpy as np
 from .config import TrainConfig, linear_schedule_start
 
 __all__ = [
+    "RunLinearSchedule",
+    "rollout_steps",
+    "linear_schedules",
+    "set_linear_schedules",
     "make_vec_env",
     "build_model",
     "algorithm_class",
@@ -54,7 +58,23 @@ def _make_env(env_id: str, ignore_signals: bool = False, **env_kwargs: Any):
     if ignore_signals:
         signal.signal(signal.SIGINT, signal.SIG_IGN)
         signal.signal(signal.SIGTERM, signal.SIG_IGN)
-    return irb140_env.make(env_id, **env_kwargs)
+    return _speed_saturation_info(irb140_env.make(env_id, **env_kwargs))
+
+
+def _speed_saturation_info(env):
+    """`env` with `info["speed_saturation"]` (bool: the drives' speed clamp acted in the
+    step, `loop.last_speed_saturated`) for the task telemetry, as the batched training
+    env reports it (`agents.vec_env`)."""
+    import gymnasium as gym
+
+    class SpeedSaturationInfo(gym.Wrapper):
+        def step(self, action):
+            observation, reward, terminated, truncated, info = self.env.step(action)
+            loop = getattr(self.env.unwrapped, "loop", None)
+            info["speed_saturation"] = bool(getattr(loop, "last_speed_saturated", False))
+            return observation, reward, terminated, truncated, info
+
+    return SpeedSaturationInfo(env)
 
 
 def make_vec_env(
@@ -116,6 +136,73 @@ def _batched_vec_env(config: TrainConfig, seed: int, n_envs: int, monitor_dir: s
     return VecMonitor(venv, file)
 
 
+class RunLinearSchedule:
+    """rl-zoo3's `lin_<x>` schedule over one run: x falling linearly to 0 at the run's
+    total timesteps T, each update taking the line's value at the start of the rollout
+    it learns from, x (1 − (n − R) / T) at an update after n env steps, R the env steps
+    of one rollout (capped to [0, x]).
+
+    SB3 calls the schedule with progress_remaining p = 1 − n / T after the rollout, so
+    a plain x p gives a run of one rollout (a smoke run) a rate of 0 at its only update
+    and every run 0 at its last; here the first update learns at x and the last at
+    x R / T.
+
+    Args:
+        start: x, the rate (or clip range) of the first update.
+        rollout_fraction: R / T, one rollout's share of the run.
+    """
+
+    def __init__(self, start: float, rollout_fraction: float) -> None:
+        self.start = float(start)
+        self.rollout_fraction = float(rollout_fraction)
+
+    def __call__(self, progress_remaining: float) -> float:
+        return self.start * min(1.0, max(0.0, progress_remaining + self.rollout_fraction))
+
+    def __repr__(self) -> str:
+        return f"RunLinearSchedule(start={self.start}, rollout_fraction={self.rollout_fraction})"
+
+
+def rollout_steps(config: TrainConfig) -> int:
+    """Env steps of one rollout, between two learning phases: n_steps x n_envs for PPO
+    (SB3's default n_steps 2048), train_freq x n_envs for SAC / TD3 (a train_freq in
+    episodes counts as one step: the schedule then shifts by less than a rollout)."""
+    hyper = config.hyperparameters
+    if config.algorithm.upper() in ("PPO", "RECURRENTPPO"):
+        return int(hyper.get("n_steps", 2048)) * config.n_envs
+    frequency = hyper.get("train_freq", 1)
+    if isinstance(frequency, list | tuple):
+        frequency = frequency[0] if len(frequency) < 2 or frequency[1] == "step" else 1
+    return int(frequency) * config.n_envs
+
+
+def linear_schedules(config: TrainConfig, timesteps: int | None = None) -> dict[str, Any]:
+    """The config's `lin_<x>` hyperparameters (`learning_rate`, `clip_range`) as
+    `RunLinearSchedule`s over `timesteps` (default: the config's) total env steps."""
+    total = max(1, int(config.timesteps if timesteps is None else timesteps))
+    fraction = rollout_steps(config) / total
+    schedules = {}
+    for name in ("learning_rate", "clip_range"):
+        start = linear_schedule_start(config.hyperparameters.get(name))
+        if start is not None:
+            schedules[name] = RunLinearSchedule(start, fraction)
+    return schedules
+
+
+def set_linear_schedules(model, config: TrainConfig) -> None:
+    """Give a loaded model (a resumed checkpoint) the config's `lin_<x>` schedules over
+    the config's total timesteps: the resumed run continues the same line, to 0 at its
+    (possibly new) total."""
+    from stable_baselines3.common.utils import FloatSchedule
+
+    schedules = linear_schedules(config)
+    if "learning_rate" in schedules:
+        model.learning_rate = schedules["learning_rate"]
+        model._setup_lr_schedule()
+    if "clip_range" in schedules and hasattr(model, "clip_range"):
+        model.clip_range = FloatSchedule(schedules["clip_range"])
+
+
 def build_model(
     config: TrainConfig,
     env,
@@ -127,16 +214,11 @@ def build_model(
 
     For TD3 a `action_noise_std` hyperparameter (fraction of the action range) becomes a
     `NormalActionNoise`; a `learning_rate` or `clip_range` of "lin_<x>" (rl-zoo3's
-    convention) a schedule decaying linearly from x to 0 over the training.
+    convention) a schedule decaying linearly from x to 0 over the config's `timesteps`
+    (`RunLinearSchedule`: each update at the value of its rollout's start).
     """
-    from stable_baselines3.common.utils import LinearSchedule
-
     cls = algorithm_class(config.algorithm)
-    hyper = dict(config.hyperparameters)
-    for name in ("learning_rate", "clip_range"):
-        start = linear_schedule_start(hyper.get(name))
-        if start is not None:
-            hyper[name] = LinearSchedule(start, 0.0, 1.0)
+    hyper = {**config.hyperparameters, **linear_schedules(config)}
     if "action_noise_std" in hyper:
         from stable_baselines3.common.noise import NormalActionNoise
 

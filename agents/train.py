@@ -21,7 +21,9 @@ the previous ones (a resumed run's earlier bundle) untouched. A folder with a
 summary.json holds a finished run whose files are all of the summary's step count.
 
 Checkpoints (`checkpoints/rl_model_N_steps.zip` with
-`rl_model_vecnormalize_N_steps.pkl`, SB3's names) are written under temporary names and
+`rl_model_vecnormalize_N_steps.pkl`, SB3's names) come at a rollout's start, after the
+update, every `checkpoint_every()` env steps (at most 10 % of the run) but never more
+than once a rollout, and at the end; they are written under temporary names and
 renamed, statistics first and model last, so a model file always has its statistics:
 an interrupted write leaves only `.tmp` files, which resuming ignores and removes, and
 `overwrite` clears. Resuming a run folder skips a newest checkpoint whose files are
@@ -285,16 +287,21 @@ def _checkpoint_callback(every: int, folder: Path, venv_norm):
     from stable_baselines3.common.callbacks import CheckpointCallback
 
     class AtomicCheckpoint(CheckpointCallback):
-        """SB3's CheckpointCallback (names, folder), every `every` env steps, each
-        checkpoint written atomically with its VecNormalize statistics."""
+        """SB3's CheckpointCallback (names, folder), each checkpoint written atomically
+        with its VecNormalize statistics: at the start of the first rollout at least
+        `every` env steps past the previous checkpoint's multiple of `every`, so at
+        most once a rollout, and of a model that has learnt from every rollout it
+        collected (a resumed run repeats no update and loses none)."""
 
         def _on_training_start(self) -> None:
             self.next_at = (self.num_timesteps // every + 1) * every
 
-        def _on_step(self) -> bool:
+        def _on_rollout_start(self) -> None:
             if self.num_timesteps >= self.next_at:
                 self.next_at = (self.num_timesteps // every + 1) * every
                 _save_checkpoint(self.model, venv_norm, folder)
+
+        def _on_step(self) -> bool:
             return True
 
     return AtomicCheckpoint(save_freq=1, save_path=str(folder))
@@ -869,7 +876,7 @@ def _train(
     import yaml
     from stable_baselines3.common.vec_env import VecNormalize
 
-    from .factory import algorithm_class, build_model, make_vec_env
+    from .factory import algorithm_class, build_model, make_vec_env, set_linear_schedules
 
     created = _make_folder(out)
     staging = out / f".monitor.{secrets.token_hex(4)}.tmp"
@@ -899,6 +906,7 @@ def _train(
                     f"{checkpoint.model}: cannot load as {config.algorithm} "
                     f"({error.__class__.__name__}: {first})"
                 ) from None
+            set_linear_schedules(model, config)  # to 0 at this run's total timesteps
         else:
             if config.normalize:
                 kwargs = dict(config.normalize)

@@ -18,6 +18,15 @@ from stable_baselines3.common.vec_env.base_vec_env import VecEnv
 __all__ = ["BatchedVecEnv"]
 
 _TASK_INFO = ("path_error_mm", "sync_error", "torque_saturation", "kp", "kd")
+_OPTIONAL_INFO = (
+    "lag_mm",
+    "reward_path",
+    "reward_lag",
+    "reward_effort",
+    "reward_gain_change",
+    "reward_termination",
+)
+"""Passed on where the batched env reports them (v1: lag and every reward term)."""
 
 
 class BatchedVecEnv(VecEnv):
@@ -48,9 +57,14 @@ class BatchedVecEnv(VecEnv):
         done = terminated | truncated
         # Per robot, as a single env's info (what SB3 callbacks such as the task
         # telemetry read); values of the step just taken, before any autoreset.
+        keys = [*_TASK_INFO, *(key for key in _OPTIONAL_INFO if key in info)]
+        speed = getattr(getattr(self.venv, "loop", None), "last_speed_saturated", None)
         infos: list[dict[str, Any]] = [
-            {key: info[key][i] for key in _TASK_INFO} for i in range(self.num_envs)
+            {key: info[key][i] for key in keys} for i in range(self.num_envs)
         ]
+        if speed is not None:  # the drives' speed clamp acted (telemetry)
+            for i, value in enumerate(np.asarray(speed, dtype=bool)):
+                infos[i]["speed_saturation"] = bool(value)
         for i in np.flatnonzero(done):
             infos[i]["terminal_observation"] = info["final_obs"][i]
             infos[i]["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])

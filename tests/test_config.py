@@ -88,7 +88,7 @@ def test_bad_values_are_refused_in_one_line(data, fragment):
     check(data, fragment)
 
 
-def test_lin_schedules_decay_linearly_to_zero_as_in_rl_zoo3():
+def test_lin_schedules_decay_linearly_to_zero_over_the_run():
     from agents.factory import build_model
     from irb140_env import make
 
@@ -96,6 +96,8 @@ def test_lin_schedules_decay_linearly_to_zero_as_in_rl_zoo3():
         {
             "algorithm": "PPO",
             "env_kwargs": {"laps": 1},
+            "n_envs": 1,
+            "timesteps": 640,
             "hyperparameters": {
                 "learning_rate": "lin_0.001",
                 "clip_range": "lin_0.2",
@@ -104,11 +106,14 @@ def test_lin_schedules_decay_linearly_to_zero_as_in_rl_zoo3():
         }
     )
     model = build_model(config, make("IRB140/CircleTracking-v0", laps=1))
-    # SB3 calls the schedules with the fraction of training left: 1 at the start, 0 at the end.
+    # SB3 calls the schedules with the fraction of training left after the rollout,
+    # 1 - n / 640; each update gets the line's value at its rollout's start, n - 64.
     assert model.lr_schedule(1.0) == pytest.approx(1e-3)
-    assert model.lr_schedule(0.25) == pytest.approx(2.5e-4)
-    assert model.clip_range(0.5) == pytest.approx(0.1)
-    assert model.clip_range(0.0) == 0.0
+    assert model.lr_schedule(1 - 64 / 640) == pytest.approx(1e-3)  # the first update
+    assert model.lr_schedule(0.25) == pytest.approx(1e-3 * (0.25 + 0.1))
+    assert model.clip_range(0.5) == pytest.approx(0.2 * 0.6)
+    assert model.clip_range(0.0) == pytest.approx(0.02)  # the last update, not 0
+    assert model.clip_range(-0.5) == 0.0
 
 
 def test_valid_nested_configs_pass():

@@ -365,39 +365,99 @@ def test_batched_training_logs_task_metrics_and_resumes_with_its_history(tmp_pat
     assert [e.step for e in events.Scalars("final_eval/path_error_rms_mm_mean")] == [1024, 1536]
 
 
-def test_a_linear_learning_rate_decays_over_the_whole_run_also_when_resumed(tmp_path):
-    """`lin_<x>` (rl-zoo3's convention) falls linearly to 0 at the config's `timesteps`,
-    and a run resumed from a checkpoint continues the same line. SB3 sets the rate before
-    each update from the steps done by then, u = start + k 512 (512-step rollouts from the
-    run's start, 0 or the checkpoint's 1026), so a checkpoint at step s holds
-    x (1 - u / T), u the last such step up to s (a resumed run's first rollout keeps the
-    checkpoint's rate, set at step 1024)."""
+def lr_config(timesteps: int) -> dict:
+    data = config_dict("PPO")  # rollouts of 2 envs x 256 steps = 512 env steps
+    data["hyperparameters"] = {
+        **data["hyperparameters"],
+        "learning_rate": "lin_0.001",
+        "clip_range": "lin_0.2",
+    }
+    data["timesteps"] = timesteps
+    data["eval"] = {**data["eval"], "freq": 10**6}
+    return data
+
+
+def rate(path: Path) -> float:
     from stable_baselines3 import PPO
 
-    data = config_dict("PPO")
-    data["hyperparameters"] = {**data["hyperparameters"], "learning_rate": "lin_0.001"}
-    data["timesteps"] = 2048  # 4 rollouts of 2 envs x 256 steps; checkpoints every ~205
-    data["eval"] = {**data["eval"], "freq": 10**6}
-    config = TrainConfig.from_dict(data)
+    return PPO.load(path, device="cpu").policy.optimizer.param_groups[0]["lr"]
+
+
+def test_a_linear_learning_rate_decays_over_the_whole_run_also_when_resumed(tmp_path):
+    """`lin_<x>` (rl-zoo3's convention) falls linearly to 0 at the run's `timesteps` T,
+    each update at the line's value at its rollout's start: the update after n steps
+    learns at x (1 - (n - 512) / T). A run resumed from a checkpoint continues the same
+    line; checkpoints come at rollout starts (after the update), once a rollout at most
+    although checkpoint_every() is 205 steps."""
+    config = TrainConfig.from_dict(lr_config(2048))
+    assert config.checkpoint_every() == 205
     straight, resumed = tmp_path / "straight", tmp_path / "resumed"
     train(config, straight, progress_bar=False)
-    middle = find_checkpoint(straight / "checkpoints" / "rl_model_1026_steps.zip")
+    steps = sorted(int(c.stem.split("_")[2]) for c in (straight / "checkpoints").glob("*.zip"))
+    assert steps == [512, 1024, 1536, 2048]
+    middle = find_checkpoint(straight / "checkpoints" / "rl_model_1024_steps.zip")
     train(config, resumed, resume=middle.model, progress_bar=False)
+    for n in steps:
+        expected = 1e-3 * (1 - (n - 512) / 2048)
+        assert rate(straight / "checkpoints" / f"rl_model_{n}_steps.zip") == pytest.approx(expected)
+        if n > 1024:  # the resumed run's own (it keeps no copy of the earlier ones)
+            assert rate(resumed / "checkpoints" / f"rl_model_{n}_steps.zip") == pytest.approx(
+                expected
+            )
+    assert rate(straight / "model.zip") == rate(resumed / "model.zip") == pytest.approx(2.5e-4)
+    # Resumed with more timesteps: the line now runs to 0 at the new total.
+    longer = tmp_path / "longer"
+    train(config, longer, timesteps=3072, resume=middle.model, progress_bar=False)
+    assert rate(longer / "checkpoints" / "rl_model_1536_steps.zip") == pytest.approx(
+        1e-3 * (1 - 1024 / 3072)
+    )
+    assert rate(longer / "model.zip") == pytest.approx(1e-3 * 512 / 3072)
 
-    def rate(path: Path) -> float:
-        return PPO.load(path, device="cpu").policy.optimizer.param_groups[0]["lr"]
 
-    later = 0
-    for run, start in ((straight, 0), (resumed, 1026)):
-        for checkpoint in (run / "checkpoints").glob("rl_model_*_steps.zip"):
-            steps = int(checkpoint.stem.split("_")[2])
-            if steps < start:
-                continue  # copied from the run it resumed
-            last_update = start + 512 * ((steps - start) // 512)
-            if start and steps < start + 512:
-                last_update = 1024  # the checkpoint's own optimiser, before a new update
-            expected = 1e-3 * max(0.0, 1 - last_update / 2048)  # 0 from the end on
-            assert rate(checkpoint) == pytest.approx(expected), checkpoint
-            later += run is resumed and steps > 1026
-        assert rate(run / "model.zip") == 0.0  # the last update ran at 2048 of 2048
-    assert later >= 4  # the resumed run wrote its own checkpoints past the one it came from
+def test_a_one_rollout_run_learns_at_the_schedules_start(tmp_path):
+    """A smoke run of one rollout (as `--timesteps` of one rollout of a shipped config)
+    learns at the full rate and clip range, and writes only its final checkpoint."""
+    from stable_baselines3 import PPO
+
+    out = tmp_path / "smoke"
+    train(TrainConfig.from_dict(lr_config(4096)), out, timesteps=512, progress_bar=False)
+    assert rate(out / "model.zip") == pytest.approx(1e-3)
+    model = PPO.load(out / "model.zip", device="cpu")
+    assert model.clip_range(model._current_progress_remaining) == pytest.approx(0.2)
+    assert [c.name for c in (out / "checkpoints").glob("*.zip")] == ["rl_model_512_steps.zip"]
+
+
+@pytest.mark.parametrize("vec_env", ["batched", "dummy"])
+def test_v1_training_logs_lag_reward_terms_and_speed_clamp_share(tmp_path, vec_env):
+    """On v1 `task/*` also holds the lag behind the plan [mm], each reward term and the
+    share of steps at the drives' speed clamp, from the batched env as from single envs."""
+    from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
+
+    from agents.telemetry import OPTIONAL_TAGS
+
+    data = {
+        **config_dict("PPO"),
+        "env_id": "IRB140/CircleTracking-v1",
+        "vec_env": vec_env,
+        "timesteps": 1024,
+    }
+    data["eval"] = {**data["eval"], "freq": 10**6}
+    out = tmp_path / vec_env
+    train(TrainConfig.from_dict(data), out, progress_bar=False)
+    (run,) = (out / "tb").iterdir()
+    events = EventAccumulator(str(run))
+    events.Reload()
+    assert set(TASK_TAGS) | set(OPTIONAL_TAGS) <= set(events.Tags()["scalars"])
+
+    def values(tag: str) -> np.ndarray:
+        found = np.array([e.value for e in events.Scalars(tag)])
+        assert len(found) == 2, tag  # one a rollout
+        return found
+
+    lag = values("task/lag_mm")  # orbital PD+ (v1's default base) does not hold the clock
+    assert np.all(np.isfinite(lag)) and np.any(lag != 0)
+    for term in ("reward_path", "reward_lag"):  # v1: 1 / (1 + error / scale) in (0, 1]
+        assert np.all((values(f"task/{term}") > 0) & (values(f"task/{term}") <= 1)), term
+    for term in ("reward_effort", "reward_gain_change", "reward_termination"):
+        assert np.all(values(f"task/{term}") <= 0), term
+    assert np.all((values("task/speed_saturation") >= 0) & (values("task/speed_saturation") <= 1))
