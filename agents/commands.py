@@ -50,8 +50,9 @@ def add_train_parser(subparsers) -> None:
         help="train a PPO / SAC / TD3 agent from a YAML config",
         description="Train an agent from a YAML config (a file or a shipped name): vectorised "
         "envs, VecNormalize, TensorBoard logs (OUT/tb), periodic evaluation on fixed unseen "
-        "robots, checkpoints (at least every 10 % of the run); writes model.zip, "
-        "vecnormalize.pkl, config.yaml, learning_curve.png and the bundle agent.zip into "
+        "robots, checkpoints (at least every 10 % of the run, at most once a rollout); writes "
+        "model.zip, vecnormalize.pkl, config.yaml, learning_curve.png and the bundle agent.zip "
+        "into "
         "OUT. A non-empty OUT is refused unless --resume or --overwrite; Ctrl-C saves a "
         "checkpoint and exits 130.",
     )
