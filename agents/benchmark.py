@@ -110,6 +110,7 @@ def run_benchmark(
             progress=False,
             env_id=env_id,
             tuned_file=tuned_file,
+            reference=None,  # the ranking below is the benchmark's own
         )
         report["presets"][preset] = _rank(evaluation["policies"], specs, penalty_mm, skipped)
         report["presets"][preset]["wall_time_s"] = round(time.perf_counter() - started, 1)
