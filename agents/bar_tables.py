@@ -3,12 +3,15 @@
 - the budgets: every tuned baseline x preset of the tuned file
   (`configs/baselines_v<N>.yaml`): robots, laps, trials run of the budget, patience,
   warm start, training score;
+- the feasibility of each preset's robots: `scripts/feasibility.py`'s JSON
+  (`pretrained/feasibility_v<N>.json`);
 - the results: `irb140 benchmark`'s JSON (`pretrained/benchmark_v<N>.json`), per preset
   every policy's score on the evaluation robots, its ratio to the best baseline, the share
   of the baseline-to-oracle gap it closes, terminations, speed/plan and chatter.
 
 `render(page, tuned, benchmark)` replaces the text between each pair of markers
-``<!-- begin NAME -->`` / ``<!-- end NAME -->`` of the page (NAME: budgets, results);
+``<!-- begin NAME -->`` / ``<!-- end NAME -->`` of the page (NAME: budgets, results,
+feasibility);
 `python -m agents.bar_tables` rewrites `docs/bar.md` in place (atomically), and a test
 fails when the committed page differs from what this renders.
 """
@@ -20,7 +23,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-__all__ = ["budgets_table", "results_table", "render", "main"]
+__all__ = ["budgets_table", "results_table", "feasibility_table", "render", "inputs", "main"]
 
 _MARKERS = "<!-- begin {name} -->\n(.*?)<!-- end {name} -->"
 
@@ -81,11 +84,39 @@ def results_table(benchmark: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def render(page: str, tuned: dict[str, Any], benchmark: dict[str, Any] | None) -> str:
+def feasibility_table(feasibility: dict[str, Any]) -> str:
+    """Markdown: per preset the share of feasible draws (`scripts/feasibility.py`'s JSON)."""
+    rows = [
+        f"{feasibility['presets'][next(iter(feasibility['presets']))]['robots']} draws per "
+        f"preset (seed {feasibility['seed']}), lap at {feasibility['speed_ratio']:g} x the "
+        f"plan, feed-forward within {feasibility['torque_margin']:g} x τ_max:",
+        "",
+        "| preset | feasible | torque short | speed short | worst torque / τ_max per joint | "
+        "worst motor speed / limit |",
+        "|---|---|---|---|---|---|",
+    ]
+    for name, row in feasibility["presets"].items():
+        torque = ", ".join(f"{v:.2f}" for v in row["torque_ratio_max"])
+        speed = ", ".join(f"{v:.3f}" for v in row["speed_ratio_max"])
+        rows.append(
+            f"| {name} | {row['feasible_share']:.2f} | {row['torque_infeasible_share']:.2f} | "
+            f"{row['speed_infeasible_share']:.2f} | {torque} | {speed} |"
+        )
+    return "\n".join(rows) + "\n"
+
+
+def render(
+    page: str,
+    tuned: dict[str, Any],
+    benchmark: dict[str, Any] | None,
+    feasibility: dict[str, Any] | None = None,
+) -> str:
     """`page` with its marked sections re-rendered (see the module docstring)."""
     sections = {"budgets": budgets_table(tuned)}
     if benchmark is not None:
         sections["results"] = results_table(benchmark)
+    if feasibility is not None:
+        sections["feasibility"] = feasibility_table(feasibility)
     for name, text in sections.items():
         pattern = re.compile(_MARKERS.format(name=name), re.S)
         if not pattern.search(page):
@@ -97,17 +128,21 @@ def render(page: str, tuned: dict[str, Any], benchmark: dict[str, Any] | None) -
     return page
 
 
-def inputs(env_id: str = "IRB140/CircleTracking-v1") -> tuple[dict, dict | None]:
-    """(the shipped tuned file's data, the shipped benchmark report or None) of `env_id`."""
+def inputs(env_id: str = "IRB140/CircleTracking-v1") -> tuple[dict, dict | None, dict | None]:
+    """(the shipped tuned file's data, the shipped benchmark report, the shipped
+    feasibility report) of `env_id`; a report not shipped is None."""
     import json
 
     from .env_versions import env_version
     from .resources import PRETRAINED, shipped_folder
     from .tuning import load_tuned, tuned_file_for
 
-    path = shipped_folder(PRETRAINED) / f"benchmark_v{env_version(env_id)}.json"
-    benchmark = json.loads(path.read_text()) if path.is_file() else None
-    return load_tuned(tuned_file_for(env_id)), benchmark
+    folder, version = shipped_folder(PRETRAINED), env_version(env_id)
+    reports = []
+    for name in ("benchmark", "feasibility"):
+        path = folder / f"{name}_v{version}.json"
+        reports.append(json.loads(path.read_text()) if path.is_file() else None)
+    return load_tuned(tuned_file_for(env_id)), reports[0], reports[1]
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -116,8 +151,8 @@ def main(argv: list[str] | None = None) -> int:
 
     args = sys.argv[1:] if argv is None else argv
     page = Path(args[0] if args else "docs/bar.md")
-    tuned, benchmark = inputs()
-    write_text(page, render(page.read_text(), tuned, benchmark))
+    tuned, benchmark, feasibility = inputs()
+    write_text(page, render(page.read_text(), tuned, benchmark, feasibility))
     print(f"wrote {page}")
     return 0
 

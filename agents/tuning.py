@@ -752,8 +752,9 @@ def _merge(path: Path, result: dict[str, Any]) -> dict[str, Any]:
     data["presets"].setdefault(result["preset"], {})[result["baseline"]] = result
     header = (
         f"# Tuned analytic baselines of {result['env_id']} (agents/tuning.py): per preset\n"
-        "# and baseline, the gains minimising the mean RMS path error on the training\n"
-        "# robots. Regenerate: python scripts/tune_baselines.py (see the README).\n"
+        "# and baseline, the values minimising the benchmark's score (irb140_env.envs.score)\n"
+        "# on the training robots, at the budget each entry's `search` records.\n"
+        "# Regenerate: python scripts/tune_baselines.py (docs/bar.md).\n"
     )
     from irb140_env.files import write_text
 

@@ -12,16 +12,26 @@ PAGE = Path(__file__).resolve().parents[1] / "docs" / "bar.md"
 
 
 def test_the_committed_page_is_what_the_shipped_files_render():
-    tuned, benchmark = inputs()
+    tuned, benchmark, feasibility = inputs()
     page = PAGE.read_text()
-    assert render(page, tuned, benchmark) == page, "run: python -m agents.bar_tables"
+    assert render(page, tuned, benchmark, feasibility) == page, "run: python -m agents.bar_tables"
 
 
 def test_a_changed_tuning_changes_the_page():
-    tuned, benchmark = inputs()
+    tuned, benchmark, feasibility = inputs()
     changed = copy.deepcopy(tuned)
     preset = next(iter(changed["presets"]))
     entry = next(iter(changed["presets"][preset].values()))
     entry["training"]["objective_mm_mean"] += 1.0
     page = PAGE.read_text()
-    assert render(page, changed, benchmark) != page
+    assert render(page, changed, benchmark, feasibility) != page
+
+
+def test_a_changed_benchmark_changes_the_page():
+    tuned, benchmark, feasibility = inputs()
+    assert benchmark is not None, "agents/pretrained/benchmark_v1.json is shipped"
+    changed = copy.deepcopy(benchmark)
+    entry = next(iter(changed["presets"].values()))
+    entry["policies"][0]["score_mm_mean"] += 1.0
+    page = PAGE.read_text()
+    assert render(page, tuned, changed, feasibility) != page

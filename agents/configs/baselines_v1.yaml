@@ -1,6 +1,7 @@
 # Tuned analytic baselines of IRB140/CircleTracking-v1 (agents/tuning.py): per preset
-# and baseline, the gains minimising the mean RMS path error on the training
-# robots. Regenerate: python scripts/tune_baselines.py (see the README).
+# and baseline, the values minimising the benchmark's score (irb140_env.envs.score)
+# on the training robots, at the budget each entry's `search` records.
+# Regenerate: python scripts/tune_baselines.py (docs/bar.md).
 format: 1
 env_id: IRB140/CircleTracking-v1
 presets:
@@ -13,38 +14,40 @@ presets:
       env_kwargs:
         action_mode: gains
         base_controller: orbital
+        speed_scale: 0.9992612693761722
       action:
-      - -0.15575380954842943
-      - 0.18299123552451757
-      - -0.33133758660639034
-      - -0.16610848100085296
-      - -0.5867552309423651
-      - -0.28718174254204165
+      - 0.015473838110759752
+      - 0.18843903025611608
+      - -0.6529067095750365
+      - -0.4048192661162848
+      - -0.2799852233218394
+      - -0.2548144534965445
       values:
         kp_exponent:
-        - -0.15575380954842943
-        - 0.18299123552451757
-        - -0.33133758660639034
+        - 0.015473838110759752
+        - 0.18843903025611608
+        - -0.6529067095750365
         kd_exponent:
-        - -0.16610848100085296
-        - -0.5867552309423651
-        - -0.28718174254204165
+        - -0.4048192661162848
+        - -0.2799852233218394
+        - -0.2548144534965445
+        speed_scale: 0.9992612693761722
       effective_gains:
         kp:
-        - 162.328112
-        - 535.124845
-        - 99.763065
+        - 266.617434
+        - 547.38741
+        - 40.903643
         kd:
-        - 31.546812
-        - 9.827574
-        - 22.551152
+        - 16.274926
+        - 23.005634
+        - 24.668505
       training:
-        objective_mm_mean: 31.585641
-        path_error_rms_mm_mean: 9.000798
-        path_speed_ratio_mean: 0.99317
+        objective_mm_mean: 20.063188
+        path_error_rms_mm_mean: 15.039297
+        path_speed_ratio_mean: 1.004996
         termination_rate: 0.0
         start_objective_mm_mean: 100.0
-        start_path_error_rms_mm_mean: 24.471533
+        start_path_error_rms_mm_mean: 29.145678
         start_values:
           kp_exponent:
           - 0.0
@@ -54,34 +57,40 @@ presets:
           - 0.0
           - 0.0
           - 0.0
+          speed_scale: 1.0
         seeds:
         - 0
-        - 7
-        robots: 8
-        laps: 1
+        - 15
+        robots: 16
+        laps: 3
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
       interior:
         required: true
-        margin: 0.206622
+        margin: 0.049249
         margins:
-          kp_exponent_1: 0.422123
-          kp_exponent_2: 0.408504
-          kp_exponent_3: 0.334331
-          kd_exponent_1: 0.416946
-          kd_exponent_2: 0.206622
-          kd_exponent_3: 0.356409
+          kp_exponent_1: 0.492263
+          kp_exponent_2: 0.40578
+          kp_exponent_3: 0.173547
+          kd_exponent_1: 0.29759
+          kd_exponent_2: 0.360007
+          kd_exponent_3: 0.372593
+          speed_scale: 0.049249
         at_bound: []
         ok: true
       search:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned best-fixed-gains (earlier tuning) values, sigma = 1/6
+        patience: 50
+        trials_run: 55
         space:
           kp_exponent:
             low: -1.0
@@ -97,9 +106,16 @@ presets:
             scale: linear
             values: 3
             target: action
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
         batched: true
-        wall_time_s: 35.5
-        seconds_per_trial: 0.592
+        wall_time_s: 174.7
+        seconds_per_trial: 3.177
         optuna: 5.1.0
         cpu_count: 2
     computed-torque:
@@ -111,13 +127,14 @@ presets:
         action_mode: gains
         base_controller: computed-torque
         kp:
-        - 4407.840757262036
-        - 694.5014339105937
-        - 642.6399296301158
+        - 718.5037823849963
+        - 1023.7171950481835
+        - 2051.8808442482796
         kd:
-        - 62.68256558089128
-        - 3.8549982224043604
-        - 4.316613148963737
+        - 6.7969766517830665
+        - 3.327920404824378
+        - 2.591569486575228
+        speed_scale: 0.9948599971339599
       action:
       - 0.0
       - 0.0
@@ -127,29 +144,30 @@ presets:
       - 0.0
       values:
         kp:
-        - 4407.840757262036
-        - 694.5014339105937
-        - 642.6399296301158
+        - 718.5037823849963
+        - 1023.7171950481835
+        - 2051.8808442482796
         kd:
-        - 62.68256558089128
-        - 3.8549982224043604
-        - 4.316613148963737
+        - 6.7969766517830665
+        - 3.327920404824378
+        - 2.591569486575228
+        speed_scale: 0.9948599971339599
       effective_gains:
         kp:
-        - 4407.840757
-        - 694.501434
-        - 642.63993
+        - 718.503782
+        - 1023.717195
+        - 2051.880844
         kd:
-        - 62.682566
-        - 3.854998
-        - 4.316613
+        - 6.796977
+        - 3.32792
+        - 2.591569
       training:
-        objective_mm_mean: 45.108146
-        path_error_rms_mm_mean: 15.970847
-        path_speed_ratio_mean: 0.99086
+        objective_mm_mean: 4.129563
+        path_error_rms_mm_mean: 4.129563
+        path_speed_ratio_mean: 0.993919
         termination_rate: 0.0
         start_objective_mm_mean: 100.0
-        start_path_error_rms_mm_mean: 44.160351
+        start_path_error_rms_mm_mean: 41.19539
         start_values:
           kp:
           - 250.0
@@ -159,34 +177,41 @@ presets:
           - 50.0
           - 50.0
           - 50.0
+          speed_scale: 1.0
         seeds:
         - 0
-        - 7
-        robots: 8
-        laps: 1
+        - 15
+        robots: 16
+        laps: 3
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
       interior:
         required: false
-        margin: 0.067025
+        margin: 0.005567
         margins:
-          kp_1: 0.298938
-          kp_2: 0.450586
-          kp_3: 0.440067
-          kd_1: 0.498616
-          kd_2: 0.067025
-          kd_3: 0.084529
-        at_bound: []
-        ok: true
+          kp_1: 0.455192
+          kp_2: 0.496823
+          kp_3: 0.402578
+          kd_1: 0.154793
+          kd_2: 0.044271
+          kd_3: 0.005567
+          speed_scale: 0.342667
+        at_bound:
+        - kd_3
+        ok: false
       search:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned computed-torque (earlier tuning) values, sigma = 1/6
+        patience: 50
+        trials_run: 84
         space:
           kp:
             low: 25.0
@@ -202,9 +227,16 @@ presets:
             scale: log
             values: 3
             target: env
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
         batched: true
-        wall_time_s: 31.7
-        seconds_per_trial: 0.528
+        wall_time_s: 206.8
+        seconds_per_trial: 2.462
         optuna: 5.1.0
         cpu_count: 2
     orbital-computed-torque:
@@ -223,6 +255,7 @@ presets:
         - 50.0
         - 50.0
         - 50.0
+        speed_scale: 1.0
       action:
       - 0.0
       - 0.0
@@ -239,6 +272,7 @@ presets:
         - 50.0
         - 50.0
         - 50.0
+        speed_scale: 1.0
       effective_gains:
         kp:
         - 250.0
@@ -250,11 +284,11 @@ presets:
         - 50.0
       training:
         objective_mm_mean: 100.0
-        path_error_rms_mm_mean: 50.693635
-        path_speed_ratio_mean: 0.268101
-        termination_rate: 0.0
+        path_error_rms_mm_mean: 46.601914
+        path_speed_ratio_mean: 0.29847
+        termination_rate: 0.4375
         start_objective_mm_mean: 100.0
-        start_path_error_rms_mm_mean: 50.693635
+        start_path_error_rms_mm_mean: 46.601914
         start_values:
           kp:
           - 250.0
@@ -264,20 +298,22 @@ presets:
           - 50.0
           - 50.0
           - 50.0
+          speed_scale: 1.0
         seeds:
         - 0
-        - 7
-        robots: 8
-        laps: 1
+        - 15
+        robots: 16
+        laps: 3
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
       interior:
         required: false
-        margin: 0.312098
+        margin: 0.0
         margins:
           kp_1: 0.312098
           kp_2: 0.312098
@@ -285,13 +321,18 @@ presets:
           kd_1: 0.46363
           kd_2: 0.46363
           kd_3: 0.46363
+          speed_scale: 0.0
         at_bound: []
         ok: true
       search:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned orbital-computed-torque (earlier tuning) values, sigma =
+          1/6
+        patience: 50
+        trials_run: 150
         space:
           kp:
             low: 25.0
@@ -307,9 +348,16 @@ presets:
             scale: log
             values: 3
             target: env
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
         batched: true
-        wall_time_s: 40.3
-        seconds_per_trial: 0.672
+        wall_time_s: 148.9
+        seconds_per_trial: 0.993
         optuna: 5.1.0
         cpu_count: 2
     pid:
@@ -321,18 +369,19 @@ presets:
         action_mode: gains
         base_controller: pid
         kp:
-        - 1947.9026254298335
-        - 2467.2236447000128
-        - 1053.4902120477177
+        - 2286.5125186103846
+        - 5760.181165629533
+        - 1082.2960395110076
         kd:
-        - 4.709465282367432
-        - 8.954012436806973
-        - 1.4542418906418353
+        - 1.4248585036367747
+        - 8.993737662982857
+        - 16.622337284057163
+        speed_scale: 0.9975882315777351
         controller_options:
           ki:
-          - 84.86424236392072
-          - 6.724870683512979
-          - 632.9368426345566
+          - 177.3905414147832
+          - 1.2928602475254294
+          - 5268.298805263302
       action:
       - 0.0
       - 0.0
@@ -342,33 +391,34 @@ presets:
       - 0.0
       values:
         kp:
-        - 1947.9026254298335
-        - 2467.2236447000128
-        - 1053.4902120477177
+        - 2286.5125186103846
+        - 5760.181165629533
+        - 1082.2960395110076
         kd:
-        - 4.709465282367432
-        - 8.954012436806973
-        - 1.4542418906418353
+        - 1.4248585036367747
+        - 8.993737662982857
+        - 16.622337284057163
         ki:
-        - 84.86424236392072
-        - 6.724870683512979
-        - 632.9368426345566
+        - 177.3905414147832
+        - 1.2928602475254294
+        - 5268.298805263302
+        speed_scale: 0.9975882315777351
       effective_gains:
         kp:
-        - 1947.902625
-        - 2467.223645
-        - 1053.490212
+        - 2286.512519
+        - 5760.181166
+        - 1082.29604
         kd:
-        - 4.709465
-        - 8.954012
-        - 1.454242
+        - 1.424859
+        - 8.993738
+        - 16.622337
       training:
-        objective_mm_mean: 4.602618
-        path_error_rms_mm_mean: 4.602618
-        path_speed_ratio_mean: 1.003298
+        objective_mm_mean: 4.740732
+        path_error_rms_mm_mean: 4.740732
+        path_speed_ratio_mean: 0.997533
         termination_rate: 0.0
-        start_objective_mm_mean: 43.953712
-        start_path_error_rms_mm_mean: 22.804822
+        start_objective_mm_mean: 22.433614
+        start_path_error_rms_mm_mean: 22.433614
         start_values:
           kp:
           - 250.0
@@ -382,38 +432,43 @@ presets:
           - 300.0
           - 300.0
           - 300.0
+          speed_scale: 1.0
         seeds:
         - 0
-        - 7
-        robots: 8
-        laps: 1
+        - 15
+        robots: 16
+        laps: 3
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
       interior:
         required: false
-        margin: 0.04273
+        margin: 0.040401
         margins:
-          kp_1: 0.46767
-          kp_2: 0.443806
-          kp_3: 0.470267
-          kd_1: 0.17681
-          kd_2: 0.250124
-          kd_3: 0.04273
-          ki_1: 0.488121
-          ki_2: 0.304614
-          ki_3: 0.36644
+          kp_1: 0.451486
+          kp_2: 0.358192
+          kp_3: 0.47299
+          kd_1: 0.040401
+          kd_2: 0.250629
+          kd_3: 0.320713
+          ki_1: 0.458512
+          ki_2: 0.185259
+          ki_3: 0.213055
+          speed_scale: 0.160785
         at_bound: []
         ok: true
       search:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
-          tuned constant gains (best-fixed-gains), sigma = 1/6
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned pid (earlier tuning) values, sigma = 1/6
+        patience: 50
+        trials_run: 55
         space:
           kp:
             low: 10.0
@@ -436,9 +491,16 @@ presets:
             scale: log
             values: 3
             target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
         batched: true
-        wall_time_s: 45.9
-        seconds_per_trial: 0.766
+        wall_time_s: 232.4
+        seconds_per_trial: 4.226
         optuna: 5.1.0
         cpu_count: 2
     orbital-pid:
@@ -450,18 +512,19 @@ presets:
         action_mode: gains
         base_controller: orbital-pid
         kp:
-        - 66.69188536995138
-        - 423.43664846527446
-        - 11.07669990287755
+        - 180.80659849439516
+        - 402.15261263301204
+        - 26.549265995953792
         kd:
-        - 11.915916650465425
-        - 9.135868426139579
-        - 13.926589677305294
+        - 18.548435577456466
+        - 22.430333208139125
+        - 11.459794535602416
+        speed_scale: 0.9986516680418522
         controller_options:
           ki:
-          - 9.468543679203467
-          - 2.963990175047258
-          - 151.12146378646446
+          - 2.4583496059113275
+          - 2.0619207519184215
+          - 36.1002237040545
       action:
       - 0.0
       - 0.0
@@ -471,33 +534,34 @@ presets:
       - 0.0
       values:
         kp:
-        - 66.69188536995138
-        - 423.43664846527446
-        - 11.07669990287755
+        - 180.80659849439516
+        - 402.15261263301204
+        - 26.549265995953792
         kd:
-        - 11.915916650465425
-        - 9.135868426139579
-        - 13.926589677305294
+        - 18.548435577456466
+        - 22.430333208139125
+        - 11.459794535602416
         ki:
-        - 9.468543679203467
-        - 2.963990175047258
-        - 151.12146378646446
+        - 2.4583496059113275
+        - 2.0619207519184215
+        - 36.1002237040545
+        speed_scale: 0.9986516680418522
       effective_gains:
         kp:
-        - 66.691885
-        - 423.436648
-        - 11.0767
+        - 180.806598
+        - 402.152613
+        - 26.549266
         kd:
-        - 11.915917
-        - 9.135868
-        - 13.92659
+        - 18.548436
+        - 22.430333
+        - 11.459795
       training:
-        objective_mm_mean: 26.052825
-        path_error_rms_mm_mean: 15.10569
-        path_speed_ratio_mean: 1.009482
+        objective_mm_mean: 19.629793
+        path_error_rms_mm_mean: 12.569658
+        path_speed_ratio_mean: 1.003083
         termination_rate: 0.0
         start_objective_mm_mean: 100.0
-        start_path_error_rms_mm_mean: 24.686331
+        start_path_error_rms_mm_mean: 27.83536
         start_values:
           kp:
           - 250.0
@@ -511,38 +575,43 @@ presets:
           - 300.0
           - 300.0
           - 300.0
+          speed_scale: 1.0
         seeds:
         - 0
-        - 7
-        robots: 8
-        laps: 1
+        - 15
+        robots: 16
+        laps: 3
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
       interior:
         required: false
-        margin: 0.010326
+        margin: 0.089889
         margins:
-          kp_1: 0.191599
-          kp_2: 0.378232
-          kp_3: 0.010326
-          kd_1: 0.282732
-          kd_2: 0.252418
-          kd_3: 0.300523
-          ki_1: 0.329381
-          ki_2: 0.245313
-          ki_3: 0.470112
+          kp_1: 0.292305
+          kp_2: 0.373025
+          kp_3: 0.098593
+          kd_1: 0.333223
+          kd_2: 0.354906
+          kd_3: 0.278278
+          ki_1: 0.231774
+          ki_2: 0.219045
+          ki_3: 0.426252
+          speed_scale: 0.089889
         at_bound: []
         ok: true
       search:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
-          tuned constant gains (best-fixed-gains), sigma = 1/6
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned orbital-pid (earlier tuning) values, sigma = 1/6
+        patience: 50
+        trials_run: 150
         space:
           kp:
             low: 10.0
@@ -565,9 +634,16 @@ presets:
             scale: log
             values: 3
             target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
         batched: true
-        wall_time_s: 43.6
-        seconds_per_trial: 0.727
+        wall_time_s: 244.3
+        seconds_per_trial: 1.629
         optuna: 5.1.0
         cpu_count: 2
     adaptive:
@@ -579,15 +655,16 @@ presets:
         action_mode: gains
         base_controller: adaptive
         kp:
-        - 2646.7248877883058
-        - 3661.8679245074186
-        - 1029.2011270237017
+        - 1625.1319542009298
+        - 3907.271256178374
+        - 1850.0821196075467
         kd:
-        - 24.580610842085445
-        - 40.78370465180977
-        - 14.315838567252785
+        - 52.05402219353027
+        - 41.76902296711872
+        - 3.49817727655608
+        speed_scale: 0.9997512833475517
         controller_options:
-          gamma: 1.8203041102522975e-05
+          gamma: 2.2763855328385296e-05
       action:
       - 0.0
       - 0.0
@@ -597,29 +674,30 @@ presets:
       - 0.0
       values:
         kp:
-        - 2646.7248877883058
-        - 3661.8679245074186
-        - 1029.2011270237017
+        - 1625.1319542009298
+        - 3907.271256178374
+        - 1850.0821196075467
         kd:
-        - 24.580610842085445
-        - 40.78370465180977
-        - 14.315838567252785
-        gamma: 1.8203041102522975e-05
+        - 52.05402219353027
+        - 41.76902296711872
+        - 3.49817727655608
+        gamma: 2.2763855328385296e-05
+        speed_scale: 0.9997512833475517
       effective_gains:
         kp:
-        - 2646.724888
-        - 3661.867925
-        - 1029.201127
+        - 1625.131954
+        - 3907.271256
+        - 1850.08212
         kd:
-        - 24.580611
-        - 40.783705
-        - 14.315839
+        - 52.054022
+        - 41.769023
+        - 3.498177
       training:
-        objective_mm_mean: 3.475385
-        path_error_rms_mm_mean: 3.475385
-        path_speed_ratio_mean: 0.999866
+        objective_mm_mean: 3.334699
+        path_error_rms_mm_mean: 3.334699
+        path_speed_ratio_mean: 0.999572
         termination_rate: 0.0
-        start_objective_mm_mean: 26.571717
+        start_objective_mm_mean: 26.577993
         start_path_error_rms_mm_mean: 26.54869
         start_values:
           kp:
@@ -631,6 +709,7 @@ presets:
           - 50.0
           - 50.0
           gamma: 0.01
+          speed_scale: 1.0
         seeds:
         - 0
         - 15
@@ -639,27 +718,32 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
       interior:
         required: false
-        margin: 0.043357
+        margin: 0.016581
         margins:
-          kp_1: 0.436714
-          kp_2: 0.403933
-          kp_3: 0.467911
-          kd_1: 0.365351
-          kd_2: 0.423124
-          kd_3: 0.303668
-          gamma: 0.043357
+          kp_1: 0.485963
+          kp_2: 0.397383
+          kp_3: 0.472873
+          kd_1: 0.450965
+          kd_2: 0.425848
+          kd_3: 0.142884
+          gamma: 0.059541
+          speed_scale: 0.016581
         at_bound: []
         ok: true
       search:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
         trials: 150
-        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned adaptive (earlier tuning) values, sigma = 1/6
+        patience: 50
+        trials_run: 55
         space:
           kp:
             low: 10.0
@@ -682,9 +766,16 @@ presets:
             scale: log
             values: 1
             target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
         batched: true
-        wall_time_s: 4344.1
-        seconds_per_trial: 28.961
+        wall_time_s: 412.7
+        seconds_per_trial: 7.504
         optuna: 5.1.0
         cpu_count: 2
     orbital-adaptive:
@@ -696,15 +787,16 @@ presets:
         action_mode: gains
         base_controller: orbital-adaptive
         kp:
-        - 16.594852089484977
-        - 668.4460575029716
-        - 37.73604067179371
+        - 226.44160571695056
+        - 544.384716149794
+        - 51.55943071695177
         kd:
-        - 15.401696135058492
-        - 13.292445081955545
-        - 6.658594794200948
+        - 11.784994956097364
+        - 55.511442132009705
+        - 20.85108059699886
+        speed_scale: 0.995042459848207
         controller_options:
-          gamma: 0.0009656642840834105
+          gamma: 7.475799171367403e-05
       action:
       - 0.0
       - 0.0
@@ -714,30 +806,31 @@ presets:
       - 0.0
       values:
         kp:
-        - 16.594852089484977
-        - 668.4460575029716
-        - 37.73604067179371
+        - 226.44160571695056
+        - 544.384716149794
+        - 51.55943071695177
         kd:
-        - 15.401696135058492
-        - 13.292445081955545
-        - 6.658594794200948
-        gamma: 0.0009656642840834105
+        - 11.784994956097364
+        - 55.511442132009705
+        - 20.85108059699886
+        gamma: 7.475799171367403e-05
+        speed_scale: 0.995042459848207
       effective_gains:
         kp:
-        - 16.594852
-        - 668.446058
-        - 37.736041
+        - 226.441606
+        - 544.384716
+        - 51.559431
         kd:
-        - 15.401696
-        - 13.292445
-        - 6.658595
+        - 11.784995
+        - 55.511442
+        - 20.851081
       training:
-        objective_mm_mean: 25.064909
-        path_error_rms_mm_mean: 14.138809
-        path_speed_ratio_mean: 1.001754
+        objective_mm_mean: 19.789487
+        path_error_rms_mm_mean: 14.157344
+        path_speed_ratio_mean: 1.002321
         termination_rate: 0.0
         start_objective_mm_mean: 100.0
-        start_path_error_rms_mm_mean: 19.362355
+        start_path_error_rms_mm_mean: 20.322361
         start_values:
           kp:
           - 250.0
@@ -748,36 +841,41 @@ presets:
           - 50.0
           - 50.0
           gamma: 0.01
+          speed_scale: 1.0
         seeds:
         - 0
-        - 7
-        robots: 8
-        laps: 1
+        - 15
+        robots: 16
+        laps: 3
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
       interior:
         required: false
-        margin: 0.051144
+        margin: 0.14561
         margins:
-          kp_1: 0.051144
-          kp_2: 0.424332
-          kp_3: 0.134097
-          kd_1: 0.312011
-          kd_2: 0.295205
-          kd_3: 0.216328
-          gamma: 0.330804
+          kp_1: 0.315031
+          kp_2: 0.403602
+          kp_3: 0.165613
+          kd_1: 0.281471
+          kd_2: 0.458303
+          kd_3: 0.346575
+          gamma: 0.14561
+          speed_scale: 0.330503
         at_bound: []
         ok: true
       search:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
-          tuned constant gains (best-fixed-gains), sigma = 1/6
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned orbital-adaptive (earlier tuning) values, sigma = 1/6
+        patience: 50
+        trials_run: 98
         space:
           kp:
             low: 10.0
@@ -800,9 +898,798 @@ presets:
             scale: log
             values: 1
             target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
         batched: true
-        wall_time_s: 42.9
-        seconds_per_trial: 0.715
+        wall_time_s: 207.1
+        seconds_per_trial: 2.113
+        optuna: 5.1.0
+        cpu_count: 2
+    spong:
+      baseline: spong
+      preset: paper
+      env_id: IRB140/CircleTracking-v1
+      base_controller: spong
+      env_kwargs:
+        action_mode: gains
+        base_controller: spong
+        kp:
+        - 4930.241796520616
+        - 5494.781369111425
+        - 1456.1513978711773
+        kd:
+        - 40.676906951114155
+        - 19.05049392061448
+        - 4.663469490452548
+        speed_scale: 0.9979262995988311
+        controller_options:
+          ki:
+          - 48.125247674935956
+          - 0.23759692841321264
+          - 0.8934400493161043
+          smoothing_s: 0.004310241466482543
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 4930.241796520616
+        - 5494.781369111425
+        - 1456.1513978711773
+        kd:
+        - 40.676906951114155
+        - 19.05049392061448
+        - 4.663469490452548
+        ki:
+        - 48.125247674935956
+        - 0.23759692841321264
+        - 0.8934400493161043
+        smoothing_s: 0.004310241466482543
+        speed_scale: 0.9979262995988311
+      effective_gains:
+        kp:
+        - 4930.241797
+        - 5494.781369
+        - 1456.151398
+        kd:
+        - 40.676907
+        - 19.050494
+        - 4.663469
+      training:
+        objective_mm_mean: 1.45766
+        path_error_rms_mm_mean: 1.45766
+        path_speed_ratio_mean: 0.997688
+        termination_rate: 0.0
+        start_objective_mm_mean: 4.849787
+        start_path_error_rms_mm_mean: 4.849787
+        start_values:
+          kp:
+          - 1000.0
+          - 1000.0
+          - 1000.0
+          kd:
+          - 10.0
+          - 10.0
+          - 10.0
+          ki:
+          - 1.0
+          - 1.0
+          - 1.0
+          smoothing_s: 0.003
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
+      interior:
+        required: false
+        margin: 0.06862
+        margins:
+          kp_1: 0.261418
+          kp_2: 0.245724
+          kp_3: 0.437972
+          kd_1: 0.289258
+          kd_2: 0.399072
+          kd_3: 0.397196
+          ki_1: 0.489741
+          ki_2: 0.06862
+          ki_3: 0.173643
+          smoothing_s: 0.487692
+          speed_scale: 0.138247
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          start values (speed_scale at its range's centre), sigma = 1/6
+        patience: 50
+        trials_run: 84
+        space:
+          kp:
+            low: 30.0
+            high: 30000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 0.3
+            high: 300.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 30000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+          smoothing_s:
+            low: 0.001
+            high: 0.02
+            unit: s
+            scale: log
+            values: 1
+            target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 300.8
+        seconds_per_trial: 3.581
+        optuna: 5.1.0
+        cpu_count: 2
+    oracle:
+      baseline: oracle
+      preset: paper
+      env_id: IRB140/CircleTracking-v1
+      base_controller: spong
+      env_kwargs:
+        action_mode: gains
+        base_controller: spong
+        kp:
+        - 2683.471076834781
+        - 978.5925563745795
+        - 959.3687664091055
+        kd:
+        - 13.042617210402586
+        - 12.247799455003921
+        - 3.164657516062622
+        speed_scale: 0.9939985246125276
+        controller_options:
+          oracle: true
+          ki:
+          - 0.3455619944170471
+          - 0.443564415513978
+          - 0.16055173194887634
+          smoothing_s: 0.0030727834680565596
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 2683.471076834781
+        - 978.5925563745795
+        - 959.3687664091055
+        kd:
+        - 13.042617210402586
+        - 12.247799455003921
+        - 3.164657516062622
+        ki:
+        - 0.3455619944170471
+        - 0.443564415513978
+        - 0.16055173194887634
+        smoothing_s: 0.0030727834680565596
+        speed_scale: 0.9939985246125276
+      effective_gains:
+        kp:
+        - 2683.471077
+        - 978.592556
+        - 959.368766
+        kd:
+        - 13.042617
+        - 12.247799
+        - 3.164658
+      training:
+        objective_mm_mean: 0.276507
+        path_error_rms_mm_mean: 0.276507
+        path_speed_ratio_mean: 0.993697
+        termination_rate: 0.0
+        start_objective_mm_mean: 1.045085
+        start_path_error_rms_mm_mean: 1.045085
+        start_values:
+          kp:
+          - 1000.0
+          - 1000.0
+          - 1000.0
+          kd:
+          - 10.0
+          - 10.0
+          - 10.0
+          ki:
+          - 1.0
+          - 1.0
+          - 1.0
+          smoothing_s: 0.003
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
+      interior:
+        required: false
+        margin: 0.037541
+        margins:
+          kp_1: 0.349475
+          kp_2: 0.495506
+          kp_3: 0.498379
+          kd_1: 0.453919
+          kd_2: 0.463021
+          kd_3: 0.341068
+          ki_1: 0.098323
+          ki_2: 0.11812
+          ki_3: 0.037541
+          smoothing_s: 0.374728
+          speed_scale: 0.400098
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          start values (speed_scale at its range's centre), sigma = 1/6
+        patience: 50
+        trials_run: 66
+        space:
+          kp:
+            low: 30.0
+            high: 30000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 0.3
+            high: 300.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 30000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+          smoothing_s:
+            low: 0.001
+            high: 0.02
+            unit: s
+            scale: log
+            values: 1
+            target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 237.1
+        seconds_per_trial: 3.592
+        optuna: 5.1.0
+        cpu_count: 2
+    deflection:
+      baseline: deflection
+      preset: paper
+      env_id: IRB140/CircleTracking-v1
+      base_controller: deflection
+      env_kwargs:
+        action_mode: gains
+        base_controller: deflection
+        kp:
+        - 4930.241796520616
+        - 5494.781369111425
+        - 1456.1513978711773
+        kd:
+        - 40.676906951114155
+        - 19.05049392061448
+        - 4.663469490452548
+        speed_scale: 0.9979262995988311
+        controller_options:
+          ki:
+          - 48.125247674935956
+          - 0.23759692841321264
+          - 0.8934400493161043
+          smoothing_s: 0.004310241466482543
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 4930.241796520616
+        - 5494.781369111425
+        - 1456.1513978711773
+        kd:
+        - 40.676906951114155
+        - 19.05049392061448
+        - 4.663469490452548
+        ki:
+        - 48.125247674935956
+        - 0.23759692841321264
+        - 0.8934400493161043
+        smoothing_s: 0.004310241466482543
+        speed_scale: 0.9979262995988311
+      effective_gains:
+        kp:
+        - 4930.241797
+        - 5494.781369
+        - 1456.151398
+        kd:
+        - 40.676907
+        - 19.050494
+        - 4.663469
+      training:
+        objective_mm_mean: 1.410428
+        path_error_rms_mm_mean: 1.410428
+        path_speed_ratio_mean: 0.997717
+        termination_rate: 0.0
+        start_objective_mm_mean: 5.103822
+        start_path_error_rms_mm_mean: 5.103822
+        start_values:
+          kp:
+          - 1000.0
+          - 1000.0
+          - 1000.0
+          kd:
+          - 10.0
+          - 10.0
+          - 10.0
+          ki:
+          - 1.0
+          - 1.0
+          - 1.0
+          smoothing_s: 0.003
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
+      interior:
+        required: false
+        margin: 0.06862
+        margins:
+          kp_1: 0.261418
+          kp_2: 0.245724
+          kp_3: 0.437972
+          kd_1: 0.289258
+          kd_2: 0.399072
+          kd_3: 0.397196
+          ki_1: 0.489741
+          ki_2: 0.06862
+          ki_3: 0.173643
+          smoothing_s: 0.487692
+          speed_scale: 0.138247
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          start values (speed_scale at its range's centre), sigma = 1/6
+        patience: 50
+        trials_run: 84
+        space:
+          kp:
+            low: 30.0
+            high: 30000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 0.3
+            high: 300.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 30000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+          smoothing_s:
+            low: 0.001
+            high: 0.02
+            unit: s
+            scale: log
+            values: 1
+            target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 280.5
+        seconds_per_trial: 3.34
+        optuna: 5.1.0
+        cpu_count: 2
+    orbital-spong:
+      baseline: orbital-spong
+      preset: paper
+      env_id: IRB140/CircleTracking-v1
+      base_controller: orbital-spong
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital-spong
+        kp:
+        - 87.4564484652941
+        - 477.6165896140671
+        - 52.95684194029728
+        kd:
+        - 6.352900017884566
+        - 34.53628091740589
+        - 26.21539115486205
+        speed_scale: 0.9973183886853337
+        controller_options:
+          ki:
+          - 55.71483376061495
+          - 1.928750190746615
+          - 44.75844440294728
+          smoothing_s: 0.005245984793976312
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 87.4564484652941
+        - 477.6165896140671
+        - 52.95684194029728
+        kd:
+        - 6.352900017884566
+        - 34.53628091740589
+        - 26.21539115486205
+        ki:
+        - 55.71483376061495
+        - 1.928750190746615
+        - 44.75844440294728
+        smoothing_s: 0.005245984793976312
+        speed_scale: 0.9973183886853337
+      effective_gains:
+        kp:
+        - 87.456448
+        - 477.61659
+        - 52.956842
+        kd:
+        - 6.3529
+        - 34.536281
+        - 26.215391
+      training:
+        objective_mm_mean: 18.480387
+        path_error_rms_mm_mean: 12.077267
+        path_speed_ratio_mean: 1.012189
+        termination_rate: 0.0
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 17.359917
+        start_values:
+          kp:
+          - 1000.0
+          - 1000.0
+          - 1000.0
+          kd:
+          - 10.0
+          - 10.0
+          - 10.0
+          ki:
+          - 1.0
+          - 1.0
+          - 1.0
+          smoothing_s: 0.003
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
+      interior:
+        required: false
+        margin: 0.082267
+        margins:
+          kp_1: 0.15489
+          kp_2: 0.400653
+          kp_3: 0.082267
+          kd_1: 0.44195
+          kd_2: 0.312949
+          kd_3: 0.352855
+          ki_1: 0.498647
+          ki_2: 0.234663
+          ki_3: 0.483991
+          smoothing_s: 0.446725
+          speed_scale: 0.178774
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          start values (speed_scale at its range's centre), sigma = 1/6
+        patience: 50
+        trials_run: 114
+        space:
+          kp:
+            low: 30.0
+            high: 30000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 0.3
+            high: 300.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 30000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+          smoothing_s:
+            low: 0.001
+            high: 0.02
+            unit: s
+            scale: log
+            values: 1
+            target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 358.3
+        seconds_per_trial: 3.143
+        optuna: 5.1.0
+        cpu_count: 2
+    spong-adaptive:
+      baseline: spong-adaptive
+      preset: paper
+      env_id: IRB140/CircleTracking-v1
+      base_controller: spong-adaptive
+      env_kwargs:
+        action_mode: gains
+        base_controller: spong-adaptive
+        kp:
+        - 4930.241796520616
+        - 5494.781369111425
+        - 1456.1513978711773
+        kd:
+        - 40.676906951114155
+        - 19.05049392061448
+        - 4.663469490452548
+        speed_scale: 0.9979262995988311
+        controller_options:
+          ki:
+          - 48.125247674935956
+          - 0.23759692841321264
+          - 0.8934400493161043
+          smoothing_s: 0.004310241466482543
+          adaptation_rate: 1.0
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 4930.241796520616
+        - 5494.781369111425
+        - 1456.1513978711773
+        kd:
+        - 40.676906951114155
+        - 19.05049392061448
+        - 4.663469490452548
+        ki:
+        - 48.125247674935956
+        - 0.23759692841321264
+        - 0.8934400493161043
+        smoothing_s: 0.004310241466482543
+        adaptation_rate: 1.0
+        speed_scale: 0.9979262995988311
+      effective_gains:
+        kp:
+        - 4930.241797
+        - 5494.781369
+        - 1456.151398
+        kd:
+        - 40.676907
+        - 19.050494
+        - 4.663469
+      training:
+        objective_mm_mean: 1.062133
+        path_error_rms_mm_mean: 1.062133
+        path_speed_ratio_mean: 0.997764
+        termination_rate: 0.0
+        start_objective_mm_mean: 3.003368
+        start_path_error_rms_mm_mean: 3.003368
+        start_values:
+          kp:
+          - 1000.0
+          - 1000.0
+          - 1000.0
+          kd:
+          - 10.0
+          - 10.0
+          - 10.0
+          ki:
+          - 1.0
+          - 1.0
+          - 1.0
+          smoothing_s: 0.003
+          adaptation_rate: 1.0
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
+      interior:
+        required: false
+        margin: 0.06862
+        margins:
+          kp_1: 0.261418
+          kp_2: 0.245724
+          kp_3: 0.437972
+          kd_1: 0.289258
+          kd_2: 0.399072
+          kd_3: 0.397196
+          ki_1: 0.489741
+          ki_2: 0.06862
+          ki_3: 0.173643
+          smoothing_s: 0.487692
+          adaptation_rate: 0.424812
+          speed_scale: 0.138247
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned spong values, sigma = 1/6
+        patience: 50
+        trials_run: 52
+        space:
+          kp:
+            low: 30.0
+            high: 30000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 0.3
+            high: 300.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 30000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+          smoothing_s:
+            low: 0.001
+            high: 0.02
+            unit: s
+            scale: log
+            values: 1
+            target: option
+          adaptation_rate:
+            low: 0.01
+            high: 30.0
+            unit: 1/s
+            scale: log
+            values: 1
+            target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 215.0
+        seconds_per_trial: 4.134
         optuna: 5.1.0
         cpu_count: 2
   industrial:
@@ -814,38 +1701,40 @@ presets:
       env_kwargs:
         action_mode: gains
         base_controller: orbital
+        speed_scale: 0.9920329380761636
       action:
-      - 0.2766843836229449
-      - -0.010306770025744427
-      - -0.2648749733278113
-      - -0.13081697768762834
-      - 0.054333041554333494
-      - -0.36216516099209783
+      - -0.6743397458601086
+      - 0.0628443119919917
+      - -0.28736069154291155
+      - -0.5686562663249435
+      - 0.00038190186102649015
+      - -0.2648590000883292
       values:
         kp_exponent:
-        - 0.2766843836229449
-        - -0.010306770025744427
-        - -0.2648749733278113
+        - -0.6743397458601086
+        - 0.0628443119919917
+        - -0.28736069154291155
         kd_exponent:
-        - -0.13081697768762834
-        - 0.054333041554333494
-        - -0.36216516099209783
+        - -0.5686562663249435
+        - 0.00038190186102649015
+        - -0.2648590000883292
+        speed_scale: 0.9920329380761636
       effective_gains:
         kp:
-        - 790.099494
-        - 242.957003
-        - 119.949591
+        - 38.543754
+        - 324.674477
+        - 112.699827
         kd:
-        - 34.789698
-        - 62.676575
-        - 18.31807
+        - 10.333314
+        - 50.079477
+        - 23.990981
       training:
-        objective_mm_mean: 87.96358
-        path_error_rms_mm_mean: 40.366866
-        path_speed_ratio_mean: 0.897684
-        termination_rate: 0.5
+        objective_mm_mean: 82.849635
+        path_error_rms_mm_mean: 49.542351
+        path_speed_ratio_mean: 0.859306
+        termination_rate: 0.75
         start_objective_mm_mean: 100.0
-        start_path_error_rms_mm_mean: 44.228642
+        start_path_error_rms_mm_mean: 45.523418
         start_values:
           kp_exponent:
           - 0.0
@@ -855,34 +1744,40 @@ presets:
           - 0.0
           - 0.0
           - 0.0
+          speed_scale: 1.0
         seeds:
         - 0
-        - 7
-        robots: 8
-        laps: 1
+        - 15
+        robots: 16
+        laps: 3
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
       interior:
         required: true
-        margin: 0.318917
+        margin: 0.16283
         margins:
-          kp_exponent_1: 0.361658
-          kp_exponent_2: 0.494847
-          kp_exponent_3: 0.367563
-          kd_exponent_1: 0.434592
-          kd_exponent_2: 0.472833
-          kd_exponent_3: 0.318917
+          kp_exponent_1: 0.16283
+          kp_exponent_2: 0.468578
+          kp_exponent_3: 0.35632
+          kd_exponent_1: 0.215672
+          kd_exponent_2: 0.499809
+          kd_exponent_3: 0.36757
+          speed_scale: 0.468863
         at_bound: []
         ok: true
       search:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned best-fixed-gains (earlier tuning) values, sigma = 1/6
+        patience: 50
+        trials_run: 122
         space:
           kp_exponent:
             low: -1.0
@@ -898,9 +1793,16 @@ presets:
             scale: linear
             values: 3
             target: action
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
         batched: true
-        wall_time_s: 38.3
-        seconds_per_trial: 0.639
+        wall_time_s: 360.3
+        seconds_per_trial: 2.954
         optuna: 5.1.0
         cpu_count: 2
     computed-torque:
@@ -912,13 +1814,14 @@ presets:
         action_mode: gains
         base_controller: computed-torque
         kp:
-        - 731.3654839564333
-        - 619.1238188011434
-        - 1019.196620642564
+        - 649.5779891415076
+        - 847.1964817952924
+        - 1253.176859819403
         kd:
-        - 7.871163614641668
-        - 4.112006910546754
-        - 27.181317044617934
+        - 6.596491438345433
+        - 4.573783833003023
+        - 25.6029473726786
+        speed_scale: 0.9986707609748525
       action:
       - 0.0
       - 0.0
@@ -928,29 +1831,30 @@ presets:
       - 0.0
       values:
         kp:
-        - 731.3654839564333
-        - 619.1238188011434
-        - 1019.196620642564
+        - 649.5779891415076
+        - 847.1964817952924
+        - 1253.176859819403
         kd:
-        - 7.871163614641668
-        - 4.112006910546754
-        - 27.181317044617934
+        - 6.596491438345433
+        - 4.573783833003023
+        - 25.6029473726786
+        speed_scale: 0.9986707609748525
       effective_gains:
         kp:
-        - 731.365484
-        - 619.123819
-        - 1019.196621
+        - 649.577989
+        - 847.196482
+        - 1253.17686
         kd:
-        - 7.871164
-        - 4.112007
-        - 27.181317
+        - 6.596491
+        - 4.573784
+        - 25.602947
       training:
-        objective_mm_mean: 47.27782
-        path_error_rms_mm_mean: 17.027248
-        path_speed_ratio_mean: 0.986176
+        objective_mm_mean: 23.181513
+        path_error_rms_mm_mean: 22.520209
+        path_speed_ratio_mean: 0.994989
         termination_rate: 0.0
         start_objective_mm_mean: 100.0
-        start_path_error_rms_mm_mean: 51.418339
+        start_path_error_rms_mm_mean: 49.586387
         start_values:
           kp:
           - 250.0
@@ -960,34 +1864,40 @@ presets:
           - 50.0
           - 50.0
           - 50.0
+          speed_scale: 1.0
         seeds:
         - 0
-        - 7
-        robots: 8
-        laps: 1
+        - 15
+        robots: 16
+        laps: 3
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
       interior:
         required: false
-        margin: 0.077014
+        margin: 0.088616
         margins:
-          kp_1: 0.457597
-          kp_2: 0.435014
-          kp_3: 0.497423
-          kd_1: 0.177501
-          kd_2: 0.077014
-          kd_3: 0.369303
+          kp_1: 0.441523
+          kp_2: 0.477524
+          kp_3: 0.469411
+          kd_1: 0.150159
+          kd_2: 0.093485
+          kd_3: 0.360045
+          speed_scale: 0.088616
         at_bound: []
         ok: true
       search:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned computed-torque (earlier tuning) values, sigma = 1/6
+        patience: 50
+        trials_run: 150
         space:
           kp:
             low: 25.0
@@ -1003,9 +1913,16 @@ presets:
             scale: log
             values: 3
             target: env
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
         batched: true
-        wall_time_s: 31.1
-        seconds_per_trial: 0.518
+        wall_time_s: 662.9
+        seconds_per_trial: 4.419
         optuna: 5.1.0
         cpu_count: 2
     orbital-computed-torque:
@@ -1024,6 +1941,7 @@ presets:
         - 50.0
         - 50.0
         - 50.0
+        speed_scale: 1.0
       action:
       - 0.0
       - 0.0
@@ -1040,6 +1958,7 @@ presets:
         - 50.0
         - 50.0
         - 50.0
+        speed_scale: 1.0
       effective_gains:
         kp:
         - 250.0
@@ -1051,11 +1970,11 @@ presets:
         - 50.0
       training:
         objective_mm_mean: 100.0
-        path_error_rms_mm_mean: 60.355352
-        path_speed_ratio_mean: 0.335064
-        termination_rate: 0.375
+        path_error_rms_mm_mean: 53.900603
+        path_speed_ratio_mean: 0.375568
+        termination_rate: 0.75
         start_objective_mm_mean: 100.0
-        start_path_error_rms_mm_mean: 60.355352
+        start_path_error_rms_mm_mean: 53.900603
         start_values:
           kp:
           - 250.0
@@ -1065,20 +1984,22 @@ presets:
           - 50.0
           - 50.0
           - 50.0
+          speed_scale: 1.0
         seeds:
         - 0
-        - 7
-        robots: 8
-        laps: 1
+        - 15
+        robots: 16
+        laps: 3
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
       interior:
         required: false
-        margin: 0.312098
+        margin: 0.0
         margins:
           kp_1: 0.312098
           kp_2: 0.312098
@@ -1086,13 +2007,18 @@ presets:
           kd_1: 0.46363
           kd_2: 0.46363
           kd_3: 0.46363
+          speed_scale: 0.0
         at_bound: []
         ok: true
       search:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned orbital-computed-torque (earlier tuning) values, sigma =
+          1/6
+        patience: 50
+        trials_run: 150
         space:
           kp:
             low: 25.0
@@ -1108,9 +2034,16 @@ presets:
             scale: log
             values: 3
             target: env
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
         batched: true
-        wall_time_s: 43.1
-        seconds_per_trial: 0.719
+        wall_time_s: 97.7
+        seconds_per_trial: 0.652
         optuna: 5.1.0
         cpu_count: 2
     pid:
@@ -1122,18 +2055,19 @@ presets:
         action_mode: gains
         base_controller: pid
         kp:
-        - 2066.9586922972708
-        - 556.8574522887184
-        - 25.031294684206316
+        - 2696.041789837936
+        - 5041.060718659984
+        - 2908.737275697786
         kd:
-        - 6.652598223192559
-        - 3.9096530606492927
-        - 18.855332093710523
+        - 25.577800243377002
+        - 11.276470511746671
+        - 3.812937147117097
+        speed_scale: 0.9953856534274702
         controller_options:
           ki:
-          - 225.9827701919525
-          - 14.871117064956529
-          - 864.0218741947274
+          - 1102.0877267069002
+          - 1157.8936731852768
+          - 68.70611261500476
       action:
       - 0.0
       - 0.0
@@ -1143,33 +2077,34 @@ presets:
       - 0.0
       values:
         kp:
-        - 2066.9586922972708
-        - 556.8574522887184
-        - 25.031294684206316
+        - 2696.041789837936
+        - 5041.060718659984
+        - 2908.737275697786
         kd:
-        - 6.652598223192559
-        - 3.9096530606492927
-        - 18.855332093710523
+        - 25.577800243377002
+        - 11.276470511746671
+        - 3.812937147117097
         ki:
-        - 225.9827701919525
-        - 14.871117064956529
-        - 864.0218741947274
+        - 1102.0877267069002
+        - 1157.8936731852768
+        - 68.70611261500476
+        speed_scale: 0.9953856534274702
       effective_gains:
         kp:
-        - 2066.958692
-        - 556.857452
-        - 25.031295
+        - 2696.04179
+        - 5041.060719
+        - 2908.737276
         kd:
-        - 6.652598
-        - 3.909653
-        - 18.855332
+        - 25.5778
+        - 11.276471
+        - 3.812937
       training:
-        objective_mm_mean: 70.747405
-        path_error_rms_mm_mean: 40.105194
-        path_speed_ratio_mean: 0.952371
-        termination_rate: 0.625
-        start_objective_mm_mean: 90.743389
-        start_path_error_rms_mm_mean: 45.516487
+        objective_mm_mean: 19.303969
+        path_error_rms_mm_mean: 14.929697
+        path_speed_ratio_mean: 0.992846
+        termination_rate: 0.0625
+        start_objective_mm_mean: 78.993035
+        start_path_error_rms_mm_mean: 46.480796
         start_values:
           kp:
           - 250.0
@@ -1183,38 +2118,43 @@ presets:
           - 300.0
           - 300.0
           - 300.0
+          speed_scale: 1.0
         seeds:
         - 0
-        - 7
-        robots: 8
-        laps: 1
+        - 15
+        robots: 16
+        laps: 3
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
       interior:
         required: false
-        margin: 0.092648
+        margin: 0.152715
         margins:
-          kp_1: 0.46168
-          kp_2: 0.40589
-          kp_3: 0.092648
-          kd_1: 0.216225
-          kd_2: 0.155573
-          kd_3: 0.335096
-          ki_1: 0.440987
-          ki_2: 0.362057
-          ki_3: 0.343913
+          kp_1: 0.43485
+          kp_2: 0.371657
+          kp_3: 0.427183
+          kd_1: 0.369889
+          kd_2: 0.276438
+          kd_3: 0.152715
+          ki_1: 0.326297
+          ki_2: 0.322722
+          ki_3: 0.472833
+          speed_scale: 0.307623
         at_bound: []
         ok: true
       search:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
-          tuned constant gains (best-fixed-gains), sigma = 1/6
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned pid (earlier tuning) values, sigma = 1/6
+        patience: 50
+        trials_run: 147
         space:
           kp:
             low: 10.0
@@ -1237,9 +2177,16 @@ presets:
             scale: log
             values: 3
             target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
         batched: true
-        wall_time_s: 49.4
-        seconds_per_trial: 0.824
+        wall_time_s: 784.2
+        seconds_per_trial: 5.334
         optuna: 5.1.0
         cpu_count: 2
     orbital-pid:
@@ -1251,18 +2198,19 @@ presets:
         action_mode: gains
         base_controller: orbital-pid
         kp:
-        - 374.44675037785504
-        - 169.05975292657175
-        - 65.29644527667887
+        - 311.8354099007214
+        - 141.10000354299717
+        - 29.87503079044641
         kd:
-        - 14.175207581009328
-        - 107.24088950468003
-        - 13.17853412116107
+        - 30.71573870596358
+        - 52.75985234779818
+        - 10.127255933009065
+        speed_scale: 0.9991834825954323
         controller_options:
           ki:
-          - 46.80814683690973
-          - 341.2461564555676
-          - 108.88653723045769
+          - 1282.1049210194326
+          - 13.806570486559705
+          - 88.08429075316913
       action:
       - 0.0
       - 0.0
@@ -1272,33 +2220,34 @@ presets:
       - 0.0
       values:
         kp:
-        - 374.44675037785504
-        - 169.05975292657175
-        - 65.29644527667887
+        - 311.8354099007214
+        - 141.10000354299717
+        - 29.87503079044641
         kd:
-        - 14.175207581009328
-        - 107.24088950468003
-        - 13.17853412116107
+        - 30.71573870596358
+        - 52.75985234779818
+        - 10.127255933009065
         ki:
-        - 46.80814683690973
-        - 341.2461564555676
-        - 108.88653723045769
+        - 1282.1049210194326
+        - 13.806570486559705
+        - 88.08429075316913
+        speed_scale: 0.9991834825954323
       effective_gains:
         kp:
-        - 374.44675
-        - 169.059753
-        - 65.296445
+        - 311.83541
+        - 141.100004
+        - 29.875031
         kd:
-        - 14.175208
-        - 107.24089
-        - 13.178534
+        - 30.715739
+        - 52.759852
+        - 10.127256
       training:
-        objective_mm_mean: 84.406878
-        path_error_rms_mm_mean: 44.571006
-        path_speed_ratio_mean: 0.888779
-        termination_rate: 0.5
+        objective_mm_mean: 89.813409
+        path_error_rms_mm_mean: 47.270124
+        path_speed_ratio_mean: 0.881145
+        termination_rate: 0.875
         start_objective_mm_mean: 100.0
-        start_path_error_rms_mm_mean: 44.88334
+        start_path_error_rms_mm_mean: 44.312263
         start_values:
           kp:
           - 250.0
@@ -1312,38 +2261,43 @@ presets:
           - 300.0
           - 300.0
           - 300.0
+          speed_scale: 1.0
         seeds:
         - 0
-        - 7
-        robots: 8
-        laps: 1
+        - 15
+        robots: 16
+        laps: 3
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
       interior:
         required: false
-        margin: 0.189464
+        margin: 0.054434
         margins:
-          kp_1: 0.365817
-          kp_2: 0.285522
-          kp_3: 0.189464
-          kd_1: 0.302542
-          kd_2: 0.466562
-          kd_3: 0.294223
-          ki_1: 0.445054
-          ki_2: 0.411155
-          ki_3: 0.493838
+          kp_1: 0.347341
+          kp_2: 0.267268
+          kp_3: 0.11051
+          kd_1: 0.390775
+          kd_2: 0.452502
+          kd_3: 0.264173
+          ki_1: 0.315346
+          ki_2: 0.356681
+          ki_3: 0.490816
+          speed_scale: 0.054434
         at_bound: []
         ok: true
       search:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
-          tuned constant gains (best-fixed-gains), sigma = 1/6
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned orbital-pid (earlier tuning) values, sigma = 1/6
+        patience: 50
+        trials_run: 69
         space:
           kp:
             low: 10.0
@@ -1366,9 +2320,16 @@ presets:
             scale: log
             values: 3
             target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
         batched: true
-        wall_time_s: 45.4
-        seconds_per_trial: 0.757
+        wall_time_s: 61.8
+        seconds_per_trial: 0.895
         optuna: 5.1.0
         cpu_count: 2
     adaptive:
@@ -1380,15 +2341,16 @@ presets:
         action_mode: gains
         base_controller: adaptive
         kp:
-        - 183.72149677253654
-        - 108.97965638388776
-        - 146.1597447341276
+        - 71.16394771623605
+        - 186.23299175294426
+        - 1936.8713098191254
         kd:
-        - 29.698766479637268
-        - 37.084980252645266
-        - 21.793927514777554
+        - 49.80336556753419
+        - 38.1278722576381
+        - 11.558190533422849
+        speed_scale: 0.9985037781022622
         controller_options:
-          gamma: 0.10058849915943759
+          gamma: 2.0083884461283805
       action:
       - 0.0
       - 0.0
@@ -1398,30 +2360,31 @@ presets:
       - 0.0
       values:
         kp:
-        - 183.72149677253654
-        - 108.97965638388776
-        - 146.1597447341276
+        - 71.16394771623605
+        - 186.23299175294426
+        - 1936.8713098191254
         kd:
-        - 29.698766479637268
-        - 37.084980252645266
-        - 21.793927514777554
-        gamma: 0.10058849915943759
+        - 49.80336556753419
+        - 38.1278722576381
+        - 11.558190533422849
+        gamma: 2.0083884461283805
+        speed_scale: 0.9985037781022622
       effective_gains:
         kp:
-        - 183.721497
-        - 108.979656
-        - 146.159745
+        - 71.163948
+        - 186.232992
+        - 1936.87131
         kd:
-        - 29.698766
-        - 37.08498
-        - 21.793928
+        - 49.803366
+        - 38.127872
+        - 11.558191
       training:
-        objective_mm_mean: 19.97732
-        path_error_rms_mm_mean: 19.97732
-        path_speed_ratio_mean: 1.012405
-        termination_rate: 0.0
-        start_objective_mm_mean: 75.440643
-        start_path_error_rms_mm_mean: 44.295776
+        objective_mm_mean: 38.357661
+        path_error_rms_mm_mean: 35.373549
+        path_speed_ratio_mean: 0.999567
+        termination_rate: 0.0625
+        start_objective_mm_mean: 74.793249
+        start_path_error_rms_mm_mean: 45.899421
         start_values:
           kp:
           - 250.0
@@ -1432,36 +2395,41 @@ presets:
           - 50.0
           - 50.0
           gamma: 0.01
+          speed_scale: 1.0
         seeds:
         - 0
-        - 7
-        robots: 8
-        laps: 1
+        - 15
+        robots: 16
+        laps: 3
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
       interior:
         required: false
-        margin: 0.241185
+        margin: 0.099748
         margins:
-          kp_1: 0.29392
-          kp_2: 0.241185
-          kp_3: 0.270825
-          kd_1: 0.386933
-          kd_2: 0.412276
-          kd_3: 0.351622
-          gamma: 0.332909
+          kp_1: 0.198153
+          kp_2: 0.295291
+          kp_3: 0.468243
+          kd_1: 0.445922
+          kd_2: 0.415441
+          kd_3: 0.279254
+          gamma: 0.116192
+          speed_scale: 0.099748
         at_bound: []
         ok: true
       search:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
-          tuned constant gains (best-fixed-gains), sigma = 1/6
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned adaptive (earlier tuning) values, sigma = 1/6
+        patience: 50
+        trials_run: 68
         space:
           kp:
             low: 10.0
@@ -1484,9 +2452,16 @@ presets:
             scale: log
             values: 1
             target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
         batched: true
-        wall_time_s: 62.8
-        seconds_per_trial: 1.047
+        wall_time_s: 310.7
+        seconds_per_trial: 4.569
         optuna: 5.1.0
         cpu_count: 2
     orbital-adaptive:
@@ -1498,15 +2473,16 @@ presets:
         action_mode: gains
         base_controller: orbital-adaptive
         kp:
-        - 81.41084103809922
-        - 377.32461936702515
-        - 32.53733401078142
+        - 29.689839838510906
+        - 459.83048648390667
+        - 100.48695278335936
         kd:
-        - 11.465876901190919
-        - 23.605409358945302
-        - 1.579227172118825
+        - 7.442972394598681
+        - 27.10377069928278
+        - 17.54876393276957
+        speed_scale: 0.9974972698004237
         controller_options:
-          gamma: 0.0045985759189089035
+          gamma: 0.0004477563895646587
       action:
       - 0.0
       - 0.0
@@ -1516,30 +2492,31 @@ presets:
       - 0.0
       values:
         kp:
-        - 81.41084103809922
-        - 377.32461936702515
-        - 32.53733401078142
+        - 29.689839838510906
+        - 459.83048648390667
+        - 100.48695278335936
         kd:
-        - 11.465876901190919
-        - 23.605409358945302
-        - 1.579227172118825
-        gamma: 0.0045985759189089035
+        - 7.442972394598681
+        - 27.10377069928278
+        - 17.54876393276957
+        gamma: 0.0004477563895646587
+        speed_scale: 0.9974972698004237
       effective_gains:
         kp:
-        - 81.410841
-        - 377.324619
-        - 32.537334
+        - 29.68984
+        - 459.830486
+        - 100.486953
         kd:
-        - 11.465877
-        - 23.605409
-        - 1.579227
+        - 7.442972
+        - 27.103771
+        - 17.548764
       training:
-        objective_mm_mean: 66.93375
-        path_error_rms_mm_mean: 44.008756
-        path_speed_ratio_mean: 0.906853
-        termination_rate: 0.375
+        objective_mm_mean: 78.476597
+        path_error_rms_mm_mean: 47.091832
+        path_speed_ratio_mean: 0.881895
+        termination_rate: 0.625
         start_objective_mm_mean: 100.0
-        start_path_error_rms_mm_mean: 44.71144
+        start_path_error_rms_mm_mean: 44.198192
         start_values:
           kp:
           - 250.0
@@ -1550,36 +2527,41 @@ presets:
           - 50.0
           - 50.0
           gamma: 0.01
+          speed_scale: 1.0
         seeds:
         - 0
-        - 7
-        robots: 8
-        laps: 1
+        - 15
+        robots: 16
+        laps: 3
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
       interior:
         required: false
-        margin: 0.052137
+        margin: 0.109882
         margins:
-          kp_1: 0.211736
-          kp_2: 0.36659
-          kp_3: 0.11913
-          kd_1: 0.278339
-          kd_2: 0.360732
-          kd_3: 0.052137
-          gamma: 0.443771
+          kp_1: 0.109882
+          kp_2: 0.386558
+          kp_3: 0.232993
+          kd_1: 0.229034
+          kd_2: 0.376501
+          kd_3: 0.326902
+          gamma: 0.275174
+          speed_scale: 0.166849
         at_bound: []
         ok: true
       search:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
-          tuned constant gains (best-fixed-gains), sigma = 1/6
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned orbital-adaptive (earlier tuning) values, sigma = 1/6
+        patience: 50
+        trials_run: 150
         space:
           kp:
             low: 10.0
@@ -1602,9 +2584,798 @@ presets:
             scale: log
             values: 1
             target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
         batched: true
-        wall_time_s: 49.9
-        seconds_per_trial: 0.831
+        wall_time_s: 283.2
+        seconds_per_trial: 1.888
+        optuna: 5.1.0
+        cpu_count: 2
+    spong:
+      baseline: spong
+      preset: industrial
+      env_id: IRB140/CircleTracking-v1
+      base_controller: spong
+      env_kwargs:
+        action_mode: gains
+        base_controller: spong
+        kp:
+        - 3019.6992684920724
+        - 3806.548609689491
+        - 3130.3873510272274
+        kd:
+        - 13.131937733271178
+        - 25.682282929027835
+        - 3.13963232997274
+        speed_scale: 0.9924396471117445
+        controller_options:
+          ki:
+          - 0.2416881973488086
+          - 14.303350881664747
+          - 69.6305726278168
+          smoothing_s: 0.004868634176422558
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 3019.6992684920724
+        - 3806.548609689491
+        - 3130.3873510272274
+        kd:
+        - 13.131937733271178
+        - 25.682282929027835
+        - 3.13963232997274
+        ki:
+        - 0.2416881973488086
+        - 14.303350881664747
+        - 69.6305726278168
+        smoothing_s: 0.004868634176422558
+        speed_scale: 0.9924396471117445
+      effective_gains:
+        kp:
+        - 3019.699268
+        - 3806.54861
+        - 3130.387351
+        kd:
+        - 13.131938
+        - 25.682283
+        - 3.139632
+      training:
+        objective_mm_mean: 13.827511
+        path_error_rms_mm_mean: 11.777048
+        path_speed_ratio_mean: 0.99148
+        termination_rate: 0.0
+        start_objective_mm_mean: 57.847497
+        start_path_error_rms_mm_mean: 38.679564
+        start_values:
+          kp:
+          - 1000.0
+          - 1000.0
+          - 1000.0
+          kd:
+          - 10.0
+          - 10.0
+          - 10.0
+          ki:
+          - 1.0
+          - 1.0
+          - 1.0
+          smoothing_s: 0.003
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
+      interior:
+        required: false
+        margin: 0.069974
+        margins:
+          kp_1: 0.332386
+          kp_2: 0.298863
+          kp_3: 0.327174
+          kd_1: 0.452931
+          kd_2: 0.355829
+          kd_3: 0.339919
+          ki_1: 0.069974
+          ki_2: 0.393535
+          ki_3: 0.480968
+          smoothing_s: 0.471644
+          speed_scale: 0.495976
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          start values (speed_scale at its range's centre), sigma = 1/6
+        patience: 50
+        trials_run: 96
+        space:
+          kp:
+            low: 30.0
+            high: 30000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 0.3
+            high: 300.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 30000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+          smoothing_s:
+            low: 0.001
+            high: 0.02
+            unit: s
+            scale: log
+            values: 1
+            target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 198.9
+        seconds_per_trial: 2.072
+        optuna: 5.1.0
+        cpu_count: 2
+    oracle:
+      baseline: oracle
+      preset: industrial
+      env_id: IRB140/CircleTracking-v1
+      base_controller: spong
+      env_kwargs:
+        action_mode: gains
+        base_controller: spong
+        kp:
+        - 2715.754178491323
+        - 2306.317022319415
+        - 1567.9928347334132
+        kd:
+        - 2.848275649766829
+        - 8.857651903997807
+        - 3.671244278141667
+        speed_scale: 0.9944311945018756
+        controller_options:
+          oracle: true
+          ki:
+          - 40.36746628348028
+          - 0.7067942432633709
+          - 4.003459555255732
+          smoothing_s: 0.006200852302682705
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 2715.754178491323
+        - 2306.317022319415
+        - 1567.9928347334132
+        kd:
+        - 2.848275649766829
+        - 8.857651903997807
+        - 3.671244278141667
+        ki:
+        - 40.36746628348028
+        - 0.7067942432633709
+        - 4.003459555255732
+        smoothing_s: 0.006200852302682705
+        speed_scale: 0.9944311945018756
+      effective_gains:
+        kp:
+        - 2715.754178
+        - 2306.317022
+        - 1567.992835
+        kd:
+        - 2.848276
+        - 8.857652
+        - 3.671244
+      training:
+        objective_mm_mean: 1.559612
+        path_error_rms_mm_mean: 1.559612
+        path_speed_ratio_mean: 0.994135
+        termination_rate: 0.0
+        start_objective_mm_mean: 4.551016
+        start_path_error_rms_mm_mean: 4.551016
+        start_values:
+          kp:
+          - 1000.0
+          - 1000.0
+          - 1000.0
+          kd:
+          - 10.0
+          - 10.0
+          - 10.0
+          ki:
+          - 1.0
+          - 1.0
+          - 1.0
+          smoothing_s: 0.003
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
+      interior:
+        required: false
+        margin: 0.155062
+        margins:
+          kp_1: 0.347744
+          kp_2: 0.371401
+          kp_3: 0.427259
+          kd_1: 0.32582
+          kd_2: 0.490066
+          kd_3: 0.362564
+          ki_1: 0.475803
+          ki_2: 0.155062
+          ki_3: 0.292569
+          smoothing_s: 0.390905
+          speed_scale: 0.371254
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          start values (speed_scale at its range's centre), sigma = 1/6
+        patience: 50
+        trials_run: 54
+        space:
+          kp:
+            low: 30.0
+            high: 30000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 0.3
+            high: 300.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 30000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+          smoothing_s:
+            low: 0.001
+            high: 0.02
+            unit: s
+            scale: log
+            values: 1
+            target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 119.8
+        seconds_per_trial: 2.218
+        optuna: 5.1.0
+        cpu_count: 2
+    deflection:
+      baseline: deflection
+      preset: industrial
+      env_id: IRB140/CircleTracking-v1
+      base_controller: deflection
+      env_kwargs:
+        action_mode: gains
+        base_controller: deflection
+        kp:
+        - 2393.4819976626313
+        - 4837.506174442725
+        - 3056.70184833361
+        kd:
+        - 5.93131606491889
+        - 58.11588956200424
+        - 4.359106535598956
+        speed_scale: 0.9950304187643636
+        controller_options:
+          ki:
+          - 0.9879440853297092
+          - 1.3050249855643
+          - 3.5422386412399653
+          smoothing_s: 0.0024080534493242448
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 2393.4819976626313
+        - 4837.506174442725
+        - 3056.70184833361
+        kd:
+        - 5.93131606491889
+        - 58.11588956200424
+        - 4.359106535598956
+        ki:
+        - 0.9879440853297092
+        - 1.3050249855643
+        - 3.5422386412399653
+        smoothing_s: 0.0024080534493242448
+        speed_scale: 0.9950304187643636
+      effective_gains:
+        kp:
+        - 2393.481998
+        - 4837.506174
+        - 3056.701848
+        kd:
+        - 5.931316
+        - 58.11589
+        - 4.359107
+      training:
+        objective_mm_mean: 12.729203
+        path_error_rms_mm_mean: 12.729203
+        path_speed_ratio_mean: 0.99387
+        termination_rate: 0.0
+        start_objective_mm_mean: 57.823784
+        start_path_error_rms_mm_mean: 38.977534
+        start_values:
+          kp:
+          - 1000.0
+          - 1000.0
+          - 1000.0
+          kd:
+          - 10.0
+          - 10.0
+          - 10.0
+          ki:
+          - 1.0
+          - 1.0
+          - 1.0
+          smoothing_s: 0.003
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
+      interior:
+        required: false
+        margin: 0.181616
+        margins:
+          kp_1: 0.36603
+          kp_2: 0.264167
+          kp_3: 0.330623
+          kd_1: 0.43201
+          kd_2: 0.237609
+          kd_3: 0.387425
+          ki_1: 0.181616
+          ki_2: 0.203687
+          ki_3: 0.282864
+          smoothing_s: 0.293357
+          speed_scale: 0.331305
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          start values (speed_scale at its range's centre), sigma = 1/6
+        patience: 50
+        trials_run: 150
+        space:
+          kp:
+            low: 30.0
+            high: 30000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 0.3
+            high: 300.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 30000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+          smoothing_s:
+            low: 0.001
+            high: 0.02
+            unit: s
+            scale: log
+            values: 1
+            target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 281.0
+        seconds_per_trial: 1.874
+        optuna: 5.1.0
+        cpu_count: 2
+    orbital-spong:
+      baseline: orbital-spong
+      preset: industrial
+      env_id: IRB140/CircleTracking-v1
+      base_controller: orbital-spong
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital-spong
+        kp:
+        - 143.41920096004142
+        - 2216.3834947213263
+        - 148.66229275244908
+        kd:
+        - 23.232252036691477
+        - 10.69751193264999
+        - 11.888495029051828
+        speed_scale: 0.9917798170442211
+        controller_options:
+          ki:
+          - 0.18149638462155993
+          - 3.133994751062787
+          - 0.43806179992789307
+          smoothing_s: 0.0025408326198797077
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 143.41920096004142
+        - 2216.3834947213263
+        - 148.66229275244908
+        kd:
+        - 23.232252036691477
+        - 10.69751193264999
+        - 11.888495029051828
+        ki:
+        - 0.18149638462155993
+        - 3.133994751062787
+        - 0.43806179992789307
+        smoothing_s: 0.0025408326198797077
+        speed_scale: 0.9917798170442211
+      effective_gains:
+        kp:
+        - 143.419201
+        - 2216.383495
+        - 148.662293
+        kd:
+        - 23.232252
+        - 10.697512
+        - 11.888495
+      training:
+        objective_mm_mean: 88.956628
+        path_error_rms_mm_mean: 39.749459
+        path_speed_ratio_mean: 0.864952
+        termination_rate: 0.25
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 34.256298
+        start_values:
+          kp:
+          - 1000.0
+          - 1000.0
+          - 1000.0
+          kd:
+          - 10.0
+          - 10.0
+          - 10.0
+          ki:
+          - 1.0
+          - 1.0
+          - 1.0
+          smoothing_s: 0.003
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
+      interior:
+        required: false
+        margin: 0.047264
+        margins:
+          kp_1: 0.226495
+          kp_2: 0.377159
+          kp_3: 0.231693
+          kd_1: 0.370343
+          kd_2: 0.482613
+          kd_3: 0.467331
+          ki_1: 0.047264
+          ki_2: 0.273154
+          ki_3: 0.11713
+          smoothing_s: 0.311273
+          speed_scale: 0.451988
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          start values (speed_scale at its range's centre), sigma = 1/6
+        patience: 50
+        trials_run: 82
+        space:
+          kp:
+            low: 30.0
+            high: 30000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 0.3
+            high: 300.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 30000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+          smoothing_s:
+            low: 0.001
+            high: 0.02
+            unit: s
+            scale: log
+            values: 1
+            target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 254.5
+        seconds_per_trial: 3.104
+        optuna: 5.1.0
+        cpu_count: 2
+    spong-adaptive:
+      baseline: spong-adaptive
+      preset: industrial
+      env_id: IRB140/CircleTracking-v1
+      base_controller: spong-adaptive
+      env_kwargs:
+        action_mode: gains
+        base_controller: spong-adaptive
+        kp:
+        - 3019.6992684920724
+        - 3806.548609689491
+        - 3130.3873510272274
+        kd:
+        - 13.131937733271178
+        - 25.682282929027835
+        - 3.13963232997274
+        speed_scale: 0.9924396471117445
+        controller_options:
+          ki:
+          - 0.2416881973488086
+          - 14.303350881664747
+          - 69.6305726278168
+          smoothing_s: 0.004868634176422558
+          adaptation_rate: 1.0
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 3019.6992684920724
+        - 3806.548609689491
+        - 3130.3873510272274
+        kd:
+        - 13.131937733271178
+        - 25.682282929027835
+        - 3.13963232997274
+        ki:
+        - 0.2416881973488086
+        - 14.303350881664747
+        - 69.6305726278168
+        smoothing_s: 0.004868634176422558
+        adaptation_rate: 1.0
+        speed_scale: 0.9924396471117445
+      effective_gains:
+        kp:
+        - 3019.699268
+        - 3806.54861
+        - 3130.387351
+        kd:
+        - 13.131938
+        - 25.682283
+        - 3.139632
+      training:
+        objective_mm_mean: 6.909727
+        path_error_rms_mm_mean: 6.909727
+        path_speed_ratio_mean: 0.991819
+        termination_rate: 0.0
+        start_objective_mm_mean: 20.946793
+        start_path_error_rms_mm_mean: 20.946793
+        start_values:
+          kp:
+          - 1000.0
+          - 1000.0
+          - 1000.0
+          kd:
+          - 10.0
+          - 10.0
+          - 10.0
+          ki:
+          - 1.0
+          - 1.0
+          - 1.0
+          smoothing_s: 0.003
+          adaptation_rate: 1.0
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
+      interior:
+        required: false
+        margin: 0.069974
+        margins:
+          kp_1: 0.332386
+          kp_2: 0.298863
+          kp_3: 0.327174
+          kd_1: 0.452931
+          kd_2: 0.355829
+          kd_3: 0.339919
+          ki_1: 0.069974
+          ki_2: 0.393535
+          ki_3: 0.480968
+          smoothing_s: 0.471644
+          adaptation_rate: 0.424812
+          speed_scale: 0.495976
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned spong values, sigma = 1/6
+        patience: 50
+        trials_run: 52
+        space:
+          kp:
+            low: 30.0
+            high: 30000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 0.3
+            high: 300.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 30000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+          smoothing_s:
+            low: 0.001
+            high: 0.02
+            unit: s
+            scale: log
+            values: 1
+            target: option
+          adaptation_rate:
+            low: 0.01
+            high: 30.0
+            unit: 1/s
+            scale: log
+            values: 1
+            target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 230.9
+        seconds_per_trial: 4.44
         optuna: 5.1.0
         cpu_count: 2
   nominal:
@@ -1665,9 +3436,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: true
         margin: 0.122148
@@ -1770,9 +3541,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.103656
@@ -1875,9 +3646,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.312098
@@ -1993,9 +3764,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.186071
@@ -2015,8 +3786,8 @@ presets:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
         trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
-          tuned constant gains (best-fixed-gains), sigma = 1/6
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
         space:
           kp:
             low: 10.0
@@ -2122,9 +3893,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.006008
@@ -2145,8 +3916,8 @@ presets:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
         trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
-          tuned constant gains (best-fixed-gains), sigma = 1/6
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
         space:
           kp:
             low: 10.0
@@ -2243,9 +4014,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.065456
@@ -2263,8 +4034,8 @@ presets:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
         trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
-          tuned constant gains (best-fixed-gains), sigma = 1/6
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
         space:
           kp:
             low: 10.0
@@ -2361,9 +4132,9 @@ presets:
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: mean over robots of the RMS path error [mm], plus penalty_mm for
+          every 1 % of speed/plan below min_speed_ratio (capped at penalty_mm); a
+          terminated episode counts as penalty_mm (the env's path_error_limit_mm)
       interior:
         required: false
         margin: 0.096345
@@ -2381,8 +4152,8 @@ presets:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
         trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
-          tuned constant gains (best-fixed-gains), sigma = 1/6
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned constant gains (best-fixed-gains), sigma = 1/6
         space:
           kp:
             low: 10.0
@@ -2419,38 +4190,40 @@ presets:
       env_kwargs:
         action_mode: gains
         base_controller: orbital
+        speed_scale: 0.9975539126431436
       action:
-      - -0.580083350001888
-      - 0.34990310564699767
-      - 0.08484983590940032
-      - -0.9181839465918356
-      - 0.012932566610465157
-      - -0.4147617608222721
+      - -0.5932181417757264
+      - 0.1868255020057481
+      - -0.27320928271074574
+      - -0.8051072929511289
+      - -0.0006031231048195806
+      - -0.47912081254944394
       values:
         kp_exponent:
-        - -0.580083350001888
-        - 0.34990310564699767
-        - 0.08484983590940032
+        - -0.5932181417757264
+        - 0.1868255020057481
+        - -0.27320928271074574
         kd_exponent:
-        - -0.9181839465918356
-        - 0.012932566610465157
-        - -0.4147617608222721
+        - -0.8051072929511289
+        - -0.0006031231048195806
+        - -0.47912081254944394
+        speed_scale: 0.9975539126431436
       effective_gains:
         kp:
-        - 50.055296
-        - 1071.341659
-        - 355.790281
+        - 48.265208
+        - 543.726479
+        - 117.209621
         kd:
-        - 3.920725
-        - 52.762887
-        - 15.832412
+        - 5.364438
+        - 49.916459
+        - 13.244972
       training:
-        objective_mm_mean: 74.585996
-        path_error_rms_mm_mean: 39.038983
-        path_speed_ratio_mean: 0.937033
-        termination_rate: 0.0
-        start_objective_mm_mean: 100.0
-        start_path_error_rms_mm_mean: 44.227953
+        objective_mm_mean: 81.542855
+        path_error_rms_mm_mean: 55.360883
+        path_speed_ratio_mean: 0.918026
+        termination_rate: 0.5625
+        start_objective_mm_mean: 99.786784
+        start_path_error_rms_mm_mean: 45.036909
         start_values:
           kp_exponent:
           - 0.0
@@ -2460,34 +4233,40 @@ presets:
           - 0.0
           - 0.0
           - 0.0
+          speed_scale: 1.0
         seeds:
         - 0
-        - 7
-        robots: 8
-        laps: 1
+        - 15
+        robots: 16
+        laps: 3
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
       interior:
         required: true
-        margin: 0.040908
+        margin: 0.097446
         margins:
-          kp_exponent_1: 0.209958
-          kp_exponent_2: 0.325048
-          kp_exponent_3: 0.457575
-          kd_exponent_1: 0.040908
-          kd_exponent_2: 0.493534
-          kd_exponent_3: 0.292619
+          kp_exponent_1: 0.203391
+          kp_exponent_2: 0.406587
+          kp_exponent_3: 0.363395
+          kd_exponent_1: 0.097446
+          kd_exponent_2: 0.499698
+          kd_exponent_3: 0.26044
+          speed_scale: 0.163072
         at_bound: []
         ok: true
       search:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned best-fixed-gains (earlier tuning) values, sigma = 1/6
+        patience: 50
+        trials_run: 57
         space:
           kp_exponent:
             low: -1.0
@@ -2503,9 +4282,16 @@ presets:
             scale: linear
             values: 3
             target: action
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
         batched: true
-        wall_time_s: 45.0
-        seconds_per_trial: 0.749
+        wall_time_s: 368.7
+        seconds_per_trial: 6.468
         optuna: 5.1.0
         cpu_count: 2
     computed-torque:
@@ -2517,13 +4303,14 @@ presets:
         action_mode: gains
         base_controller: computed-torque
         kp:
-        - 1476.9532462987622
-        - 1314.567210586327
-        - 4150.065110592941
+        - 585.6464613431997
+        - 865.8717615690525
+        - 1073.6607432978412
         kd:
-        - 6.602652841392186
-        - 12.781141169064302
-        - 7.96265521734417
+        - 5.952626990734702
+        - 2.9864353912625727
+        - 21.93621634296516
+        speed_scale: 0.9982134077366283
       action:
       - 0.0
       - 0.0
@@ -2533,29 +4320,30 @@ presets:
       - 0.0
       values:
         kp:
-        - 1476.9532462987622
-        - 1314.567210586327
-        - 4150.065110592941
+        - 585.6464613431997
+        - 865.8717615690525
+        - 1073.6607432978412
         kd:
-        - 6.602652841392186
-        - 12.781141169064302
-        - 7.96265521734417
+        - 5.952626990734702
+        - 2.9864353912625727
+        - 21.93621634296516
+        speed_scale: 0.9982134077366283
       effective_gains:
         kp:
-        - 1476.953246
-        - 1314.567211
-        - 4150.065111
+        - 585.646461
+        - 865.871762
+        - 1073.660743
         kd:
-        - 6.602653
-        - 12.781141
-        - 7.962655
+        - 5.952627
+        - 2.986435
+        - 21.936216
       training:
-        objective_mm_mean: 57.116256
-        path_error_rms_mm_mean: 17.480081
-        path_speed_ratio_mean: 0.980829
+        objective_mm_mean: 18.897891
+        path_error_rms_mm_mean: 18.386029
+        path_speed_ratio_mean: 0.995408
         termination_rate: 0.0
         start_objective_mm_mean: 100.0
-        start_path_error_rms_mm_mean: 46.282774
+        start_path_error_rms_mm_mean: 45.54296
         start_values:
           kp:
           - 250.0
@@ -2565,34 +4353,40 @@ presets:
           - 50.0
           - 50.0
           - 50.0
+          speed_scale: 1.0
         seeds:
         - 0
-        - 7
-        robots: 8
-        laps: 1
+        - 15
+        robots: 16
+        laps: 3
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
       interior:
         required: false
-        margin: 0.150303
+        margin: 0.027515
         margins:
-          kp_1: 0.447141
-          kp_2: 0.462928
-          kp_3: 0.307106
-          kd_1: 0.150303
-          kd_2: 0.252525
-          kd_3: 0.179289
+          kp_1: 0.427479
+          kp_2: 0.480479
+          kp_3: 0.490366
+          kd_1: 0.134264
+          kd_2: 0.027515
+          kd_3: 0.336123
+          speed_scale: 0.119106
         at_bound: []
         ok: true
       search:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned computed-torque (earlier tuning) values, sigma = 1/6
+        patience: 50
+        trials_run: 150
         space:
           kp:
             low: 25.0
@@ -2608,9 +4402,16 @@ presets:
             scale: log
             values: 3
             target: env
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
         batched: true
-        wall_time_s: 41.2
-        seconds_per_trial: 0.686
+        wall_time_s: 530.4
+        seconds_per_trial: 3.536
         optuna: 5.1.0
         cpu_count: 2
     orbital-computed-torque:
@@ -2629,6 +4430,7 @@ presets:
         - 50.0
         - 50.0
         - 50.0
+        speed_scale: 1.0
       action:
       - 0.0
       - 0.0
@@ -2645,6 +4447,7 @@ presets:
         - 50.0
         - 50.0
         - 50.0
+        speed_scale: 1.0
       effective_gains:
         kp:
         - 250.0
@@ -2656,11 +4459,11 @@ presets:
         - 50.0
       training:
         objective_mm_mean: 100.0
-        path_error_rms_mm_mean: 56.246556
-        path_speed_ratio_mean: 0.275375
-        termination_rate: 0.375
+        path_error_rms_mm_mean: 55.309501
+        path_speed_ratio_mean: 0.287463
+        termination_rate: 0.75
         start_objective_mm_mean: 100.0
-        start_path_error_rms_mm_mean: 56.246556
+        start_path_error_rms_mm_mean: 55.309501
         start_values:
           kp:
           - 250.0
@@ -2670,20 +4473,22 @@ presets:
           - 50.0
           - 50.0
           - 50.0
+          speed_scale: 1.0
         seeds:
         - 0
-        - 7
-        robots: 8
-        laps: 1
+        - 15
+        robots: 16
+        laps: 3
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
       interior:
         required: false
-        margin: 0.312098
+        margin: 0.0
         margins:
           kp_1: 0.312098
           kp_2: 0.312098
@@ -2691,13 +4496,18 @@ presets:
           kd_1: 0.46363
           kd_2: 0.46363
           kd_3: 0.46363
+          speed_scale: 0.0
         at_bound: []
         ok: true
       search:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned orbital-computed-torque (earlier tuning) values, sigma =
+          1/6
+        patience: 50
+        trials_run: 150
         space:
           kp:
             low: 25.0
@@ -2713,9 +4523,16 @@ presets:
             scale: log
             values: 3
             target: env
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
         batched: true
-        wall_time_s: 46.9
-        seconds_per_trial: 0.782
+        wall_time_s: 165.6
+        seconds_per_trial: 1.104
         optuna: 5.1.0
         cpu_count: 2
     pid:
@@ -2727,18 +4544,19 @@ presets:
         action_mode: gains
         base_controller: pid
         kp:
-        - 1542.864334337323
-        - 2244.4235379437623
-        - 2540.9499564196594
+        - 2461.3398734259913
+        - 5252.01962936202
+        - 3905.72402921669
         kd:
-        - 1.4230489763082235
-        - 67.7687868783304
-        - 1.6296503752044404
+        - 75.11108765279724
+        - 106.14072257742927
+        - 8.309559990739238
+        speed_scale: 0.9976331089746899
         controller_options:
           ki:
-          - 227.34762957264988
-          - 842.5047053121269
-          - 93.87415395284006
+          - 36.664500902114916
+          - 16.510458288058516
+          - 220.1697854017246
       action:
       - 0.0
       - 0.0
@@ -2748,33 +4566,34 @@ presets:
       - 0.0
       values:
         kp:
-        - 1542.864334337323
-        - 2244.4235379437623
-        - 2540.9499564196594
+        - 2461.3398734259913
+        - 5252.01962936202
+        - 3905.72402921669
         kd:
-        - 1.4230489763082235
-        - 67.7687868783304
-        - 1.6296503752044404
+        - 75.11108765279724
+        - 106.14072257742927
+        - 8.309559990739238
         ki:
-        - 227.34762957264988
-        - 842.5047053121269
-        - 93.87415395284006
+        - 36.664500902114916
+        - 16.510458288058516
+        - 220.1697854017246
+        speed_scale: 0.9976331089746899
       effective_gains:
         kp:
-        - 1542.864334
-        - 2244.423538
-        - 2540.949956
+        - 2461.339873
+        - 5252.019629
+        - 3905.724029
         kd:
-        - 1.423049
-        - 67.768787
-        - 1.62965
+        - 75.111088
+        - 106.140723
+        - 8.30956
       training:
-        objective_mm_mean: 16.151202
-        path_error_rms_mm_mean: 15.760814
-        path_speed_ratio_mean: 1.002603
+        objective_mm_mean: 13.508381
+        path_error_rms_mm_mean: 13.508381
+        path_speed_ratio_mean: 0.994579
         termination_rate: 0.0
-        start_objective_mm_mean: 90.970239
-        start_path_error_rms_mm_mean: 45.943524
+        start_objective_mm_mean: 70.080731
+        start_path_error_rms_mm_mean: 46.814306
         start_values:
           kp:
           - 250.0
@@ -2788,38 +4607,43 @@ presets:
           - 300.0
           - 300.0
           - 300.0
+          speed_scale: 1.0
         seeds:
         - 0
-        - 7
-        robots: 8
-        laps: 1
+        - 15
+        robots: 16
+        laps: 3
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
       interior:
         required: false
-        margin: 0.040256
+        margin: 0.157793
         margins:
-          kp_1: 0.491208
-          kp_2: 0.453362
-          kp_3: 0.440833
-          kd_1: 0.040256
-          kd_2: 0.481068
-          kd_3: 0.055724
-          ki_1: 0.440552
-          ki_2: 0.345738
-          ki_3: 0.495424
+          kp_1: 0.444047
+          kp_2: 0.367517
+          kp_3: 0.397423
+          kd_1: 0.492805
+          kd_2: 0.467739
+          kd_3: 0.241601
+          ki_1: 0.427374
+          ki_2: 0.369627
+          ki_3: 0.442874
+          speed_scale: 0.157793
         at_bound: []
         ok: true
       search:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
-          tuned constant gains (best-fixed-gains), sigma = 1/6
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned pid (earlier tuning) values, sigma = 1/6
+        patience: 50
+        trials_run: 82
         space:
           kp:
             low: 10.0
@@ -2842,9 +4666,16 @@ presets:
             scale: log
             values: 3
             target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
         batched: true
-        wall_time_s: 48.6
-        seconds_per_trial: 0.81
+        wall_time_s: 191.5
+        seconds_per_trial: 2.335
         optuna: 5.1.0
         cpu_count: 2
     orbital-pid:
@@ -2856,18 +4687,19 @@ presets:
         action_mode: gains
         base_controller: orbital-pid
         kp:
-        - 50.055296
-        - 1071.341659
-        - 355.790281
+        - 56.467361011085046
+        - 1723.9452288836426
+        - 378.6554230199562
         kd:
-        - 3.920725
-        - 52.762887
-        - 15.832412
+        - 10.042952924151392
+        - 164.01216875020742
+        - 75.86136861266061
+        speed_scale: 0.9946980807580607
         controller_options:
           ki:
-          - 300.0
-          - 300.0
-          - 300.0
+          - 39.21540456319088
+          - 0.7383094755122753
+          - 93.21474030456406
       action:
       - 0.0
       - 0.0
@@ -2877,33 +4709,34 @@ presets:
       - 0.0
       values:
         kp:
-        - 50.055296
-        - 1071.341659
-        - 355.790281
+        - 56.467361011085046
+        - 1723.9452288836426
+        - 378.6554230199562
         kd:
-        - 3.920725
-        - 52.762887
-        - 15.832412
+        - 10.042952924151392
+        - 164.01216875020742
+        - 75.86136861266061
         ki:
-        - 300.0
-        - 300.0
-        - 300.0
+        - 39.21540456319088
+        - 0.7383094755122753
+        - 93.21474030456406
+        speed_scale: 0.9946980807580607
       effective_gains:
         kp:
-        - 50.055296
-        - 1071.341659
-        - 355.790281
+        - 56.467361
+        - 1723.945229
+        - 378.655423
         kd:
-        - 3.920725
-        - 52.762887
-        - 15.832412
+        - 10.042953
+        - 164.012169
+        - 75.861369
       training:
-        objective_mm_mean: 83.001822
-        path_error_rms_mm_mean: 35.628348
-        path_speed_ratio_mean: 0.89462
-        termination_rate: 0.0
+        objective_mm_mean: 86.079176
+        path_error_rms_mm_mean: 45.282179
+        path_speed_ratio_mean: 0.931217
+        termination_rate: 0.375
         start_objective_mm_mean: 100.0
-        start_path_error_rms_mm_mean: 45.245181
+        start_path_error_rms_mm_mean: 45.950623
         start_values:
           kp:
           - 250.0
@@ -2917,38 +4750,43 @@ presets:
           - 300.0
           - 300.0
           - 300.0
+          speed_scale: 1.0
         seeds:
         - 0
-        - 7
-        robots: 8
-        laps: 1
+        - 15
+        robots: 16
+        laps: 3
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
       interior:
         required: false
-        margin: 0.155896
+        margin: 0.144706
         margins:
-          kp_1: 0.162624
-          kp_2: 0.471963
-          kp_3: 0.360656
-          kd_1: 0.155896
-          kd_2: 0.452508
-          kd_3: 0.315158
-          ki_1: 0.42048
-          ki_2: 0.42048
-          ki_3: 0.42048
+          kp_1: 0.174795
+          kp_2: 0.480003
+          kp_3: 0.366946
+          kd_1: 0.26322
+          kd_2: 0.418084
+          kd_3: 0.493939
+          ki_1: 0.432243
+          ki_2: 0.144706
+          ki_3: 0.494914
+          speed_scale: 0.353461
         at_bound: []
         ok: true
       search:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
-          tuned constant gains (best-fixed-gains), sigma = 1/6
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned orbital-pid (earlier tuning) values, sigma = 1/6
+        patience: 50
+        trials_run: 116
         space:
           kp:
             low: 10.0
@@ -2971,9 +4809,16 @@ presets:
             scale: log
             values: 3
             target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
         batched: true
-        wall_time_s: 51.0
-        seconds_per_trial: 0.851
+        wall_time_s: 166.7
+        seconds_per_trial: 1.437
         optuna: 5.1.0
         cpu_count: 2
     adaptive:
@@ -2985,15 +4830,16 @@ presets:
         action_mode: gains
         base_controller: adaptive
         kp:
-        - 87.64477838005017
-        - 3098.896853137613
-        - 2235.3404966316803
+        - 3134.6485546812523
+        - 3177.227000070408
+        - 2340.7445297964337
         kd:
-        - 55.11313158775517
-        - 76.7616361300985
-        - 3.764582792504823
+        - 62.47685369672937
+        - 21.756073381810364
+        - 7.476577189009668
+        speed_scale: 0.999117389683427
         controller_options:
-          gamma: 0.006244585620518401
+          gamma: 0.00047500886903833686
       action:
       - 0.0
       - 0.0
@@ -3003,30 +4849,31 @@ presets:
       - 0.0
       values:
         kp:
-        - 87.64477838005017
-        - 3098.896853137613
-        - 2235.3404966316803
+        - 3134.6485546812523
+        - 3177.227000070408
+        - 2340.7445297964337
         kd:
-        - 55.11313158775517
-        - 76.7616361300985
-        - 3.764582792504823
-        gamma: 0.006244585620518401
+        - 62.47685369672937
+        - 21.756073381810364
+        - 7.476577189009668
+        gamma: 0.00047500886903833686
+        speed_scale: 0.999117389683427
       effective_gains:
         kp:
-        - 87.644778
-        - 3098.896853
-        - 2235.340497
+        - 3134.648555
+        - 3177.227
+        - 2340.74453
         kd:
-        - 55.113132
-        - 76.761636
-        - 3.764583
+        - 62.476854
+        - 21.756073
+        - 7.476577
       training:
-        objective_mm_mean: 28.676369
-        path_error_rms_mm_mean: 28.676369
-        path_speed_ratio_mean: 1.025147
+        objective_mm_mean: 13.443029
+        path_error_rms_mm_mean: 13.443029
+        path_speed_ratio_mean: 0.997459
         termination_rate: 0.0
-        start_objective_mm_mean: 76.549234
-        start_path_error_rms_mm_mean: 44.813827
+        start_objective_mm_mean: 64.243788
+        start_path_error_rms_mm_mean: 45.476448
         start_values:
           kp:
           - 250.0
@@ -3037,36 +4884,41 @@ presets:
           - 50.0
           - 50.0
           gamma: 0.01
+          speed_scale: 1.0
         seeds:
         - 0
-        - 7
-        robots: 8
-        laps: 1
+        - 15
+        robots: 16
+        laps: 3
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
       interior:
         required: false
-        margin: 0.151258
+        margin: 0.058841
         margins:
-          kp_1: 0.219186
-          kp_2: 0.420788
-          kp_3: 0.453772
-          kd_1: 0.457481
-          kd_2: 0.495285
-          kd_3: 0.151258
-          gamma: 0.465917
+          kp_1: 0.41963
+          kp_2: 0.418268
+          kp_3: 0.449119
+          kd_1: 0.47179
+          kd_2: 0.351423
+          kd_3: 0.229548
+          gamma: 0.27945
+          speed_scale: 0.058841
         at_bound: []
         ok: true
       search:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
-          tuned constant gains (best-fixed-gains), sigma = 1/6
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned adaptive (earlier tuning) values, sigma = 1/6
+        patience: 50
+        trials_run: 150
         space:
           kp:
             low: 10.0
@@ -3089,9 +4941,16 @@ presets:
             scale: log
             values: 1
             target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
         batched: true
-        wall_time_s: 82.0
-        seconds_per_trial: 1.366
+        wall_time_s: 418.6
+        seconds_per_trial: 2.791
         optuna: 5.1.0
         cpu_count: 2
     orbital-adaptive:
@@ -3103,15 +4962,16 @@ presets:
         action_mode: gains
         base_controller: orbital-adaptive
         kp:
-        - 255.75180548170763
-        - 244.41347563653076
-        - 182.12636856837617
+        - 22.962727504883322
+        - 1661.687093614231
+        - 76.97825818317881
         kd:
-        - 5.086322108880359
-        - 102.82214926471364
-        - 12.874079777523493
+        - 22.53825520181499
+        - 104.87423117755841
+        - 12.42018974765729
+        speed_scale: 0.9997199926396542
         controller_options:
-          gamma: 0.0008575531726496255
+          gamma: 0.006234184447698134
       action:
       - 0.0
       - 0.0
@@ -3121,30 +4981,31 @@ presets:
       - 0.0
       values:
         kp:
-        - 255.75180548170763
-        - 244.41347563653076
-        - 182.12636856837617
+        - 22.962727504883322
+        - 1661.687093614231
+        - 76.97825818317881
         kd:
-        - 5.086322108880359
-        - 102.82214926471364
-        - 12.874079777523493
-        gamma: 0.0008575531726496255
+        - 22.53825520181499
+        - 104.87423117755841
+        - 12.42018974765729
+        gamma: 0.006234184447698134
+        speed_scale: 0.9997199926396542
       effective_gains:
         kp:
-        - 255.751805
-        - 244.413476
-        - 182.126369
+        - 22.962728
+        - 1661.687094
+        - 76.978258
         kd:
-        - 5.086322
-        - 102.822149
-        - 12.87408
+        - 22.538255
+        - 104.874231
+        - 12.42019
       training:
-        objective_mm_mean: 72.905126
-        path_error_rms_mm_mean: 39.182952
-        path_speed_ratio_mean: 0.919732
+        objective_mm_mean: 75.04952
+        path_error_rms_mm_mean: 41.515754
+        path_speed_ratio_mean: 0.983813
         termination_rate: 0.25
-        start_objective_mm_mean: 100.0
-        start_path_error_rms_mm_mean: 46.519079
+        start_objective_mm_mean: 97.024322
+        start_path_error_rms_mm_mean: 43.06136
         start_values:
           kp:
           - 250.0
@@ -3155,36 +5016,41 @@ presets:
           - 50.0
           - 50.0
           gamma: 0.01
+          speed_scale: 1.0
         seeds:
         - 0
-        - 7
-        robots: 8
-        laps: 1
+        - 15
+        robots: 16
+        laps: 3
         init: orbit
         penalty_mm: 100.0
         min_speed_ratio: 0.99
-        objective: mean over robots of the RMS path error [mm], plus penalty_mm for every 1
-          % of speed/plan below min_speed_ratio (capped at penalty_mm); a terminated episode
-          counts as penalty_mm (the env's path_error_limit_mm)
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
       interior:
         required: false
-        margin: 0.185594
+        margin: 0.018667
         margins:
-          kp_1: 0.327321
-          kp_2: 0.322742
-          kp_3: 0.29304
-          kd_1: 0.185594
-          kd_2: 0.471363
-          kd_3: 0.291556
-          gamma: 0.32221
+          kp_1: 0.083939
+          kp_2: 0.483717
+          kp_3: 0.206083
+          kd_1: 0.355454
+          kd_2: 0.469108
+          kd_3: 0.287461
+          gamma: 0.465797
+          speed_scale: 0.018667
         at_bound: []
         ok: true
       search:
         sampler: optuna.samplers.CmaEsSampler
         sampler_seed: 0
-        trials: 60
-        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the preset's
-          tuned constant gains (best-fixed-gains), sigma = 1/6
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned orbital-adaptive (earlier tuning) values, sigma = 1/6
+        patience: 50
+        trials_run: 90
         space:
           kp:
             low: 10.0
@@ -3207,8 +5073,797 @@ presets:
             scale: log
             values: 1
             target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
         batched: true
-        wall_time_s: 77.1
-        seconds_per_trial: 1.284
+        wall_time_s: 192.7
+        seconds_per_trial: 2.142
+        optuna: 5.1.0
+        cpu_count: 2
+    spong:
+      baseline: spong
+      preset: wide
+      env_id: IRB140/CircleTracking-v1
+      base_controller: spong
+      env_kwargs:
+        action_mode: gains
+        base_controller: spong
+        kp:
+        - 1558.8254475539175
+        - 12968.629758735304
+        - 3310.655818178727
+        kd:
+        - 2.572913707435833
+        - 13.824365405341888
+        - 4.481908497019708
+        speed_scale: 0.9950826225705327
+        controller_options:
+          ki:
+          - 297.94418477000147
+          - 0.42897710609805334
+          - 15.743286745375196
+          smoothing_s: 0.0057261570264071655
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 1558.8254475539175
+        - 12968.629758735304
+        - 3310.655818178727
+        kd:
+        - 2.572913707435833
+        - 13.824365405341888
+        - 4.481908497019708
+        ki:
+        - 297.94418477000147
+        - 0.42897710609805334
+        - 15.743286745375196
+        smoothing_s: 0.0057261570264071655
+        speed_scale: 0.9950826225705327
+      effective_gains:
+        kp:
+        - 1558.825448
+        - 12968.629759
+        - 3310.655818
+        kd:
+        - 2.572914
+        - 13.824365
+        - 4.481908
+      training:
+        objective_mm_mean: 14.8568
+        path_error_rms_mm_mean: 14.8568
+        path_speed_ratio_mean: 0.994202
+        termination_rate: 0.0
+        start_objective_mm_mean: 47.052919
+        start_path_error_rms_mm_mean: 34.216618
+        start_values:
+          kp:
+          - 1000.0
+          - 1000.0
+          - 1000.0
+          kd:
+          - 10.0
+          - 10.0
+          - 10.0
+          ki:
+          - 1.0
+          - 1.0
+          - 1.0
+          smoothing_s: 0.003
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
+      interior:
+        required: false
+        margin: 0.115468
+        margins:
+          kp_1: 0.428108
+          kp_2: 0.121409
+          kp_3: 0.319069
+          kd_1: 0.311101
+          kd_2: 0.445492
+          kd_3: 0.391447
+          ki_1: 0.365701
+          ki_2: 0.115468
+          ki_3: 0.401141
+          smoothing_s: 0.41749
+          speed_scale: 0.327825
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          start values (speed_scale at its range's centre), sigma = 1/6
+        patience: 50
+        trials_run: 86
+        space:
+          kp:
+            low: 30.0
+            high: 30000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 0.3
+            high: 300.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 30000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+          smoothing_s:
+            low: 0.001
+            high: 0.02
+            unit: s
+            scale: log
+            values: 1
+            target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 216.6
+        seconds_per_trial: 2.518
+        optuna: 5.1.0
+        cpu_count: 2
+    oracle:
+      baseline: oracle
+      preset: wide
+      env_id: IRB140/CircleTracking-v1
+      base_controller: spong
+      env_kwargs:
+        action_mode: gains
+        base_controller: spong
+        kp:
+        - 2715.754178491323
+        - 2306.317022319415
+        - 1567.9928347334132
+        kd:
+        - 2.848275649766829
+        - 8.857651903997807
+        - 3.671244278141667
+        speed_scale: 0.9944311945018756
+        controller_options:
+          oracle: true
+          ki:
+          - 40.36746628348028
+          - 0.7067942432633709
+          - 4.003459555255732
+          smoothing_s: 0.006200852302682705
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 2715.754178491323
+        - 2306.317022319415
+        - 1567.9928347334132
+        kd:
+        - 2.848275649766829
+        - 8.857651903997807
+        - 3.671244278141667
+        ki:
+        - 40.36746628348028
+        - 0.7067942432633709
+        - 4.003459555255732
+        smoothing_s: 0.006200852302682705
+        speed_scale: 0.9944311945018756
+      effective_gains:
+        kp:
+        - 2715.754178
+        - 2306.317022
+        - 1567.992835
+        kd:
+        - 2.848276
+        - 8.857652
+        - 3.671244
+      training:
+        objective_mm_mean: 2.030051
+        path_error_rms_mm_mean: 2.030051
+        path_speed_ratio_mean: 0.994084
+        termination_rate: 0.0
+        start_objective_mm_mean: 4.144497
+        start_path_error_rms_mm_mean: 4.144497
+        start_values:
+          kp:
+          - 1000.0
+          - 1000.0
+          - 1000.0
+          kd:
+          - 10.0
+          - 10.0
+          - 10.0
+          ki:
+          - 1.0
+          - 1.0
+          - 1.0
+          smoothing_s: 0.003
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
+      interior:
+        required: false
+        margin: 0.155062
+        margins:
+          kp_1: 0.347744
+          kp_2: 0.371401
+          kp_3: 0.427259
+          kd_1: 0.32582
+          kd_2: 0.490066
+          kd_3: 0.362564
+          ki_1: 0.475803
+          ki_2: 0.155062
+          ki_3: 0.292569
+          smoothing_s: 0.390905
+          speed_scale: 0.371254
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          start values (speed_scale at its range's centre), sigma = 1/6
+        patience: 50
+        trials_run: 54
+        space:
+          kp:
+            low: 30.0
+            high: 30000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 0.3
+            high: 300.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 30000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+          smoothing_s:
+            low: 0.001
+            high: 0.02
+            unit: s
+            scale: log
+            values: 1
+            target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 246.9
+        seconds_per_trial: 4.572
+        optuna: 5.1.0
+        cpu_count: 2
+    deflection:
+      baseline: deflection
+      preset: wide
+      env_id: IRB140/CircleTracking-v1
+      base_controller: deflection
+      env_kwargs:
+        action_mode: gains
+        base_controller: deflection
+        kp:
+        - 3119.7972467491795
+        - 4632.902899938809
+        - 3444.14780633223
+        kd:
+        - 62.43898577050022
+        - 9.286079858274933
+        - 2.033208927077143
+        speed_scale: 0.9937807630254626
+        controller_options:
+          ki:
+          - 2.957120539231642
+          - 0.22441100379345186
+          - 8.151811817377148
+          smoothing_s: 0.004253187114800502
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 3119.7972467491795
+        - 4632.902899938809
+        - 3444.14780633223
+        kd:
+        - 62.43898577050022
+        - 9.286079858274933
+        - 2.033208927077143
+        ki:
+        - 2.957120539231642
+        - 0.22441100379345186
+        - 8.151811817377148
+        smoothing_s: 0.004253187114800502
+        speed_scale: 0.9937807630254626
+      effective_gains:
+        kp:
+        - 3119.797247
+        - 4632.9029
+        - 3444.147806
+        kd:
+        - 62.438986
+        - 9.28608
+        - 2.033209
+      training:
+        objective_mm_mean: 11.086804
+        path_error_rms_mm_mean: 9.240695
+        path_speed_ratio_mean: 0.992208
+        termination_rate: 0.0
+        start_objective_mm_mean: 47.011502
+        start_path_error_rms_mm_mean: 34.243132
+        start_values:
+          kp:
+          - 1000.0
+          - 1000.0
+          - 1000.0
+          kd:
+          - 10.0
+          - 10.0
+          - 10.0
+          ki:
+          - 1.0
+          - 1.0
+          - 1.0
+          smoothing_s: 0.003
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
+      interior:
+        required: false
+        margin: 0.064093
+        margins:
+          kp_1: 0.327665
+          kp_2: 0.270423
+          kp_3: 0.313346
+          kd_1: 0.227222
+          kd_2: 0.496904
+          kd_3: 0.27702
+          ki_1: 0.268548
+          ki_2: 0.064093
+          ki_3: 0.348952
+          smoothing_s: 0.483244
+          speed_scale: 0.414616
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          start values (speed_scale at its range's centre), sigma = 1/6
+        patience: 50
+        trials_run: 78
+        space:
+          kp:
+            low: 30.0
+            high: 30000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 0.3
+            high: 300.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 30000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+          smoothing_s:
+            low: 0.001
+            high: 0.02
+            unit: s
+            scale: log
+            values: 1
+            target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 311.6
+        seconds_per_trial: 3.994
+        optuna: 5.1.0
+        cpu_count: 2
+    orbital-spong:
+      baseline: orbital-spong
+      preset: wide
+      env_id: IRB140/CircleTracking-v1
+      base_controller: orbital-spong
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital-spong
+        kp:
+        - 503.1964378219369
+        - 795.1747956888714
+        - 85.54686893005702
+        kd:
+        - 21.255387160982703
+        - 10.975503344523508
+        - 18.212070190946402
+        speed_scale: 0.9933623390485896
+        controller_options:
+          ki:
+          - 46.876210709953384
+          - 0.24487197316704212
+          - 38.71957834874259
+          smoothing_s: 0.0037003832012668042
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 503.1964378219369
+        - 795.1747956888714
+        - 85.54686893005702
+        kd:
+        - 21.255387160982703
+        - 10.975503344523508
+        - 18.212070190946402
+        ki:
+        - 46.876210709953384
+        - 0.24487197316704212
+        - 38.71957834874259
+        smoothing_s: 0.0037003832012668042
+        speed_scale: 0.9933623390485896
+      effective_gains:
+        kp:
+        - 503.196438
+        - 795.174796
+        - 85.546869
+        kd:
+        - 21.255387
+        - 10.975503
+        - 18.21207
+      training:
+        objective_mm_mean: 90.955308
+        path_error_rms_mm_mean: 40.529311
+        path_speed_ratio_mean: 0.913425
+        termination_rate: 0.5
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 34.864479
+        start_values:
+          kp:
+          - 1000.0
+          - 1000.0
+          - 1000.0
+          kd:
+          - 10.0
+          - 10.0
+          - 10.0
+          ki:
+          - 1.0
+          - 1.0
+          - 1.0
+          smoothing_s: 0.003
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
+      interior:
+        required: false
+        margin: 0.071012
+        margins:
+          kp_1: 0.408205
+          kp_2: 0.474447
+          kp_3: 0.151694
+          kd_1: 0.383217
+          kd_2: 0.478899
+          kd_3: 0.405587
+          ki_1: 0.487656
+          ki_2: 0.071012
+          ki_3: 0.472498
+          smoothing_s: 0.436767
+          speed_scale: 0.442511
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          start values (speed_scale at its range's centre), sigma = 1/6
+        patience: 50
+        trials_run: 70
+        space:
+          kp:
+            low: 30.0
+            high: 30000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 0.3
+            high: 300.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 30000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+          smoothing_s:
+            low: 0.001
+            high: 0.02
+            unit: s
+            scale: log
+            values: 1
+            target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 279.7
+        seconds_per_trial: 3.996
+        optuna: 5.1.0
+        cpu_count: 2
+    spong-adaptive:
+      baseline: spong-adaptive
+      preset: wide
+      env_id: IRB140/CircleTracking-v1
+      base_controller: spong-adaptive
+      env_kwargs:
+        action_mode: gains
+        base_controller: spong-adaptive
+        kp:
+        - 1217.3292026421707
+        - 3454.7532808461983
+        - 3407.840862734127
+        kd:
+        - 39.28694150568022
+        - 48.0665761842138
+        - 2.9560946456051895
+        speed_scale: 0.9934705526849518
+        controller_options:
+          ki:
+          - 62.059505363479
+          - 7.889297919692904
+          - 18.894391568812477
+          smoothing_s: 0.006462225020138419
+          adaptation_rate: 1.6083560059923583
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 1217.3292026421707
+        - 3454.7532808461983
+        - 3407.840862734127
+        kd:
+        - 39.28694150568022
+        - 48.0665761842138
+        - 2.9560946456051895
+        ki:
+        - 62.059505363479
+        - 7.889297919692904
+        - 18.894391568812477
+        smoothing_s: 0.006462225020138419
+        adaptation_rate: 1.6083560059923583
+        speed_scale: 0.9934705526849518
+      effective_gains:
+        kp:
+        - 1217.329203
+        - 3454.753281
+        - 3407.840863
+        kd:
+        - 39.286942
+        - 48.066576
+        - 2.956095
+      training:
+        objective_mm_mean: 4.873657
+        path_error_rms_mm_mean: 4.873657
+        path_speed_ratio_mean: 0.993209
+        termination_rate: 0.0
+        start_objective_mm_mean: 17.944519
+        start_path_error_rms_mm_mean: 17.944519
+        start_values:
+          kp:
+          - 1000.0
+          - 1000.0
+          - 1000.0
+          kd:
+          - 10.0
+          - 10.0
+          - 10.0
+          ki:
+          - 1.0
+          - 1.0
+          - 1.0
+          smoothing_s: 0.003
+          adaptation_rate: 1.0
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm)'
+      interior:
+        required: false
+        margin: 0.265093
+        margins:
+          kp_1: 0.463904
+          kp_2: 0.312901
+          kp_3: 0.314881
+          kd_1: 0.294291
+          kd_2: 0.265093
+          kd_3: 0.331199
+          ki_1: 0.490096
+          ki_2: 0.346357
+          ki_3: 0.415608
+          smoothing_s: 0.377123
+          adaptation_rate: 0.365457
+          speed_scale: 0.435296
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          preset's tuned spong values, sigma = 1/6
+        patience: 50
+        trials_run: 150
+        space:
+          kp:
+            low: 30.0
+            high: 30000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 0.3
+            high: 300.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 30000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+          smoothing_s:
+            low: 0.001
+            high: 0.02
+            unit: s
+            scale: log
+            values: 1
+            target: option
+          adaptation_rate:
+            low: 0.01
+            high: 30.0
+            unit: 1/s
+            scale: log
+            values: 1
+            target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 598.3
+        seconds_per_trial: 3.989
         optuna: 5.1.0
         cpu_count: 2
