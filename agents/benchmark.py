@@ -67,9 +67,8 @@ def run_benchmark(
     """
     from .baselines import TUNED_BASELINES
     from .env_versions import PRESETS_BY_VERSION, check_preset, env_version, latest_env_id
-    from .evaluate import run_evaluation
+    from .evaluate import run_evaluation, usable_policies
     from .evaluation import make_env
-    from .policies import resolve_policy
 
     env_id = env_id or latest_env_id()
     version = env_version(env_id)
@@ -92,14 +91,9 @@ def run_benchmark(
     }
     for preset in presets:
         started = time.perf_counter()
-        specs, skipped = [], {}
-        for name in [REFERENCE, *TUNED_BASELINES, *agents]:
-            try:
-                policy = resolve_policy(name, env_id, preset, tuned_file)
-                make_env({**policy.env_kwargs, "laps": 1}, env_id=env_id)
-                specs.append(name)
-            except ValueError as error:
-                skipped[name] = str(error)
+        specs, skipped = usable_policies(
+            [REFERENCE, *TUNED_BASELINES, *agents], env_id, preset, tuned_file
+        )
         evaluation, _ = run_evaluation(
             specs,
             episodes,

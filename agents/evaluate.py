@@ -15,6 +15,7 @@ from .policies import resolve_policy
 
 __all__ = [
     "run_evaluation",
+    "usable_policies",
     "resolve_policies",
     "reference_candidates",
     "short_name",
@@ -72,6 +73,24 @@ def _labels(specs: Sequence[str]) -> list[str]:
     return labels
 
 
+def usable_policies(
+    names: Sequence[str], env_id: str, preset: str | None, tuned_file: str | Path | None = None
+) -> tuple[list[str], dict[str, str]]:
+    """The `names` that resolve (`resolve_policy` on `preset`'s tuned values) and whose
+    env builds on `env_id`, in order, and the others with the reason each does not."""
+    from .evaluation import make_env
+
+    usable, skipped = [], {}
+    for name in names:
+        try:
+            policy = resolve_policy(name, env_id, preset, tuned_file)
+            make_env({**policy.env_kwargs, "laps": 1}, env_id=env_id)
+            usable.append(name)
+        except ValueError as error:
+            skipped[name] = str(error)
+    return usable, skipped
+
+
 def reference_candidates(
     env_id: str, randomization: Any, tuned_file: str | Path | None = None
 ) -> tuple[list[str], dict[str, str]]:
@@ -80,21 +99,12 @@ def reference_candidates(
     and the others with the reason each does not (a mixture or dict of ranges has no
     tuned entry: none then)."""
     from .baselines import TUNED_BASELINES
-    from .evaluation import make_env
 
-    names, skipped = [], {}
-    for name in TUNED_BASELINES:
-        if name == "oracle":
-            continue
-        try:
-            if not isinstance(randomization, str):
-                raise ValueError("tuned values are per preset; this randomization is none")
-            policy = resolve_policy(name, env_id, randomization, tuned_file)
-            make_env({**policy.env_kwargs, "laps": 1}, env_id=env_id)
-            names.append(name)
-        except ValueError as error:
-            skipped[name] = str(error)
-    return names, skipped
+    names = [name for name in TUNED_BASELINES if name != "oracle"]
+    if not isinstance(randomization, str):
+        reason = "tuned values are per preset; this randomization is none"
+        return [], dict.fromkeys(names, reason)
+    return usable_policies(names, env_id, randomization, tuned_file)
 
 
 def resolve_policies(

@@ -15,18 +15,12 @@ from typing import Any
 import numpy as np
 from stable_baselines3.common.vec_env.base_vec_env import VecEnv
 
+from .telemetry import OPTIONAL_INFO as _OPTIONAL_INFO
+
 __all__ = ["BatchedVecEnv"]
 
 _TASK_INFO = ("path_error_mm", "sync_error", "torque_saturation", "kp", "kd")
-_OPTIONAL_INFO = (
-    "lag_mm",
-    "reward_path",
-    "reward_lag",
-    "reward_effort",
-    "reward_gain_change",
-    "reward_termination",
-)
-"""Passed on where the batched env reports them (v1: lag and every reward term)."""
+# and `_OPTIONAL_INFO`, passed on where the batched env reports them (v1: lag, reward terms)
 
 
 class BatchedVecEnv(VecEnv):

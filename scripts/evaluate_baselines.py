@@ -55,18 +55,9 @@ def _check_disjoint(tuned_file: Path | None, env_id: str, seeds: list[int]) -> N
 
 def _usable(names, env_id, preset, tuned_file) -> tuple[list[str], dict[str, str]]:
     """The baselines that resolve and whose env builds, and why the others do not."""
-    from agents.evaluation import make_env
-    from agents.policies import resolve_policy
+    from agents.evaluate import usable_policies
 
-    usable, skipped = [], {}
-    for name in names:
-        try:
-            policy = resolve_policy(name, env_id, preset, tuned_file)
-            make_env({**policy.env_kwargs, "laps": 1}, env_id=env_id)
-            usable.append(name)
-        except ValueError as error:
-            skipped[name] = str(error)
-    return usable, skipped
+    return usable_policies(names, env_id, preset, tuned_file)
 
 
 def _penalized(entry: dict, penalty_mm: float) -> list[float]:
