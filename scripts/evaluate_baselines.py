@@ -79,7 +79,7 @@ def evaluate_preset(
     started = time.perf_counter()
     report, _ = run_evaluation(
         names, episodes, preset, seed, laps=laps, traces=0, progress=False, env_id=env_id,
-        tuned_file=tuned_file,
+        tuned_file=tuned_file, reference=None,  # every baseline is among `names` already
     )  # fmt: skip
     report["wall_time_s"] = round(time.perf_counter() - started, 1)
     report["skipped"] = skipped
