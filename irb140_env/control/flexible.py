@@ -402,6 +402,10 @@ class FlexibleFeedforward(LawState):
     def lookup(self, theta: np.ndarray) -> np.ndarray:
         """(θ_d, θ̇_d, u_ff) at the plan phases θ (N,) [rad] for the current estimates:
         (N, 9)."""
+        return self._lookup(theta)[0]
+
+    def _lookup(self, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray | None]:
+        """(`lookup`'s rows, the basis B_k at θ (K, N, 9) or None without adaptation)."""
         low, high, weight = self._interpolate(theta)
         if self._tables is None:
             table = self._shared
@@ -409,19 +413,19 @@ class FlexibleFeedforward(LawState):
         else:
             rows = self._rows[: theta.shape[0]]
             row = self._tables[rows, low] * (1.0 - weight) + self._tables[rows, high] * weight
+        basis = None
         if self._basis is not None:
             basis = self._basis[:, low] * (1.0 - weight) + self._basis[:, high] * weight
             row += np.einsum("nk,kns->ns", self.estimate[: theta.shape[0]], basis)
-        return row
+        return row, basis
 
     def apply(self, kernel_out, tau, kp, kd, active=None) -> None:
-        theta = kernel_out[:, 9]
-        row = self.lookup(theta)
+        row, basis = self._lookup(kernel_out[:, 9])
         tau += row[:, 6:9]
         tau += kp * (row[:, 0:3] - kernel_out[:, 0:3])
         tau += kd * (row[:, 3:6] - kernel_out[:, 3:6])
-        if self._basis is not None:
-            self._adapt(theta, row, kernel_out, kp, kd, active)
+        if basis is not None:
+            self._adapt(basis[..., 6:9], row, kernel_out, kp, kd, active)
         if self.integral is None:
             return
         if self._motor_reference is None or self._motor_reference.shape != kernel_out.shape:
@@ -431,13 +435,12 @@ class FlexibleFeedforward(LawState):
         motor[:, 0:6] = row[:, 0:6]  # the integral acts on q̂ − θ_d, not on q̂ − q*
         self.integral.apply(motor, tau, kp, kd, active)
 
-    def _adapt(self, theta, row, kernel_out, kp, kd, active) -> None:
+    def _adapt(self, regressor, row, kernel_out, kp, kd, active) -> None:
+        """Advance the estimates by one period; regressor: Y_k at the robots (K, N, 3)."""
         feedback = kp * (row[:, 0:3] - kernel_out[:, 10:13]) + kd * (
             row[:, 3:6] - kernel_out[:, 13:16]
         )
-        low, high, weight = self._interpolate(theta)
-        basis = self._basis[:, low, 6:9] * (1.0 - weight) + self._basis[:, high, 6:9] * weight
-        rate = self._gain * np.einsum("knj,nj->nk", basis, feedback)
+        rate = self._gain * np.einsum("knj,nj->nk", regressor, feedback)
         updated = np.clip(self.estimate + self.period_s * rate, self._low, self._high)
         rows = np.isfinite(updated).all(axis=1)
         if active is not None:
