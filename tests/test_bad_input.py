@@ -9,6 +9,7 @@ from pathlib import Path
 import gymnasium as gym
 import numpy as np
 import pytest
+from cli_helpers import run_cli
 
 import irb140_env.sim.cli_simulate
 from irb140_env.argtypes import output_dir, output_file
@@ -24,19 +25,6 @@ def scratch(tmp_path, monkeypatch):
     (tmp_path / "a_dir").mkdir()
     monkeypatch.chdir(tmp_path)
     return tmp_path
-
-
-def run_cli(argv, capsys) -> str:
-    """`irb140 ARGV` in this process: asserts exit code 2 and one line; returns it."""
-    try:
-        code = main(argv)
-    except SystemExit as exit_:  # argparse's errors
-        code = exit_.code
-    err = capsys.readouterr().err
-    assert code == 2, err
-    lines = err.strip().splitlines()
-    assert len(lines) == 1, err
-    return lines[0]
 
 
 @pytest.fixture
@@ -354,16 +342,7 @@ except RuntimeError as error:
 
 
 def test_render_without_an_opengl_context_says_which_mujoco_gl_to_try():
-    environment = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
-    environment["MUJOCO_GL"] = "glfw"  # needs a display; there is none
-    result = subprocess.run(
-        [sys.executable, "-c", RENDER_WITHOUT_DISPLAY],
-        capture_output=True,
-        text=True,
-        env=environment,
-        cwd=Path(__file__).resolve().parents[1],
-        timeout=120,
-    )
+    result = _python_without_a_display(RENDER_WITHOUT_DISPLAY)
     if "RENDERED" in result.stdout:
         pytest.skip("glfw rendered without a display here")
     assert result.stdout.startswith("ERROR"), result.stdout + result.stderr
@@ -391,17 +370,22 @@ print(len(errors), len(set(errors)))
 def test_render_after_a_failed_opengl_start_raises_again_instead_of_aborting():
     """Retrying GLFW after it failed aborts the interpreter (SIGABRT, exit 134); the
     failure is remembered and the same error raised at every later render()."""
+    result = _python_without_a_display(RENDER_AGAIN_WITHOUT_DISPLAY)
+    if "RENDERED" in result.stdout:
+        pytest.skip("glfw rendered without a display here")
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert result.stdout.split() == ["4", "1"]  # four refusals, one message
+
+
+def _python_without_a_display(script: str) -> subprocess.CompletedProcess:
+    """`script` in a fresh interpreter with MUJOCO_GL=glfw and no display."""
     environment = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
-    environment["MUJOCO_GL"] = "glfw"
-    result = subprocess.run(
-        [sys.executable, "-c", RENDER_AGAIN_WITHOUT_DISPLAY],
+    environment["MUJOCO_GL"] = "glfw"  # needs a display; there is none
+    return subprocess.run(
+        [sys.executable, "-c", script],
         capture_output=True,
         text=True,
         env=environment,
         cwd=Path(__file__).resolve().parents[1],
         timeout=120,
     )
-    if "RENDERED" in result.stdout:
-        pytest.skip("glfw rendered without a display here")
-    assert result.returncode == 0, result.stdout + result.stderr
-    assert result.stdout.split() == ["4", "1"]  # four refusals, one message

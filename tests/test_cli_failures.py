@@ -6,6 +6,7 @@ import zipfile
 
 import numpy as np
 import pytest
+from cli_helpers import run_cli
 
 import irb140_env.cli
 import irb140_env.sim.cli_simulate
@@ -13,19 +14,6 @@ from irb140_env.cli import main
 from irb140_env.control import adaptive
 from irb140_env.control.integral import IntegralOptions
 from irb140_env.planning import planners
-
-
-def run_cli(argv, capsys) -> str:
-    """`irb140 ARGV` in this process: asserts exit code 2 and one line; returns it."""
-    try:
-        code = main(argv)
-    except SystemExit as exit_:  # argparse's errors
-        code = exit_.code
-    err = capsys.readouterr().err
-    assert code == 2, err
-    lines = err.strip().splitlines()
-    assert len(lines) == 1, err
-    return lines[0]
 
 
 @pytest.fixture
