@@ -40,15 +40,22 @@ __all__ = [
 FAMILY = "IRB140/CircleTracking"
 """The base id (without action-mode infix and version) of the benchmark."""
 
+
+def _version_spec(version: int):
+    """The rules (`irb140_env.envs.version.EnvVersion`) of a registered version."""
+    return irb140_env.making.env_class(f"{FAMILY}-v{version}").version_spec
+
+
+# Derived from the registered env classes' version rules (one place: each version's file).
 PRESETS_BY_VERSION: dict[int, tuple[str, ...]] = {
-    0: ("none", "paper", "wide"),
-    1: ("nominal", "paper", "wide", "industrial", "held-out"),
+    version: tuple(_version_spec(version).presets) for version in irb140_env.making.ENV_CLASSES
 }
 TUNING_PRESETS_BY_VERSION: dict[int, tuple[str, ...]] = {
-    0: ("paper", "wide"),
-    1: ("nominal", "paper", "wide", "industrial"),
+    version: _version_spec(version).tuning_presets for version in irb140_env.making.ENV_CLASSES
 }
-FALLBACK_PRESET_BY_VERSION: dict[int, str] = {0: "wide", 1: "industrial"}
+FALLBACK_PRESET_BY_VERSION: dict[int, str] = {
+    version: _version_spec(version).fallback_preset for version in irb140_env.making.ENV_CLASSES
+}
 
 _VERSION = re.compile(r"-v(\d+)$")
 
@@ -98,8 +105,8 @@ def presets_for(env_id: str) -> tuple[str, ...]:
     version = env_version(env_id)
     if version not in PRESETS_BY_VERSION:
         raise ValueError(
-            f"no preset list for {bare_id(env_id)} (version {version}); add it to "
-            "agents.env_versions.PRESETS_BY_VERSION"
+            f"no preset list for {bare_id(env_id)} (version {version}): its env class "
+            "has no version rules (irb140_env.envs.version.EnvVersion)"
         )
     return PRESETS_BY_VERSION[version]
 

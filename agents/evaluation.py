@@ -163,7 +163,7 @@ def run_episode(env, policy: Policy, seed: int, record_trace: bool = False) -> E
         saturated += bool(info["torque_saturation"])
         speed_saturated += bool(_speed_saturated(info, env.loop))
         if record_trace:
-            trace.append(env.loop.data.site_xpos[0].copy())
+            trace.append(env.data.site_xpos[0].copy())
         # The unwrapped env never truncates (TimeLimit does, under gym.make): end at its
         # own episode length, `max_steps`.
         truncated = truncated or len(path) >= env.max_steps
@@ -245,7 +245,7 @@ def run_batch(
     n = vec_env.num_envs
     if len(seeds) != n:
         raise ValueError(f"need {n} seeds for {n} robots, got {len(seeds)}")
-    env, loop = vec_env.env, vec_env.loop
+    env, loop = vec_env.task, vec_env.loop
     observation, info = vec_env.reset(seed=[int(s) for s in seeds])
     starts = info["starts"]
     tau_max = np.array([s["plant_params"].tau_max_nm for s in starts], dtype=float)

@@ -290,7 +290,7 @@ def explain_policy(
     seeds = [seed + i for i in range(episodes)]
     vec_env = make_batch_env(env_kwargs, episodes, env_id)
     try:
-        env = vec_env.env
+        env = vec_env.task
         check_scheduling(spec, env.action_mode)
         base_kp, base_kd = np.asarray(env.kp, float), np.asarray(env.kd, float)
         nominal = env.nominal

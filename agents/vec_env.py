@@ -72,14 +72,21 @@ class BatchedVecEnv(VecEnv):
     def get_attr(self, attr_name: str, indices=None) -> list[Any]:
         if attr_name == "render_mode":
             return [None] * len(self._indices(indices))
-        return [getattr(self.venv.env, attr_name)] * len(self._indices(indices))
+        return [getattr(self.venv.task, attr_name)] * len(self._indices(indices))
 
     def set_attr(self, attr_name: str, value: Any, indices=None) -> None:
-        setattr(self.venv.env, attr_name, value)
+        """Refused: the robots share one immutable task (`CircleTask`)."""
+        raise AttributeError(
+            f"set_attr({attr_name!r}) is not supported: the batched env's robots share one "
+            "immutable task; build another env with the argument changed"
+        )
 
     def env_method(self, method_name: str, *method_args, indices=None, **method_kwargs):
-        method = getattr(self.venv.env, method_name)
-        return [method(*method_args, **method_kwargs) for _ in self._indices(indices)]
+        """Refused: the robots are rows of one batch, not envs with methods of their own."""
+        raise AttributeError(
+            f"env_method({method_name!r}) is not supported: the batched env's robots are rows "
+            "of one batch, not separate envs (call the batched env itself, e.g. reset(seed=...))"
+        )
 
     def env_is_wrapped(self, wrapper_class, indices=None) -> list[bool]:
         return [False] * len(self._indices(indices))

@@ -38,6 +38,7 @@ __all__ = [
     "ENV_IDS",
     "LATEST_ENV_ID",
     "PACKAGE_PREFIX",
+    "VECTOR_ENV_CLASSES",
     "env_class",
     "env_version",
     "importable_id",
@@ -46,10 +47,21 @@ __all__ = [
 ]
 
 PACKAGE_PREFIX = "irb140_env:"
+# Per version: its env class and its batched env class ("module:name"; imported on first
+# use, so that registering the ids imports no MuJoCo). Every other table derives from
+# these, and each class carries its version's rules (`envs.version.EnvVersion`).
+ENV_CLASSES: dict[int, str] = {
+    0: "irb140_env.envs.circle_tracking:CircleTrackingEnv",
+    1: "irb140_env.envs.circle_tracking_v1:CircleTrackingEnvV1",
+}
+VECTOR_ENV_CLASSES: dict[int, str] = {
+    0: "irb140_env.envs.vector:CircleTrackingVectorEnv",
+    1: "irb140_env.envs.vector:CircleTrackingVectorEnvV1",
+}
 # id -> registered kwargs (the action mode of each variant), for each benchmark version
 ENV_IDS: dict[str, dict[str, Any]] = {
     f"IRB140/CircleTracking{variant}-v{version}": kwargs
-    for version in (0, 1)
+    for version in ENV_CLASSES
     for variant, kwargs in (
         ("", {}),
         ("Gains", {"action_mode": "gains"}),
@@ -57,20 +69,12 @@ ENV_IDS: dict[str, dict[str, Any]] = {
         ("GainsResidual", {"action_mode": "gains+residual"}),
     )
 }
-LATEST_ENV_ID = "IRB140/CircleTracking-v1"
-# Per version: the env class ("module:name") of its ids.
-ENV_CLASSES: dict[int, str] = {
-    0: "irb140_env.envs.circle_tracking:CircleTrackingEnv",
-    1: "irb140_env.envs.circle_tracking_v1:CircleTrackingEnvV1",
-}
+LATEST_ENV_ID = f"IRB140/CircleTracking-v{max(ENV_CLASSES)}"
 # Per version: (entry_point, vector_entry_point) of its ids: the env in a TimeLimit at
 # its own max_steps (below), and the batched env (which truncates at its max_steps).
 ENTRY_POINTS: dict[int, tuple[str, str]] = {
-    0: ("irb140_env.making:circle_tracking_v0", "irb140_env.envs.vector:CircleTrackingVectorEnv"),
-    1: (
-        "irb140_env.making:circle_tracking_v1",
-        "irb140_env.envs.vector:CircleTrackingVectorEnvV1",
-    ),
+    version: (f"irb140_env.making:circle_tracking_v{version}", VECTOR_ENV_CLASSES[version])
+    for version in ENV_CLASSES
 }
 VECTORIZATION_MODES = ("async", "sync", "vector_entry_point")
 
@@ -98,7 +102,8 @@ def env_version(env_id: str) -> int:
 
 def env_class(env_id: str) -> type:
     """The env class of one of `ENV_IDS` (`CircleTrackingEnv` for v0 ids,
-    `CircleTrackingEnvV1` for v1 ids), e.g. to check kwargs against its signature.
+    `CircleTrackingEnvV1` for v1 ids), e.g. to check kwargs against its signature;
+    its `version_spec` holds the version's rules (presets, tuning presets, ...).
 
     Raises:
         ValueError: not one of this package's ids (lists them).
@@ -150,7 +155,7 @@ def _raw_spec(env_id: str) -> gym.envs.registration.EnvSpec:
     return dataclasses.replace(spec, entry_point=ENV_CLASSES[env_version(env_id)])
 
 
-def make(env_id: str = "IRB140/CircleTracking-v0", **kwargs: Any) -> gym.Env:
+def make(env_id: str = LATEST_ENV_ID, **kwargs: Any) -> gym.Env:
     """`gym.make(env_id, **kwargs)` with one `TimeLimit(env, env.unwrapped.max_steps)`.
 
     An explicit `max_episode_steps=N` sets the limit to N, longer or shorter than
@@ -168,7 +173,7 @@ def make(env_id: str = "IRB140/CircleTracking-v0", **kwargs: Any) -> gym.Env:
 
 
 def make_vec_env(
-    env_id: str = "IRB140/CircleTracking-v0",
+    env_id: str = LATEST_ENV_ID,
     num_envs: int = 2,
     vectorization_mode: str = "async",
     env_kwargs: dict[str, Any] | None = None,

@@ -77,9 +77,9 @@ def _batched_loop(env_id: str, n: int, nthread: int | None) -> tuple[BatchedLoop
     """A batched loop of n nominal plants of env_id and its start state (qpos, qvel)."""
     env = gym.make(env_id).unwrapped
     env.reset(seed=0)
-    loop = BatchedLoop(env.controller_for(1), env.circle, n, env.loop.config, nthread)
+    loop = env.task.make_loop(n, nthread)
     for i in range(n):
-        loop.reset(i, env.loop.q, env.loop.qd)
+        loop.reset(i, env.loop.q[0], env.loop.qd[0])
     return loop, env
 
 
@@ -140,7 +140,7 @@ def physics_rate(env_id: str, n: int, robot_steps: int, nthread: int | None) -> 
 def raw_rate(env_id: str, steps: int) -> float:
     env = gym.make(env_id).unwrapped
     env.reset(seed=0)
-    model, data = env.loop.model, env.loop.data
+    model, data = env.model, env.data
     start = time.perf_counter()
     for _ in range(steps):
         mujoco.mj_step(model, data, nstep=env.loop.config.substeps)
@@ -183,13 +183,13 @@ def legacy_frames_per_second(frames: int, seed: int = 0) -> float:
     """Ours drawn as before: 72 capsules for the circle with shadow mapping on."""
     env = gym.make("IRB140/CircleTracking-v0").unwrapped
     env.reset(seed=seed)
-    renderer = mujoco.Renderer(env.loop.model, 360, 480)
-    camera = env._make_camera()
+    renderer = mujoco.Renderer(env.model, 360, 480)
+    camera = env.renderer.make_camera()
     points = env.circle.position(np.linspace(-np.pi, np.pi, 73))
     rgba = np.array([0.1, 0.8, 0.2, 1.0], dtype=np.float32)
 
     def frame() -> np.ndarray:
-        renderer.update_scene(env.loop.data, camera)
+        renderer.update_scene(env.data, camera)
         scene = renderer.scene
         for start_m, end_m in zip(points[:-1], points[1:], strict=True):
             geom = scene.geoms[scene.ngeom]

@@ -55,7 +55,7 @@ def test_a_copy_mid_episode_continues_bit_identically(env_class, kwargs, how):
     env.reset(seed=4)
     random_steps(env, 40, seed=0)
     twin = ROUND_TRIPS[how](env)
-    assert twin._steps == env._steps == 40
+    assert twin.episodes.steps[0] == env.episodes.steps[0] == 40
     assert_identical(random_steps(env, 60, seed=1), random_steps(twin, 60, seed=1))
     # the next episode draws the same robot from the same generator
     obs_a, info_a = env.reset()

@@ -30,15 +30,15 @@ def env():
 def run_episode(environment, seed, action=None, steps=None):
     obs, info = environment.reset(seed=seed)
     zero = np.zeros(environment.action_space.shape, dtype=np.float32)
-    loop = environment.unwrapped.loop
-    observations, rewards, qs = [obs], [], [loop.data.qpos.copy()]
+    data = environment.unwrapped.data
+    observations, rewards, qs = [obs], [], [data.qpos.copy()]
     for _ in range(steps or environment.unwrapped.max_steps):
         obs, reward, terminated, truncated, step_info = environment.step(
             zero if action is None else action
         )
         observations.append(obs)
         rewards.append(reward)
-        qs.append(loop.data.qpos.copy())
+        qs.append(data.qpos.copy())
         if terminated or truncated:
             break
     return info, np.array(observations), np.array(rewards), np.array(qs), step_info
@@ -156,11 +156,11 @@ def test_bad_constructor_arguments_raise(kwargs, words):
 
 def test_randomization_presets_write_into_the_compiled_model():
     environment = CircleTrackingEnv(randomization="paper")
-    model = environment.loop.model
+    model = environment.model
     masses = []
     for seed in range(5):
         _, info = environment.reset(seed=seed)
-        assert environment.loop.model is model  # written in place, not rebuilt
+        assert environment.model is model  # written in place, not rebuilt
         link3 = info["plant_params"].links[2]
         assert model.body_mass[3] == pytest.approx(link3.mass_kg)
         masses.append(link3.mass_kg)

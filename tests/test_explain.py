@@ -44,7 +44,7 @@ def known():
     vec_env = make_batch_env(kwargs, len(SEEDS), V0)
     _, info = vec_env.reset(seed=SEEDS)
     payload = np.array([s["plant_params"].payload.mass_kg for s in info["starts"]])
-    policy = KnownSchedule(payload, vec_env.env.gain_range)
+    policy = KnownSchedule(payload, vec_env.task.gain_range)
     vec_env.close()
     report = explain_policy(
         policy.name, len(SEEDS), "wide", SEEDS[0], laps=1, env_id=V0, policy=policy

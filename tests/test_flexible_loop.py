@@ -10,6 +10,7 @@ from irb140_env.control import make_controller, make_reference
 from irb140_env.control.base import Controller
 from irb140_env.envs import CircleTrackingEnv
 from irb140_env.robot import Dynamics, RobotParams, build_model
+from irb140_env.robot.kinematics import forward_kinematics
 from irb140_env.robot.model import plant_indices, plant_state
 from irb140_env.sim import (
     ClosedLoop,
@@ -198,6 +199,6 @@ def test_flexible_env_scores_the_true_flange():
     for _ in range(20):
         obs, reward, terminated, truncated, info = env.step(np.zeros(6))
     assert not terminated
-    flange = env.loop.measured_flange(env.loop.q)
+    flange = forward_kinematics(env.loop.q[0], env.plant_params)
     assert info["path_error_mm"] == pytest.approx(1e3 * env.circle.distance(flange), abs=1e-9)
-    assert env.loop.model.nq == 6
+    assert env.model.nq == 6

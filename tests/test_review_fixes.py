@@ -63,12 +63,12 @@ def test_zero_action_with_a_delay_equals_irb140_simulate_delay(capsys):
     _, info = env.reset(seed=0)
     assert info["sensors"].delay_steps == 1
     start = env.reference.at_time(0.0)  # simulate's "nominal" start, t = 0
-    env.loop.reset(start.q, start.qd, 0.0)
-    q, errors = [env.loop.data.qpos.copy()], []
+    env.loop.reset(0, start.q, start.qd, 0.0)
+    q, errors = [env.data.qpos.copy()], []
     for _ in range(env.max_steps):  # the raw env: the TimeLimit of its ids truncates
         _, _, terminated, _, step_info = env.step(np.zeros(6, np.float32))
         assert not terminated
-        q.append(env.loop.data.qpos.copy())
+        q.append(env.data.qpos.copy())
         errors.append(step_info["path_error_mm"])
 
     delayed = LoopConfig(measurement=MeasurementConfig(delay_steps=1))

@@ -38,7 +38,7 @@ def single_trajectories(kwargs, seed, steps, actions):
             obs, reward, terminated, truncated, _ = env.step(actions[k])
             done = terminated or truncated
             pending_reset = done
-        qs.append(env.unwrapped.loop.q)
+        qs.append(env.unwrapped.loop.q[0].copy())
         observations.append(obs)
         rewards.append(reward)
         dones.append(done)

@@ -4,18 +4,74 @@ from __future__ import annotations
 
 from typing import Any
 
-from gymnasium.utils import EzPickle
+import numpy as np
 
 from ..control.base import PAPER_KD, PAPER_KP
 from ..sim.loop import DEFAULT_CONTROL_PERIOD_S
-from .circle_tracking import CircleTrackingEnv
-from .gain_scale import DEFAULT_GAIN_RANGE_V1
+from .arguments import MAX_HISTORY_STEPS, check_bounded_reward
+from .gain_scale import DEFAULT_GAIN_RANGE_V1, gain_multipliers
 from .randomization import PRESETS_V1, Randomization
+from .single import CircleTrackingBase, constructor_arguments
+from .validation import check_gain_range, check_integer, check_real
+from .version import EnvVersion
 
-__all__ = ["CircleTrackingEnvV1"]
+__all__ = ["CircleTrackingEnvV1", "V1"]
 
 
-class CircleTrackingEnvV1(CircleTrackingEnv):
+class V1(EnvVersion):
+    """v1's rules: the v1 presets (25 draws a robot), log-scale gains over (lo, hi), the
+    lag behind the plan observed and rewarded, the bounded reward
+    path x lag x (1 + effort + gain_change) + termination."""
+
+    number = 1
+    presets = PRESETS_V1
+    tuning_presets = ("nominal", "paper", "wide", "industrial")
+    fallback_preset = "industrial"
+    extended_sampling = True
+    tracks_progress = True
+
+    def check_arguments(self, checked: dict[str, Any], args: dict[str, Any]) -> dict[str, Any]:
+        check_bounded_reward(checked, "v1")
+        return {
+            "gain_range": check_gain_range(args["gain_range"]),
+            "speed_scale": check_real(
+                "speed_scale", args["speed_scale"], 0.0, 1.0, strict_low=True
+            ),
+            "lag_scale_mm": check_real(
+                "lag_scale_mm", args["lag_scale_mm"], 0.0, strict_low=True, unit="mm"
+            ),
+            "termination_penalty": check_real(
+                "termination_penalty", args["termination_penalty"], 0.0
+            ),
+            "history_steps": check_integer(
+                "history_steps", args["history_steps"], 0, MAX_HISTORY_STEPS
+            ),
+        }
+
+    def gain_multipliers(self, actions: np.ndarray, gain_range: Any) -> np.ndarray:
+        return gain_multipliers(actions, *gain_range)
+
+    def rewards(
+        self, task, actions, gain_change, path_error_mm, terminated, steps, max_steps, lag_mm
+    ):
+        return {
+            "reward_path": 1.0 / (1.0 + path_error_mm / task.path_error_scale_mm),
+            "reward_lag": 1.0 / (1.0 + np.abs(lag_mm) / task.lag_scale_mm),
+            "reward_effort": -task.effort_weight
+            * np.einsum("ij,ij->i", actions, actions)
+            / actions.shape[1],
+            # gain_change: the mean squared change of the gain actions, in [0, 2**2]
+            "reward_gain_change": -task.gain_change_weight * gain_change / 4.0,
+            "reward_termination": np.where(terminated, -task.termination_penalty, 0.0),
+        }
+
+    def total_reward(self, terms: dict[str, np.ndarray]) -> np.ndarray:
+        quality = terms["reward_path"] * terms["reward_lag"]
+        calm = 1.0 + terms["reward_effort"] + terms["reward_gain_change"]
+        return quality * calm + terms["reward_termination"]
+
+
+class CircleTrackingEnvV1(CircleTrackingBase):
     r"""
     ## Description
 
@@ -196,6 +252,7 @@ class CircleTrackingEnvV1(CircleTrackingEnv):
     - v0: see `CircleTrackingEnv` (unchanged, still registered).
     """
 
+    version_spec = V1()
     version = 1
     presets: dict[str, Randomization] = PRESETS_V1
 
@@ -233,38 +290,4 @@ class CircleTrackingEnvV1(CircleTrackingEnv):
         controller_options: dict | None = None,
         history_steps: int = 0,
     ) -> None:
-        arguments = {
-            "base_controller": base_controller,
-            "action_mode": action_mode,
-            "randomization": randomization,
-            "init": init,
-            "init_error_rad": init_error_rad,
-            "laps": laps,
-            "planner": planner,
-            "kp": kp,
-            "kd": kd,
-            "gain_range": gain_range,
-            "residual_fraction": residual_fraction,
-            "path_error_scale_mm": path_error_scale_mm,
-            "lag_scale_mm": lag_scale_mm,
-            "effort_weight": effort_weight,
-            "gain_change_weight": gain_change_weight,
-            "termination_penalty": termination_penalty,
-            "path_error_limit_mm": path_error_limit_mm,
-            "speed_scale": speed_scale,
-            "control_period_s": control_period_s,
-            "render_mode": render_mode,
-            "width": width,
-            "height": height,
-            "camera_id": camera_id,
-            "camera_name": camera_name,
-            "default_camera_config": default_camera_config,
-            "render_shadows": render_shadows,
-            "plant": plant,
-            "speed_limits": speed_limits,
-            "delay_steps": delay_steps,
-            "controller_options": controller_options,
-            "history_steps": history_steps,
-        }
-        EzPickle.__init__(self, **arguments)
-        self._build(**arguments)
+        self._build(constructor_arguments(locals()))

@@ -1,8 +1,8 @@
-"""What the single env and the batched env compute alike, over arrays of N robots: the
-episode's start, the action's gains and residual, the observation and the reward.
+"""The task's arithmetic over arrays of N robots: the episode's start, the action's gains
+and residual, the observation, the progress against the plan and the history frames.
 
-Both envs call these (the single one with N = 1), so a robot of the batched env meets
-the same numbers as the single env with the same seed.
+`envs.task.Episodes` calls these for both drivers (the single env at N = 1); the reward
+is each version's (`envs.version.EnvVersion.rewards`).
 """
 
 from __future__ import annotations
@@ -16,15 +16,13 @@ from ..control import kernel
 from .randomization import RandomizationMixture
 
 if TYPE_CHECKING:
-    from .circle_tracking import CircleTrackingEnv
+    from .task import CircleTask
 
 __all__ = [
     "draw_start",
     "actions_to_commands",
     "observations",
-    "rewards",
-    "rewards_v1",
-    "total_reward",
+    "path_state",
     "Progress",
     "History",
     "HISTORY_FRAME_SIZE",
@@ -40,26 +38,26 @@ the flexible plant (~150 mm) is of this order."""
 _TWO_PI = 2.0 * np.pi
 
 
-def draw_start(env: CircleTrackingEnv, rng: np.random.Generator) -> dict[str, Any]:
+def draw_start(task: CircleTask, rng: np.random.Generator) -> dict[str, Any]:
     """One episode's robot and start from `rng`, in a fixed order of draws: (a mixture)
     the preset, plant and sensors, the sensor-noise seed, θ0, then (init="perturbed")
     the joint and velocity errors. `preset`: the preset's name (None: dict ranges)."""
-    randomization, preset = env.randomization, env.randomization_name
+    randomization, preset = task.randomization, task.randomization_name
     if isinstance(randomization, RandomizationMixture):
         preset, randomization = randomization.draw(rng)
     plant_params, sensors = randomization.sample(
-        rng, env.nominal, extended=True if env.version >= 1 else None
+        rng, task.nominal, extended=task.version.extended_sampling
     )
-    if env.delay_steps is not None:
-        sensors = dataclasses.replace(sensors, delay_steps=env.delay_steps)
+    if task.delay_steps is not None:
+        sensors = dataclasses.replace(sensors, delay_steps=task.delay_steps)
     sensor_seed = int(rng.integers(2**31))
     theta0 = float(rng.uniform(-np.pi, np.pi))
-    time0 = float(env.profile.time_in_lap(np.array(theta0)))
-    reference = env.reference.at_theta(theta0)
+    time0 = float(task.profile.time_in_lap(np.array(theta0)))
+    reference = task.reference.at_theta(theta0)
     q0, qd0, qdd0 = reference.q.copy(), reference.qd.copy(), reference.qdd.copy()
-    if env.init == "perturbed":
-        q0 += rng.uniform(-1, 1, 3) * env.init_error_rad
-        qd0 += rng.uniform(-1, 1, 3) * 10 * env.init_error_rad
+    if task.init == "perturbed":
+        q0 += rng.uniform(-1, 1, 3) * task.init_error_rad
+        qd0 += rng.uniform(-1, 1, 3) * 10 * task.init_error_rad
     return {
         "preset": preset,
         "plant_params": plant_params,
@@ -74,28 +72,28 @@ def draw_start(env: CircleTrackingEnv, rng: np.random.Generator) -> dict[str, An
 
 
 def actions_to_commands(
-    env: CircleTrackingEnv, actions: np.ndarray, previous: np.ndarray, tau_max_nm: np.ndarray
+    task: CircleTask, actions: np.ndarray, previous: np.ndarray, tau_max_nm: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray | None, np.ndarray]:
     """Clipped actions (N, n) -> (Kp (N, 3), Kd (N, 3), residual torque (N, 3) [N m] or
     None, mean squared gain change (N,)); `previous` (N, n) the previous actions,
     `tau_max_nm` (N, 3) the plants' torque limits."""
     n = actions.shape[0]
     gain_change = np.zeros(n)
-    if env._uses_gains:
-        scale = env.gain_multipliers(actions[:, :6])
-        kp, kd = env.kp * scale[:, :3], env.kd * scale[:, 3:]
+    if task.uses_gains:
+        scale = task.gain_multipliers(actions[:, :6])
+        kp, kd = task.kp * scale[:, :3], task.kd * scale[:, 3:]
         change = actions[:, :6] - previous[:, :6]
         gain_change = np.einsum("ij,ij->i", change, change) / 6
     else:
-        kp, kd = np.tile(env.kp, (n, 1)), np.tile(env.kd, (n, 1))
+        kp, kd = np.tile(task.kp, (n, 1)), np.tile(task.kd, (n, 1))
     residual = None
-    if env._uses_residual:
-        residual = (actions[:, -3:] * env.residual_fraction) * tau_max_nm
+    if task.uses_residual:
+        residual = (actions[:, -3:] * task.residual_fraction) * tau_max_nm
     return kp, kd, residual, gain_change
 
 
 def observations(
-    env: CircleTrackingEnv,
+    task: CircleTask,
     q_m: np.ndarray,
     qd_m: np.ndarray,
     previous: np.ndarray,
@@ -106,16 +104,16 @@ def observations(
     previous actions (N, n) (see the env's docstring); never NaN."""
     n = q_m.shape[0]
     path = np.empty((n, 8))
-    coef, theta_knots, _, b, accel, _ = env.reference.kernel_arrays
-    kernel.observe(env._geometry, env._center, coef, theta_knots, b, accel, q_m, path)
+    coef, theta_knots, _, b, accel, _ = task.reference.kernel_arrays
+    kernel.observe(task.geometry, task.center_m, coef, theta_knots, b, accel, q_m, path)
     theta, h = path[:, 0], path[:, 1:2]
-    obs = np.empty((n, env.base_observation_size))
+    obs = np.empty((n, task.base_observation_size))
     obs[:, 0], obs[:, 1] = np.sin(theta), np.cos(theta)
-    obs[:, 2] = path[:, 1] / env._speed_scale
+    obs[:, 2] = path[:, 1] / task.plan_speed_max
     obs[:, 3:6] = (q_m - path[:, 2:5]) / Y_SCALE_RAD
     obs[:, 6:9] = (qd_m - path[:, 5:8] * h) / YD_SCALE_RAD_S
-    obs[:, 9:12] = (q_m - env._q_centre) / env._q_half
-    obs[:, 12:15] = qd_m / env.nominal.qd_max_rad_s
+    obs[:, 9:12] = (q_m - task.q_centre_rad) / task.q_half_range_rad
+    obs[:, 12:15] = qd_m / task.nominal.qd_max_rad_s
     if lag_mm is None:
         obs[:, 15:] = previous
     else:
@@ -125,66 +123,6 @@ def observations(
     if not np.isfinite(obs).all():  # diverged state: report, never return NaN
         obs = np.nan_to_num(obs, nan=0.0, posinf=1e3, neginf=-1e3)
     return obs
-
-
-def rewards(
-    env: CircleTrackingEnv,
-    actions: np.ndarray,
-    gain_change: np.ndarray,
-    path_error_mm: np.ndarray,
-    terminated: np.ndarray,
-    steps: np.ndarray,
-    max_steps: int,
-) -> dict[str, np.ndarray]:
-    """The reward terms (each (N,)) of the env's docstring; path_error_mm (N,) finite."""
-    termination = np.where(
-        terminated,
-        -(max_steps - steps) * env.path_error_limit_mm / env.path_error_scale_mm,
-        0.0,
-    )
-    return {
-        "reward_path": -path_error_mm / env.path_error_scale_mm,
-        "reward_effort": -env.effort_weight
-        * np.einsum("ij,ij->i", actions, actions)
-        / actions.shape[1],
-        "reward_gain_change": -env.gain_change_weight * gain_change,
-        "reward_termination": termination,
-    }
-
-
-def rewards_v1(
-    env: CircleTrackingEnv,
-    actions: np.ndarray,
-    gain_change: np.ndarray,
-    path_error_mm: np.ndarray,
-    lag_mm: np.ndarray,
-    terminated: np.ndarray,
-) -> dict[str, np.ndarray]:
-    """The v1 reward terms (each (N,); see `CircleTrackingEnvV1`): the path and lag
-    qualities in (0, 1], the effort and gain-change penalties in [-weight, 0], the
-    termination penalty; path_error_mm, lag_mm (N,) finite. `total_reward` combines
-    them: quality path x lag x (1 + effort + gain_change) + termination."""
-    return {
-        "reward_path": 1.0 / (1.0 + path_error_mm / env.path_error_scale_mm),
-        "reward_lag": 1.0 / (1.0 + np.abs(lag_mm) / env.lag_scale_mm),
-        "reward_effort": -env.effort_weight
-        * np.einsum("ij,ij->i", actions, actions)
-        / actions.shape[1],
-        # gain_change: the mean squared change of the gain actions, in [0, 2**2]
-        "reward_gain_change": -env.gain_change_weight * gain_change / 4.0,
-        "reward_termination": np.where(terminated, -env.termination_penalty, 0.0),
-    }
-
-
-def total_reward(env: CircleTrackingEnv, terms: dict[str, np.ndarray]) -> np.ndarray:
-    """The reward (N,) from its terms: v0 their sum, in the order of `rewards`; v1
-    path x lag x (1 + effort + gain_change) + termination."""
-    if env.version == 0:
-        reward = terms["reward_path"] + terms["reward_effort"] + terms["reward_gain_change"]
-        return reward + terms["reward_termination"]
-    quality = terms["reward_path"] * terms["reward_lag"]
-    calm = 1.0 + terms["reward_effort"] + terms["reward_gain_change"]
-    return quality * calm + terms["reward_termination"]
 
 
 class Progress:
@@ -197,12 +135,12 @@ class Progress:
     k the steps taken. lag = radius x (planned − actual): positive behind the plan.
     """
 
-    def __init__(self, env: CircleTrackingEnv, n: int) -> None:
-        self._env = env
-        self._arrays = env.plan.profile_arrays
+    def __init__(self, task: CircleTask, n: int) -> None:
+        self._task = task
+        self._arrays = task.plan.profile_arrays
         theta_knots, speed, b, accel, times = self._arrays
         self._theta_args = (theta_knots, speed, accel, times)
-        self._radius_mm = 1e3 * env.circle.radius_m
+        self._radius_mm = 1e3 * task.circle.radius_m
         self.theta = np.zeros(n)  # Pr(q) after the last step, wrapped
         self.progress_rad = np.zeros(n)  # actual, since θ0
         self._theta0 = np.zeros(n)
@@ -227,21 +165,21 @@ class Progress:
         live = np.flatnonzero(rows & np.isfinite(theta))  # a diverged state keeps its lag
         self.progress_rad[live] += _wrap(theta[live] - self.theta[live])
         self.theta[live] = theta[live]
-        times_s = self._time0_s[live] + steps[live] * self._env.dt
+        times_s = self._time0_s[live] + steps[live] * self._task.dt
         planned = kernel.thetas_at(*self._theta_args, times_s) - self._planned0[live]
         self.lag_mm[live] = self._radius_mm * (planned - self.progress_rad[live])
         return self.lag_mm.copy()
 
     def _positions(self, q: np.ndarray) -> np.ndarray:
-        return path_state(self._env, q)[0]
+        return path_state(self._task, q)[0]
 
 
-def path_state(env: CircleTrackingEnv, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def path_state(task: CircleTask, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """(θ = Pr(q) (N,) [rad], the sync error |q − Φ(θ)| (N,) [rad]) of links at q (N, 3):
     where each robot is along the path and how far its joints are from the path's."""
     out = np.empty((q.shape[0], 8))
-    coef, theta_knots, _, b, accel, _ = env.reference.kernel_arrays
-    kernel.observe(env._geometry, env._center, coef, theta_knots, b, accel, q, out)
+    coef, theta_knots, _, b, accel, _ = task.reference.kernel_arrays
+    kernel.observe(task.geometry, task.center_m, coef, theta_knots, b, accel, q, out)
     sync = q - out[:, 2:5]
     return out[:, 0], np.sqrt(np.einsum("ij,ij->i", sync, sync))
 

@@ -21,8 +21,9 @@ once and returns the new episode's first observation, the last one in
 torque_saturation, the reward terms, kp, kd, and termination_reason (masked by
 `_termination_reason`); v1 also lag_mm.
 
-`CircleTrackingVectorEnvV1` is the same for `CircleTrackingEnvV1` (the v1 ids'
-`vector_entry_point`): its observation, lag and reward are v1's.
+The batched env is the task's `envs.task.Episodes` at N robots with autoreset; the
+single env is the same at N = 1. `CircleTrackingVectorEnvV1` is the same for
+`CircleTrackingEnvV1` (the v1 ids' `vector_entry_point`): its task is v1's.
 """
 
 from __future__ import annotations
@@ -36,20 +37,11 @@ from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode
 from gymnasium.vector.utils import batch_space
 
-from ..sim.batch import BatchedLoop
+from ..robot.params import RobotParams
 from .circle_tracking import CircleTrackingEnv
 from .circle_tracking_v1 import CircleTrackingEnvV1
-from .episode import (
-    History,
-    Progress,
-    actions_to_commands,
-    draw_start,
-    observations,
-    path_state,
-    rewards,
-    rewards_v1,
-    total_reward,
-)
+from .single import CircleTrackingBase
+from .task import Episodes
 from .validation import check_action, check_integer, check_known, check_seed
 
 __all__ = ["CircleTrackingVectorEnv", "CircleTrackingVectorEnvV1", "AUTORESET_MODES"]
@@ -70,10 +62,14 @@ class CircleTrackingVectorEnv(gym.vector.VectorEnv):
         max_episode_steps: truncate episodes after this many steps (default: the env's
             `laps` laps).
         **kwargs: the arguments of `CircleTrackingEnv` (render_mode is not supported).
+
+    Attributes: `task` (the `CircleTask`: the arguments, plan, reference, scales),
+    `loop` (the `BatchedLoop` of the N robots), `episodes`, `max_steps`, `dt`,
+    `plant_params` and `starts` (each robot's current robot and start).
     """
 
-    env_class: type[CircleTrackingEnv] = CircleTrackingEnv
-    """The single env whose robots this batch steps."""
+    env_class: type[CircleTrackingBase] = CircleTrackingEnv
+    """The single env whose task this batch runs (its signature: the arguments)."""
 
     def __init__(
         self,
@@ -99,28 +95,32 @@ class CircleTrackingVectorEnv(gym.vector.VectorEnv):
             )
         if kwargs.get("render_mode") is not None:
             raise ValueError("the batched env does not render; use CircleTrackingEnv")
-        self.env = env = self.env_class(**kwargs)  # validation, reference, controller
+        self.task = task = self.env_class.make_task(**kwargs)
         self.num_envs = n = int(num_envs)
-        self.metadata = {**env.metadata, "autoreset_mode": mode}
+        fps = round(1.0 / task.dt)
+        self.metadata = {**self.env_class.metadata, "render_fps": fps, "autoreset_mode": mode}
         self.render_mode = None
-        self.single_observation_space = env.observation_space
-        self.single_action_space = env.action_space
-        self.observation_space = batch_space(env.observation_space, n)
-        self.action_space = batch_space(env.action_space, n)
-        self.max_steps = env.max_steps if max_episode_steps is None else int(max_episode_steps)
-        # One kernel for all robots: a delayed robot's mask turns on the one-sample delay
-        # compensation of the delay-aware controller, as the single env's swap does.
-        self.loop = BatchedLoop(env.controller_for(1), env.circle, n, env.loop.config, nthread)
-        self.dt = env.dt
+        self.single_observation_space = task.observation_space
+        self.single_action_space = task.action_space
+        self.observation_space = batch_space(task.observation_space, n)
+        self.action_space = batch_space(task.action_space, n)
+        self.max_steps = task.max_steps if max_episode_steps is None else int(max_episode_steps)
+        self.loop = task.make_loop(n, nthread)
+        self.episodes = Episodes(task, self.loop)
+        self.dt = task.dt
         self._rngs: list[np.random.Generator] = [seeding.np_random(None)[0] for _ in range(n)]
-        self._steps = np.zeros(n, dtype=np.int64)
-        self._previous = np.zeros((n, env.action_space.shape[0]))
         self._autoreset = np.zeros(n, dtype=bool)
-        self._progress = Progress(env, n) if env.version >= 1 else None
-        self._history = History(n, env.history_steps) if env.history_steps else None
-        self.plant_params = [env.nominal] * n
-        self.starts: list[dict[str, Any] | None] = [None] * n
         self._reset_done = self._closed = False
+
+    @property
+    def plant_params(self) -> list[RobotParams]:
+        """Each robot's true robot in its current episode."""
+        return self.episodes.plant_params
+
+    @property
+    def starts(self) -> list[dict[str, Any] | None]:
+        """Each robot's last draw (`episode.draw_start`)."""
+        return self.episodes.starts
 
     # ------------------------------------------------------------------------ gym API
     def reset(self, *, seed: int | list[int] | None = None, options: dict | None = None):
@@ -137,11 +137,10 @@ class CircleTrackingVectorEnv(gym.vector.VectorEnv):
                 raise ValueError(f"need {self.num_envs} seeds, got {len(seeds)}")
             self._rngs = [seeding.np_random(s)[0] for s in seeds]
         for i in range(self.num_envs):
-            self._reset_robot(i)
+            self.episodes.reset_robot(i, self._rngs[i])
         self._autoreset[:] = False
         self._reset_done = True
-        info = {"starts": list(self.starts)}
-        return self._observe(), info
+        return self.episodes.observe(), {"starts": list(self.starts)}
 
     def step(self, actions):
         if self._closed:
@@ -150,58 +149,18 @@ class CircleTrackingVectorEnv(gym.vector.VectorEnv):
             raise ResetNeeded("call reset() before step() (the batch has no robots yet)")
         # the single env's check (complex, string and object arrays refused)
         actions = np.clip(check_action(actions, self.action_space.shape), -1.0, 1.0)
-        loop, env = self.loop, self.env
-        restarting = self._autoreset.copy()
+        restarting = self._autoreset.copy()  # they restart and stand still this step
         for i in np.flatnonzero(restarting):
-            self._reset_robot(i)
-        loop.stopped[restarting] = True  # the restarting robots do not move this step
-        kp, kd, residual, gain_change = actions_to_commands(
-            env, actions, self._previous, loop.tau_max_nm
+            self.episodes.reset_robot(i, self._rngs[i])
+        observation, reward, terminated, info = self.episodes.step(
+            actions, self.max_steps, stepping=~restarting
         )
-        running = loop.step(kp, kd, residual)
-        loop.stopped[restarting] = False
-        running &= ~restarting
-        stepping = ~restarting
-        self._steps[stepping] += 1
-        self._previous[stepping] = actions[stepping]
-        path_error_mm = 1e3 * loop.path_error_m
-        not_finite = ~np.isfinite(path_error_mm)
-        at_limit = ((loop.q <= loop.q_min_rad) | (loop.q >= loop.q_max_rad)).any(axis=1)
-        diverged = stepping & ~running
-        too_far = stepping & running & (not_finite | (path_error_mm > env.path_error_limit_mm))
-        limit = stepping & running & ~too_far & at_limit
-        terminated = diverged | too_far | limit
-        truncated = stepping & ~terminated & (self._steps >= self.max_steps)
-        path_error_mm = np.where(not_finite, 1e3 * loop.config.max_path_error_m, path_error_mm)
-        if self._progress is None:
-            terms = rewards(
-                env, actions, gain_change, path_error_mm, terminated, self._steps, self.max_steps
-            )
-        else:
-            lag_mm = self._progress.update(loop.q, self._steps, stepping)
-            terms = rewards_v1(env, actions, gain_change, path_error_mm, lag_mm, terminated)
-        reward = total_reward(env, terms)
-        reward[restarting] = 0.0
-        reasons = np.full(self.num_envs, None, dtype=object)
-        for i in np.flatnonzero(diverged):
-            reasons[i] = f"diverged: {loop.stopped_reason[i]}"
-        reasons[too_far] = "path_error"
-        reasons[limit] = "joint_limit"
-        info = self._info(path_error_mm)
-        info.update(terms)
-        info["kp"], info["kd"] = kp, kd
-        info["termination_reason"], info["_termination_reason"] = reasons, terminated.copy()
-        observation = self._observe(pushed=stepping)
+        truncated = ~restarting & ~terminated & (self.episodes.steps >= self.max_steps)
         done = terminated | truncated
         if self.metadata["autoreset_mode"] == AutoresetMode.NEXT_STEP:
             self._autoreset = done
         elif done.any():
-            final_info = {k: v.copy() if isinstance(v, np.ndarray) else v for k, v in info.items()}
-            info["final_obs"], info["_final_obs"] = observation.copy(), done
-            info["final_info"] = final_info
-            for i in np.flatnonzero(done):
-                self._reset_robot(i)
-            observation = np.where(done[:, None], self._observe(), observation)
+            observation = self._restart_at_once(observation, info, done)
         return observation, reward, terminated, truncated, info
 
     def __getstate__(self) -> dict[str, Any]:
@@ -218,49 +177,18 @@ class CircleTrackingVectorEnv(gym.vector.VectorEnv):
     def close_extras(self, **kwargs: Any) -> None:
         self._closed = True
         self.loop.close()
-        self.env.close()
 
-    # ----------------------------------------------------------------------- helpers
-    def _reset_robot(self, i: int) -> None:
-        start = draw_start(self.env, self._rngs[i])
-        self.loop.set_plant(i, start["plant_params"], start["sensors"], start["sensor_seed"])
-        self.loop.reset(i, start["q0"], start["qd0"], start["time0_s"], start["qdd0"])
-        self.plant_params[i] = start["plant_params"]
-        self.starts[i] = start
-        self._steps[i] = 0
-        self._previous[i] = 0.0
-        if self._progress is not None:
-            self._progress.reset(i, start["theta0"], self.loop.q[i])
-        if self._history is not None:
-            self._history.restart(i)
-
-    def _observe(self, pushed: np.ndarray | None = None) -> np.ndarray:
-        """The observations; `pushed` (bool (N,)): the robots that stepped since their
-        last observation (their state enters the history)."""
-        lag = None if self._progress is None else self._progress.lag_mm
-        loop = self.loop
-        base = observations(self.env, loop.measured_q, loop.measured_qd, self._previous, lag)
-        if self._history is None:
-            return base
-        if pushed is None:
-            pushed = np.zeros(self.num_envs, dtype=bool)
-        return self._history.observe(base, loop.last_torque_nm / loop.tau_max_nm, pushed)
-
-    def _info(self, path_error_mm: np.ndarray) -> dict[str, Any]:
-        env, loop = self.env, self.loop
-        theta, sync_error = path_state(env, loop.q)
-        lag = {} if self._progress is None else {"lag_mm": self._progress.lag_mm.copy()}
-        return {
-            **lag,
-            "path_error_mm": path_error_mm,
-            "sync_error": sync_error,
-            "theta": theta,
-            "lap": np.floor(loop.time_s / env.profile.period_s).astype(np.int64),
-            "time_s": loop.time_s.copy(),
-            "torque_nm": loop.last_torque_nm.copy(),
-            "torque_saturation": loop.last_saturated.copy(),
-            **loop.state_info(),
-        }
+    def _restart_at_once(
+        self, observation: np.ndarray, info: dict[str, Any], done: np.ndarray
+    ) -> np.ndarray:
+        """ "same_step" autoreset: the ended robots' last observation and info go to
+        info["final_obs"] and info["final_info"]; they restart now."""
+        final_info = {k: v.copy() if isinstance(v, np.ndarray) else v for k, v in info.items()}
+        info["final_obs"], info["_final_obs"] = observation.copy(), done
+        info["final_info"] = final_info
+        for i in np.flatnonzero(done):
+            self.episodes.reset_robot(i, self._rngs[i])
+        return np.where(done[:, None], self.episodes.observe(), observation)
 
 
 class CircleTrackingVectorEnvV1(CircleTrackingVectorEnv):

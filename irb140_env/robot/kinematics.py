@@ -16,6 +16,7 @@ from functools import lru_cache
 import numpy as np
 from numba import njit
 
+from .dh import chain_frames
 from .params import RobotParams
 
 __all__ = [
@@ -81,24 +82,9 @@ def _nominal() -> RobotParams:
 
 def dh_frames(q: np.ndarray, dh: np.ndarray | None = None) -> np.ndarray:
     """Homogeneous transforms T_0^i of the DH frames 0..6 for axes 1-3 at q and the wrist
-    at zero, by the plain chain product A_1 ... A_i (eq. 1). Shape (..., 7, 4, 4)."""
-    dh = _nominal().dh if dh is None else np.asarray(dh)
-    q = np.asarray(q, dtype=float)
-    joint = np.zeros(q.shape[:-1] + (6,))
-    joint[..., :3] = q
-    theta = joint + dh[:, 3]
-    ct, st = np.cos(theta), np.sin(theta)
-    ca, sa = np.cos(dh[:, 2]), np.sin(dh[:, 2])
-    a = np.zeros(q.shape[:-1] + (6, 4, 4))
-    a[..., 0, 0], a[..., 0, 1], a[..., 0, 2], a[..., 0, 3] = ct, -st * ca, st * sa, dh[:, 0] * ct
-    a[..., 1, 0], a[..., 1, 1], a[..., 1, 2], a[..., 1, 3] = st, ct * ca, -ct * sa, dh[:, 0] * st
-    a[..., 2, 1], a[..., 2, 2], a[..., 2, 3] = sa, ca, dh[:, 1]
-    a[..., 3, 3] = 1.0
-    frames = np.empty(q.shape[:-1] + (7, 4, 4))
-    frames[..., 0, :, :] = np.eye(4)
-    for i in range(6):
-        frames[..., i + 1, :, :] = frames[..., i, :, :] @ a[..., i, :, :]
-    return frames
+    at zero, by the plain chain product A_1 ... A_i (eq. 1). Shape (..., 7, 4, 4); `dh`
+    (6, 4) the DH table (None: the nominal robot's)."""
+    return chain_frames(q, _nominal().dh if dh is None else dh)
 
 
 def _planar(q: np.ndarray, geometry: ArmGeometry, forearm_m: float):

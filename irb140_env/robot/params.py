@@ -18,6 +18,8 @@ from typing import Any
 
 import numpy as np
 
+from .dh import chain_frames
+
 __all__ = ["LinkInertial", "Payload", "RobotParams", "lump_inertials", "FACTS", "ASSUMPTIONS"]
 
 GRAVITY_M_S2 = 9.81
@@ -376,9 +378,7 @@ class RobotParams:
     def flange_rotation(self) -> np.ndarray:
         """Rotation from flange axes to link-3 axes (constant: the wrist is locked at zero),
         shape (3, 3). The flange z axis is the forearm direction (+x at the zero pose)."""
-        from .kinematics import dh_frames  # local import: kinematics imports this module
-
-        frames = dh_frames(np.zeros(3), self.dh)
+        frames = chain_frames(np.zeros(3), self.dh)
         return frames[..., 6, :3, :3]
 
     def link3_with_payload(self) -> LinkInertial:

@@ -1,0 +1,121 @@
+"""The envs' structure that keeps them one engine: no benchmark-version branch in shared
+code (each version's rules live in its `EnvVersion`), short drivers (the task does the
+work), and no import cycle anywhere in irb140_env."""
+
+import ast
+import inspect
+import re
+from pathlib import Path
+
+import irb140_env
+from irb140_env.envs.circle_tracking import V0, CircleTrackingEnv
+from irb140_env.envs.circle_tracking_v1 import V1, CircleTrackingEnvV1
+from irb140_env.envs.single import CircleTrackingBase
+from irb140_env.envs.vector import CircleTrackingVectorEnv
+
+PACKAGE = Path(irb140_env.__file__).resolve().parent
+VERSION_BRANCH = re.compile(
+    r"\bversion(_spec\.number)?\s*(==|!=|>=|<=|<|>)\s*\d|\bversion\s+in\s*\("
+)
+
+
+def test_no_version_branch_in_irb140_env():
+    branches = [
+        f"{path.relative_to(PACKAGE)}:{number}: {line.strip()}"
+        for path in sorted(PACKAGE.rglob("*.py"))
+        for number, line in enumerate(path.read_text().splitlines(), 1)
+        if VERSION_BRANCH.search(line) and not line.strip().startswith("#")
+    ]
+    assert branches == []
+
+
+def test_the_pattern_finds_a_branch():
+    assert VERSION_BRANCH.search("        if self.version >= 1:")
+    assert VERSION_BRANCH.search("x = 15 + (env.version == 1)")
+    assert not VERSION_BRANCH.search("version = 1")
+
+
+def test_each_version_class_carries_its_rules():
+    assert isinstance(CircleTrackingEnv.version_spec, V0)
+    assert isinstance(CircleTrackingEnvV1.version_spec, V1)
+    assert not issubclass(CircleTrackingEnvV1, CircleTrackingEnv)  # v1 edits no v0 file
+    for cls in (CircleTrackingEnv, CircleTrackingEnvV1):
+        assert issubclass(cls, CircleTrackingBase)
+        assert cls.version == cls.version_spec.number
+        assert set(cls.version_spec.tuning_presets) <= set(cls.presets)
+        assert cls.version_spec.fallback_preset in cls.version_spec.tuning_presets
+
+
+def _body_lines(function) -> int:
+    """Lines of a function's body without its docstring and comment-only lines."""
+    source = inspect.getsource(function)
+    node = ast.parse(source.replace("\n    ", "\n")[4:] if source.startswith("    ") else source)
+    body = node.body[0].body
+    if isinstance(body[0], ast.Expr) and isinstance(body[0].value, ast.Constant):
+        body = body[1:]
+    lines = source.splitlines()[body[0].lineno - 1 : body[-1].end_lineno]
+    return sum(1 for line in lines if line.strip() and not line.strip().startswith("#"))
+
+
+def test_the_drivers_steps_are_short():
+    assert _body_lines(CircleTrackingBase.step) <= 15
+    assert _body_lines(CircleTrackingVectorEnv.step) <= 25
+
+
+def _module_graph() -> dict[str, set[str]]:
+    """irb140_env's modules (dotted, package `__init__` as the package's name) and the
+    modules of irb140_env each imports anywhere in its file (function bodies included,
+    `if TYPE_CHECKING:` blocks not)."""
+    modules = {}
+    for path in PACKAGE.rglob("*.py"):
+        parts = path.relative_to(PACKAGE).with_suffix("").parts
+        name = ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+        modules[name] = path
+    graph = {}
+    for name, path in modules.items():
+        package = name if path.name == "__init__.py" else name.rpartition(".")[0]
+        edges = set()
+        tree = ast.parse(path.read_text())
+        typing_only = {  # `if TYPE_CHECKING:` imports never run
+            id(inner)
+            for node in ast.walk(tree)
+            if isinstance(node, ast.If) and getattr(node.test, "id", None) == "TYPE_CHECKING"
+            for inner in ast.walk(node)
+        }
+        for node in ast.walk(tree):
+            if id(node) in typing_only:
+                continue
+            if isinstance(node, ast.ImportFrom) and node.level > 0:
+                base = package.split(".") if package else []
+                base = base[: len(base) - node.level + 1]
+                module = ".".join([*base, *(node.module.split(".") if node.module else [])])
+            elif isinstance(node, ast.ImportFrom) and (node.module or "").startswith("irb140_env"):
+                module = node.module.removeprefix("irb140_env").lstrip(".")
+            else:
+                continue
+            for alias in node.names:
+                child = f"{module}.{alias.name}".strip(".")
+                edges.add(child if child in modules else module)
+        graph[name] = {edge for edge in edges if edge in modules and edge != name}
+    return graph
+
+
+def test_no_import_cycle_in_irb140_env():
+    graph = _module_graph()
+    assert len(graph) > 40 and "envs.task" in graph["envs.single"]
+    cycles = []
+
+    def visit(name, stack, done):
+        if name in stack:
+            cycles.append(stack[stack.index(name) :] + [name])
+            return
+        if name in done:
+            return
+        for child in sorted(graph[name]):
+            visit(child, [*stack, name], done)
+        done.add(name)
+
+    done: set[str] = set()
+    for name in sorted(graph):
+        visit(name, [], done)
+    assert cycles == []
