@@ -9,18 +9,16 @@ mode, gains) with the evaluation's randomisation, start (`init`) and length (`la
 
 The robots run as one batch (`CircleTrackingVectorEnv`, `vectorization_mode=
 "vector_entry_point"`): robot i of the batch follows the single env reset with seed i
-exactly (the same path errors and torques to the last bit; sync error and speed/plan to
-1e-8, the batch projecting θ by the kernel, the single env by the flange's polar angle;
-`tests/test_evaluate_batch.py`), several times faster for 8 robots. A base controller the
-batched env cannot run falls back to one single env, episode after episode
-(`summary["batched"]` says which ran).
+exactly (both run the task's one `Episodes` code; `tests/test_evaluate_batch.py`),
+several times faster for 8 robots; `batch=False` runs them one after the other in one
+single env, through the same loop (`run_episode` is `run_batch` over a batch of one;
+`summary["batched"]` says which ran).
 
 Numpy only: a trained policy brings its own torch.
 """
 
 from __future__ import annotations
 
-import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, field
 from typing import Any, Protocol
@@ -28,6 +26,7 @@ from typing import Any, Protocol
 import numpy as np
 
 from irb140_env.envs.score import CHATTER_LIMIT, speed_ratio
+from irb140_env.robot.kinematics import forward_kinematics
 
 __all__ = [
     "Policy",
@@ -132,60 +131,35 @@ def _speed_saturated(info: dict[str, Any], loop: Any) -> Any:
     return getattr(loop, "last_speed_saturated", False)
 
 
+class _BatchOfOne:
+    """A single env (wrapped or not) as `run_batch` reads a batched env: a batch of one
+    robot, reset with a list of one seed, stepped with (1, n) actions, its info as
+    arrays of one (SB3's `evaluate_policy` pattern: one loop for both)."""
+
+    num_envs = 1
+
+    def __init__(self, env: Any) -> None:
+        self.env = env
+        unwrapped = env.unwrapped
+        self.task, self.loop, self.max_steps = unwrapped.task, unwrapped.loop, unwrapped.max_steps
+
+    def reset(self, seed: list[int]):
+        observation, info = self.env.reset(seed=int(seed[0]))
+        return observation[None], {"starts": [info]}
+
+    def step(self, actions: np.ndarray):
+        observation, reward, terminated, truncated, info = self.env.step(actions[0])
+        batch = {key: np.asarray([value]) for key, value in info.items()}
+        batch["termination_reason"] = np.array([info.get("termination_reason")], dtype=object)
+        ended = (np.array([terminated]), np.array([truncated]))
+        return observation[None], np.array([reward]), *ended, batch
+
+
 def run_episode(env, policy: Policy, seed: int, record_trace: bool = False) -> EpisodeMetrics:
-    """Run one deterministic episode on the robot drawn by `reset(seed=seed)`."""
-    observation, info = env.reset(seed=int(seed))
-    theta_previous = float(info["theta"])
-    theta0 = float(info.get("theta0", theta_previous))
-    progress_rad = 0.0
-    increment_sq, torque_previous = 0.0, None
-    tau_max = np.asarray(info["plant_params"].tau_max_nm, dtype=float)
-    path, sync, torque_sq, ratio, saturated, trace = [], [], [], 0.0, 0, []
-    speed_saturated = 0
-    state, start = None, np.ones(1, dtype=bool)
-    terminated, reason = False, None
-    while True:
-        action, state = policy.predict(
-            observation, state=state, episode_start=start, deterministic=True
-        )
-        start = np.zeros(1, dtype=bool)
-        observation, _, terminated, truncated, info = env.step(np.asarray(action).reshape(-1))
-        path.append(info["path_error_mm"])
-        sync.append(info["sync_error"])
-        progress_rad += (info["theta"] - theta_previous + np.pi) % (2 * np.pi) - np.pi
-        theta_previous = info["theta"]
-        torque = np.asarray(info["torque_nm"], dtype=float)
-        torque_sq.append(float(np.mean(torque**2)))
-        if torque_previous is not None:
-            increment_sq += float(np.sum(((torque - torque_previous) / tau_max) ** 2))
-        torque_previous = torque
-        ratio = max(ratio, float(np.max(np.abs(torque) / tau_max)))
-        saturated += bool(info["torque_saturation"])
-        speed_saturated += bool(_speed_saturated(info, env.loop))
-        if record_trace:
-            trace.append(env.data.site_xpos[0].copy())
-        # The unwrapped env never truncates (TimeLimit does, under gym.make): end at its
-        # own episode length, `max_steps`.
-        truncated = truncated or len(path) >= env.max_steps
-        if terminated or truncated:
-            reason = info.get("termination_reason") if terminated else None
-            break
-    return _metrics(
-        seed,
-        env,
-        np.asarray(path),
-        np.asarray(sync),
-        np.asarray(torque_sq),
-        ratio,
-        saturated,
-        speed_saturated,
-        progress_rad,
-        theta0,
-        increment_sq,
-        bool(terminated),
-        reason,
-        np.asarray(trace) if record_trace else None,
-    )
+    """One deterministic episode of a single env on the robot drawn by
+    `reset(seed=seed)`: `run_batch` over a batch of one (the same metrics as robot i of
+    a batch reset with that seed)."""
+    return run_batch(_BatchOfOne(env), policy, [seed], record_traces=record_trace)[0]
 
 
 def _metrics(
@@ -228,7 +202,11 @@ def _metrics(
 
 
 def run_batch(
-    vec_env, policy: Policy, seeds: Sequence[int], record: Sequence[str] = ()
+    vec_env,
+    policy: Policy,
+    seeds: Sequence[int],
+    record: Sequence[str] = (),
+    record_traces: bool = False,
 ) -> list[EpisodeMetrics]:
     """One deterministic episode per robot of the batched env, robot i on the robot
     drawn by `reset(seed=seeds[i])`: the same metrics as `run_episode` on each.
@@ -240,7 +218,8 @@ def run_batch(
     `record`: info keys of the batched env (e.g. "kp", "kd" (N, 3) [N m/rad, N m s/rad],
     "theta" (N,) [rad]) to keep per step; episode i's `recorded` then holds each as an
     array (steps_i, ...) of its own steps, and "start", its reset's `info["starts"][i]`.
-    Recording changes nothing else.
+    `record_traces`: each episode's `trace_m` (steps_i, 3), the true flange [m] after
+    each step. Recording changes nothing else.
     """
     n = vec_env.num_envs
     if len(seeds) != n:
@@ -260,6 +239,7 @@ def run_batch(
     terminated, reasons = np.zeros(n, dtype=bool), [None] * n
     state, start = None, np.ones(n, dtype=bool)
     recorded: dict[str, list[np.ndarray]] = {key: [] for key in record}
+    traces: list[np.ndarray] = []
     while active.any():
         actions, state = policy.predict(
             observation, state=state, episode_start=start, deterministic=True
@@ -268,6 +248,8 @@ def run_batch(
         observation, _, term, trunc, info = vec_env.step(np.asarray(actions).reshape(n, -1))
         for key, values in recorded.items():
             values.append(np.array(info[key]))
+        if record_traces:  # the kinematic dimensions are facts, shared by every robot
+            traces.append(forward_kinematics(loop.q, env.nominal))
         path.append(np.asarray(info["path_error_mm"], dtype=float))
         sync.append(np.asarray(info["sync_error"], dtype=float))
         theta = np.asarray(info["theta"], dtype=float)
@@ -306,7 +288,7 @@ def run_batch(
             increment_sq[i],
             terminated[i],
             reasons[i],
-            None,
+            np.array(traces)[: steps[i], i] if record_traces else None,
         )
         for i in range(n)
     ]
@@ -317,12 +299,11 @@ def run_batch(
     return episodes
 
 
-_NO_BATCH: set[tuple[str, str]] = set()
-
-
 class RobotRunner:
-    """Runs one episode of a policy per seed on `env_id`: as one batch where the batched
-    env runs the base controller, else one episode after the other in a single env.
+    """Runs one episode of a policy per seed on `env_id`: as one batch (`batch=True`,
+    the default: every base controller runs as one), or one episode after the other in a
+    single env. Both run the same task code (`irb140_env.envs.task.Episodes`), so they
+    give the same metrics.
 
     It keeps the last env it built and reuses it while the env kwargs and the number of
     robots stay the same (a tuner scoring many constant actions on one env plans the lap
@@ -334,7 +315,6 @@ class RobotRunner:
         self.batch = batch
         self._key: str | None = None
         self._env: Any = None
-        self._batched = False
 
     def run(
         self, policy: Policy, seeds: Sequence[int], env_kwargs: dict[str, Any]
@@ -342,49 +322,25 @@ class RobotRunner:
         """(metrics in the order of `seeds`, whether they ran as one batch).
 
         Raises:
-            ValueError: a bad env argument (as the single env raises it).
+            ValueError: a bad env argument.
         """
         seeds = [int(s) for s in seeds]
-        controller = str(env_kwargs.get("base_controller"))
-        batch = self.batch and len(seeds) > 1 and (self.env_id, controller) not in _NO_BATCH
-        key = repr((batch, len(seeds), sorted(env_kwargs.items())))
+        key = repr((self.batch, len(seeds), sorted(env_kwargs.items())))
         if key != self._key:
             self.close()
-            self._open(env_kwargs, len(seeds), batch)
+            if self.batch:
+                self._env = make_batch_env(env_kwargs, len(seeds), self.env_id)
+            else:
+                self._env = make_env(env_kwargs, cache=False, env_id=self.env_id)
             self._key = key
-        if self._batched:
-            try:
-                return run_batch(self._env, policy, seeds), True
-            except Exception as error:  # noqa: BLE001 - the controller's batch limitation
-                self._give_up_batch(controller, error)
-                self.close()
-                self._open(env_kwargs, len(seeds), False)
-                self._key = repr((False, len(seeds), sorted(env_kwargs.items())))
+        if self.batch:
+            return run_batch(self._env, policy, seeds), True
         return [run_episode(self._env, policy, seed) for seed in seeds], False
-
-    def _open(self, env_kwargs: dict[str, Any], n: int, batch: bool) -> None:
-        if batch:
-            try:
-                self._env, self._batched = make_batch_env(env_kwargs, n, self.env_id), True
-                return
-            except Exception as error:  # noqa: BLE001 - a bad argument re-raises below
-                make_env(env_kwargs, cache=False, env_id=self.env_id).close()
-                self._give_up_batch(str(env_kwargs.get("base_controller")), error)
-        self._env, self._batched = make_env(env_kwargs, cache=False, env_id=self.env_id), False
-
-    def _give_up_batch(self, controller: str, error: Exception) -> None:
-        _NO_BATCH.add((self.env_id, controller))
-        warnings.warn(
-            f"{self.env_id} base_controller={controller!r} does not run as a batch "
-            f"({type(error).__name__}: {error}); one episode after the other",
-            RuntimeWarning,
-            stacklevel=3,
-        )
 
     def close(self) -> None:
         if self._env is not None:
             self._env.close()
-        self._env, self._key, self._batched = None, None, False
+        self._env, self._key = None, None
 
 
 def run_robots(

@@ -53,6 +53,7 @@ sampler and budget, the wall time and the env id.
 
 from __future__ import annotations
 
+import inspect
 import math
 import os
 import time
@@ -510,7 +511,8 @@ def tune(
     start_kwargs, start_action = space.candidate(space.values(space.start(per_joint), per_joint))
     probe = make_env({**fixed, **start_kwargs, **run_kwargs}, cache=False, env_id=env_id)
     penalty_mm = float(probe.path_error_limit_mm)
-    if hasattr(probe, "speed_scale") and SPEED_SCALE.name not in fixed:
+    takes_speed_scale = SPEED_SCALE.name in inspect.signature(type(probe)).parameters
+    if takes_speed_scale and SPEED_SCALE.name not in fixed:
         space = space.with_parameter(SPEED_SCALE)
     probe.close()
 

@@ -1,6 +1,6 @@
-"""Evaluating robots as one batch gives the single env's numbers, falls back to one
-episode after the other where the batch cannot run, and the env versions' tables match
-the registered envs."""
+"""Evaluating robots as one batch gives the single env's numbers to the bit (both run
+the task's one `Episodes` code through one evaluation loop), and the env versions'
+tables match the registered envs."""
 
 import numpy as np
 import pytest
@@ -18,14 +18,14 @@ def _compare(a, b):
         assert (x.seed, x.steps, x.terminated, x.termination_reason) == (
             y.seed, y.steps, y.terminated, y.termination_reason,
         )  # fmt: skip
-        # the same physics and controller arithmetic: path error and torques to the bit
+        # one task code, one loop: every metric to the bit
         assert x.path_error_rms_mm == y.path_error_rms_mm
         assert x.path_error_max_mm == y.path_error_max_mm
         assert x.torque_rms_nm == y.torque_rms_nm
         assert x.torque_saturation == y.torque_saturation
-        # θ projected by the kernel (batch) or as the flange's polar angle (single env)
-        assert x.sync_error_rms == pytest.approx(y.sync_error_rms, rel=1e-6)
-        assert x.path_speed_ratio == pytest.approx(y.path_speed_ratio, abs=1e-6)
+        assert x.sync_error_rms == y.sync_error_rms
+        assert x.path_speed_ratio == y.path_speed_ratio
+        assert x.torque_increment == y.torque_increment
 
 
 def test_a_batch_gives_the_single_envs_metrics_terminations_included():
@@ -41,23 +41,25 @@ def test_a_batch_gives_the_single_envs_metrics_terminations_included():
     assert [e.seed for e in episodes_b] == seeds
 
 
-def test_a_controller_the_batch_cannot_run_falls_back(monkeypatch):
-    import agents.evaluation as evaluation
-
-    def no_batch(*args, **kwargs):
-        raise NotImplementedError("no batched kernel")
-
-    monkeypatch.setattr(evaluation, "make_batch_env", no_batch)
-    monkeypatch.setattr(evaluation, "_NO_BATCH", set())
-    policy = ConstantPolicy("orbital", np.zeros(6), {"base_controller": "pdplus"}, V0)
+def test_every_base_controller_runs_as_a_batch_and_bad_arguments_are_the_envs_errors():
+    policy = ConstantPolicy("spong", np.zeros(6), {"base_controller": "spong"}, V0)
     runner = RobotRunner(V0)
-    with pytest.warns(RuntimeWarning, match="does not run as a batch"):
-        metrics, batched = runner.run(policy, [0, 1], {**policy.env_kwargs, "laps": 1})
+    metrics, batched = runner.run(policy, [0, 1], {**policy.env_kwargs, "laps": 1})
     runner.close()
-    assert not batched and len(metrics) == 2
-    # a bad argument is still the env's own error, not a fallback
+    assert batched and len(metrics) == 2 and not any(m.terminated for m in metrics)
     with pytest.raises(ValueError, match="base_controller"):
         RobotRunner(V0).run(policy, [0, 1], {"base_controller": "lqr", "laps": 1})
+
+
+def test_traces_are_the_true_flange_after_each_step():
+    policy = ConstantPolicy("orbital", np.zeros(6), {"base_controller": "orbital"}, V0)
+    _, episodes = evaluate_policy(policy, [2], "paper", laps=1, record_traces=1)
+    trace = episodes[0].trace_m
+    assert trace.shape == (episodes[0].steps, 3)
+    circle = irb140_env.make(V0, laps=1).unwrapped.circle
+    # within the episode's own worst path error of the circle, at every step
+    distance_mm = 1e3 * np.array([circle.distance(point) for point in trace])
+    assert distance_mm.max() == pytest.approx(episodes[0].path_error_max_mm, rel=1e-9)
 
 
 def test_the_latest_version_is_the_highest_registered():
