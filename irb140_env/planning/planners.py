@@ -21,6 +21,7 @@ def plan(
     payload_kg: float = 0.0,
     torque_margin: float | None = None,
     grid_points: int | None = None,
+    speed_margin: float = 0.0,
 ) -> VelocityProfile:
     """Plan a velocity profile along `joint_path`.
 
@@ -35,6 +36,8 @@ def plan(
             `DEFAULT_TORQUE_MARGIN`).
         grid_points: grid segments (default: the planner's own; topp refines until the
             period changes by < 0.1 %).
+        speed_margin: drive speed margin m: plan against the joint speed limits
+            × (1 − m), in [0, 0.5) (topp only; default 0, the limits themselves).
 
     Raises:
         ValueError: unknown planner or constraints, or a combination that makes no sense.
@@ -63,6 +66,11 @@ def plan(
             payload_kg=payload_kg,
             torque_margin=DEFAULT_TORQUE_MARGIN if torque_margin is None else torque_margin,
             grid_points=grid_points,
+            speed_margin=speed_margin,
+        )
+    if speed_margin:
+        raise ValueError(
+            f"planner {name!r} takes no speed_margin (got {speed_margin:g}): topp only"
         )
     if constraints == "velocity+torque":
         raise ValueError(

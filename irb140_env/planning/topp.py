@@ -12,6 +12,11 @@ when the joint drives at its speed limit. The planner keeps the torque within
 `torque_margin` × the limits for every friction value in that interval. The same
 coefficients feed the independent direct-transcription check in `transcription.py`.
 
+Drive speed margin: `speed_margin` m plans against the joint speed limits × (1 − m), so
+that the drives' speed clamp (at the full limit) leaves the motor room to outrun the link
+when the gear deflection grows, and the feedback room to correct; the viscous-friction
+interval then ends at the reduced bound.
+
 Periodicity: the time-optimal profile is the pointwise largest feasible one, so the
 periodic optimum starts (and ends) at the largest speed v for which v is controllable
 back to itself over one lap; v is found by bisection on toppra's controllable sets.
@@ -34,6 +39,7 @@ from .profiles import SampledProfile, velocity_bound
 __all__ = [
     "CONSTRAINTS",
     "DEFAULT_TORQUE_MARGIN",
+    "MAX_SPEED_MARGIN",
     "PathTorqueCoefficients",
     "path_torque_coefficients",
     "topp_profile",
@@ -79,9 +85,10 @@ class PathTorqueCoefficients:
 
 
 def path_torque_coefficients(
-    joint_path: JointPath, theta: np.ndarray, params: RobotParams
+    joint_path: JointPath, theta: np.ndarray, params: RobotParams, speed_margin: float = 0.0
 ) -> PathTorqueCoefficients:
-    """Coefficients of the joint torque along the path at the grid θ (N + 1,)."""
+    """Coefficients of the joint torque along the path at the grid θ (N + 1,); the viscous
+    friction interval ends at the speed bound × (1 − `speed_margin`)."""
     dynamics = Dynamics(params)
     q, dq, ddq = joint_path.derivatives(theta)
     mass = dynamics.mass_matrix(q)
@@ -98,7 +105,8 @@ def path_torque_coefficients(
     reverses[1:] |= flips
     reverses[:-1] |= flips
     coulomb = params.coulomb_nm * direction
-    viscous_max = params.viscous_nm_s_rad * dq * velocity_bound(joint_path, theta)[:, None]
+    bound = (1.0 - speed_margin) * velocity_bound(joint_path, theta)
+    viscous_max = params.viscous_nm_s_rad * dq * bound[:, None]
     low = np.minimum(coulomb, coulomb + viscous_max)
     high = np.maximum(coulomb, coulomb + viscous_max)
     widest = params.coulomb_nm + np.abs(viscous_max)
@@ -111,15 +119,24 @@ class _PathTorqueConstraint(LinearConstraint):
     """−margin τ_max ≤ a u + b x + c + f ≤ margin τ_max for every f in the friction interval,
     vectorised over the grid (toppra's JointTorqueConstraint calls the dynamics per point)."""
 
-    def __init__(self, joint_path: JointPath, params: RobotParams, torque_margin: float) -> None:
+    def __init__(
+        self,
+        joint_path: JointPath,
+        params: RobotParams,
+        torque_margin: float,
+        speed_margin: float = 0.0,
+    ) -> None:
         super().__init__()
         self._joint_path, self._params, self._margin = joint_path, params, torque_margin
+        self._speed_margin = speed_margin
         self.dof = 3
         self.identical = False
         self.set_discretization_type(DiscretizationType.Interpolation)
 
     def compute_constraint_params(self, path, gridpoints, *args, **kwargs):
-        k = path_torque_coefficients(self._joint_path, np.asarray(gridpoints), self._params)
+        k = path_torque_coefficients(
+            self._joint_path, np.asarray(gridpoints), self._params, self._speed_margin
+        )
         limit = self._margin * self._params.tau_max_nm
         n = len(gridpoints)
         f_matrix = np.broadcast_to(np.vstack([np.eye(3), -np.eye(3)]), (n, 6, 3)).copy()
@@ -131,13 +148,26 @@ class _PathTorqueConstraint(LinearConstraint):
         )
 
 
-def _validate(constraints: str, torque_margin: float, payload_kg: float) -> None:
+MAX_SPEED_MARGIN = 0.5
+"""Bound on the drive speed margin: planning at less than half the joint speed limits is no
+time-optimal lap any more (and a margin of 1 would stop the arm)."""
+
+
+def _validate(
+    constraints: str, torque_margin: float, payload_kg: float, speed_margin: float = 0.0
+) -> None:
     if constraints not in CONSTRAINTS:
         raise ValueError(f"unknown constraints {constraints!r}; choose from {list(CONSTRAINTS)}")
     if not (np.isfinite(torque_margin) and 0 < torque_margin <= 1):
         raise ValueError(f"torque_margin must be in (0, 1], got {torque_margin}")
     if not (np.isfinite(payload_kg) and payload_kg >= 0):
         raise ValueError(f"payload_kg must be >= 0, got {payload_kg}")
+    if isinstance(speed_margin, bool) or not (
+        isinstance(speed_margin, int | float)
+        and np.isfinite(speed_margin)
+        and 0 <= speed_margin < MAX_SPEED_MARGIN
+    ):
+        raise ValueError(f"speed_margin must be in [0, {MAX_SPEED_MARGIN:g}), got {speed_margin!r}")
 
 
 def topp_on_grid(
@@ -147,6 +177,7 @@ def topp_on_grid(
     params: RobotParams | None = None,
     payload_kg: float = 0.0,
     torque_margin: float = DEFAULT_TORQUE_MARGIN,
+    speed_margin: float = 0.0,
 ) -> SampledProfile:
     """The periodic time-optimal profile on a uniform grid of `grid_points` segments.
 
@@ -157,21 +188,25 @@ def topp_on_grid(
         params: the planner's robot model (nominal if None); its limits are used.
         payload_kg: payload at the flange assumed by the planner [kg].
         torque_margin: plan against this fraction of the torque limits, in (0, 1].
+        speed_margin: plan against the joint speed limits × (1 − speed_margin), in
+            [0, 0.5) (the drive speed margin of the module docstring).
 
     Raises:
         ValueError: bad arguments; RuntimeError: no periodic feasible profile exists.
     """
-    _validate(constraints, torque_margin, payload_kg)
+    _validate(constraints, torque_margin, payload_kg, speed_margin)
     params = params or joint_path.params
     if payload_kg:
         params = params.with_payload(payload_kg)
     theta = np.linspace(-np.pi, np.pi, grid_points + 1)
     path = _ToppraPath(joint_path)
-    qd_max = params.qd_max_rad_s
+    qd_max = (1.0 - speed_margin) * params.qd_max_rad_s
     velocity = JointVelocityConstraint(np.column_stack([-qd_max, qd_max]))
     constraint_list = [velocity]
     if constraints == "velocity+torque":
-        constraint_list.append(_PathTorqueConstraint(joint_path, params, torque_margin))
+        constraint_list.append(
+            _PathTorqueConstraint(joint_path, params, torque_margin, speed_margin)
+        )
     algorithm = toppra.algorithm.TOPPRA(
         constraint_list,
         path,
@@ -189,7 +224,7 @@ def topp_on_grid(
 
     # Speeds v that return to themselves over a lap form an interval: scan down from the
     # speed bound for one, then bisect its upper end (the periodic optimum).
-    top = float(velocity_bound(joint_path, np.array([-np.pi]))[0])
+    top = (1.0 - speed_margin) * float(velocity_bound(joint_path, np.array([-np.pi]))[0])
     candidates = top * np.linspace(1.0, 0.0, 65)[:-1]
     low = next((v for v in candidates if returns_to_itself(v)), None)
     if low is None:
@@ -213,6 +248,7 @@ def topp_on_grid(
     profile.constraints = constraints
     profile.torque_margin = torque_margin if constraints == "velocity+torque" else None
     profile.payload_kg = payload_kg
+    profile.speed_margin = speed_margin
     return profile
 
 
@@ -225,19 +261,21 @@ def topp_profile(
     grid_points: int | None = None,
     tolerance: float = 1e-3,
     max_grid_points: int = 8000,
+    speed_margin: float = 0.0,
 ) -> SampledProfile:
     """The periodic time-optimal profile, refining the grid (doubling from 250 segments)
     until the period changes by less than `tolerance` (relative), unless `grid_points`
     fixes the grid. Other arguments as in `topp_on_grid`."""
+    args = (constraints, params, payload_kg, torque_margin, speed_margin)
     if grid_points is not None:
-        return topp_on_grid(joint_path, grid_points, constraints, params, payload_kg, torque_margin)
+        return topp_on_grid(joint_path, grid_points, *args)
     if not 0 < tolerance < 0.1:
         raise ValueError(f"tolerance must be in (0, 0.1), got {tolerance}")
     points = 250
-    previous = topp_on_grid(joint_path, points, constraints, params, payload_kg, torque_margin)
+    previous = topp_on_grid(joint_path, points, *args)
     while True:
         points *= 2
-        current = topp_on_grid(joint_path, points, constraints, params, payload_kg, torque_margin)
+        current = topp_on_grid(joint_path, points, *args)
         change = abs(current.period_s - previous.period_s) / current.period_s
         if change < tolerance or points >= max_grid_points:
             current.grid_change = change
