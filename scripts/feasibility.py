@@ -1,74 +1,96 @@
 """The share of each preset's robots that can drive the planned lap at all
 (`irb140_env.envs.feasibility`): the true robot's flexible-joint inverse dynamics
-along the lap at the slowest speed the score allows (0.99 of the plan), within 90 % of
-τ_max (`--torque-margin`) and the drives' speed limits.
+along the lap, within a share of τ_max and of the drives' speed limits.
 
-Run: python scripts/feasibility.py [--robots N] [--seed S] [--torque-margin F]
-     [--speed-ratio R] [--json FILE]
+--version 1 (default): CircleTracking-v1's presets and lap (`planning.PLAN_V1`) under
+`RULE_V1` (the slowest lap the score allows, 0.99 of the plan; 90 % of τ_max; the full
+speed clamp) -> agents/pretrained/feasibility_v1.json.
+--version 2: the next version's presets (`PRESETS_V2`) and lap (`planning.PLAN_V2`,
+planned for the rated 6 kg payload with a 3 % drive speed margin) under `RULE_V2` (the
+plan's full speed; 90 % of τ_max; 99 % of the clamp) -> feasibility_v2.json.
+--torque-margin, --speed-ratio and --motor-speed-share override the version's rule.
+
+Run: python scripts/feasibility.py [--version 1|2] [--robots N] [--seed S]
+     [--torque-margin F] [--speed-ratio R] [--motor-speed-share F] [--json FILE]
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import sys
-
-import numpy as np
 
 
 def main(argv: list[str] | None = None) -> int:
-    from irb140_env.control.reference import make_reference
     from irb140_env.envs import feasibility
-    from irb140_env.envs.randomization import PRESETS_V1
-    from irb140_env.envs.score import MIN_SPEED_RATIO
+    from irb140_env.envs.randomization import PRESETS_V1, PRESETS_V2
     from irb140_env.files import write_json
-    from irb140_env.robot.params import RobotParams
+    from irb140_env.planning import PLAN_V1, PLAN_V2
 
+    versions = {
+        1: (PRESETS_V1, PLAN_V1, feasibility.RULE_V1),
+        2: (PRESETS_V2, PLAN_V2, feasibility.RULE_V2),
+    }
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--version", type=int, choices=sorted(versions), default=1)
     parser.add_argument("--robots", type=int, default=200)
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--torque-margin", type=float, default=feasibility.TORQUE_MARGIN)
-    parser.add_argument("--speed-ratio", type=float, default=MIN_SPEED_RATIO)
+    parser.add_argument("--torque-margin", type=float, default=None)
+    parser.add_argument("--speed-ratio", type=float, default=None)
+    parser.add_argument("--motor-speed-share", type=float, default=None)
     parser.add_argument("--json", default=None)
     args = parser.parse_args(argv)
-    plan = make_reference("topp", RobotParams.nominal())
-    reference = feasibility.slowest_reference(plan, args.speed_ratio)
-    rows = {}
-    print(
-        f"lap at {args.speed_ratio:g} x the plan, feed-forward within "
-        f"{args.torque_margin:g} x tau_max and the drives' speed limits"
-    )
+    if args.robots < 1:
+        parser.error(f"--robots must be >= 1, got {args.robots}")
+    presets, spec, rule = versions[args.version]
+    overrides = {
+        name: value
+        for name, value in (
+            ("torque_margin", args.torque_margin),
+            ("speed_ratio", args.speed_ratio),
+            ("motor_speed_share", args.motor_speed_share),
+        )
+        if value is not None
+    }
+    try:
+        rule = dataclasses.replace(rule, **overrides)
+    except ValueError as error:
+        parser.error(str(error))
+    plan = feasibility.plan_reference(spec)
+    print(f"v{args.version}: {spec.describe()} ({plan.period_s:.4f} s)")
+    print(rule.describe())
     print(f"{'preset':<11} {'feasible':>8} {'torque':>7} {'speed':>6}   worst torque / speed ratio")
-    for name, randomization in PRESETS_V1.items():
-        rng = np.random.default_rng(args.seed)
-        results = []
-        for _ in range(args.robots):
-            params, _ = randomization.sample(rng, RobotParams.nominal(), extended=True)
-            results.append(
-                feasibility.robot_feasibility(params, reference, torque_margin=args.torque_margin)
-            )
-        torque = np.array([r.torque_ratio for r in results])
-        speed = np.array([r.speed_ratio for r in results])
-        row = {
-            "robots": args.robots,
-            "feasible_share": float(np.mean([r.feasible for r in results])),
-            "torque_infeasible_share": float(np.mean((torque > args.torque_margin).any(1))),
-            "speed_infeasible_share": float(np.mean((speed > 1.0).any(1))),
-            "torque_ratio_max": torque.max(0).round(4).tolist(),
-            "speed_ratio_max": speed.max(0).round(4).tolist(),
-        }
+    rows = {}
+    for name, randomization in presets.items():
+        row = feasibility.preset_feasibility(
+            randomization, plan, robots=args.robots, seed=args.seed, rule=rule
+        )
         rows[name] = row
         print(
-            f"{name:<11} {row['feasible_share']:>8.2f} {row['torque_infeasible_share']:>7.2f} "
-            f"{row['speed_infeasible_share']:>6.2f}   {row['torque_ratio_max']} / "
+            f"{name:<11} {row['feasible_share']:>8.3f} {row['torque_infeasible_share']:>7.3f} "
+            f"{row['speed_infeasible_share']:>6.3f}   {row['torque_ratio_max']} / "
             f"{row['speed_ratio_max']}"
         )
     if args.json:
-        payload = {
-            "speed_ratio": args.speed_ratio,
-            "torque_margin": args.torque_margin,
+        payload: dict[str, object] = {
+            "speed_ratio": rule.speed_ratio,
+            "torque_margin": rule.torque_margin,
             "seed": args.seed,
             "presets": rows,
         }
+        if args.version != 1:  # v1's file keeps its keys, byte for byte
+            payload = {
+                "version": args.version,
+                "plan": {
+                    **dataclasses.asdict(spec),
+                    "description": spec.describe(),
+                    "period_s": round(plan.period_s, 6),
+                },
+                "motor_speed_share": rule.motor_speed_share,
+                "smoothing_s": rule.smoothing_s,
+                "velocity_filter_hz": {n: r.velocity_filter_hz for n, r in presets.items()},
+                **payload,
+            }
         write_json(args.json, payload)
     return 0
 

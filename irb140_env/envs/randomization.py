@@ -37,6 +37,24 @@ encoders (17 bits per motor turn through 100:1).
 |            | masses ×[0.85, 1.15], delay 1–2 samples, noise σ ∈ [0, 2e-5] rad as |
 |            | "industrial". For evaluation only (`EVALUATION_ONLY_PRESETS`) |
 
+Presets of the benchmark's next version (`PRESETS_V2`; wired by the v2 env): the v1
+training ranges, every robot feasible on the v2 lap (`planning.PLAN_V2`, planned for the
+rated 6 kg payload with a drive speed margin) for >= 95 % of its draws under
+`feasibility.RULE_V2` (`agents/pretrained/feasibility_v2.json`), and the v2 sensors:
+velocity from the quantised encoders as a drive computes it, a backward difference
+through a first-order low-pass at `VELOCITY_FILTER_HZ_V2` = 50 Hz (why: that
+constant's docstring), besides v1's delay and noise.
+
+| preset | what varies (v2 sensors on every preset) |
+|---|---|
+| "nominal", "paper", "wide", "industrial" | as in v1 |
+| "held-out" | outside every training range, inside the arm's rated envelope: payload |
+|            | 4-6 kg (ABB's rating is 6 kg) with its COM at (x, y) ∈ [−0.05, 0.05]², |
+|            | z ∈ [0.10, 0.15] m, gear stiffness ×[0.5, 0.7], Coulomb and viscous |
+|            | friction ×[1.5, 2.0], delay 2 samples (the top of `industrial`'s 1-2: the |
+|            | loops model no longer delay); link masses ×[0.85, 1.15] and noise as |
+|            | "industrial". For evaluation only |
+
 Mixtures (`RandomizationMixture`): a training distribution over several presets, given as
 "paper+wide+industrial" (equal weights) or {"mixture": {"paper": 1, "industrial": 2}}
 (weights, normalised). Each robot first draws its preset (one uniform, before the
@@ -68,6 +86,8 @@ __all__ = [
     "RandomizationMixture",
     "PRESETS",
     "PRESETS_V1",
+    "PRESETS_V2",
+    "VELOCITY_FILTER_HZ_V2",
     "EVALUATION_ONLY_PRESETS",
     "DRAWS_V0",
     "DRAWS_V1",
@@ -368,6 +388,35 @@ PRESETS_V1: dict[str, Randomization] = {
         viscous_scale=(1.5, 2.0),
         encoder_noise_rad=_INDUSTRIAL_NOISE_RAD,
         delay_steps=(1, 2),
+    ),
+}
+VELOCITY_FILTER_HZ_V2 = 50.0
+"""Cut-off of the v2 presets' encoder-derived velocity [Hz]. The controller samples at
+T = 4 ms (Nyquist 125 Hz); the backward difference (q_k − q_k−1) / T already lags half a
+sample. A drive's filter sits above the modes its loop must act on and well below
+Nyquist: the gear resonances of the training robots lie at 10-27 Hz (13-24 Hz nominal,
+×√1.3 for the stiffest `industrial` gears), so 50 Hz is 2x the highest of them and 0.4
+of Nyquist. Its time constant 1/(2π · 50 Hz) = 3.2 ms is below one control period (it
+lags less than one more sample of delay would, which the presets already randomise);
+its phase lag is 28° at 27 Hz, 11° at 10 Hz; it passes the lap's harmonics (1.1 Hz
+fundamental) unchanged and halves the white difference noise's bandwidth (125 -> 78 Hz
+equivalent)."""
+_V2_SENSORS: dict[str, Any] = {"velocity_filter_hz": VELOCITY_FILTER_HZ_V2}
+PRESETS_V2: dict[str, Randomization] = {
+    **{
+        name: dataclasses.replace(PRESETS_V1[name], **_V2_SENSORS)
+        for name in ("nominal", "paper", "wide", "industrial")
+    },
+    "held-out": Randomization(
+        link_mass_scale=((0.85, 1.15),) * 3,
+        payload_kg=(4.0, 6.0),
+        payload_com_m=((-0.05, 0.05), (-0.05, 0.05), (0.10, 0.15)),
+        gear_stiffness_scale=(0.5, 0.7),
+        coulomb_scale=(1.5, 2.0),
+        viscous_scale=(1.5, 2.0),
+        encoder_noise_rad=_INDUSTRIAL_NOISE_RAD,
+        delay_steps=(2, 2),
+        **_V2_SENSORS,
     ),
 }
 EVALUATION_ONLY_PRESETS = ("held-out",)
