@@ -84,17 +84,17 @@ def test_rule_v2_checks_the_plan_speed_and_the_motor_speed_share():
 def test_v2_training_presets_are_v1_ranges_with_encoder_velocity():
     for name in TRAINING:
         v2 = PRESETS_V2[name]
-        assert v2.velocity_filter_hz == VELOCITY_FILTER_HZ_V2 == 50.0
+        assert v2.velocity_filter_hz == VELOCITY_FILTER_HZ_V2 == 100.0
         assert dataclasses.replace(v2, velocity_filter_hz=None) == PRESETS_V1[name]
         _, sensors = v2.sample(np.random.default_rng(0), NOMINAL, extended=True)
-        assert sensors.velocity_filter_hz == 50.0
+        assert sensors.velocity_filter_hz == 100.0
     assert PRESETS_V1["paper"].velocity_filter_hz is None  # v1 untouched
 
 
 def test_held_out_is_beyond_every_training_range_and_within_the_rating():
     held = PRESETS_V2["held-out"]
     assert held.payload_kg[1] <= RATED_PAYLOAD_KG
-    assert held.velocity_filter_hz == 50.0
+    assert held.velocity_filter_hz == 100.0
     for name in TRAINING:
         train = PRESETS_V2[name]
         # Softer gears and more friction than any training robot (ranges meet at most at

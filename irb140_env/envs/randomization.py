@@ -42,7 +42,7 @@ training ranges, every robot feasible on the v2 lap (`planning.PLAN_V2`, planned
 rated 6 kg payload with a drive speed margin) for >= 95 % of its draws under
 `feasibility.RULE_V2` (`agents/pretrained/feasibility_v2.json`), and the v2 sensors:
 velocity from the quantised encoders as a drive computes it, a backward difference
-through a first-order low-pass at `VELOCITY_FILTER_HZ_V2` = 50 Hz (why: that
+through a first-order low-pass at `VELOCITY_FILTER_HZ_V2` = 100 Hz (why: that
 constant's docstring), besides v1's delay and noise.
 
 | preset | what varies (v2 sensors on every preset) |
@@ -390,17 +390,20 @@ PRESETS_V1: dict[str, Randomization] = {
         delay_steps=(1, 2),
     ),
 }
-VELOCITY_FILTER_HZ_V2 = 50.0
+VELOCITY_FILTER_HZ_V2 = 100.0
 """Cut-off of the v2 presets' encoder-derived velocity [Hz]. The controller samples at
 T = 4 ms (Nyquist 125 Hz); the backward difference (q_k − q_k−1) / T already lags half a
-sample. A drive's filter sits above the modes its loop must act on and well below
-Nyquist: the gear resonances of the training robots lie at 10-27 Hz (13-24 Hz nominal,
-×√1.3 for the stiffest `industrial` gears), so 50 Hz is 2x the highest of them and 0.4
-of Nyquist. Its time constant 1/(2π · 50 Hz) = 3.2 ms is below one control period (it
-lags less than one more sample of delay would, which the presets already randomise);
-its phase lag is 28° at 27 Hz, 11° at 10 Hz; it passes the lap's harmonics (1.1 Hz
-fundamental) unchanged and halves the white difference noise's bandwidth (125 -> 78 Hz
-equivalent)."""
+sample, and the 17-bit encoders' step and the presets' noise (<= 2e-5 rad) make it
+rough, not wrong (7e-3 rad/s RMS of noise at most). The filter's task is that roughness;
+its cost is lag at the gear resonances the loop acts on, 10-27 Hz on the training robots
+(13-24 Hz nominal). At 100 Hz its time constant is 1.6 ms (with the difference, 3.6 ms
+of lag in all: less than one more sample of delay) and its phase lag 15° at 27 Hz, 6° at
+10 Hz. Measured on `paper` (8 robots, seeds 100000-100007, 3 laps, the v1 lap and
+tunings, nothing retuned; RMS error [mm] / torque increment): spong-adaptive 0.87 / 0.069
+with the true velocity, 1.10 / 0.072 with the raw difference, 1.06 / 0.046 at 100 Hz,
+1.23 at 75 Hz, 1.79 at 50 Hz, 4.23 at 25 Hz; the oracle 0.27, 0.41, 0.51, 0.62, 0.91,
+1.96. So 100 Hz removes a third of the torque roughness the raw difference adds at no
+cost in error, and any lower cut-off costs error faster than it smooths."""
 _V2_SENSORS: dict[str, Any] = {"velocity_filter_hz": VELOCITY_FILTER_HZ_V2}
 PRESETS_V2: dict[str, Randomization] = {
     **{
