@@ -60,6 +60,7 @@ def test_plan_v2_period(v2_profile):
     # +6.1 % over v1's 0.8508 s and still faster than the paper's 0.915 s Bezier lap.
     assert v2_profile.period_s == pytest.approx(0.9030, abs=5e-4)
     assert v2_profile.joint_path is PAPER
+    assert v2_profile.plan_spec is PLAN_V2 and v2_profile.payload_kg == 6.0
 
 
 @pytest.mark.parametrize(

@@ -18,8 +18,9 @@ axis (the farthest COM of the training presets), planned within 78 % of τ_max a
 numbers: the torque margin is the largest (fastest lap) at which every v2 training
 preset keeps >= 95 % of its draws feasible under `envs.feasibility.RULE_V2`
 (a 200-draw share of 0.97 on `wide`, the widest link spread; 0.79 gives 0.94); the speed
-margin is the smallest that keeps the motors' feed-forward speed of the softest
-`held-out` gears below 99 % of the clamp at full plan speed (measured 0.983).
+margin is the smallest whole percent that keeps the motors' feed-forward speed of the
+softest `held-out` gears below 99 % of the clamp at full plan speed (measured 0.983;
+with 2 % it is 0.993 and half of the `held-out` draws fail).
 """
 
 from __future__ import annotations
@@ -92,13 +93,16 @@ class PlanSpec:
         profile's joint path stays `joint_path` (the kinematics do not change with a
         payload)."""
         robot = self.design_robot(nominal or joint_path.params)
-        return topp_profile(
+        profile = topp_profile(
             joint_path,
             "velocity+torque",
             params=robot,
             torque_margin=self.torque_margin,
             speed_margin=self.speed_margin,
         )
+        profile.payload_kg = self.payload_kg  # the design payload, for reports
+        profile.plan_spec = self
+        return profile
 
     def describe(self) -> str:
         """One line for reports."""
