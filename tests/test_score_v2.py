@@ -105,6 +105,8 @@ def test_v1_rule_ignores_increments_and_v2_needs_them():
         episode_scores(rms, ended, speed, penalty_mm=100.0, rule=SCORE_V2)
     with pytest.raises(ValueError, match="2 RMS values and 1 torque increments"):
         episode_scores(rms, ended, penalty_mm=100.0, torque_increments=[0.1], rule=SCORE_V2)
+    with pytest.raises(ValueError, match="rule must be a ScoreRule"):
+        episode_scores(rms, ended, penalty_mm=100.0, rule="v2")
     with pytest.raises(ValueError, match="chatter_width must be a finite number > 0"):
         ScoreRule(chatter_limit=0.25, chatter_width=0.0)
     assert "10 mm for every 0.01" in SCORE_V2.statement(100.0)

@@ -36,7 +36,7 @@ in the same form as the speed rule, before the same cap:
 so every 0.01 of RMS torque increment above 0.25 costs 10 mm (on the 100 mm bound), and
 an episode at 0.35 or above scores as a lost robot. Why a steep charge and these
 constants (measured in docs/bar.md): every controller that tracks smoothly lies below
-0.25 (oracle 0.05, spong-adaptive 0.06-0.09 and up to 0.22 in the issue's independent
+0.25 (oracle 0.05, spong-adaptive 0.06-0.09 and up to 0.22 in issue 22's independent
 check, the agents 0.11-0.16 on the training presets), every chattering one above
 (computed torque 0.45 on `industrial`, 40 % of its torque variance above 20 Hz; a 54 Hz
 ±200 N m limit cycle on one joint: RMS increment √2 · 200 · sin(π · 54 Hz · 4 ms)
@@ -178,6 +178,8 @@ def episode_scores(
             f"{rms.shape[0]} RMS values, {ended.shape[0]} termination flags and "
             f"{speed.shape[0]} speed ratios: one of each per episode"
         )
+    if not isinstance(rule, ScoreRule):
+        raise ValueError(f"rule must be a ScoreRule (SCORE_V1 or SCORE_V2), got {rule!r}")
     shortfall = np.maximum(0.0, min_speed_ratio - speed)
     charged = rms + penalty_mm * shortfall / 0.01
     if rule.charges_chatter:
