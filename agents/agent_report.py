@@ -63,7 +63,7 @@ from typing import Any
 
 import numpy as np
 
-from irb140_env.envs.score import MIN_SPEED_RATIO, episode_scores
+from irb140_env.envs.score import MIN_SPEED_RATIO, SCORE_V1, ScoreRule, episode_scores
 from irb140_env.envs.score import SCORE_RULE as BENCHMARK_SCORE_RULE
 
 __all__ = [
@@ -292,7 +292,9 @@ def load_baseline_report(
     return report
 
 
-def report_scores(entry: dict[str, Any], penalty_mm: float) -> np.ndarray:
+def report_scores(
+    entry: dict[str, Any], penalty_mm: float, rule: ScoreRule = SCORE_V1
+) -> np.ndarray:
     """(episodes,) scores [mm] of one policy's evaluation summary (`evaluate_policy`'s,
     or a JSON report's entry): the benchmark's score from its per-episode RMS path error,
     termination flags and, where recorded, speed ratios.
@@ -305,6 +307,8 @@ def report_scores(entry: dict[str, Any], penalty_mm: float) -> np.ndarray:
         entry["terminated_per_episode"],
         entry.get("path_speed_ratio_per_episode"),
         penalty_mm=penalty_mm,
+        torque_increments=entry.get("torque_increment_per_episode"),
+        rule=rule,
     )
 
 
@@ -319,6 +323,9 @@ def best_baseline(report: dict[str, Any], penalty_mm: float) -> dict[str, Any]:
     from .baselines import TUNED_BASELINES
 
     episodes = int(report["episodes"])
+    from .env_versions import score_rule_for
+
+    rule = score_rule_for(report["env_id"]) if "env_id" in report else SCORE_V1
     candidates: dict[str, np.ndarray] = {}
     entries = {}
     for entry in report["policies"]:
@@ -326,7 +333,7 @@ def best_baseline(report: dict[str, Any], penalty_mm: float) -> dict[str, Any]:
         if name not in TUNED_BASELINES:
             continue
         try:
-            scores = report_scores(entry, penalty_mm)
+            scores = report_scores(entry, penalty_mm, rule)
         except KeyError as missing:
             raise ValueError(f"{name}: no {missing} in the baseline report") from None
         if scores.size != episodes:
@@ -447,8 +454,10 @@ def compare_preset(
     baseline: dict[str, Any],
     penalty_mm: float,
     iqm_reps: int | None = None,
+    rule: ScoreRule = SCORE_V1,
 ) -> dict[str, Any]:
-    """The statistics of one preset (see the module docstring).
+    """The statistics of one preset (see the module docstring); `rule`: the env
+    version's score (`agents.env_versions.score_rule_for`).
 
     Args:
         agent: per training seed, `evaluate_policy`'s summary on the preset's robots.
@@ -461,7 +470,7 @@ def compare_preset(
     from .sweep_results import BOOTSTRAP_REPS, interval_estimate
 
     b = np.asarray(baseline["scores_mm"], dtype=float)
-    scores = np.array([report_scores(s, penalty_mm) for s in agent])  # (seeds, robots)
+    scores = np.array([report_scores(s, penalty_mm, rule) for s in agent])  # (seeds, robots)
     if scores.shape[1] != b.size:
         raise ValueError(f"{scores.shape[1]} agent episodes but {b.size} baseline episodes")
     per_seed = [
@@ -645,6 +654,8 @@ def build_report(
                 "seed_ranges": [list(r) for r in run.seed_ranges()],
             }
         )
+    from .env_versions import score_rule_for
+
     for preset in presets:
         best = best_baseline(baselines[preset], penalty_mm)
         report["presets"][preset] = compare_preset(
@@ -652,6 +663,7 @@ def build_report(
             [run.seed for run in runs],
             best,
             penalty_mm,
+            rule=score_rule_for(runs[0].env_id),
         )
     report["median_run"] = median_run(report)
     report["evaluations"] = {

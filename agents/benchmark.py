@@ -25,7 +25,11 @@ from collections.abc import Callable, Sequence
 from typing import Any
 
 from irb140_env.argtypes import integer, output_file
-from irb140_env.envs.score import CHATTER_LIMIT, MIN_SPEED_RATIO, SCORE_RULE, episode_scores
+from irb140_env.envs.score import (
+    CHATTER_LIMIT,
+    ScoreRule,
+    episode_scores,
+)
 
 __all__ = ["ORACLE", "REFERENCE", "run_benchmark", "format_benchmark", "add_benchmark_parser"]
 
@@ -66,7 +70,13 @@ def run_benchmark(
         ValueError: an unknown preset or env id, or no tuned baseline that builds.
     """
     from .baselines import TUNED_BASELINES
-    from .env_versions import PRESETS_BY_VERSION, check_preset, env_version, latest_env_id
+    from .env_versions import (
+        PRESETS_BY_VERSION,
+        check_preset,
+        env_version,
+        latest_env_id,
+        score_rule_for,
+    )
     from .evaluate import run_evaluation, usable_policies
     from .evaluation import make_env
 
@@ -79,13 +89,14 @@ def run_benchmark(
         check_preset(env_id, preset)
     agents = list(_agents(env_id) if agents is None else agents)
     penalty_mm = float(make_env({"laps": 1}, env_id=env_id).path_error_limit_mm)
+    rule = score_rule_for(env_id)
     report: dict[str, Any] = {
         "env_id": env_id,
         "episodes": int(episodes),
         "seeds": [int(seed), int(seed) + int(episodes) - 1],
         "laps": int(laps),
         "penalty_mm": penalty_mm,
-        "score_rule": SCORE_RULE.format(penalty_mm=penalty_mm, min_speed_ratio=MIN_SPEED_RATIO),
+        "score_rule": rule.statement(penalty_mm),
         "chatter_limit": CHATTER_LIMIT,
         "presets": {},
     }
@@ -106,7 +117,7 @@ def run_benchmark(
             tuned_file=tuned_file,
             reference=None,  # the ranking below is the benchmark's own
         )
-        report["presets"][preset] = _rank(evaluation["policies"], specs, penalty_mm, skipped)
+        report["presets"][preset] = _rank(evaluation["policies"], specs, penalty_mm, skipped, rule)
         report["presets"][preset]["wall_time_s"] = round(time.perf_counter() - started, 1)
         if log is not None:
             log(f"{preset}: {len(specs)} policies in {time.perf_counter() - started:.0f} s")
@@ -114,7 +125,11 @@ def run_benchmark(
 
 
 def _rank(
-    entries: list[dict[str, Any]], specs: list[str], penalty_mm: float, skipped: dict[str, str]
+    entries: list[dict[str, Any]],
+    specs: list[str],
+    penalty_mm: float,
+    skipped: dict[str, str],
+    rule: ScoreRule,
 ) -> dict[str, Any]:
     from .baselines import TUNED_BASELINES
 
@@ -125,6 +140,8 @@ def _rank(
             entry["terminated_per_episode"],
             entry["path_speed_ratio_per_episode"],
             penalty_mm=penalty_mm,
+            torque_increments=entry.get("torque_increment_per_episode"),
+            rule=rule,
         )
         rows.append(
             {

@@ -6,6 +6,7 @@ to stay parameterised by env id instead of being written for one version.
 |---|---|---|---|
 | v0 | none, paper, wide | paper, wide | wide |
 | v1 | nominal, paper, wide, industrial, held-out | nominal, paper, wide, industrial | industrial |
+| v2 | as v1 (the v2 tables) | nominal, paper, wide, industrial | industrial |
 
 `held-out` is an evaluation-only distribution (outside every training range): nothing is
 tuned on it, and a tuned baseline evaluated on it (or on any preset without a tuned
@@ -29,12 +30,14 @@ __all__ = [
     "env_version",
     "bare_id",
     "latest_env_id",
+    "newest_env_id",
     "check_env_id",
     "presets_for",
     "check_preset",
     "tuning_presets_for",
     "fallback_preset_for",
     "per_joint_gains",
+    "score_rule_for",
 ]
 
 FAMILY = "IRB140/CircleTracking"
@@ -89,11 +92,29 @@ def env_version(env_id: str) -> int:
     return int(match.group(1))
 
 
-def latest_env_id() -> str:
-    """`IRB140/CircleTracking-vN` for the largest registered N (v1 once it exists)."""
+def newest_env_id() -> str:
+    """`IRB140/CircleTracking-vN` for the largest registered N."""
     pattern = re.compile(rf"^{re.escape(FAMILY)}-v(\d+)$")
     versions = [int(m.group(1)) for i in irb140_env.ENV_IDS if (m := pattern.match(i))]
     return f"{FAMILY}-v{max(versions)}"
+
+
+def latest_env_id() -> str:
+    """The benchmark's default env id for the tools (`irb140 evaluate`, `benchmark`,
+    `demo`, the tuner's reference): `IRB140/CircleTracking-vN` for the largest N whose
+    bar ships, i.e. whose tuned baselines file `configs/baselines_v<N>.yaml` exists (a
+    newer version is registered, and reachable with `--env-id`, before its baselines
+    are tuned); the newest registered one if no version has its file."""
+    from .resources import CONFIGS, TUNED_PREFIX, shipped_file
+
+    newest = env_version(newest_env_id())
+    for version in range(newest, -1, -1):
+        if (
+            f"{FAMILY}-v{version}" in irb140_env.ENV_IDS
+            and shipped_file(CONFIGS, f"{TUNED_PREFIX}{version}.yaml").is_file()
+        ):
+            return f"{FAMILY}-v{version}"
+    return newest_env_id()
 
 
 def presets_for(env_id: str) -> tuple[str, ...]:
@@ -135,6 +156,12 @@ def fallback_preset_for(env_id: str) -> str:
     """The preset whose tuning a preset without a tuned entry uses (e.g. `held-out`)."""
     presets_for(env_id)
     return FALLBACK_PRESET_BY_VERSION[env_version(env_id)]
+
+
+def score_rule_for(env_id: str):
+    """The benchmark's episode score of `env_id`'s version (`irb140_env.envs.score`:
+    `SCORE_V1` for v0 and v1, `SCORE_V2`, which charges torque chatter, for v2)."""
+    return _version_spec(env_version(env_id)).score_rule
 
 
 @functools.cache

@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from irb140_env.envs.score import MIN_SPEED_RATIO, SCORE_RULE, episode_scores
+from irb140_env.envs.score import episode_scores
 
 from .evaluation import EpisodeMetrics, evaluate_policy
 from .policies import resolve_policy
@@ -205,7 +205,7 @@ def run_evaluation(
         ValueError: an unknown policy, preset or env id, or a bad model file (resolved
             before any episode).
     """
-    from .env_versions import env_version
+    from .env_versions import env_version, score_rule_for
     from .evaluation import make_env
 
     if episodes < 1:
@@ -231,6 +231,7 @@ def run_evaluation(
     names = [*specs, *extra]
     seeds = [seed + i for i in range(episodes)]
     penalty_mm = float(make_env({"laps": 1}, env_id=env_id).path_error_limit_mm)
+    score_rule = score_rule_for(env_id)
     bar = None
     if progress:
         from tqdm import tqdm
@@ -260,6 +261,8 @@ def run_evaluation(
                 summary["terminated_per_episode"],
                 summary["path_speed_ratio_per_episode"],
                 penalty_mm=penalty_mm,
+                torque_increments=summary["torque_increment_per_episode"],
+                rule=score_rule,
             )
             summary["score_mm_mean"] = float(scores.mean())
             summary["scores_mm"] = [round(float(s), 6) for s in scores]
@@ -290,7 +293,7 @@ def run_evaluation(
         "seeds": [seeds[0], seeds[-1]],
         "laps": laps,
         "penalty_mm": penalty_mm,
-        "score_rule": SCORE_RULE.format(penalty_mm=penalty_mm, min_speed_ratio=MIN_SPEED_RATIO),
+        "score_rule": score_rule.statement(penalty_mm),
         "reference": None
         if best is None
         else {

@@ -65,7 +65,12 @@ from typing import Any
 import numpy as np
 
 from irb140_env.control.law_state import number_array
-from irb140_env.envs.score import MIN_SPEED_RATIO, SCORE_RULE, episode_scores
+from irb140_env.envs.score import (
+    MIN_SPEED_RATIO,
+    SCORE_V1,
+    ScoreRule,
+    episode_scores,
+)
 
 from .resources import CONFIGS, shipped_file
 
@@ -325,23 +330,24 @@ def training_seeds(robots: int, first_seed: int = 0) -> list[int]:
     return list(range(int(first_seed), last + 1))
 
 
-def episode_score(episode: Any, penalty_mm: float, min_speed_ratio: float = MIN_SPEED_RATIO):
+def episode_score(
+    episode: Any,
+    penalty_mm: float,
+    min_speed_ratio: float = MIN_SPEED_RATIO,
+    rule: ScoreRule = SCORE_V1,
+) -> float:
     """One episode's objective [mm]: the benchmark's score (`irb140_env.envs.score`)."""
-    return float(
-        episode_scores(
-            [episode.path_error_rms_mm],
-            [episode.terminated],
-            [getattr(episode, "path_speed_ratio", 1.0)],
-            penalty_mm=penalty_mm,
-            min_speed_ratio=min_speed_ratio,
-        )[0]
-    )
+    return penalized_mean_rms([episode], penalty_mm, min_speed_ratio, rule)
 
 
 def penalized_mean_rms(
-    episodes: list, penalty_mm: float, min_speed_ratio: float = MIN_SPEED_RATIO
+    episodes: list,
+    penalty_mm: float,
+    min_speed_ratio: float = MIN_SPEED_RATIO,
+    rule: ScoreRule = SCORE_V1,
 ) -> float:
-    """Mean over episodes of the benchmark's score [mm] (`irb140_env.envs.score`)."""
+    """Mean over episodes of the benchmark's score [mm] (`irb140_env.envs.score`, by
+    `rule`: the env version's, `agents.env_versions.score_rule_for`)."""
     return float(
         np.mean(
             episode_scores(
@@ -350,6 +356,8 @@ def penalized_mean_rms(
                 [getattr(e, "path_speed_ratio", 1.0) for e in episodes],
                 penalty_mm=penalty_mm,
                 min_speed_ratio=min_speed_ratio,
+                torque_increments=[getattr(e, "torque_increment", np.nan) for e in episodes],
+                rule=rule,
             )
         )
     )
@@ -494,7 +502,7 @@ def tune(
     Raises:
         ValueError: an unknown baseline, preset or env id, bad seeds or env kwargs.
     """
-    from .env_versions import bare_id, check_preset, per_joint_gains
+    from .env_versions import bare_id, check_preset, per_joint_gains, score_rule_for
     from .evaluation import RobotRunner, make_env
 
     if baseline not in SEARCH_SPACES:
@@ -515,6 +523,7 @@ def tune(
     if takes_speed_scale and SPEED_SCALE.name not in fixed:
         space = space.with_parameter(SPEED_SCALE)
     probe.close()
+    rule = score_rule_for(env_id)
 
     from .baselines import ConstantPolicy
 
@@ -528,7 +537,7 @@ def tune(
         policy = ConstantPolicy(baseline, action, {**fixed, **kwargs}, env_id=env_id)
         episodes, batched = runner.run(policy, seeds, {**policy.env_kwargs, **run_kwargs})
         batched_runs.append(batched)
-        score = penalized_mean_rms(episodes, penalty_mm)
+        score = penalized_mean_rms(episodes, penalty_mm, rule=rule)
         history.append(
             {
                 "score": score,
@@ -586,7 +595,7 @@ def tune(
             "init": "orbit",
             "penalty_mm": penalty_mm,
             "min_speed_ratio": MIN_SPEED_RATIO,
-            "objective": SCORE_RULE.format(penalty_mm=penalty_mm, min_speed_ratio=MIN_SPEED_RATIO),
+            "objective": rule.statement(penalty_mm),
         },
         "interior": _interior(space, values, per_joint),
         "search": {

@@ -45,16 +45,17 @@ __all__ = [
 ]
 
 # = irb140_env.envs.circle_tracking.DEFAULT_MAX_EPISODE_STEPS (tested), written out here
-# so that importing the package does not import MuJoCo and plan the lap. v0 and v1 alike:
-# 3 laps of the same planned lap at the same 4 ms step.
+# so that importing the package does not import MuJoCo and plan the lap: v0's and v1's
+# 3 laps of the same planned lap at the same 4 ms step (v2's lap is longer: 678 steps).
 DEFAULT_MAX_EPISODE_STEPS = 639
-# v0 stays a maintained, frozen version (published numbers are reproduced on it), not a
-# superseded one: Gymnasium's "is out of date ... consider upgrading" warning on every
-# gym.make of a v0 id would put a second line on the stderr of every `irb140` command run
-# on v0. Only that message, for these ids, is silenced.
+# Every older version stays a maintained, frozen version (published numbers are
+# reproduced on it), not a superseded one: Gymnasium's "is out of date ... consider
+# upgrading" warning on every gym.make of a v0 or v1 id would put a second line on the
+# stderr of every `irb140` command run on them. Only that message, for these ids, is
+# silenced.
 warnings.filterwarnings(
     "ignore",
-    message=r".*The environment IRB140/CircleTracking\w*-v0 is out of date",
+    message=r".*The environment IRB140/CircleTracking\w*-v\d+ is out of date",
     category=DeprecationWarning,
 )
 for _env_id, _kwargs in ENV_IDS.items():

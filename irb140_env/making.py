@@ -53,10 +53,12 @@ PACKAGE_PREFIX = "irb140_env:"
 ENV_CLASSES: dict[int, str] = {
     0: "irb140_env.envs.circle_tracking:CircleTrackingEnv",
     1: "irb140_env.envs.circle_tracking_v1:CircleTrackingEnvV1",
+    2: "irb140_env.envs.circle_tracking_v2:CircleTrackingEnvV2",
 }
 VECTOR_ENV_CLASSES: dict[int, str] = {
     0: "irb140_env.envs.vector:CircleTrackingVectorEnv",
     1: "irb140_env.envs.vector:CircleTrackingVectorEnvV1",
+    2: "irb140_env.envs.vector:CircleTrackingVectorEnvV2",
 }
 # id -> registered kwargs (the action mode of each variant), for each benchmark version
 ENV_IDS: dict[str, dict[str, Any]] = {
@@ -147,6 +149,7 @@ class FittedEnvCreator:
 
 circle_tracking_v0 = FittedEnvCreator(0)
 circle_tracking_v1 = FittedEnvCreator(1)
+circle_tracking_v2 = FittedEnvCreator(2)
 
 
 def _raw_spec(env_id: str) -> gym.envs.registration.EnvSpec:

@@ -33,15 +33,22 @@ def run_to_the_end(env, seed=0, limit=10_000):
     raise AssertionError(f"no episode end within {limit} steps")
 
 
+# Per version: the default episode (3 laps at 4 ms), 5 laps at 8 ms, 5 laps at 4 ms:
+# v0, v1 on the 0.850779 s lap: ceil(638.08) = 639, ceil(531.74) = 532, ceil(1063.47) =
+# 1064; v2 on its 0.902988 s lap: ceil(677.24) = 678, ceil(564.37) = 565, ceil(1128.74) = 1129
+EPISODE_STEPS = {0: (639, 532, 1064), 1: (639, 532, 1064), 2: (678, 565, 1129)}
+
+
 @pytest.mark.parametrize("env_id", IDS)
 def test_registered_limit_is_the_env_episode_length(env_id):
     env = gym.make(env_id)
-    # ceil(3 laps x 0.850779 s / 0.004 s) = ceil(638.08) = 639, as before the TimeLimit
     expected = math.ceil(3 * env.unwrapped.profile.period_s / env.unwrapped.dt - 1e-9)
     # no fixed registered number: the entry point's TimeLimit is the env's own length
     assert gym.spec(env_id).max_episode_steps is None
-    assert env.spec.max_episode_steps == env.unwrapped.max_steps == expected == 639
-    assert irb140_env.DEFAULT_MAX_EPISODE_STEPS == DEFAULT_MAX_EPISODE_STEPS == expected
+    default_steps = EPISODE_STEPS[irb140_env.env_version(env_id)][0]
+    assert env.spec.max_episode_steps == env.unwrapped.max_steps == expected == default_steps
+    if irb140_env.env_version(env_id) < 2:  # the 0.8508 s lap of v0 and v1
+        assert irb140_env.DEFAULT_MAX_EPISODE_STEPS == DEFAULT_MAX_EPISODE_STEPS == expected
     assert env.metadata["render_fps"] * env.unwrapped.dt == 1
     assert env.metadata["render_fps"] == 250
 
@@ -97,16 +104,17 @@ def test_gym_make_runs_five_laps_to_the_end(env_id):
 
 @pytest.mark.parametrize("env_id", IDS)
 def test_every_id_fits_its_time_limit_through_gym_make_and_make_vec(env_id):
-    """Each id (v0, v1; Gains, Residual, GainsResidual): the limit follows laps and
+    """Each id (v0, v1, v2; Gains, Residual, GainsResidual): the limit follows laps and
     control_period_s in gym.make and in all three gym.make_vec modes."""
-    assert gym.make(env_id).spec.max_episode_steps == 639
-    kwargs = {"laps": 5, "control_period_s": 0.008}  # ceil(5 x 0.850779 / 0.008) = 532
-    assert gym.make(env_id, **kwargs).spec.max_episode_steps == 532
+    default, slow, five = EPISODE_STEPS[irb140_env.env_version(env_id)]
+    assert gym.make(env_id).spec.max_episode_steps == default
+    kwargs = {"laps": 5, "control_period_s": 0.008}
+    assert gym.make(env_id, **kwargs).spec.max_episode_steps == slow
     batched = gym.make_vec(env_id, num_envs=2, **kwargs)  # the vector_entry_point
-    assert batched.max_steps == 532
+    assert batched.max_steps == slow
     batched.close()
     synced = gym.make_vec(env_id, num_envs=1, vectorization_mode="sync", laps=5)
-    assert synced.envs[0].spec.max_episode_steps == 1064
+    assert synced.envs[0].spec.max_episode_steps == five
     synced.close()
 
 

@@ -18,7 +18,7 @@ from typing import Any
 import numpy as np
 from gymnasium import spaces
 
-from ..control.reference import PathReference, make_reference
+from ..control.reference import PathReference
 from ..robot.kinematics import arm_geometry
 from ..robot.params import RobotParams
 from ..sim.batch import BatchedLoop
@@ -94,7 +94,7 @@ class CircleTask:
         self.nominal = RobotParams.nominal()
         # `plan`: the planned motion (episode length, the lag); `reference`: what the
         # base controller follows, the plan at `speed_scale` x its path speed.
-        self.plan = make_reference(args["planner"], self.nominal)
+        self.plan = version.plan(args["planner"], self.nominal)
         self.reference = self.plan
         if self.speed_scale != 1.0:
             profile = scaled_profile(self.plan.profile, self.speed_scale)

@@ -22,8 +22,8 @@ torque_saturation, the reward terms, kp, kd, and termination_reason (masked by
 `_termination_reason`); v1 also lag_mm.
 
 The batched env is the task's `envs.task.Episodes` at N robots with autoreset; the
-single env is the same at N = 1. `CircleTrackingVectorEnvV1` is the same for
-`CircleTrackingEnvV1` (the v1 ids' `vector_entry_point`): its task is v1's.
+single env is the same at N = 1. `CircleTrackingVectorEnvV1` and `...V2` are the same
+for `CircleTrackingEnvV1` and `CircleTrackingEnvV2` (those ids' `vector_entry_point`).
 """
 
 from __future__ import annotations
@@ -40,11 +40,17 @@ from gymnasium.vector.utils import batch_space
 from ..robot.params import RobotParams
 from .circle_tracking import CircleTrackingEnv
 from .circle_tracking_v1 import CircleTrackingEnvV1
+from .circle_tracking_v2 import CircleTrackingEnvV2
 from .single import CircleTrackingBase
 from .task import Episodes
 from .validation import check_action, check_integer, check_known, check_seed
 
-__all__ = ["CircleTrackingVectorEnv", "CircleTrackingVectorEnvV1", "AUTORESET_MODES"]
+__all__ = [
+    "CircleTrackingVectorEnv",
+    "CircleTrackingVectorEnvV1",
+    "CircleTrackingVectorEnvV2",
+    "AUTORESET_MODES",
+]
 
 MAX_NTHREAD = 256
 """Bound on `nthread`: more physics threads than any machine's cores only cost memory."""
@@ -196,3 +202,10 @@ class CircleTrackingVectorEnvV1(CircleTrackingVectorEnv):
     `CircleTrackingVectorEnv` for the arguments and conventions."""
 
     env_class = CircleTrackingEnvV1
+
+
+class CircleTrackingVectorEnvV2(CircleTrackingVectorEnv):
+    """N robots of `CircleTrackingEnvV2` (same arguments), stepped as one batch; see
+    `CircleTrackingVectorEnv` for the arguments and conventions."""
+
+    env_class = CircleTrackingEnvV2

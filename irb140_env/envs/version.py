@@ -14,6 +14,8 @@ in its own frozen file (Gymnasium's rule: a version once released never changes)
 | the gain actions' scale | `gain_multipliers` |
 | the lag behind the plan (observed, rewarded, in `info`) | `tracks_progress` |
 | the reward's terms and how they combine | `rewards`, `total_reward` |
+| the planned lap of each planner | `plan` |
+| the benchmark's episode score (`envs.score`) | `score_rule` |
 
 The env class's constructor signature holds the version's defaults (the docstring's
 Arguments table).
@@ -26,7 +28,10 @@ from typing import TYPE_CHECKING, Any, ClassVar
 
 import numpy as np
 
+from ..control.reference import PathReference, make_reference
+from ..robot.params import RobotParams
 from .randomization import Randomization
+from .score import SCORE_V1, ScoreRule
 
 if TYPE_CHECKING:
     from .task import CircleTask
@@ -47,6 +52,8 @@ class EnvVersion(ABC):
             original draws; True: v1's 25 draws a robot).
         tracks_progress: the lag behind the plan is observed (after the 15 base entries),
             rewarded and reported (`info["lag_mm"]`).
+        score_rule: the benchmark's episode score of this version (the tuner, `irb140
+            evaluate`, `irb140 benchmark` and the agent report score by it).
     """
 
     number: ClassVar[int]
@@ -55,11 +62,17 @@ class EnvVersion(ABC):
     fallback_preset: ClassVar[str]
     extended_sampling: ClassVar[bool | None] = None
     tracks_progress: ClassVar[bool] = False
+    score_rule: ClassVar[ScoreRule] = SCORE_V1
 
     @property
     def evaluation_presets(self) -> tuple[str, ...]:
         """The presets nothing is tuned or trained on."""
         return tuple(name for name in self.presets if name not in self.tuning_presets)
+
+    def plan(self, planner: str, nominal: RobotParams) -> PathReference:
+        """The planned lap of `planner` (a name of `planning.PLANNERS`) for the nominal
+        robot, tabulated as the reference (v0, v1: `make_reference`)."""
+        return make_reference(planner, nominal)
 
     @abstractmethod
     def check_arguments(self, checked: dict[str, Any], args: dict[str, Any]) -> dict[str, Any]:
