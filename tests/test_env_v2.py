@@ -98,3 +98,11 @@ def test_single_and_batched_v2_agree_to_the_bit():
         np.testing.assert_array_equal(obs_b[1], obs_s)
         assert reward_b[1] == reward_s
     batch.close()
+
+
+def test_another_base_controller_gets_its_own_default_options():
+    env = CircleTrackingEnvV2(base_controller="pid", laps=1)
+    assert env.controller_options is None
+    assert CircleTrackingEnvV2(laps=1).controller_options == OPTIONS_V2
+    explicit = {"ki": 1.0, "smoothing_s": 0.003, "adaptation_rate": 2.0}
+    assert CircleTrackingEnvV2(controller_options=explicit, laps=1).controller_options == explicit

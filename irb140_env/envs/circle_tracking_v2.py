@@ -22,6 +22,7 @@ __all__ = ["CircleTrackingEnvV2", "V2", "KP_V2", "KD_V2", "OPTIONS_V2", "RANDOMI
 # `industrial` training robots (agents/configs/baselines_v1.yaml, 16 robots x 3 laps,
 # CMA-ES), rounded to 6 significant digits. Fixed for v2: a later tuning on v2 is a
 # baseline of its own, not a change of these defaults.
+DEFAULT_BASE_CONTROLLER = "spong-adaptive"
 KP_V2 = (3019.70, 3806.55, 3130.39)
 """Base Kp per joint [N m/rad]."""
 KD_V2 = (13.1319, 25.6823, 3.13963)
@@ -31,8 +32,9 @@ OPTIONS_V2: dict[str, Any] = {
     "smoothing_s": 0.00486863,
     "adaptation_rate": 1.0,
 }
-"""The base controller's options: integral gain per joint [N m/(rad s)], the timing
-law's smoothing [s], the adaptation rate [1/s]."""
+"""The default base controller's options: integral gain per joint [N m/(rad s)], the
+timing law's smoothing [s], the adaptation rate [1/s] (what `controller_options=None`
+gives spong-adaptive; another base controller gets its own defaults)."""
 RANDOMIZATION_V2: dict[str, Any] = {"mixture": {"paper": 2.0, "wide": 1.0, "industrial": 1.0}}
 """The training robots of the shipped agents: paper, wide and industrial, 2:1:1."""
 
@@ -44,6 +46,11 @@ class V2(V1):
     number = 2
     presets = PRESETS_V2
     score_rule = SCORE_V2
+
+    def controller_options(self, base_controller: str, options: dict | None) -> dict | None:
+        if options is None and base_controller == DEFAULT_BASE_CONTROLLER:
+            return dict(OPTIONS_V2)
+        return options
 
     def plan(self, planner: str, nominal: RobotParams) -> PathReference:
         if planner == "topp":
@@ -219,8 +226,9 @@ class CircleTrackingEnvV2(CircleTrackingBase):
     |   |   | `"rigid"` (the paper's; link encoders, unquantised) |
     | `speed_limits` | None | the drives' speed clamp: None = on for flexible, off for rigid |
     | `delay_steps` | None | computational delay 0, 1 or 2 samples (None: the preset's) |
-    | `controller_options` | `OPTIONS_V2` | the base controller's extra settings (default: |
-    |   |   | spong-adaptive's tuned ki, smoothing_s, adaptation_rate; None: the controller's) |
+    | `controller_options` | None | the base controller's extra settings; None: for |
+    |   |   | spong-adaptive its tuned ki, smoothing_s, adaptation_rate (`OPTIONS_V2`), |
+    |   |   | for another controller its own defaults |
     | `history_steps` | 8 | frames of sync error and torque history in the observation |
     |   |   | (0 to 64; above) |
     | `render_mode`, `width`, `height`, `camera_id`, `camera_name`, | as v0 | |
@@ -259,7 +267,7 @@ class CircleTrackingEnvV2(CircleTrackingBase):
 
     def __init__(
         self,
-        base_controller: str = "spong-adaptive",
+        base_controller: str = DEFAULT_BASE_CONTROLLER,
         action_mode: str = "gains",
         randomization: str | dict | Randomization = RANDOMIZATION_V2,
         init: str = "orbit",
@@ -288,7 +296,7 @@ class CircleTrackingEnvV2(CircleTrackingBase):
         plant: str = "flexible",
         speed_limits: bool | None = None,
         delay_steps: int | None = None,
-        controller_options: dict | None = OPTIONS_V2,
+        controller_options: dict | None = None,
         history_steps: int = 8,
     ) -> None:
         self._build(constructor_arguments(locals()))

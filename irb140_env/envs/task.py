@@ -89,7 +89,9 @@ class CircleTask:
         self.delay_steps = args["delay_steps"]
         if self.delay_steps is not None:
             MeasurementConfig(delay_steps=self.delay_steps)  # validates it
-        self.controller_options = args["controller_options"]
+        self.controller_options = version.controller_options(
+            self.base_controller, args["controller_options"]
+        )
 
         self.nominal = RobotParams.nominal()
         # `plan`: the planned motion (episode length, the lag); `reference`: what the

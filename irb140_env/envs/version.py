@@ -74,6 +74,11 @@ class EnvVersion(ABC):
         robot, tabulated as the reference (v0, v1: `make_reference`)."""
         return make_reference(planner, nominal)
 
+    def controller_options(self, base_controller: str, options: dict | None) -> dict | None:
+        """The base controller's options: `options` as given (v2: its tuned options for
+        its default base controller when None)."""
+        return options
+
     @abstractmethod
     def check_arguments(self, checked: dict[str, Any], args: dict[str, Any]) -> dict[str, Any]:
         """This version's own arguments of `args` (all the constructor's, with defaults)
