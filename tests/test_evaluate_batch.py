@@ -62,11 +62,15 @@ def test_traces_are_the_true_flange_after_each_step():
     assert distance_mm.max() == pytest.approx(episodes[0].path_error_max_mm, rel=1e-9)
 
 
-def test_the_latest_version_is_the_highest_registered():
+def test_the_tools_default_is_the_newest_version_with_tuned_baselines():
+    from agents.tuning import tuned_file_for
+
     versions = {env_versions.env_version(i) for i in irb140_env.ENV_IDS}
-    latest = env_versions.latest_env_id()
-    assert env_versions.env_version(latest) == max(versions)
-    assert latest in irb140_env.ENV_IDS
+    newest, latest = env_versions.newest_env_id(), env_versions.latest_env_id()
+    assert env_versions.env_version(newest) == max(versions)
+    assert latest in irb140_env.ENV_IDS and tuned_file_for(latest).is_file()
+    newer = range(env_versions.env_version(latest) + 1, max(versions) + 1)
+    assert not any(tuned_file_for(f"{env_versions.FAMILY}-v{v}").is_file() for v in newer)
     with pytest.raises(ValueError, match="unknown env id"):
         env_versions.env_version("IRB140/Nope-v3")
 

@@ -80,3 +80,25 @@ IRB140/CircleTrackingGainsResidual-v1:
   <<: *ppo_v1
   policy_kwargs: "dict(net_arch=[128, 128], log_std_init=-1.5)"
   env_kwargs: *env_v1
+# v2: the v1 recipes' settings, and no env_kwargs: v2's defaults are the benchmark's
+# configuration (base controller spong-adaptive at its tuned values, the 2:1:1 mixture, 8
+# history frames, 5 mm, gains 1/4x-4x; CircleTrackingEnvV2's docstring). No v2 agent ships yet.
+IRB140/CircleTracking-v2: &ppo_v2
+  <<: *ppo
+  n_envs: 64
+  n_timesteps: !!float 4e6
+  n_steps: 64
+  batch_size: 1024
+  learning_rate: lin_3e-4
+  policy_kwargs: "dict(net_arch=[128, 128], log_std_init=-1.0)"
+IRB140/CircleTrackingGains-v2:
+  <<: *ppo_v2
+IRB140/CircleTrackingResidual-v2:
+  <<: *ppo
+  n_envs: 16
+  n_timesteps: !!float 1e6
+  n_steps: 128
+  policy_kwargs: "dict(net_arch=[128, 128], log_std_init=-1.5)"
+IRB140/CircleTrackingGainsResidual-v2:
+  <<: *ppo_v2
+  policy_kwargs: "dict(net_arch=[128, 128], log_std_init=-1.5)"

@@ -32,3 +32,11 @@ IRB140/CircleTrackingResidual-v1:
   <<: *sac
 IRB140/CircleTrackingGainsResidual-v1:
   <<: *sac
+IRB140/CircleTracking-v2:
+  <<: *sac
+IRB140/CircleTrackingGains-v2:
+  <<: *sac
+IRB140/CircleTrackingResidual-v2:
+  <<: *sac
+IRB140/CircleTrackingGainsResidual-v2:
+  <<: *sac

@@ -32,3 +32,11 @@ IRB140/CircleTrackingResidual-v1:
   <<: *td3
 IRB140/CircleTrackingGainsResidual-v1:
   <<: *td3
+IRB140/CircleTracking-v2:
+  <<: *td3
+IRB140/CircleTrackingGains-v2:
+  <<: *td3
+IRB140/CircleTrackingResidual-v2:
+  <<: *td3
+IRB140/CircleTrackingGainsResidual-v2:
+  <<: *td3
