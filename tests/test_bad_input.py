@@ -310,9 +310,16 @@ def test_a_non_real_or_misshapen_action_is_refused(env, action):
         env.step(action)
 
 
-def test_integer_and_float32_actions_are_taken(env):
-    env.step(np.zeros(6, np.int64))
-    env.step([0.0] * 6)
+def test_integer_float32_and_list_actions_are_taken_alike(env):
+    """The same action as int64, float32, float64 or a list steps the same robot the same."""
+    results = []
+    for action in (np.zeros(6, np.int64), np.zeros(6, np.float32), np.zeros(6), [0] * 6):
+        env.reset(seed=4)
+        observation, reward, *_ = env.step(action)
+        results.append((observation, reward))
+    for observation, reward in results[1:]:
+        np.testing.assert_array_equal(observation, results[0][0])
+        assert reward == results[0][1]
 
 
 def test_the_raw_env_refuses_a_step_before_reset():

@@ -49,8 +49,8 @@ def test_v0_names_keep_their_meaning():
 def test_names_and_refusals():
     for name in ("orbital", "high-gain", "pid", "adaptive", "best-fixed-gains:wide"):
         assert is_baseline(name)
-    for name in ("lqr", "best-fixed-gains:", "pid:paper"):
-        assert not is_baseline(name) or name == "best-fixed-gains:"
+    for name in ("lqr", "pid:paper"):
+        assert not is_baseline(name)
     with pytest.raises(ValueError, match="unknown baseline 'lqr'"):
         make_baseline("lqr", V0)
     with pytest.raises(ValueError, match="unknown randomization 'industrial'"):

@@ -17,6 +17,7 @@ from irb140_env.control import (
     orbital,
     pd_plus,
 )
+from irb140_env.control.saturation import clip_torque
 from irb140_env.planning import Circle, JointPath, SampledProfile, velocity_bound
 from irb140_env.robot import Dynamics, RobotParams, build_model
 
@@ -226,11 +227,14 @@ def test_gains_broadcast():
 
 
 def test_torque_limiter_counts():
-    limiter = TorqueLimiter(np.array([10.0, 20.0, 30.0]))
-    tau, saturated = limiter(np.array([11.0, 0.0, -31.0]))
-    np.testing.assert_array_equal(tau, [10.0, 0.0, -30.0])
-    assert saturated
-    assert limiter(np.zeros(3)) == (pytest.approx(np.zeros(3)), False)
+    limits = np.array([10.0, 20.0, 30.0])
+    limiter = TorqueLimiter(limits)
+    clipped = np.empty(3)
+    saturated = bool(clip_torque(np.array([11.0, 0.0, -31.0]), limits, clipped))
+    np.testing.assert_array_equal(clipped, [10.0, 0.0, -30.0])
+    assert saturated and not clip_torque(np.zeros(3), limits, clipped)
+    limiter.count(saturated)
+    limiter.count(False)
     assert limiter.saturation_fraction == 0.5
     with pytest.raises(ValueError, match="tau_max_nm"):
         TorqueLimiter(np.array([1.0, -1.0, 1.0]))

@@ -183,11 +183,9 @@ def test_divergence_is_a_termination_with_a_reason():
         assert np.isfinite(obs).all() and np.isfinite(reward)
         if terminated:
             break
-    assert (
-        terminated
-        and info["termination_reason"] in ("path_error", "joint_limit")
-        or info["termination_reason"].startswith("diverged")
-    )
+    assert terminated
+    reason = info["termination_reason"]
+    assert reason in ("path_error", "joint_limit") or reason.startswith("diverged")
     assert info["reward_termination"] < 0
 
 

@@ -47,15 +47,6 @@ class TorqueLimiter:
         self.steps = 0
         self.saturated_steps = 0
 
-    def __call__(self, tau_nm: np.ndarray) -> tuple[np.ndarray, bool]:
-        """(clipped torque (3,) [N m], whether any joint was clipped). A non-finite torque
-        is passed through unclipped for the caller to detect."""
-        tau_nm = np.asarray(tau_nm, dtype=float)
-        clipped = np.empty(3)
-        saturated = bool(clip_torque(tau_nm, self.tau_max_nm, clipped))
-        self.count(saturated)
-        return clipped, saturated
-
     def count(self, saturated: bool) -> None:
         """Count one torque, clipped elsewhere (`saturate`) if `saturated`."""
         self.steps += 1

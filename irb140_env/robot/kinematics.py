@@ -23,7 +23,6 @@ __all__ = [
     "ArmGeometry",
     "dh_frames",
     "forward_kinematics",
-    "flange_position_fast",
     "flange_position",
     "arm_geometry",
     "wrist_center",
@@ -122,12 +121,6 @@ def arm_geometry(params: RobotParams | None = None) -> np.ndarray:
     return np.array(
         [g.shoulder_offset_m, g.shoulder_height_m, g.upper_arm_m, g.forearm_to_flange_m]
     )
-
-
-def flange_position_fast(q, params: RobotParams | None = None) -> tuple[float, float, float]:
-    """`flange_position` for one q (3 floats) and the parameters' geometry. Returns
-    (x, y, z) [m]."""
-    return flange_position(arm_geometry(params), float(q[0]), float(q[1]), float(q[2]))
 
 
 def wrist_center(q: np.ndarray, params: RobotParams | None = None) -> np.ndarray:

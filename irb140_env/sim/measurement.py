@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-__all__ = ["MeasurementConfig", "SensorBank", "DELAY_STEPS", "quantize", "sample_one"]
+__all__ = ["MeasurementConfig", "SensorBank", "DELAY_STEPS", "sample_one"]
 
 DELAY_STEPS = (0, 1, 2)
 """The computational delays a loop models [control samples]."""
@@ -73,12 +73,6 @@ class MeasurementConfig:
         return bool(self.encoder_quantization)
 
 
-def quantize(angle_rad: np.ndarray, step_rad: np.ndarray) -> np.ndarray:
-    """The encoder reading of `angle_rad`: the nearest multiple of `step_rad` (same
-    shape, broadcast)."""
-    return np.round(angle_rad / step_rad) * step_rad
-
-
 _NOISE_BLOCK = 1024
 """Noise samples drawn at a time per robot (the same numbers, in the same order, as one
 draw of 3 per sample)."""
@@ -89,7 +83,7 @@ def sample_one(
     q, qd, noise, noisy, quantized, step_rad, filtered, alpha, period_s, q_prev, out_q, out_qd
 ):
     """One robot's sample of its true (q, q̇) (3,): out_q = Q(q + noise) (the noise added
-    when `noisy`, rounded to step_rad when `quantized`, as `quantize`), out_qd the true q̇
+    when `noisy`, rounded to the nearest multiple of step_rad when `quantized`), out_qd the true q̇
     or, when `filtered`, v + α ((q_m − q_prev) / T − v) with v = out_qd's previous value;
     q_prev (3,) becomes q_m."""
     for j in range(3):
