@@ -48,6 +48,7 @@ from typing import Any
 __all__ = [
     "ALGORITHMS",
     "TrainConfig",
+    "algorithm_class",
     "load_config",
     "EVALUATE_SEED",
     "MAX_SEED",
@@ -125,6 +126,15 @@ _NET_ARCH_KEYS = {
     "SAC": ("pi", "qf"),
     "TD3": ("pi", "qf"),
 }
+
+
+def algorithm_class(name: str):
+    """The SB3 (or sb3-contrib: RecurrentPPO) class of an `ALGORITHMS` name."""
+    from sb3_contrib import RecurrentPPO
+    from stable_baselines3 import PPO, SAC, TD3
+
+    classes = {"PPO": PPO, "SAC": SAC, "TD3": TD3, "RECURRENTPPO": RecurrentPPO}
+    return classes[name.upper()]
 
 
 def _is_int(value: Any) -> bool:
@@ -364,8 +374,6 @@ class TrainConfig:
     def _validate_sb3(self, source: str) -> None:
         import torch
         from stable_baselines3.common.vec_env import VecNormalize
-
-        from .factory import algorithm_class
 
         cls = algorithm_class(self.algorithm)
         allowed = _parameters(cls.__init__) - _RESERVED_HYPERPARAMETERS

@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from .config import TrainConfig, linear_schedule_start
+from .config import TrainConfig, algorithm_class, linear_schedule_start
 
 __all__ = [
     "RunLinearSchedule",
@@ -35,15 +35,6 @@ __all__ = [
 ]
 
 BUNDLE_MEMBERS = ("model.zip", "vecnormalize.pkl", "config.yaml")
-
-
-def algorithm_class(name: str):
-    """The SB3 (or sb3-contrib: RecurrentPPO) class of an `ALGORITHMS` name."""
-    from sb3_contrib import RecurrentPPO
-    from stable_baselines3 import PPO, SAC, TD3
-
-    classes = {"PPO": PPO, "SAC": SAC, "TD3": TD3, "RECURRENTPPO": RecurrentPPO}
-    return classes[name.upper()]
 
 
 def _make_env(env_id: str, ignore_signals: bool = False, **env_kwargs: Any):
