@@ -35,6 +35,7 @@ from .params import LinkInertial, RobotParams
 __all__ = [
     "build_model",
     "apply_params",
+    "check_integrator",
     "plant_indices",
     "plant_state",
     "principal_inertia",
@@ -43,6 +44,8 @@ __all__ = [
     "ROTOR_NAMES",
     "PLANTS",
     "DEFAULT_TIMESTEP_S",
+    "INTEGRATORS",
+    "MAX_TIMESTEP_S",
 ]
 
 JOINT_NAMES = ("q1", "q2", "q3")
@@ -55,6 +58,15 @@ _ROTOR_MASS_KG = 1e-6
 _ROTOR_INERTIA_KG_M2 = 1e-9
 BODY_NAMES = ("link1", "link2", "link3")
 DEFAULT_TIMESTEP_S = 0.001
+MAX_TIMESTEP_S = 0.004
+"""Longest physics step a plant may take [s]: one default control period."""
+INTEGRATORS = {
+    "rk4": mujoco.mjtIntegrator.mjINT_RK4,
+    "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
+    "implicit": mujoco.mjtIntegrator.mjINT_IMPLICIT,
+    "euler": mujoco.mjtIntegrator.mjINT_EULER,
+}
+"""The MuJoCo integrators a plant may use, by name (`mjModel.opt.integrator`)."""
 SOLVER_TOLERANCE = 1e-12
 _AXES = ((0.0, 0.0, 1.0), (0.0, 1.0, 0.0), (0.0, 1.0, 0.0))
 _ORANGE = (0.95, 0.45, 0.1, 1.0)
@@ -73,8 +85,16 @@ def principal_inertia(body: LinkInertial) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _validate_timestep(timestep_s: float) -> None:
-    if not (np.isfinite(timestep_s) and 0 < timestep_s <= 0.001):
-        raise ValueError(f"timestep_s must be in (0, 0.001] s, got {timestep_s}")
+    if not (np.isfinite(timestep_s) and 0 < timestep_s <= MAX_TIMESTEP_S):
+        raise ValueError(f"timestep_s must be in (0, {MAX_TIMESTEP_S}] s, got {timestep_s}")
+
+
+def check_integrator(integrator: str) -> str:
+    """`integrator` if it names one of `INTEGRATORS`; else a ValueError naming it and the
+    allowed ones."""
+    if not isinstance(integrator, str) or integrator not in INTEGRATORS:
+        raise ValueError(f"unknown integrator {integrator!r}; choose from {sorted(INTEGRATORS)}")
+    return integrator
 
 
 def build_model(
@@ -87,9 +107,10 @@ def build_model(
 
     Args:
         params: robot parameters.
-        timestep_s: physics step [s], in (0, 0.001].
-        integrator: "implicitfast" (default: implicit in the joint damping, stable at
-            1 ms), "rk4" or "euler".
+        timestep_s: physics step [s], in (0, MAX_TIMESTEP_S].
+        integrator: one of `INTEGRATORS`: "implicitfast" (default: implicit in the
+            joint and tendon damping, stable at 1 ms), "implicit" (also implicit in the
+            Coriolis and centrifugal forces), "rk4" or "euler".
         plant: "rigid" (3 dof) or "flexible" (6 dof: links and rotors, see the module
             docstring).
 
@@ -101,20 +122,14 @@ def build_model(
     if plant not in PLANTS:
         raise ValueError(f"unknown plant {plant!r}; choose from {list(PLANTS)}")
     flexible = plant == "flexible"
-    integrators = {
-        "implicitfast": mujoco.mjtIntegrator.mjINT_IMPLICITFAST,
-        "rk4": mujoco.mjtIntegrator.mjINT_RK4,
-        "euler": mujoco.mjtIntegrator.mjINT_EULER,
-    }
-    if integrator not in integrators:
-        raise ValueError(f"unknown integrator {integrator!r}; choose from {sorted(integrators)}")
+    check_integrator(integrator)
 
     spec = mujoco.MjSpec()
     spec.modelname = "irb140_axes123"
     spec.compiler.degree = False  # every angle here is in radians
     spec.compiler.inertiafromgeom = mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_FALSE
     spec.option.timestep = timestep_s
-    spec.option.integrator = integrators[integrator]
+    spec.option.integrator = INTEGRATORS[integrator]
     spec.option.gravity = (0.0, 0.0, -params.gravity_m_s2)
     # No geom collides (contype 0), so collision detection is skipped outright. The
     # constraint solver (the joints' frictionloss) runs to rounding from a cold start:

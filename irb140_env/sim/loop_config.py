@@ -9,10 +9,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from ..control.base import DEFAULT_CONTROL_PERIOD_S
-from ..robot.model import DEFAULT_TIMESTEP_S, PLANTS
+from ..robot.model import DEFAULT_TIMESTEP_S, INTEGRATORS, MAX_TIMESTEP_S, PLANTS, check_integrator
 from .measurement import MeasurementConfig
 
-__all__ = ["Push", "LoopConfig", "DEFAULT_CONTROL_PERIOD_S"]
+__all__ = ["Push", "LoopConfig", "DEFAULT_CONTROL_PERIOD_S", "INTEGRATORS"]
 
 
 @dataclass(frozen=True)
@@ -52,12 +52,13 @@ class LoopConfig:
 
     Attributes:
         control_period_s: T [s]; an integer multiple of the physics step.
-        physics_timestep_s: dt [s], in (0, 0.001].
-        integrator: MuJoCo integrator of the plant ("rk4", "implicitfast", "euler").
-            RK4 by default: at 1 ms the first-order `implicitfast` (semi-implicit Euler)
-            puts ~1 mm of integration error on this lap (measured: 0.95 mm steady-state
-            max with exact models, against 0.004 mm with RK4), as large as the effect the
-            paper measures.
+        physics_timestep_s: dt [s], in (0, MAX_TIMESTEP_S] (4 ms) and at most the
+            control period.
+        integrator: MuJoCo integrator of the plant, one of `INTEGRATORS` ("rk4",
+            "implicitfast", "implicit", "euler"). RK4 by default, which every env
+            version so far runs (their figures depend on it bit for bit); the measured
+            accuracy and cost of the others are in docs/physics.md
+            (`scripts/integrator_study.py`).
         measurement: sensor model (noise, velocity estimation, delay).
         push: optional external push on the flange.
         seed: seed of the sensor noise.
@@ -86,8 +87,9 @@ class LoopConfig:
         if self.speed_limits not in (None, True, False):
             raise ValueError(f"speed_limits must be True, False or None, got {self.speed_limits!r}")
         dt, period = self.physics_timestep_s, self.control_period_s
-        if not (math.isfinite(dt) and 0 < dt <= 0.001):
-            raise ValueError(f"physics_timestep_s must be in (0, 0.001] s, got {dt}")
+        check_integrator(self.integrator)
+        if not (math.isfinite(dt) and 0 < dt <= MAX_TIMESTEP_S):
+            raise ValueError(f"physics_timestep_s must be in (0, {MAX_TIMESTEP_S}] s, got {dt!r}")
         if not (math.isfinite(period) and period > 0):
             raise ValueError(f"control_period_s must be > 0, got {period}")
         ratio = period / dt

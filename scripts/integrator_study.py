@@ -1,0 +1,412 @@
+"""Which MuJoCo integrator and physics step the plant needs: accuracy against a fine
+reference, and cost, of each setting on the rigid and flexible plants.
+
+Settings: RK4 at 1 ms (every env version so far), `implicitfast` and `implicit` at 1, 2
+and 4 ms, and the reference, RK4 at 0.1 ms. Measured per setting, in one run:
+
+- the paper's scenarios (`sim.scenarios`, orbital PD+ with the paper's gains, LAPS laps,
+  `run_experiment`) on both plants: the path-error RMS [mm] after the first lap, the
+  RMS over time of its difference to the reference run's [mm], the lap period [s] and
+  the drive speed ratio max |q̇_drive| / q̇_max over the control samples (the rigid
+  plant, as the paper's reproduction, runs without the drives' speed clamp);
+- `IRB140/CircleTracking-v1` (flexible plant, speed clamp on) on ROBOTS robots of each v1
+  preset drawn by the env's own randomisation (evaluation seeds), under the tuned
+  `spong-adaptive` and `best-fixed-gains` baselines and the shipped
+  `pretrained:gains-residual-v1` agent: per preset and policy the mean path-error RMS
+  [mm], the mean speed/plan ratio, terminations, the benchmark score [mm] and the
+  drive speed ratio max, and the policies' ranking by score;
+- the energy drift of free motion: both plants with no damping, friction, joint
+  limits or torque, gravity on, from a moving pose, DRIFT_S seconds:
+  max |E(t) - E(0)| [J] (MuJoCo's own kinetic + potential energy, gear springs
+  included) beside the motion's kinetic energy scale;
+- the raw physics cost of one 4 ms control period of one robot (`sim.physics.Physics`,
+  the speed clamp as each plant runs it), best of REPEATS, and its ratio to RK4 at 1 ms.
+
+A setting passes when, on every scenario and preset, its path-error RMS lies within
+max(2 %, 0.05 mm) of the reference's, its lap period / speed ratio within 2 %, its drive
+speed ratio max no more than 0.5 % above the limit where the reference's is not, and the
+policies' ranking is the reference's. The recommendation is the cheapest passing
+setting. The table goes to stdout and, with --markdown PATH, to a Markdown file (written
+atomically).
+
+Run: nice python scripts/integrator_study.py [--robots N] [--laps L] [--markdown PATH]
+"""
+
+from __future__ import annotations
+
+import os
+
+for _name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
+    os.environ.setdefault(_name, "1")
+
+import argparse  # noqa: E402
+import math  # noqa: E402
+import sys  # noqa: E402
+import time  # noqa: E402
+from dataclasses import dataclass, field, replace  # noqa: E402
+from typing import Any  # noqa: E402
+
+import mujoco  # noqa: E402
+import numpy as np  # noqa: E402
+
+from irb140_env.control import make_reference  # noqa: E402
+from irb140_env.files import write_text  # noqa: E402
+from irb140_env.robot import RobotParams, build_model  # noqa: E402
+from irb140_env.robot.model import plant_indices, plant_state  # noqa: E402
+from irb140_env.sim import Experiment, LoopConfig, run_experiment  # noqa: E402
+from irb140_env.sim.batch import BatchedLoop  # noqa: E402
+from irb140_env.sim.drive import drive_params  # noqa: E402
+from irb140_env.sim.physics import Physics  # noqa: E402
+
+ENV_ID = "IRB140/CircleTracking-v1"
+PRESETS = ("paper", "wide", "industrial")
+POLICIES = ("spong-adaptive", "best-fixed-gains", "pretrained:gains-residual-v1")
+SCENARIOS = ("nominal", "initial-error", "link3-mass")
+PLANTS = ("rigid", "flexible")
+REPEATS = 3
+COST_PERIODS = 1000
+DRIFT_S = 2.0
+RELATIVE_TOLERANCE = 0.02
+ABSOLUTE_TOLERANCE_MM = 0.05
+SPEED_TOLERANCE = 0.005  # the drives' clamp holds the speed limit to 0.5 %
+POSE = np.array([0.1, 0.4249, 0.5985])
+
+
+@dataclass(frozen=True)
+class Setting:
+    """An integrator and physics step [s]."""
+
+    integrator: str
+    timestep_s: float
+
+    @property
+    def name(self) -> str:
+        return f"{self.integrator} {self.timestep_s * 1e3:g} ms"
+
+    def loop(self, config: LoopConfig) -> LoopConfig:
+        return replace(config, integrator=self.integrator, physics_timestep_s=self.timestep_s)
+
+
+REFERENCE = Setting("rk4", 1e-4)
+TODAY = Setting("rk4", 1e-3)
+CANDIDATES = (
+    TODAY,
+    *(Setting(i, dt) for i in ("implicitfast", "implicit") for dt in (1e-3, 2e-3, 4e-3)),
+)
+
+
+@dataclass
+class Result:
+    """Every figure of one setting."""
+
+    setting: Setting
+    scenarios: dict[tuple[str, str], dict[str, Any]] = field(default_factory=dict)
+    presets: dict[tuple[str, str], dict[str, Any]] = field(default_factory=dict)
+    drift_j: dict[str, float] = field(default_factory=dict)
+    energy_scale_j: dict[str, float] = field(default_factory=dict)
+    cost_us: dict[str, float] = field(default_factory=dict)
+
+
+# -------------------------------------------------------------------------- scenarios
+def run_scenarios(setting: Setting, laps: float, result: Result) -> None:
+    reference = make_reference()
+    for plant in PLANTS:
+        loop = setting.loop(LoopConfig(plant=plant))
+        for scenario in SCENARIOS:
+            run = run_experiment(Experiment("orbital", scenario, laps, loop=loop), reference)
+            m = run.metrics
+            result.scenarios[plant, scenario] = {
+                "rms_mm": m.path_error_rms_mm,
+                "lap_s": m.lap_period_s,
+                "speed_ratio": m.drive_speed_ratio_max,
+                "error_mm": 1e3 * run.log.path_error_m,
+                "stopped": run.stopped_reason,
+            }
+
+
+# ---------------------------------------------------------------------------- presets
+class Watched:
+    """A policy that also records each robot's drive speed ratio before every step
+    (the state the previous step left), for the batched env `loop`."""
+
+    def __init__(self, policy: Any, loop: BatchedLoop) -> None:
+        self.policy, self.loop = policy, loop
+        self.name, self.env_kwargs = policy.name, policy.env_kwargs
+        self.speed_ratio = np.zeros(loop.n)
+
+    def predict(self, observation, state=None, episode_start=None, deterministic=True):
+        loop = self.loop
+        limit = np.array([p.motor_speed_limit_rad_s / p.gear_ratio for p in loop.plant_params])
+        ratio = np.abs(loop.qvel[:, loop.index.drive_dof]) / limit
+        ratio[loop.stopped] = 0.0
+        np.maximum(self.speed_ratio, ratio.max(axis=1), out=self.speed_ratio)
+        return self.policy.predict(
+            observation, state=state, episode_start=episode_start, deterministic=deterministic
+        )
+
+
+def run_presets(setting: Setting, robots: int, laps: int, policies: dict, result: Result) -> None:
+    from agents.evaluation import make_batch_env, run_batch
+    from agents.tuning import EVALUATION_SEED_START, episode_score
+
+    seeds = list(range(EVALUATION_SEED_START, EVALUATION_SEED_START + robots))
+    for preset in PRESETS:
+        for name in POLICIES:
+            policy = policies[preset, name]
+            kwargs = {**policy.env_kwargs, "randomization": preset, "laps": laps, "init": "orbit"}
+            venv = make_batch_env(kwargs, robots, ENV_ID)
+            env = venv.env
+            venv.loop.close()
+            config = setting.loop(venv.loop.config)
+            venv.loop = BatchedLoop(env.controller_for(1), env.circle, robots, config, 0)
+            watched = Watched(policy, venv.loop)
+            episodes = run_batch(venv, watched, seeds)
+            venv.close()
+            penalty = env.path_error_limit_mm
+            result.presets[preset, name] = {
+                "rms_mm": np.array([e.path_error_rms_mm for e in episodes]),
+                "speed": np.array([e.path_speed_ratio for e in episodes]),
+                "terminated": int(sum(e.terminated for e in episodes)),
+                "score_mm": float(np.mean([episode_score(e, penalty) for e in episodes])),
+                "speed_ratio": float(watched.speed_ratio.max()),
+            }
+
+
+def load_policies() -> dict[tuple[str, str], Any]:
+    from agents.policies import resolve_policy
+
+    trained = {}
+    out = {}
+    for preset in PRESETS:
+        for name in POLICIES:
+            if name.startswith("pretrained:"):
+                trained.setdefault(name, resolve_policy(name, ENV_ID))
+                out[preset, name] = trained[name]
+            else:
+                out[preset, name] = resolve_policy(name, ENV_ID, preset)
+    return out
+
+
+# ----------------------------------------------------------------------- energy drift
+def energy_drift(setting: Setting, plant: str) -> tuple[float, float]:
+    """(max |E(t) - E(0)| [J], max kinetic energy [J]) of free, lossless motion over
+    DRIFT_S from POSE at half the joint speed limits."""
+    params = RobotParams.nominal()
+    model = build_model(params, setting.timestep_s, setting.integrator, plant=plant)
+    model.dof_damping[:] = 0.0
+    model.dof_frictionloss[:] = 0.0
+    model.tendon_damping[:] = 0.0
+    model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONSTRAINT
+    model.opt.enableflags |= mujoco.mjtEnableBit.mjENBL_ENERGY
+    data = mujoco.MjData(model)
+    qd0 = 0.5 * params.motor_speed_limit_rad_s / params.gear_ratio * np.array([1.0, -1.0, 1.0])
+    data.qpos[:], data.qvel[:] = plant_state(model, POSE, qd0)
+    mujoco.mj_forward(model, data)
+    start = float(data.energy.sum())
+    drift, kinetic = 0.0, float(data.energy[1])
+    for _ in range(int(round(DRIFT_S / setting.timestep_s))):
+        mujoco.mj_step(model, data)
+        mujoco.mj_energyPos(model, data)
+        mujoco.mj_energyVel(model, data)
+        drift = max(drift, abs(float(data.energy.sum()) - start))
+        kinetic = max(kinetic, float(data.energy[1]))
+    return drift, kinetic
+
+
+# ------------------------------------------------------------------------------- cost
+def period_cost_us(setting: Setting, plant: str) -> float:
+    """Raw physics of one 4 ms control period of the nominal robot [µs], best of
+    REPEATS runs of COST_PERIODS periods (a constant command near the speed limit's
+    regime, so the clamp is evaluated as in a lap)."""
+    params = RobotParams.nominal()
+    config = setting.loop(LoopConfig(plant=plant))
+    model = build_model(params, setting.timestep_s, setting.integrator, plant=plant)
+    index = plant_indices(model)
+    physics = Physics([model], index, config.substeps, config.limits_speed)
+    row, dyn = drive_params(params, index.flexible)
+    drive, dyn = row[None], dyn[None]
+    rows = np.arange(1)
+    command = np.zeros((1, 3))
+    qpos, qvel = plant_state(model, POSE, np.zeros(3))
+    best = math.inf
+    for _ in range(REPEATS):
+        physics.set_state(0, qpos, qvel)
+        data = mujoco.MjData(model)
+        data.qpos[:], data.qvel[:] = qpos, qvel
+        mujoco.mj_inverse(model, data)  # hold the arm: gravity torque, no motion
+        command[0] = np.clip(data.qfrc_inverse[index.drive_dof], -100, 100)
+        start = time.perf_counter()
+        for _ in range(COST_PERIODS):
+            physics.step(command, rows, drive, dyn)
+        best = min(best, (time.perf_counter() - start) / COST_PERIODS)
+    physics.close()
+    return 1e6 * best
+
+
+# ----------------------------------------------------------------------------- verdict
+def within(value: float | None, ref: float | None, absolute: float = 0.0) -> bool:
+    if value is None or ref is None:
+        return value is None and ref is None
+    return abs(value - ref) <= max(RELATIVE_TOLERANCE * abs(ref), absolute)
+
+
+def ranking(result: Result, preset: str) -> list[str]:
+    return sorted(POLICIES, key=lambda name: result.presets[preset, name]["score_mm"])
+
+
+def speed_ok(value: float | None, ref: float | None) -> bool:
+    if value is None or ref is None:
+        return True
+    return value <= max(1.0 + SPEED_TOLERANCE, ref + SPEED_TOLERANCE)
+
+
+def verdict(result: Result, ref: Result) -> list[str]:
+    """The reasons `result` fails against `ref` (empty: it passes)."""
+    fails = []
+    for key, s in result.scenarios.items():
+        r = ref.scenarios[key]
+        label = "/".join(key)
+        if not within(s["rms_mm"], r["rms_mm"], ABSOLUTE_TOLERANCE_MM):
+            fails.append(f"{label} path RMS {s['rms_mm']} vs {r['rms_mm']}")
+        if not within(s["lap_s"], r["lap_s"]):
+            fails.append(f"{label} lap {s['lap_s']} vs {r['lap_s']}")
+        if not speed_ok(s["speed_ratio"], r["speed_ratio"]):
+            fails.append(f"{label} speed ratio {s['speed_ratio']:.4f}")
+    for key, s in result.presets.items():
+        r = ref.presets[key]
+        label = "/".join(key)
+        if not within(float(s["rms_mm"].mean()), float(r["rms_mm"].mean()), ABSOLUTE_TOLERANCE_MM):
+            fails.append(f"{label} path RMS {s['rms_mm'].mean():.4f} vs {r['rms_mm'].mean():.4f}")
+        if not within(float(s["speed"].mean()), float(r["speed"].mean())):
+            fails.append(f"{label} speed/plan {s['speed'].mean():.4f} vs {r['speed'].mean():.4f}")
+        if s["terminated"] != r["terminated"]:
+            fails.append(f"{label} terminations {s['terminated']} vs {r['terminated']}")
+        if not speed_ok(s["speed_ratio"], r["speed_ratio"]):
+            fails.append(f"{label} speed ratio {s['speed_ratio']:.4f}")
+    for preset in {p for p, _ in result.presets}:
+        if ranking(result, preset) != ranking(ref, preset):
+            fails.append(f"{preset} ranking {ranking(result, preset)} vs {ranking(ref, preset)}")
+    return fails
+
+
+# ----------------------------------------------------------------------------- tables
+def _f(value: float | None, digits: int) -> str:
+    return "—" if value is None else f"{value:.{digits}f}"
+
+
+def tables(results: list[Result], ref: Result) -> str:
+    lines = []
+    lines.append("### Paper scenarios (orbital PD+, paper gains)\n")
+    lines.append(
+        "| setting | plant | scenario | path RMS [mm] | Δ RMS [mm] | RMS of Δe(t) [mm] "
+        "| lap [s] | drive speed ratio max |"
+    )
+    lines.append("|---|---|---|---:|---:|---:|---:|---:|")
+    for result in [ref, *results]:
+        for (plant, scenario), s in result.scenarios.items():
+            r = ref.scenarios[plant, scenario]
+            n = min(len(s["error_mm"]), len(r["error_mm"]))
+            diff = float(np.sqrt(np.mean((s["error_mm"][:n] - r["error_mm"][:n]) ** 2)))
+            delta = (
+                None if s["rms_mm"] is None or r["rms_mm"] is None else s["rms_mm"] - r["rms_mm"]
+            )
+            lines.append(
+                f"| {result.setting.name} | {plant} | {scenario} | {_f(s['rms_mm'], 4)} "
+                f"| {_f(delta, 4)} | {diff:.4f} | {_f(s['lap_s'], 5)} "
+                f"| {_f(s['speed_ratio'], 4)} |"
+            )
+    if ref.presets:
+        lines.append("\n### CircleTracking-v1 presets (flexible plant, drives' speed clamp on)\n")
+        lines.append(
+            "| setting | preset | policy | path RMS [mm] | Δ RMS [mm] | worst robot Δ [mm] "
+            "| speed/plan | terminated | score [mm] | drive speed ratio max |"
+        )
+        lines.append("|---|---|---|---:|---:|---:|---:|---:|---:|---:|")
+        for result in [ref, *results]:
+            for (preset, name), s in result.presets.items():
+                r = ref.presets[preset, name]
+                delta = float(s["rms_mm"].mean() - r["rms_mm"].mean())
+                worst = float(np.max(np.abs(s["rms_mm"] - r["rms_mm"])))
+                lines.append(
+                    f"| {result.setting.name} | {preset} | {name} | {s['rms_mm'].mean():.4f} "
+                    f"| {delta:+.4f} | {worst:.4f} | {s['speed'].mean():.5f} | {s['terminated']} "
+                    f"| {s['score_mm']:.4f} | {s['speed_ratio']:.4f} |"
+                )
+        lines.append("\nRanking by score (best first):\n")
+        for result in [ref, *results]:
+            ranks = "; ".join(
+                f"{p}: {' < '.join(ranking(result, p))}"
+                for p in PRESETS
+                if (p, POLICIES[0]) in result.presets
+            )
+            lines.append(f"- {result.setting.name}: {ranks}")
+    lines.append("\n### Energy drift of free motion and raw physics cost per 4 ms period\n")
+    lines.append(
+        "| setting | rigid drift [J] | flexible drift [J] | rigid cost [µs] | flexible cost [µs] "
+        "| cost / RK4 1 ms (rigid, flexible) | verdict |"
+    )
+    lines.append("|---|---:|---:|---:|---:|---:|---|")
+    today = next(r for r in results if r.setting == TODAY)
+    for result in [ref, *results]:
+        fails = [] if result is ref else verdict(result, ref)
+        word = "reference" if result is ref else ("pass" if not fails else f"FAIL ({len(fails)})")
+        ratio = ", ".join(f"{result.cost_us[p] / today.cost_us[p]:.2f}" for p in PLANTS)
+        lines.append(
+            f"| {result.setting.name} | {result.drift_j['rigid']:.2e} | "
+            f"{result.drift_j['flexible']:.2e} | {result.cost_us['rigid']:.1f} | "
+            f"{result.cost_us['flexible']:.1f} | {ratio} | {word} |"
+        )
+    scale = ", ".join(f"{p} {ref.energy_scale_j[p]:.1f} J" for p in PLANTS)
+    lines.append(f"\nKinetic energy scale of the free motion (max over the run): {scale}.")
+    lines.append("\n### Why each failing setting fails\n")
+    for result in results:
+        fails = verdict(result, ref)
+        if fails:
+            shown = "; ".join(fails[:6]) + (
+                f"; … ({len(fails) - 6} more)" if len(fails) > 6 else ""
+            )
+            lines.append(f"- {result.setting.name}: {shown}")
+    passing = [r for r in results if not verdict(r, ref)]
+    if passing:
+        best = min(passing, key=lambda r: r.cost_us["flexible"] + r.cost_us["rigid"])
+        lines.append(f"\nCheapest passing setting: **{best.setting.name}**.")
+    else:
+        lines.append("\nNo candidate passes.")
+    return "\n".join(lines) + "\n"
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--robots", type=int, default=8, help="robots per v1 preset")
+    parser.add_argument("--laps", type=float, default=2.0, help="laps of the paper scenarios")
+    parser.add_argument("--preset-laps", type=int, default=1, help="laps of a v1 episode")
+    parser.add_argument("--no-presets", action="store_true", help="skip the v1 presets")
+    parser.add_argument("--markdown", help="also write the tables to this Markdown file")
+    args = parser.parse_args(argv)
+    policies = None if args.no_presets else load_policies()
+    results = []
+    for setting in (REFERENCE, *CANDIDATES):
+        start = time.perf_counter()
+        result = Result(setting)
+        run_scenarios(setting, args.laps, result)
+        if policies is not None:
+            run_presets(setting, args.robots, args.preset_laps, policies, result)
+        for plant in PLANTS:
+            result.drift_j[plant], result.energy_scale_j[plant] = energy_drift(setting, plant)
+            result.cost_us[plant] = period_cost_us(setting, plant)
+        results.append(result)
+        print(f"{setting.name}: {time.perf_counter() - start:.0f} s", file=sys.stderr, flush=True)
+    ref, candidates = results[0], results[1:]
+    text = tables(candidates, ref)
+    command = "python scripts/integrator_study.py " + " ".join(
+        argv if argv is not None else sys.argv[1:]
+    )
+    text = f"Made by `{command.strip()}`.\n\n{text}"
+    print(text)
+    if args.markdown:
+        write_text(args.markdown, text)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
