@@ -2,13 +2,16 @@
 reference, and cost, of each setting on the rigid and flexible plants.
 
 Settings: RK4 at 1 ms (every env version so far), `implicitfast` and `implicit` at 1, 2
-and 4 ms, and the reference, RK4 at 0.1 ms. Measured per setting, in one run:
+and 4 ms, RK4 at 2 ms and 0.5 ms, and the reference, RK4 at 0.1 ms. Measured per
+setting, in one run:
 
 - the paper's scenarios (`sim.scenarios`, orbital PD+ with the paper's gains, LAPS laps,
   `run_experiment`) on both plants: the path-error RMS [mm] after the first lap, the
   RMS over time of its difference to the reference run's [mm], the lap period [s] and
   the drive speed ratio max |q̇_drive| / q̇_max over the control samples (the rigid
-  plant, as the paper's reproduction, runs without the drives' speed clamp);
+  plant, as the paper's reproduction, runs without the drives' speed clamp; the
+  flexible plant with it and, to tell integration error from the clamp's own
+  dependence on dt, once more without it);
 - `IRB140/CircleTracking-v1` (flexible plant, speed clamp on) on ROBOTS robots of each v1
   preset drawn by the env's own randomisation (evaluation seeds), under the tuned
   `spong-adaptive` and `best-fixed-gains` baselines and the shipped
@@ -63,6 +66,13 @@ PRESETS = ("paper", "wide", "industrial")
 POLICIES = ("spong-adaptive", "best-fixed-gains", "pretrained:gains-residual-v1")
 SCENARIOS = ("nominal", "initial-error", "link3-mass")
 PLANTS = ("rigid", "flexible")
+# The scenario plants: the flexible plant once more without the drives' speed clamp,
+# which separates the integration error from the clamp's own dependence on dt.
+SCENARIO_PLANTS = {
+    "rigid": {"plant": "rigid"},
+    "flexible": {"plant": "flexible"},
+    "flexible, no clamp": {"plant": "flexible", "speed_limits": False},
+}
 REPEATS = 3
 COST_PERIODS = 1000
 DRIFT_S = 2.0
@@ -92,6 +102,8 @@ TODAY = Setting("rk4", 1e-3)
 CANDIDATES = (
     TODAY,
     *(Setting(i, dt) for i in ("implicitfast", "implicit") for dt in (1e-3, 2e-3, 4e-3)),
+    Setting("rk4", 2e-3),  # beyond the issue's list: is a longer RK4 step enough?
+    Setting("rk4", 5e-4),  # and how far is RK4 at 1 ms from converged?
 )
 
 
@@ -110,8 +122,8 @@ class Result:
 # -------------------------------------------------------------------------- scenarios
 def run_scenarios(setting: Setting, laps: float, result: Result) -> None:
     reference = make_reference()
-    for plant in PLANTS:
-        loop = setting.loop(LoopConfig(plant=plant))
+    for plant, options in SCENARIO_PLANTS.items():
+        loop = setting.loop(LoopConfig(**options))
         for scenario in SCENARIOS:
             run = run_experiment(Experiment("orbital", scenario, laps, loop=loop), reference)
             m = run.metrics
@@ -264,12 +276,14 @@ def verdict(result: Result, ref: Result) -> list[str]:
     """The reasons `result` fails against `ref` (empty: it passes)."""
     fails = []
     for key, s in result.scenarios.items():
+        if key[0] not in PLANTS:  # a diagnostic, not a figure of the benchmark
+            continue
         r = ref.scenarios[key]
         label = "/".join(key)
         if not within(s["rms_mm"], r["rms_mm"], ABSOLUTE_TOLERANCE_MM):
-            fails.append(f"{label} path RMS {s['rms_mm']} vs {r['rms_mm']}")
+            fails.append(f"{label} path RMS {_f(s['rms_mm'], 4)} vs {_f(r['rms_mm'], 4)} mm")
         if not within(s["lap_s"], r["lap_s"]):
-            fails.append(f"{label} lap {s['lap_s']} vs {r['lap_s']}")
+            fails.append(f"{label} lap {_f(s['lap_s'], 5)} vs {_f(r['lap_s'], 5)} s")
         if not speed_ok(s["speed_ratio"], r["speed_ratio"]):
             fails.append(f"{label} speed ratio {s['speed_ratio']:.4f}")
     for key, s in result.presets.items():
@@ -358,6 +372,11 @@ def tables(results: list[Result], ref: Result) -> str:
         )
     scale = ", ".join(f"{p} {ref.energy_scale_j[p]:.1f} J" for p in PLANTS)
     lines.append(f"\nKinetic energy scale of the free motion (max over the run): {scale}.")
+    lines.append(
+        "\nA setting passes when every figure of the rigid and flexible plants' scenarios "
+        "and of every preset stays within the tolerances of the module docstring "
+        "(the flexible plant without the clamp is a diagnostic only)."
+    )
     lines.append("\n### Why each failing setting fails\n")
     for result in results:
         fails = verdict(result, ref)

@@ -1,8 +1,8 @@
 """N closed loops of one law-based controller stepped at once: one compiled controller
 call for all robots (`control.kernel.batch_torque`),
 then `sim.plants.Plants` for everything after it (delay line, torque limit, the drives'
-speed clamp and MuJoCo's `mj_step` on each robot's own MjData in one compiled call,
-the checks, the sensors).
+speed clamp and MuJoCo's `mj_step` on each robot's own MjData (`sim.physics`), the
+checks, the sensors).
 
 Each robot has its own compiled MjModel (its own randomised plant, written in place by
 `apply_params`), its own sensor model and noise stream, its own clock. One `step` is

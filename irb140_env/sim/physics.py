@@ -1,40 +1,39 @@
-"""The physics of N robots for one control period, in compiled code: MuJoCo's own
-`mj_step` on each robot's persistent `MjData`, called from a Numba kernel, with the
-drives' speed clamp (`drive.clamp_one`) evaluated before every physics step.
+"""The physics of N robots for one control period, on MuJoCo's public Python API: each
+robot's own MjModel and persistent MjData, stepped by `mujoco.mj_step`, with the drives'
+speed clamp (`drive.clamp_one`) evaluated before every physics step when it is on.
 
-Why not `mujoco.rollout`: the speed clamp acts per physics step from the state at the
-step's start, so a period of `substeps` physics steps is `substeps` decisions; `rollout`
-would need one call per physics step (or a guess and a redo), each copying every
-robot's full state in and out. Here the kernel loops over robots and physics steps in C
-speed, calls the library's `mj_step(m, d)` directly (the same function the bindings'
-`mujoco.mj_step` calls: bit-identical results, tested) and releases the GIL, so a pool
-of threads steps disjoint robots at once (MuJoCo is thread-safe across MjData).
+A period of one robot is, without the clamp, one `mj_step(m, d, nstep=substeps)` call
+holding the command; with it, `substeps` pairs of a compiled clamp call (`_clamp_into`:
+the torque from the state at the step's start, written into `d.ctrl`) and
+`mj_step(m, d)`. Both are the same physics steps as MuJoCo's own loop, bit for bit
+(`tests/test_physics.py`).
 
-The kernel reaches MuJoCo through addresses: `MjModel._address`, `MjData._address` and
-the data pointers of the bindings' numpy views of `qpos`, `qvel`, `ctrl` and the
-bad-acceleration warning counter, all fixed for the life of the MjData; `mj_step`'s
-address comes from the shared library the `mujoco` package ships.
+Why not `mujoco.rollout`: the clamp acts per physics step from the state at the step's
+start, so a period is `substeps` decisions, i.e. `substeps` rollout calls, each copying
+every robot's full state in and out and leaving the robots' MjData (which the loops,
+the renderer and the tests read) behind; measured on 1 and 64 flexible robots in one
+run (2 loaded cores), one rollout call per physics step cost 2.2x and 0.84x this
+module's earlier compiled kernel per robot-period, the per-robot Python loop used here
+1.5x and 1.1x.
+
+Threads: `mujoco.mj_step` releases the GIL (measured: a Python loop keeps running beside
+it), so a pool of threads steps disjoint robots at once (MuJoCo is thread-safe across
+MjData); the Python between the calls runs one thread at a time.
 """
 
 from __future__ import annotations
 
-import ctypes
-import glob
 import os
 from concurrent.futures import ThreadPoolExecutor
 
 import mujoco
-import numba
 import numpy as np
-from llvmlite import ir
-from numba import njit, types
-from numba.core import cgutils
-from numba.extending import intrinsic
+from numba import njit
 
 from ..robot.model import PlantIndices
 from .drive import clamp_one
 
-__all__ = ["Physics", "mj_step_address", "usable_cores"]
+__all__ = ["Physics", "usable_cores"]
 
 
 def usable_cores() -> int:
@@ -49,153 +48,19 @@ def usable_cores() -> int:
     return max(1, cores)
 
 
-def _library_path() -> str:
-    """The MuJoCo shared library inside the installed `mujoco` package."""
-    folder = os.path.dirname(mujoco.__file__)
-    patterns = ("libmujoco.so*", "libmujoco*.dylib", "mujoco*.dll")
-    for pattern in patterns:
-        found = sorted(glob.glob(os.path.join(folder, pattern)))
-        if found:
-            return found[-1]
-    raise RuntimeError(f"no MuJoCo shared library ({', '.join(patterns)}) in {folder}")
-
-
-_MJ_STEP: int | None = None
-
-
-def mj_step_address() -> int:
-    """Address of the C function `mj_step(const mjModel*, mjData*)` (loaded once)."""
-    global _MJ_STEP
-    if _MJ_STEP is None:
-        library = ctypes.CDLL(_library_path())
-        _MJ_STEP = int(ctypes.cast(library.mj_step, ctypes.c_void_p).value)
-    return _MJ_STEP
-
-
-# ------------------------------------------------------------------ compiled kernel
-@intrinsic
-def _call_step(typingctx, function, model, data):
-    """Call the C function at address `function` with the pointers `model`, `data`."""
-
-    def codegen(context, builder, signature, args):
-        pointer = cgutils.voidptr_t
-        kind = ir.FunctionType(ir.VoidType(), [pointer, pointer])
-        callee = builder.inttoptr(args[0], kind.as_pointer())
-        builder.call(
-            callee, [builder.inttoptr(args[1], pointer), builder.inttoptr(args[2], pointer)]
-        )
-        return context.get_dummy_value()
-
-    return types.void(function, model, data), codegen
-
-
-@intrinsic
-def _doubles(typingctx, address):
-    """The float64 array starting at `address` (a pointer for `numba.carray`)."""
-
-    def codegen(context, builder, signature, args):
-        return builder.inttoptr(args[0], context.get_value_type(types.CPointer(types.float64)))
-
-    return types.CPointer(types.float64)(address), codegen
-
-
-@intrinsic
-def _int32s(typingctx, address):
-    """The int32 array starting at `address` (a pointer for `numba.carray`)."""
-
-    def codegen(context, builder, signature, args):
-        return builder.inttoptr(args[0], context.get_value_type(types.CPointer(types.int32)))
-
-    return types.CPointer(types.int32)(address), codegen
-
-
 @njit(cache=True, nogil=True)
-def step_robot(
-    step_function,
-    address,
-    command,
-    substeps,
-    limits_speed,
-    flexible,
-    drive,
-    dyn,
-    link_q,
-    drive_q,
-    link_d,
-    drive_d,
-    dt_s,
-    applied,
-    qpos,
-    qvel,
+def _clamp_into(
+    flexible, row, dyn, qpos, qvel, link_q, drive_q, link_d, drive_d, command, dt_s, ctrl, total
 ):
-    """One control period of one robot: `substeps` physics steps holding command (3,)
-    [N m] (already within the torque limits), the speed clamp before each step when
-    `limits_speed`, on the MjData of address (6,) (`Physics` rows); writes the mean
-    applied torque (3,) and the final state qpos (nq,), qvel (nv,). Returns (the clamp
-    acted, MuJoCo reset the state for a bad acceleration since the last reset)."""
-    nq, nv = qpos.shape[0], qvel.shape[0]
-    model, data = address[0], address[1]
-    position = numba.carray(_doubles(address[2]), (nq,))
-    velocity = numba.carray(_doubles(address[3]), (nv,))
-    ctrl = numba.carray(_doubles(address[4]), (3,))
-    warnings = numba.carray(_int32s(address[5]), (1,))
-    torque = np.empty(3)
-    acted = False
+    """The drives' torque for the physics step starting at (qpos (nq,), qvel (nv,)):
+    `clamp_one` of command (3,) [N m] written into ctrl (3,) (the robot's `MjData.ctrl`)
+    and added to total (3,) [N m]; True if the clamp changed it."""
+    acted = clamp_one(
+        flexible, row, dyn, qpos, qvel, link_q, drive_q, link_d, drive_d, command, dt_s, ctrl
+    )
     for j in range(3):
-        applied[j] = 0.0
-    for _ in range(substeps):
-        if limits_speed:
-            acted |= clamp_one(
-                flexible, drive, dyn, position, velocity, link_q, drive_q, link_d, drive_d,
-                command, dt_s, torque,
-            )  # fmt: skip
-        else:
-            for j in range(3):
-                torque[j] = command[j]
-        for j in range(3):
-            ctrl[j] = torque[j]
-            applied[j] += torque[j]
-        _call_step(step_function, model, data)
-    for j in range(3):  # unclamped: the command itself, not a rounded mean
-        applied[j] = applied[j] / substeps if acted else command[j]
-    for j in range(nq):
-        qpos[j] = position[j]
-    for j in range(nv):
-        qvel[j] = velocity[j]
-    return acted, warnings[0] > 0
-
-
-@njit(cache=True, nogil=True)
-def _step_period(
-    step_function,
-    addresses,
-    rows,
-    command,
-    substeps,
-    limits_speed,
-    flexible,
-    drive,
-    dyn,
-    link_q,
-    drive_q,
-    link_d,
-    drive_d,
-    dt_s,
-    applied,
-    clamped,
-    bad_acceleration,
-    qpos,
-    qvel,
-):
-    """`step_robot` for each robot of rows (arrays over all N robots; other rows
-    untouched)."""
-    for r in range(rows.shape[0]):
-        i = rows[r]
-        clamped[i], bad_acceleration[i] = step_robot(
-            step_function, addresses[i], command[i], substeps, limits_speed, flexible,
-            drive[i], dyn[i], link_q, drive_q, link_d, drive_d, dt_s, applied[i], qpos[i],
-            qvel[i],
-        )  # fmt: skip
+        total[j] += ctrl[j]
+    return acted
 
 
 # --------------------------------------------------------------------------- Python
@@ -230,22 +95,9 @@ class Physics:
         self.substeps = int(substeps)
         self.limits_speed = bool(limits_speed)
         n, nq, nv = len(models), models[0].nq, models[0].nv
-        bad = int(mujoco.mjtWarning.mjWARN_BADQACC)
-        self.addresses = np.array(
-            [
-                (
-                    m._address,
-                    d._address,
-                    d.qpos.ctypes.data,
-                    d.qvel.ctypes.data,
-                    d.ctrl.ctypes.data,
-                    d.warning.number[bad:].ctypes.data,
-                )
-                for m, d in zip(models, self.datas, strict=True)
-            ],
-            dtype=np.int64,
-        )
-        self.step_function = mj_step_address()
+        # The bindings' arrays are views of each MjData's own buffers, fixed for its life.
+        self._views = [(d.qpos, d.qvel, d.ctrl) for d in self.datas]
+        self._bad = int(mujoco.mjtWarning.mjWARN_BADQACC)
         self.dt_s = float(models[0].opt.timestep)
         self.qpos = np.zeros((n, nq))
         self.qvel = np.zeros((n, nv))
@@ -268,27 +120,48 @@ class Physics:
     def step(self, command_nm: np.ndarray, rows: np.ndarray, drive: np.ndarray, dyn: np.ndarray):
         """Step the robots `rows` (int array) one control period holding command_nm
         (N, 3) [N m] (already within the torque limits), with drive rows (N, 21) and
-        dynamics (N, 52) of `drive.drive_params` for the clamp."""
-        index = self.index
-        tail = (
-            command_nm, self.substeps, self.limits_speed, index.flexible, drive, dyn,
-            index.link_qpos, index.drive_qpos, index.link_dof, index.drive_dof, self.dt_s,
-            self.applied_nm, self.clamped, self.bad_acceleration, self.qpos, self.qvel,
-        )  # fmt: skip
-        self.run(_step_period, (self.step_function, self.addresses), rows, tail)
-
-    def run(self, function, head: tuple, rows: np.ndarray, tail: tuple) -> None:
-        """Call a compiled, GIL-releasing `function(*head, rows, *tail)` that treats the
-        robots of `rows` (int array) independently, the rows split over the pool's
-        threads."""
+        dynamics (N, 52) of `drive.drive_params` for the clamp; other rows untouched."""
         if self._pool is None or rows.size < 2 * self.nthread:
-            function(*head, rows, *tail)
+            self._step_rows(command_nm, rows, drive, dyn)
             return
         chunks = np.array_split(rows, self.nthread)
-        futures = [self._pool.submit(function, *head, c, *tail) for c in chunks[1:]]
-        function(*head, chunks[0], *tail)
+        futures = [
+            self._pool.submit(self._step_rows, command_nm, c, drive, dyn) for c in chunks[1:]
+        ]
+        self._step_rows(command_nm, chunks[0], drive, dyn)
         for future in futures:
             future.result()
+
+    def _step_rows(self, command_nm, rows, drive, dyn) -> None:
+        """One control period of each robot of rows, on the calling thread."""
+        index, substeps, dt_s, bad = self.index, self.substeps, self.dt_s, self._bad
+        flexible = index.flexible
+        link_q, drive_q, link_d, drive_d = (
+            index.link_qpos, index.drive_qpos, index.link_dof, index.drive_dof,
+        )  # fmt: skip
+        step = mujoco.mj_step
+        for i in rows:
+            model, data = self.models[i], self.datas[i]
+            qpos, qvel, ctrl = self._views[i]
+            command = command_nm[i]
+            acted = False
+            if self.limits_speed:
+                total = np.zeros(3)
+                row, dynamics = drive[i], dyn[i]
+                for _ in range(substeps):
+                    acted |= _clamp_into(
+                        flexible, row, dynamics, qpos, qvel, link_q, drive_q, link_d, drive_d,
+                        command, dt_s, ctrl, total,
+                    )  # fmt: skip
+                    step(model, data)
+            else:
+                ctrl[:] = command
+                step(model, data, nstep=substeps)
+            # unclamped: the command itself, not a rounded mean
+            self.applied_nm[i] = total / substeps if acted else command
+            self.clamped[i] = acted
+            self.bad_acceleration[i] = data.warning[bad].number > 0
+            self.qpos[i], self.qvel[i] = qpos, qvel
 
     def close(self) -> None:
         if self._pool is not None:

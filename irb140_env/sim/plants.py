@@ -4,10 +4,11 @@ happens to a torque command and what the controller sees after it.
 `Plants.apply` takes each robot's commanded torque (N, 3) [N m] and runs, for every
 running robot: the computational delay line (0-2 samples, filled with the first
 torque), the torque limit ±τ_max (counted as saturation), `substeps` physics steps of
-its own MjModel with the drives' speed clamp before each (`physics.Physics`), the
-divergence checks (non-finite state, MuJoCo's bad-acceleration reset, a joint faster
-than `max_speed_rad_s`, a flange further than `max_path_error_m` from the path: each
-stops that robot with a reason) and a sample of its sensors (`measurement.SensorBank`).
+its own MjModel with the drives' speed clamp before each (`physics.Physics`, MuJoCo's
+public `mj_step`), the divergence checks (non-finite state, MuJoCo's bad-acceleration
+reset, a joint faster than `max_speed_rad_s`, a flange further than `max_path_error_m`
+from the path: each stops that robot with a reason) and a sample of its sensors
+(`measurement.SensorBank`).
 
 Everything of a closed loop but the controller: `ClosedLoop` (one robot, any
 controller) and `BatchedLoop` (N robots, one compiled law) both run this code.
@@ -32,7 +33,7 @@ from ..robot.params import RobotParams
 from .drive import drive_params
 from .loop_config import LoopConfig
 from .measurement import MeasurementConfig, SensorBank, sample_one
-from .physics import Physics, step_robot, usable_cores
+from .physics import Physics, usable_cores
 
 __all__ = ["Plants"]
 
@@ -41,20 +42,11 @@ RUNNING, BAD_TORQUE, NOT_FINITE, BAD_ACCELERATION, TOO_FAST, TOO_FAR = range(6)
 
 
 @njit(cache=True, nogil=True)
-def _period(
-    step_function, addresses, rows, tau, delay_steps, line, filled, tau_max,
-    substeps, limits_speed, flexible, drive, dyn, link_q, drive_q, link_d, drive_d, dt_s,
-    geometry, circle, period_s, max_speed, max_error,
-    sigma, noise, noise_at, quantized, step_rad, filtered, alpha, q_prev,
-    applied, saturated, clamped, qpos, qvel, q, qd, time_s, flange, path_error, status,
-    measured_q, measured_qd,
-):  # fmt: skip
-    """One control period of each robot of rows, everything after the controller (see the
-    module docstring), over arrays of all N robots (other rows untouched): tau (N, 3)
-    [N m] becomes the delayed torque; status gets RUNNING or why the robot stopped. A
-    circle (cx, cy, cz, radius) [m] with radius <= 0 means "not a circle": the path
-    error is then left to the caller (path_error 0, no TOO_FAR)."""
-    command = np.empty(3)
+def _command(rows, tau, delay_steps, line, filled, tau_max, command, saturated, status):
+    """The drives' input of each robot of rows (over arrays of all N robots; other rows
+    untouched): tau (N, 3) [N m] becomes the delayed torque, command (N, 3) [N m] that
+    torque within the torque limits; a robot with a non-finite torque gets status
+    BAD_TORQUE (and no command), the others RUNNING."""
     for r in range(rows.shape[0]):
         i = rows[r]
         finite = True
@@ -63,6 +55,7 @@ def _period(
         if not finite:
             status[i] = BAD_TORQUE
             continue
+        status[i] = RUNNING
         k = delay_steps[i]
         if k > 0:  # a line of k torques, filled with the first one
             if not filled[i]:
@@ -74,11 +67,23 @@ def _period(
             if k == 2:
                 line[i, 0] = line[i, 1]
             line[i, k - 1] = computed
-        saturated[i] = clip_torque(tau[i], tau_max[i], command)
-        clamped[i], bad = step_robot(
-            step_function, addresses[i], command, substeps, limits_speed, flexible, drive[i],
-            dyn[i], link_q, drive_q, link_d, drive_d, dt_s, applied[i], qpos[i], qvel[i],
-        )  # fmt: skip
+        saturated[i] = clip_torque(tau[i], tau_max[i], command[i])
+
+
+@njit(cache=True, nogil=True)
+def _settle(
+    rows, bad_acceleration, link_q, drive_q, link_d, drive_d,
+    geometry, circle, period_s, max_speed, max_error,
+    sigma, noise, noise_at, quantized, step_rad, filtered, alpha, q_prev,
+    qpos, qvel, q, qd, time_s, flange, path_error, status, measured_q, measured_qd,
+):  # fmt: skip
+    """After the physics of a period, for each robot of rows (over arrays of all N
+    robots; other rows untouched): the link state, the clock, the divergence checks
+    (status gets RUNNING or why the robot stopped) and, for a running robot, a sensor
+    sample. A circle (cx, cy, cz, radius) [m] with radius <= 0 means "not a circle": the
+    path error is then left to the caller (path_error 0, no TOO_FAR)."""
+    for r in range(rows.shape[0]):
+        i = rows[r]
         for j in range(3):
             q[i, j], qd[i, j] = qpos[i, link_q[j]], qvel[i, link_d[j]]
         time_s[i] += period_s
@@ -99,7 +104,7 @@ def _period(
         path_error[i] = error
         if not finite:
             status[i] = NOT_FINITE
-        elif bad:
+        elif bad_acceleration[i]:
             status[i] = BAD_ACCELERATION
         elif speed > max_speed:
             status[i] = TOO_FAST
@@ -199,6 +204,7 @@ class Plants:
         self._rows = np.arange(n)
         self._status = np.zeros(n, dtype=np.int64)
         self._flange = np.zeros((n, 3))
+        self._command_nm = np.zeros((n, 3))
         self._geometry = arm_geometry(nominal)  # kinematic dimensions are facts: shared
         circle = path if isinstance(path, Circle) else None
         self._circle = np.array([*circle.center_m, circle.radius_m]) if circle else np.zeros(4)
@@ -255,25 +261,28 @@ class Plants:
     def apply(self, tau: np.ndarray, running: np.ndarray) -> None:
         """One control period of the robots `running` (bool (N,)) under the commanded
         torques tau (N, 3) [N m] (changed in place by the delay line): a robot with a
-        non-finite torque stops; the others are delayed, clipped, stepped, checked and
-        sampled (one compiled call, its robots split over the physics threads). Stopped
-        robots stay where they stopped until their `reset`."""
+        non-finite torque stops; the others are delayed and clipped (one compiled call),
+        stepped (`physics.Physics`, its robots split over the physics threads), then
+        checked and sampled (one compiled call). Stopped robots stay where they stopped
+        until their `reset`."""
         rows = self._rows[running]
         bank, physics, index, config = self.sensor_bank, self.physics, self.index, self.config
         bank.refill(rows)
         error_limit = config.max_path_error_m if self._circle[3] > 0 else math.inf
-        tail = (
-            tau, self.delay_steps, self._line, self._line_filled, self.tau_max_nm,
-            self.substeps, self.limits_speed, index.flexible, self._drive, self._dyn,
-            index.link_qpos, index.drive_qpos, index.link_dof, index.drive_dof,
-            physics.dt_s, self._geometry, self._circle, self.period_s,
-            config.max_speed_rad_s, error_limit, *bank.kernel_arrays,
-            physics.applied_nm, self.last_saturated, self.last_speed_saturated,
-            self.qpos, self.qvel, self.q, self.qd, self.time_s, self._flange,
-            self.path_error_m, self._status, self.measured_q, self.measured_qd,
+        _command(
+            rows, tau, self.delay_steps, self._line, self._line_filled, self.tau_max_nm,
+            self._command_nm, self.last_saturated, self._status,
         )  # fmt: skip
-        physics.run(_period, (physics.step_function, physics.addresses), rows, tail)
         stepped = rows[self._status[rows] != BAD_TORQUE]
+        physics.step(self._command_nm, stepped, self._drive, self._dyn)
+        self.last_speed_saturated[stepped] = physics.clamped[stepped]
+        _settle(
+            stepped, physics.bad_acceleration, index.link_qpos, index.drive_qpos,
+            index.link_dof, index.drive_dof, self._geometry, self._circle, self.period_s,
+            config.max_speed_rad_s, error_limit, *bank.kernel_arrays, self.qpos, self.qvel,
+            self.q, self.qd, self.time_s, self._flange, self.path_error_m, self._status,
+            self.measured_q, self.measured_qd,
+        )  # fmt: skip
         self.last_torque_nm[stepped] = physics.applied_nm[stepped]
         if self._circle[3] <= 0:  # a path the kernel cannot measure: its error here
             # (a robot stopped here was sampled by the kernel, unlike one the kernel
