@@ -9,8 +9,9 @@ against the physics of the same plant, all in this run.
 - ceiling: `mujoco.rollout` of N of our plants (nstep 4, a persistent pool of the
   usable cores' threads), no controller, no speed clamp: what a batched env built on
   rollout could reach (issue 12's reference).
-- compiled physics: `sim.physics.Physics` (what our loops call) on N plants, no
-  controller, with the speed clamp where the plant has it: our own physics cost.
+- our physics: `sim.physics.Physics` (what our loops call: `mujoco.mj_step` on each
+  robot's own MjData, the speed clamp before every physics step where the plant has
+  it) on N plants, no controller: our own physics cost.
 - ours: random actions (gains mode, the version's default robots) through the Gymnasium
   API; the batched env through `gym.make_vec(..., vectorization_mode="vector_entry_point")`.
 
@@ -256,8 +257,8 @@ def main() -> None:
             entries[f"{version} ceiling: mujoco.rollout of {n} plants"] = lambda e=env_id, n=n: (
                 ceiling_rate(e, n, steps, threads)
             )
-            entries[f"{version} compiled physics of {n} plants"] = lambda e=env_id, n=n: (
-                physics_rate(e, n, steps, threads)
+            entries[f"{version} our physics of {n} plants"] = lambda e=env_id, n=n: physics_rate(
+                e, n, steps, threads
             )
         entries[f"{version} single env"] = lambda e=env_id: single_rate(gym.make(e), steps)
         for n in SIZES:
@@ -276,7 +277,7 @@ def main() -> None:
     for label, rate in rates.items():
         versus = ""
         version = label.split()[0]
-        if version in VERSIONS and ("env" in label or "compiled" in label):
+        if version in VERSIONS and ("env" in label or "our physics" in label):
             size = 256 if label.endswith("256") or label.endswith("256 plants") else 64
             versus = f"{rate / rates[f'{version} ceiling: mujoco.rollout of {size} plants']:10.2f}x"
         print(f"{label:<48} {rate:9.0f} {rate / reacher:13.2f}x {versus:>11}")

@@ -7,7 +7,7 @@ the rigid plant and on the flexible plant (6 dof, motor-side quantised encoders,
 drives' speed clamp stepped per physics step), in the same run; the best of REPEATS
 runs is reported. The process is pinned to one CPU and BLAS to one thread. Run:
 python scripts/benchmark_sim.py [--laps N] [--control-period S]
-[--integrator rk4|implicitfast] [--min-factor F] [--min-flexible-factor F]
+[--integrator rk4|implicitfast|implicit|euler] [--min-factor F] [--min-flexible-factor F]
 (exit code 1 below either; defaults 20 and 15).
 """
 
@@ -23,6 +23,7 @@ import sys  # noqa: E402
 import time  # noqa: E402
 
 from irb140_env.control import CONTROLLERS, make_reference  # noqa: E402
+from irb140_env.robot.model import INTEGRATORS  # noqa: E402
 from irb140_env.sim import Experiment, LoopConfig, run_experiment  # noqa: E402
 
 REPEATS = 3
@@ -32,7 +33,7 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--laps", type=float, default=10.0)
     parser.add_argument("--control-period", type=float, default=0.004)
-    parser.add_argument("--integrator", default="rk4", choices=("rk4", "implicitfast"))
+    parser.add_argument("--integrator", default="rk4", choices=sorted(INTEGRATORS))
     parser.add_argument("--min-factor", type=float, default=20.0)
     parser.add_argument("--min-flexible-factor", type=float, default=15.0)
     args = parser.parse_args()

@@ -55,7 +55,7 @@ import numpy as np  # noqa: E402
 from irb140_env.control import make_reference  # noqa: E402
 from irb140_env.files import write_text  # noqa: E402
 from irb140_env.robot import RobotParams, build_model  # noqa: E402
-from irb140_env.robot.model import plant_indices, plant_state  # noqa: E402
+from irb140_env.robot.model import INTEGRATORS, plant_indices, plant_state  # noqa: E402
 from irb140_env.sim import Experiment, LoopConfig, run_experiment  # noqa: E402
 from irb140_env.sim.batch import BatchedLoop  # noqa: E402
 from irb140_env.sim.drive import drive_params  # noqa: E402
@@ -255,6 +255,72 @@ def period_cost_us(setting: Setting, plant: str) -> float:
     return 1e6 * best
 
 
+# ------------------------------------------------------------ the drive as a servo
+SERVO_GAINS = (1.0, 2.0, 2.7, 10.0, 100.0)
+"""k_v dt / J of the one-sided velocity servos (RK4 is stable below about 2.8)."""
+
+
+def _servo_axis(integrator: str, timestep_s: float, kv: float) -> mujoco.MjModel:
+    """One flexible axis like the nominal robot's axis 2 (rotor armature J, gear spring
+    K and damper D to a link of 10 J, no gravity), its motor `motor` and, for kv > 0,
+    MuJoCo's own speed limiter: two velocity actuators at ±q̇_max with one-sided force
+    ranges, which act only above the limit (k_v (q̇_max - ω) clipped to [-2 τ_max, 0],
+    and the mirror)."""
+    params = RobotParams.nominal()
+    j, tau = params.armature_kg_m2[1], params.tau_max_nm[1]
+    spec = mujoco.MjSpec()
+    spec.option.timestep = timestep_s
+    spec.option.integrator = INTEGRATORS[integrator]
+    spec.option.gravity = (0.0, 0.0, 0.0)
+    link = spec.worldbody.add_body(name="link", mass=1.0, inertia=(10 * j,) * 3)
+    link.explicitinertial = True
+    link.add_joint(name="q", type=mujoco.mjtJoint.mjJNT_HINGE, axis=(0, 0, 1))
+    rotor = spec.worldbody.add_body(name="rotor", mass=1e-6, inertia=(1e-9,) * 3)
+    rotor.explicitinertial = True
+    rotor.add_joint(name="m", type=mujoco.mjtJoint.mjJNT_HINGE, axis=(0, 0, 1), armature=j)
+    gear = spec.add_tendon(
+        name="gear",
+        stiffness=params.gear_stiffness_nm_rad[1],
+        damping=params.gear_damping_nm_s_rad[1],
+        springlength=(0.0, 0.0),
+    )
+    gear.wrap_joint("q", 1.0)
+    gear.wrap_joint("m", -1.0)
+    motor = spec.add_actuator(name="motor", target="m", trntype=mujoco.mjtTrn.mjTRN_JOINT)
+    motor.set_to_motor()
+    if kv > 0:
+        for sign in (1.0, -1.0):
+            servo = spec.add_actuator(target="m", trntype=mujoco.mjtTrn.mjTRN_JOINT)
+            servo.set_to_velocity(kv=kv)
+            servo.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
+            servo.forcerange = (-2 * tau, 0.0) if sign > 0 else (0.0, 2 * tau)
+    return spec.compile()
+
+
+def servo_limits(integrator: str, timestep_s: float = 1e-3) -> list[tuple[float, float, float]]:
+    """(k_v dt / J, peak, held) per SERVO_GAINS: the rotor's speed / q̇_max at its peak and
+    held (mean over the last 0.1 s) when the motor pushes at +τ_max against a 100 N m
+    link load from 0.9 q̇_max, for 0.3 s."""
+    params = RobotParams.nominal()
+    j, limit, tau = params.armature_kg_m2[1], params.qd_max_rad_s[1], params.tau_max_nm[1]
+    rows = []
+    for ratio in SERVO_GAINS:
+        model = _servo_axis(integrator, timestep_s, ratio * j / timestep_s)
+        data = mujoco.MjData(model)
+        data.qvel[:] = 0.9 * limit
+        data.qfrc_applied[0] = -100.0
+        data.ctrl[:] = (tau, limit, -limit)
+        peak, held = 0.0, []
+        steps = int(round(0.3 / timestep_s))
+        for k in range(steps):
+            mujoco.mj_step(model, data)
+            peak = max(peak, abs(float(data.qvel[1])) / limit)
+            if k >= steps - int(round(0.1 / timestep_s)):
+                held.append(float(data.qvel[1]) / limit)
+        rows.append((ratio, peak, float(np.mean(held))))
+    return rows
+
+
 # ----------------------------------------------------------------------------- verdict
 def within(value: float | None, ref: float | None, absolute: float = 0.0) -> bool:
     if value is None or ref is None:
@@ -385,6 +451,16 @@ def tables(results: list[Result], ref: Result) -> str:
                 f"; … ({len(fails) - 6} more)" if len(fails) > 6 else ""
             )
             lines.append(f"- {result.setting.name}: {shown}")
+    lines.append("\n### The speed limit by MuJoCo's own actuators (one flexible axis)\n")
+    lines.append(
+        "Two one-sided velocity actuators at ±q̇_max instead of the deadbeat clamp; the "
+        "motor pushes at +τ_max against a 100 N m load from 0.9 q̇_max, 1 ms steps.\n"
+    )
+    lines.append("| integrator | k_v dt / J | peak speed / limit | held speed / limit |")
+    lines.append("|---|---:|---:|---:|")
+    for integrator in ("rk4", "implicitfast"):
+        for ratio, peak, held in servo_limits(integrator):
+            lines.append(f"| {integrator} | {ratio:g} | {peak:.4f} | {held:.4f} |")
     passing = [r for r in results if not verdict(r, ref)]
     if passing:
         best = min(passing, key=lambda r: r.cost_us["flexible"] + r.cost_us["rigid"])

@@ -1,17 +1,24 @@
-"""`sim.physics.Physics`: the compiled period of N robots is MuJoCo's own `mj_step`
-(bit for bit), the speed clamp is the one of `drive.clamp_one` evaluated before every
-physics step, threads change nothing, and a bad acceleration is reported."""
+"""`sim.physics.Physics`: the period of N robots is MuJoCo's own `mj_step` (bit for bit,
+with every allowed integrator and step), the speed clamp is the one of `drive.clamp_one`
+evaluated before every physics step, threads change nothing, a bad acceleration is
+reported, the loop configuration validates its integrator and step, and the package
+uses no private MuJoCo API."""
 
 import os
+from pathlib import Path
 
 import mujoco
 import numpy as np
 import pytest
 
+import irb140_env
+from irb140_env.planning.paths import Circle
 from irb140_env.robot import RobotParams, build_model
-from irb140_env.robot.model import plant_indices, plant_state
+from irb140_env.robot.model import INTEGRATORS, plant_indices, plant_state
+from irb140_env.sim import LoopConfig
 from irb140_env.sim.drive import clamp_one, drive_params
 from irb140_env.sim.physics import Physics
+from irb140_env.sim.plants import Plants
 
 POSE = np.array([0.1, 0.4249, 0.5985])
 SUBSTEPS = 4
@@ -159,3 +166,65 @@ def test_usable_cores_follow_affinity_and_omp_num_threads(monkeypatch):
     from irb140_env.sim.plants import Plants
 
     assert Plants(Circle(), 8).nthread == 0
+
+
+@pytest.mark.parametrize(
+    ("integrator", "timestep_s", "substeps"),
+    [("implicitfast", 0.002, 2), ("implicit", 0.004, 1), ("rk4", 0.0005, 8)],
+)
+def test_other_integrators_and_steps_are_mujoco_mj_step_bit_for_bit(
+    integrator, timestep_s, substeps
+):
+    """A plant built with any allowed integrator and step is stepped as MuJoCo's own
+    loop steps it: a period is `substeps` of its steps, holding the command."""
+    robot = RobotParams.nominal()
+    model = build_model(robot, timestep_s, integrator, plant="flexible")
+    index = plant_indices(model)
+    drive, dyn = rows_of([robot], index.flexible)
+    qpos, qvel = plant_state(model, POSE, np.array([0.5, -0.5, 0.5]))
+    command = np.array([[20.0, -50.0, 10.0]])
+    physics = Physics([model], index, substeps, limits_speed=False)
+    physics.set_state(0, qpos, qvel)
+    for _ in range(10):
+        physics.step(command, np.arange(1), drive, dyn)
+    data = mujoco.MjData(model)
+    data.qpos[:], data.qvel[:] = qpos, qvel
+    mujoco.mj_forward(model, data)
+    data.ctrl[:] = command[0]
+    mujoco.mj_step(model, data, nstep=10 * substeps)
+    assert model.opt.integrator == INTEGRATORS[integrator]
+    np.testing.assert_array_equal(physics.qpos[0], data.qpos)
+    np.testing.assert_array_equal(physics.qvel[0], data.qvel)
+
+
+def test_the_loop_config_validates_integrator_and_step():
+    for bad in ("verlet", "RK4", None):
+        with pytest.raises(ValueError, match=r"unknown integrator .*choose from \['euler', "):
+            LoopConfig(integrator=bad)
+    with pytest.raises(
+        ValueError, match=r"physics_timestep_s must be in \(0, 0.004\] s, got 0.008"
+    ):
+        LoopConfig(control_period_s=0.008, physics_timestep_s=0.008)
+    with pytest.raises(ValueError, match="integer multiple"):  # a step longer than a period
+        LoopConfig(control_period_s=0.002, physics_timestep_s=0.004)
+    for integrator in INTEGRATORS:
+        for timestep_s, substeps in ((0.001, 4), (0.002, 2), (0.004, 1)):
+            config = LoopConfig(integrator=integrator, physics_timestep_s=timestep_s)
+            assert config.substeps == substeps
+    assert LoopConfig().integrator == "rk4"  # every env version's plant so far
+
+
+def test_a_plant_runs_with_a_selected_integrator():
+    plants = Plants(Circle(), 2, LoopConfig(plant="flexible", integrator="implicit",
+                                             physics_timestep_s=0.002))  # fmt: skip
+    assert all(m.opt.integrator == mujoco.mjtIntegrator.mjINT_IMPLICIT for m in plants.models)
+    assert all(m.opt.timestep == 0.002 for m in plants.models) and plants.substeps == 2
+
+
+def test_the_package_uses_no_private_mujoco_api():
+    """No private attribute of the bindings (`_address`) and no ctypes lookup of the
+    library: what MuJoCo documents only, so that an upgrade cannot break it silently."""
+    package = Path(irb140_env.__file__).parent
+    for path in package.rglob("*.py"):
+        text = path.read_text(encoding="utf-8")
+        assert "_address" not in text and "ctypes" not in text, path
