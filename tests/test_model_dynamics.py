@@ -166,6 +166,6 @@ def test_model_limits_and_step():
         model.jnt_range, np.column_stack([params.q_min_rad, params.q_max_rad])
     )
     with pytest.raises(ValueError, match="timestep_s"):
-        build_model(timestep_s=0.004)
+        build_model(timestep_s=0.005)  # above MAX_TIMESTEP_S (4 ms)
     with pytest.raises(ValueError, match="integrator"):
         build_model(integrator="verlet")
