@@ -95,9 +95,14 @@ class Physics:
         self.substeps = int(substeps)
         self.limits_speed = bool(limits_speed)
         n, nq, nv = len(models), models[0].nq, models[0].nv
-        # The bindings' arrays are views of each MjData's own buffers, fixed for its life.
-        self._views = [(d.qpos, d.qvel, d.ctrl) for d in self.datas]
-        self._bad = int(mujoco.mjtWarning.mjWARN_BADQACC)
+        # The bindings' arrays (and warning records) are views of each MjData's own
+        # buffers, fixed for its life: looked up once, not at every physics step.
+        bad = int(mujoco.mjtWarning.mjWARN_BADQACC)
+        self._robots = [
+            (m, d, d.qpos, d.qvel, d.ctrl, d.warning[bad])
+            for m, d in zip(models, self.datas, strict=True)
+        ]
+        self._totals = np.zeros((n, 3))
         self.dt_s = float(models[0].opt.timestep)
         self.qpos = np.zeros((n, nq))
         self.qvel = np.zeros((n, nv))
@@ -134,19 +139,19 @@ class Physics:
 
     def _step_rows(self, command_nm, rows, drive, dyn) -> None:
         """One control period of each robot of rows, on the calling thread."""
-        index, substeps, dt_s, bad = self.index, self.substeps, self.dt_s, self._bad
-        flexible = index.flexible
+        index, substeps, dt_s = self.index, self.substeps, self.dt_s
+        flexible, limits_speed, totals = index.flexible, self.limits_speed, self._totals
         link_q, drive_q, link_d, drive_d = (
             index.link_qpos, index.drive_qpos, index.link_dof, index.drive_dof,
         )  # fmt: skip
         step = mujoco.mj_step
-        for i in rows:
-            model, data = self.models[i], self.datas[i]
-            qpos, qvel, ctrl = self._views[i]
+        for i in rows.tolist():
+            model, data, qpos, qvel, ctrl, warning = self._robots[i]
             command = command_nm[i]
             acted = False
-            if self.limits_speed:
-                total = np.zeros(3)
+            if limits_speed:
+                total = totals[i]
+                total[:] = 0.0
                 row, dynamics = drive[i], dyn[i]
                 for _ in range(substeps):
                     acted |= _clamp_into(
@@ -158,9 +163,9 @@ class Physics:
                 ctrl[:] = command
                 step(model, data, nstep=substeps)
             # unclamped: the command itself, not a rounded mean
-            self.applied_nm[i] = total / substeps if acted else command
+            self.applied_nm[i] = totals[i] / substeps if acted else command
             self.clamped[i] = acted
-            self.bad_acceleration[i] = data.warning[bad].number > 0
+            self.bad_acceleration[i] = warning.number > 0
             self.qpos[i], self.qvel[i] = qpos, qvel
 
     def close(self) -> None:
