@@ -23,7 +23,10 @@ setting, in one run:
   max |E(t) - E(0)| [J] (MuJoCo's own kinetic + potential energy, gear springs
   included) beside the motion's kinetic energy scale;
 - the raw physics cost of one 4 ms control period of one robot (`sim.physics.Physics`,
-  the speed clamp as each plant runs it), best of REPEATS, and its ratio to RK4 at 1 ms.
+  the speed clamp as each plant runs it) in CPU time, best of REPEATS rounds that
+  interleave the settings, and its ratio to RK4 at 1 ms;
+- the speed limit held by MuJoCo's own actuators instead of the clamp: one flexible
+  axis with two one-sided velocity servos, RK4 and `implicitfast` (`servo_limits`).
 
 A setting passes when, on every scenario and preset, its path-error RMS lies within
 max(2 %, 0.05 mm) of the reference's, its lap period / speed ratio within 2 %, its drive
@@ -227,9 +230,9 @@ def energy_drift(setting: Setting, plant: str) -> tuple[float, float]:
 
 # ------------------------------------------------------------------------------- cost
 def period_cost_us(setting: Setting, plant: str) -> float:
-    """Raw physics of one 4 ms control period of the nominal robot [µs], best of
-    REPEATS runs of COST_PERIODS periods (a constant command near the speed limit's
-    regime, so the clamp is evaluated as in a lap)."""
+    """Raw physics of one 4 ms control period of the nominal robot [µs of this process's
+    CPU time], COST_PERIODS periods holding the gravity torque from a pose at rest (the
+    clamp is evaluated at every physics step where the plant has it, as in a lap)."""
     params = RobotParams.nominal()
     config = setting.loop(LoopConfig(plant=plant))
     model = build_model(params, setting.timestep_s, setting.integrator, plant=plant)
@@ -238,21 +241,32 @@ def period_cost_us(setting: Setting, plant: str) -> float:
     row, dyn = drive_params(params, index.flexible)
     drive, dyn = row[None], dyn[None]
     rows = np.arange(1)
-    command = np.zeros((1, 3))
     qpos, qvel = plant_state(model, POSE, np.zeros(3))
-    best = math.inf
-    for _ in range(REPEATS):
-        physics.set_state(0, qpos, qvel)
-        data = mujoco.MjData(model)
-        data.qpos[:], data.qvel[:] = qpos, qvel
-        mujoco.mj_inverse(model, data)  # hold the arm: gravity torque, no motion
-        command[0] = np.clip(data.qfrc_inverse[index.drive_dof], -100, 100)
-        start = time.perf_counter()
-        for _ in range(COST_PERIODS):
-            physics.step(command, rows, drive, dyn)
-        best = min(best, (time.perf_counter() - start) / COST_PERIODS)
+    data = mujoco.MjData(model)
+    data.qpos[:], data.qvel[:] = qpos, qvel
+    mujoco.mj_inverse(model, data)  # hold the arm: gravity torque, no motion
+    command = np.clip(data.qfrc_inverse[index.drive_dof], -100, 100)[None]
+    physics.set_state(0, qpos, qvel)
+    physics.step(command, rows, drive, dyn)  # compile, warm caches
+    start = time.process_time()
+    for _ in range(COST_PERIODS):
+        physics.step(command, rows, drive, dyn)
+    cost = (time.process_time() - start) / COST_PERIODS
     physics.close()
-    return 1e6 * best
+    return 1e6 * cost
+
+
+def measure_costs(results: list[Result]) -> None:
+    """Each result's `cost_us`: the best of REPEATS rounds that interleave the settings
+    (CPU time, so that other processes' load moves it less; interleaved, so that what
+    load remains spreads over all settings alike)."""
+    for result in results:
+        result.cost_us = dict.fromkeys(PLANTS, math.inf)
+    for _ in range(REPEATS):
+        for result in results:
+            for plant in PLANTS:
+                cost = period_cost_us(result.setting, plant)
+                result.cost_us[plant] = min(result.cost_us[plant], cost)
 
 
 # ------------------------------------------------------------ the drive as a servo
@@ -420,7 +434,10 @@ def tables(results: list[Result], ref: Result) -> str:
                 if (p, POLICIES[0]) in result.presets
             )
             lines.append(f"- {result.setting.name}: {ranks}")
-    lines.append("\n### Energy drift of free motion and raw physics cost per 4 ms period\n")
+    lines.append(
+        "\n### Energy drift of free motion and raw physics cost per 4 ms period "
+        "(CPU time, best of interleaved rounds)\n"
+    )
     lines.append(
         "| setting | rigid drift [J] | flexible drift [J] | rigid cost [µs] | flexible cost [µs] "
         "| cost / RK4 1 ms (rigid, flexible) | verdict |"
@@ -488,9 +505,9 @@ def main(argv: list[str] | None = None) -> int:
             run_presets(setting, args.robots, args.preset_laps, policies, result)
         for plant in PLANTS:
             result.drift_j[plant], result.energy_scale_j[plant] = energy_drift(setting, plant)
-            result.cost_us[plant] = period_cost_us(setting, plant)
         results.append(result)
         print(f"{setting.name}: {time.perf_counter() - start:.0f} s", file=sys.stderr, flush=True)
+    measure_costs(results)
     ref, candidates = results[0], results[1:]
     text = tables(candidates, ref)
     command = "python scripts/integrator_study.py " + " ".join(
