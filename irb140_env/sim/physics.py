@@ -11,10 +11,10 @@ the torque from the state at the step's start, written into `d.ctrl`) and
 Why not `mujoco.rollout`: the clamp acts per physics step from the state at the step's
 start, so a period is `substeps` decisions, i.e. `substeps` rollout calls, each copying
 every robot's full state in and out and leaving the robots' MjData (which the loops,
-the renderer and the tests read) behind; measured on 1 and 64 flexible robots in one
-run (2 loaded cores), one rollout call per physics step cost 2.2x and 0.84x this
-module's earlier compiled kernel per robot-period, the per-robot Python loop used here
-1.5x and 1.1x.
+the renderer and the tests read) behind. Measured (docs/physics.md): one rollout call
+per physics step costs 2.2x the earlier compiled kernel (private addresses) for one
+flexible robot and 0.84x for 64; this loop costs 1.03-1.15x of its CPU time per
+robot-period (the flexible plant's clamp the most).
 
 Threads: `mujoco.mj_step` releases the GIL (measured: a Python loop keeps running beside
 it), so a pool of threads steps disjoint robots at once (MuJoCo is thread-safe across
@@ -63,7 +63,6 @@ def _clamp_into(
     return acted
 
 
-# --------------------------------------------------------------------------- Python
 class Physics:
     """The plants of N robots, one persistent MjData each, stepped a period at a time.
 
