@@ -56,6 +56,7 @@ import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 
 from irb140_env.control import make_reference  # noqa: E402
+from irb140_env.envs.task import Episodes  # noqa: E402
 from irb140_env.files import write_text  # noqa: E402
 from irb140_env.robot import RobotParams, build_model  # noqa: E402
 from irb140_env.robot.model import INTEGRATORS, plant_indices, plant_state  # noqa: E402
@@ -170,10 +171,11 @@ def run_presets(setting: Setting, robots: int, laps: int, policies: dict, result
             policy = policies[preset, name]
             kwargs = {**policy.env_kwargs, "randomization": preset, "laps": laps, "init": "orbit"}
             venv = make_batch_env(kwargs, robots, ENV_ID)
-            env = venv.env
+            env = venv.task
             venv.loop.close()
-            config = setting.loop(venv.loop.config)
-            venv.loop = BatchedLoop(env.controller_for(1), env.circle, robots, config, 0)
+            config = setting.loop(env.loop_config)
+            venv.loop = BatchedLoop(env.controller, env.circle, robots, config, 0)
+            venv.episodes = Episodes(env, venv.loop)  # the task on the setting's plant
             watched = Watched(policy, venv.loop)
             episodes = run_batch(venv, watched, seeds)
             venv.close()

@@ -170,14 +170,14 @@ class CircleTrackingVectorEnv(gym.vector.VectorEnv):
         return observation, reward, terminated, truncated, info
 
     def __getstate__(self) -> dict[str, Any]:
-        """Refused: `pickle` and `copy.deepcopy` would copy the robots' MjData, which the
-        compiled physics keeps stepping through the original's addresses (the copy would
-        move the original's robots, or freed memory)."""
+        """Refused: the batch holds N robots' MuJoCo models and data, their sensor streams
+        and the law state, which it does not copy (a single env pickles by replaying its
+        episode; a batch would replay every robot's)."""
         raise TypeError(
-            f"{type(self).__name__} cannot be pickled or copied (its compiled physics reaches "
-            "each robot's MjData by address); build another with gym.make_vec(id, num_envs, "
-            "**kwargs) and reset it with the same seed, or copy single envs (CircleTrackingEnv "
-            "pickles mid-episode)"
+            f"{type(self).__name__} cannot be pickled or copied (it holds every robot's "
+            "MuJoCo state and does not copy it); build another with gym.make_vec(id, "
+            "num_envs, **kwargs) and reset it with the same seed, or copy single envs "
+            "(CircleTrackingEnv pickles mid-episode)"
         )
 
     def close_extras(self, **kwargs: Any) -> None:
