@@ -26,13 +26,18 @@ import csv
 import io
 import json
 import logging
+import math
 import os
 import socket
+import sys
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import yaml
+
+from irb140_env import files
 from irb140_env.files import write_json
 
 from .config import TrainConfig
@@ -107,17 +112,65 @@ def _trial_folder(out: str | Path, config_id: str, seed: int, trial_id: str) -> 
     return Path(out) / "trials" / f"{config_id}_seed{seed}_{trial_id}"
 
 
+def _evaluation_rows(folder: Path, up_to: float = math.inf) -> list[dict[str, float]]:
+    """The rows of `folder`/evaluations.csv up to `up_to` env steps; [] for a missing or
+    damaged file (a row that is not all numbers, or without `timesteps`)."""
+    try:
+        with (folder / "evaluations.csv").open() as f:
+            rows = [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+    except (OSError, ValueError, TypeError, csv.Error):
+        return []
+    if not all("timesteps" in row for row in rows):
+        return []
+    return [row for row in rows if row["timesteps"] <= up_to]
+
+
 def _completed_run(folder: Path, budget: int) -> list[dict[str, float]] | None:
     """The evaluation rows of a training run in `folder` that reached `budget` steps and
-    wrote everything (the bundle agent.zip is train()'s last file), else None."""
+    wrote everything (the bundle agent.zip is train()'s last file), else None (a damaged
+    summary or evaluations.csv included: the run is then continued from its checkpoint)."""
     try:
         summary = json.loads((folder / "summary.json").read_text())
-    except (OSError, ValueError):
+        steps = int(summary.get("timesteps", 0))
+    except (OSError, ValueError, TypeError, AttributeError):
         return None
-    if not (folder / "agent.zip").is_file() or int(summary.get("timesteps", 0)) < budget:
+    if not (folder / "agent.zip").is_file() or steps < budget:
         return None
-    with (folder / "evaluations.csv").open() as f:
-        return [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)] or None
+    rows = _evaluation_rows(folder)
+    if not rows or rows[-1]["timesteps"] < budget:
+        return None
+    return rows
+
+
+def _adopt_folder(folder: Path, config_id: str, seed: int, config: TrainConfig) -> bool:
+    """A grid trial without a folder takes over the folder of the same configuration and
+    seed that an earlier experiment left (one rebuilt after its Tune state was lost: its
+    trial ids are new), renamed to its own; only a folder trained with the same config.
+    Returns whether it did. In a grid (configuration, seed) names one trial, so no two
+    trials compete for a folder."""
+    if folder.exists():
+        return False
+    candidates = []
+    for old in folder.parent.glob(f"{config_id}_seed{seed}_*"):
+        if not old.is_dir() or files.is_temp_file(old):
+            continue
+        try:
+            saved = TrainConfig.from_dict(
+                yaml.safe_load((old / "config.yaml").read_text()), source=str(old)
+            ).to_dict()
+        except (OSError, ValueError, TypeError, yaml.YAMLError):
+            continue  # not a run this trial can continue
+        wanted = config.to_dict()
+        if {k: v for k, v in saved.items() if k not in ("timesteps", "seed")} != {
+            k: v for k, v in wanted.items() if k not in ("timesteps", "seed")
+        }:
+            continue
+        checkpoints = len(list(old.glob("checkpoints/rl_model_*_steps.zip")))
+        candidates.append(((old / "agent.zip").is_file(), checkpoints, old.name, old))
+    if not candidates:
+        return False
+    os.rename(max(candidates)[-1], folder)
+    return True
 
 
 def run_trial(config: dict[str, Any], context: SweepContext) -> None:
@@ -149,6 +202,7 @@ def run_trial(config: dict[str, Any], context: SweepContext) -> None:
         "seed": seed,
         "node_id": ray.get_runtime_context().get_node_id(),
     }
+    adopted = "variant" in config and _adopt_folder(folder, config_id, seed, train_config)
     completed = _completed_run(folder, budget)
     if completed is not None:
         # Trained to the budget by an attempt whose end Tune did not record (interrupted
@@ -162,6 +216,10 @@ def run_trial(config: dict[str, Any], context: SweepContext) -> None:
     except ValueError:
         checkpoint = None  # nothing to continue from: start afresh, clearing the folder
     extra["resumed_from_timesteps"] = 0 if checkpoint is None else max(checkpoint.steps, 0)
+    if adopted and checkpoint is not None:
+        # A rebuilt experiment knows nothing of the evaluations before the checkpoint.
+        for row in _evaluation_rows(folder, up_to=checkpoint.steps):
+            tune.report({**row, **extra})
 
     def report(row: dict[str, float]) -> None:
         tune.report({**row, **extra})
@@ -249,13 +307,17 @@ def _check_address(address: str) -> None:
         return
     target = address.removeprefix("ray://")
     host, sep, port = target.rpartition(":")
-    if not sep or not host or not port.isdigit():
-        raise ValueError(f"bad --address {address!r}: expected HOST:PORT, ray://HOST:PORT or auto")
+    if not sep or not host or not (port.isascii() and port.isdigit()) or not 0 < int(port) <= 65535:
+        raise ValueError(
+            f"bad --address {address!r}: expected HOST:PORT (port 1..65535), "
+            "ray://HOST:PORT or auto"
+        )
     try:
         socket.create_connection((host, int(port)), timeout=5).close()
-    except OSError as error:
+    except (OSError, UnicodeError) as error:
+        reason = getattr(error, "strerror", None) or str(error) or type(error).__name__
         raise ValueError(
-            f"cannot reach a Ray cluster at {address} ({error.strerror or error}); start one "
+            f"cannot reach a Ray cluster at {address} ({reason}); start one "
             "with `ray start --head` there, or leave --address out to run locally"
         ) from None
 
@@ -265,8 +327,11 @@ def connect(address: str | None = None) -> bool:
     at `address`; quiet, no dashboard, no usage stats. Returns whether this call started
     the connection (and so should `ray.shutdown()` it).
 
+    A start that fails (Ray's own "node timed out during startup" on an overloaded
+    machine included) leaves no Ray process behind: what it started is stopped.
+
     Raises:
-        ValueError: an unreachable or malformed address.
+        ValueError: an unreachable or malformed address, or a Ray that did not start.
     """
     os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
     import ray
@@ -280,15 +345,70 @@ def connect(address: str | None = None) -> bool:
         "log_to_driver": False,
         "configure_logging": True,
     }
+    before = _child_pids()
     try:
         if address is None:
             ray.init(include_dashboard=False, **kwargs)
         else:
             ray.init(address=address, **kwargs)
-    except (ConnectionError, RuntimeError) as error:
-        first = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
-        raise ValueError(f"cannot connect to Ray at {address or 'local'}: {first}") from None
+    except Exception as error:  # Ray raises a bare Exception on a startup timeout
+        _stop_started_ray(before)
+        text = str(error).strip()
+        first = text.splitlines()[0] if text else type(error).__name__
+        where = f"the Ray cluster at {address}" if address else "an embedded Ray"
+        hint = (
+            "retry when the machine is less busy, or start Ray yourself "
+            "(`ray start --head`) and pass --address auto"
+            if address is None
+            else "check the cluster (`ray status` there), or leave --address out"
+        )
+        raise ValueError(f"cannot start {where}: {first} ({hint})") from None
+    except BaseException:  # Ctrl-C during the start
+        _stop_started_ray(before)
+        raise
     return True
+
+
+def _child_pids() -> set[int]:
+    """The ids of this process's descendants (Ray's GCS, raylet and agents once started),
+    from /proc; empty where there is none (not Linux)."""
+    parents: dict[int, int] = {}
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        with contextlib.suppress(OSError, ValueError, IndexError):
+            # pid (comm) state ppid ...: comm may hold spaces, so split after its ')'
+            parents[int(stat.parent.name)] = int(stat.read_text().rpartition(")")[2].split()[1])
+    found, frontier = set(), {os.getpid()}
+    while frontier:
+        frontier = {pid for pid, ppid in parents.items() if ppid in frontier} - found
+        found |= frontier
+    return found
+
+
+def _stop_started_ray(before: set[int]) -> None:
+    """After a failed `ray.init`: shut down whatever it connected, and end the processes
+    it started (this process's descendants that were not there before), by their ids:
+    SIGTERM, then SIGKILL for those alive 5 s later."""
+    import signal
+    import time
+
+    import ray
+
+    with contextlib.suppress(Exception):
+        ray.shutdown()
+    started = _child_pids() - before
+    for pid in started:
+        with contextlib.suppress(OSError):
+            os.kill(pid, signal.SIGTERM)
+    deadline = time.monotonic() + 5
+    while started and time.monotonic() < deadline:
+        time.sleep(0.1)
+        for pid in started:  # reap our own children (no zombies left)
+            with contextlib.suppress(OSError):
+                os.waitpid(pid, os.WNOHANG)
+        started &= _child_pids()
+    for pid in started:
+        with contextlib.suppress(OSError):
+            os.kill(pid, signal.SIGKILL)
 
 
 def _check_resources(spec: SweepSpec) -> None:
@@ -347,6 +467,95 @@ def _records(experiment: Path, spec: SweepSpec, out: Path) -> list[TrialRecord]:
     return records
 
 
+def _read_saved_spec(saved: Path) -> dict[str, Any]:
+    """sweep.json, the sweep a folder was started with.
+
+    Raises:
+        ValueError: unreadable or not a sweep (one line naming the file).
+    """
+    try:
+        data = json.loads(saved.read_text())
+    except (OSError, ValueError) as error:
+        reason = getattr(error, "strerror", None) or type(error).__name__
+        data, problem = None, f"unreadable ({reason})"
+    else:
+        problem = "not a sweep record"
+    if not isinstance(data, dict) or not {"name", "base", "timesteps", "seeds"} <= set(data):
+        raise ValueError(
+            f"{saved} is damaged ({problem}): it records the sweep this folder was started "
+            "with, so --resume cannot check --config against it; restore the file, or start "
+            "the sweep afresh with another --out"
+        )
+    return data
+
+
+_STATE_FILES = (
+    "basic-variant-state-*.json",  # the grid's generator (a pickle despite the suffix)
+    "search_gen_state-*.json",  # the search wrappers (Repeater)
+    "searcher-state-*.pkl",  # Optuna's study
+    "callback-states-*.pkl",
+)
+
+
+def _tune_state_problem(experiment: Path) -> str | None:
+    """Why `Tuner.restore` cannot continue the experiment in `experiment`, else None.
+
+    Reads what Tune's restore reads (tuner.pkl, the newest experiment_state-*.json with
+    every trial in it, the newest state of the search algorithm and callbacks), since
+    Tune itself, on a damaged experiment state, logs the error and silently starts the
+    whole experiment again.
+    """
+    import pickle
+
+    import ray.cloudpickle as cloudpickle
+    from ray.tune.experiment import Trial
+    from ray.tune.experiment.trial import _TrainingRunMetadata
+    from ray.tune.utils.serialization import _loads_with_cloudpickle
+
+    if not experiment.is_dir():
+        return f"{experiment} is missing"
+    tuner = experiment / "tuner.pkl"
+    if not tuner.is_file():
+        return f"{experiment} has no tuner.pkl (deleted or never finished writing)"
+    try:
+        pickle.loads(tuner.read_bytes())
+    except Exception as error:
+        return f"{tuner} is damaged ({type(error).__name__})"
+    states = sorted(p.name for p in experiment.glob("experiment_state-*.json"))
+    if not states:
+        return f"{experiment} has no experiment_state-*.json"
+    newest = experiment / states[-1]  # Tune's choice: the greatest name
+    try:
+        state = _loads_with_cloudpickle(newest.read_bytes())
+        _ = state["runner_data"]["_metric"]
+        if not state["trial_data"]:
+            raise ValueError("no trials")
+        for trial, metadata in state["trial_data"]:
+            Trial.from_json_state(trial, stub=True)
+            _TrainingRunMetadata.from_json_state(metadata)
+    except Exception as error:
+        return f"{newest} is damaged ({type(error).__name__})"
+    for pattern in _STATE_FILES:
+        found = sorted(p.name for p in experiment.glob(pattern))
+        if found:
+            try:
+                cloudpickle.loads((experiment / found[-1]).read_bytes())
+            except Exception as error:
+                return f"{experiment / found[-1]} is damaged ({type(error).__name__})"
+    return None
+
+
+def _set_aside(experiment: Path) -> Path | None:
+    """Move a damaged Tune folder out of the way (kept, not deleted): `tune.damaged-N`."""
+    if not experiment.exists():
+        return None
+    n = 1
+    while (aside := experiment.with_name(f"{experiment.name}.damaged-{n}")).exists():
+        n += 1
+    experiment.rename(aside)
+    return aside
+
+
 def run_sweep(
     spec: SweepSpec,
     out: str | Path,
@@ -360,30 +569,40 @@ def run_sweep(
     Args:
         address: a Ray cluster (HOST:PORT, ray://HOST:PORT or auto); None: embedded Ray.
         resume: continue the interrupted sweep in `out` through `Tuner.restore`; finished
-            trials are kept, unfinished and failed ones run (again).
+            trials are kept, unfinished and failed ones run (again). When Tune's state
+            (`out/tune`) is missing or damaged, a grid or seed sweep is rebuilt from its
+            trial folders (the damaged state set aside as `tune.damaged-N`; every trial
+            takes over its folder: finished ones are not trained again, the others
+            continue from their latest complete checkpoint); a search is refused (Optuna's
+            proposals cannot be rebuilt), before Ray starts.
         verbose: Tune's progress output (0 silent, 1 status lines, 2 every result).
         trainable: replaces `run_trial` (same signature), for fault-injection tests.
 
     Raises:
-        ValueError: `out` holds another sweep (without `resume`), nothing to resume, a sweep
-            YAML that differs from the one `out` was started with, an unreachable address,
-            or a trial larger than every node.
+        ValueError: `out` holds another sweep (without `resume`), nothing to resume, a
+            damaged sweep.json, a search whose Tune state is damaged, a sweep YAML that
+            differs from the one `out` was started with, an unreachable address, a Ray
+            that does not start, or a trial larger than every node.
     """
     out = Path(out).resolve()
     experiment = out / EXPERIMENT
     saved = out / "sweep.json"
+    rebuild = None  # why a resumed grid's Tune state is rebuilt
     if resume:
         if not saved.is_file():
             raise ValueError(
                 f"nothing to resume in {out}: no sweep.json (start it without --resume)"
             )
-        before, now = json.loads(saved.read_text()), json.loads(json.dumps(spec.to_dict()))
+        before, now = _read_saved_spec(saved), json.loads(json.dumps(spec.to_dict()))
         if before != now:
             changed = sorted(k for k in now if before.get(k) != now[k])
             raise ValueError(
                 f"{out} was started with another sweep (differs in {changed}); resume it with "
                 "the same YAML and --timesteps, or choose another --out"
             )
+        rebuild = _tune_state_problem(experiment)
+        if rebuild is not None and spec.search is not None:
+            raise ValueError(_search_lost(out, rebuild))
     elif experiment.exists() or saved.exists():
         raise ValueError(
             f"{out} already holds a sweep: continue it with --resume, or choose another --out"
@@ -399,11 +618,26 @@ def run_sweep(
             tune.with_parameters(trainable or run_trial, context=context),
             {"cpu": spec.resources["cpu"], "gpu": spec.resources.get("gpu", 0.0)},
         )
-        if resume and tune.Tuner.can_restore(str(experiment)):
-            tuner = tune.Tuner.restore(str(experiment), trainable=fn, resume_errored=True)
-        else:
-            out.mkdir(parents=True, exist_ok=True)
-            write_json(saved, spec.to_dict())
+        tuner = None
+        if resume and rebuild is None:
+            try:
+                tuner = tune.Tuner.restore(str(experiment), trainable=fn, resume_errored=True)
+            except Exception as error:
+                rebuild = f"{experiment} cannot be restored ({type(error).__name__})"
+                if spec.search is not None:
+                    raise ValueError(_search_lost(out, rebuild)) from None
+        if tuner is None:
+            if rebuild is not None:
+                aside = _set_aside(experiment)
+                kept = f"; the old state kept as {aside}" if aside else ""
+                print(
+                    f"irb140 sweep: {rebuild}: rebuilding the sweep from {out / 'trials'} "
+                    f"(finished trials are not trained again){kept}",
+                    file=sys.stderr,
+                )
+            else:
+                out.mkdir(parents=True, exist_ok=True)
+                write_json(saved, spec.to_dict())
             tuner = tune.Tuner(
                 fn,
                 param_space=_param_space(spec),
@@ -425,3 +659,11 @@ def run_sweep(
             import ray
 
             ray.shutdown()
+
+
+def _search_lost(out: Path, problem: str) -> str:
+    return (
+        f"cannot resume {out}: {problem}, and a search cannot continue without it (Optuna's "
+        f"proposals are not in the trial folders); start it afresh with another --out (the "
+        f"trained trials stay in {out / 'trials'})"
+    )
