@@ -396,19 +396,17 @@ def _stop_started_ray(before: set[int]) -> None:
     with contextlib.suppress(Exception):
         ray.shutdown()
     started = _child_pids() - before
-    for pid in started:
-        with contextlib.suppress(OSError):
-            os.kill(pid, signal.SIGTERM)
-    deadline = time.monotonic() + 5
-    while started and time.monotonic() < deadline:
-        time.sleep(0.1)
-        for pid in started:  # reap our own children (no zombies left)
+    for sig, wait_s in ((signal.SIGTERM, 5.0), (signal.SIGKILL, 2.0)):
+        for pid in started:
             with contextlib.suppress(OSError):
-                os.waitpid(pid, os.WNOHANG)
-        started &= _child_pids()
-    for pid in started:
-        with contextlib.suppress(OSError):
-            os.kill(pid, signal.SIGKILL)
+                os.kill(pid, sig)
+        deadline = time.monotonic() + wait_s
+        while started and time.monotonic() < deadline:
+            time.sleep(0.1)
+            for pid in started:  # reap our own children (no zombies left)
+                with contextlib.suppress(OSError):
+                    os.waitpid(pid, os.WNOHANG)
+            started &= _child_pids()
 
 
 def _check_resources(spec: SweepSpec) -> None:

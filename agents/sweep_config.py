@@ -260,6 +260,20 @@ def _domain(path: str, spec: Any) -> tuple[str, list[Any]]:
     return kind, list(args)
 
 
+def _domain_samples(kind: str, args: list[Any]) -> list[Any]:
+    """The values of a search domain that stand for all it can propose: every choice; the
+    ends and the middle of a range, as the sampler returns them (floats for uniform and
+    loguniform, integers low .. high - 1 for randint)."""
+    if kind == "choice":
+        return list(args)
+    low, high = args
+    if kind == "randint":
+        return sorted({low, (low + high - 1) // 2, high - 1})
+    if kind == "loguniform":
+        return [float(low), math.sqrt(low * high), float(high)]
+    return [float(low), (low + high) / 2, float(high)]
+
+
 def sweep_path(spec: str | Path) -> Path:
     """A sweep YAML: an existing file, else a shipped sweep's name (`sweep_smoke`).
 
@@ -381,8 +395,13 @@ def _parse(data: Any, path: Path) -> SweepSpec:
     raw = _mapping(data.get("resources", {}) or {}, "resources", _RESOURCE_KEYS)
     resources = {"cpu": 1.0, "gpu": 0.0}
     for key, value in raw.items():
-        if isinstance(value, bool) or not isinstance(value, int | float) or value < 0:
-            raise ValueError(f"resources.{key} must be a number >= 0, got {value!r}")
+        if (
+            isinstance(value, bool)
+            or not isinstance(value, int | float)
+            or not math.isfinite(value)
+            or value < 0
+        ):
+            raise ValueError(f"resources.{key} must be a finite number >= 0, got {value!r}")
         resources[key] = float(value)
     if resources["cpu"] <= 0:
         raise ValueError(f"resources.cpu must be > 0, got {resources['cpu']!r}")
@@ -402,10 +421,19 @@ def _parse(data: Any, path: Path) -> SweepSpec:
         max_failures=max_failures,
         description=str(data.get("description", "")).strip(),
     )
-    # Every configuration must make a valid training config before any trial starts.
+    # Every configuration must make a valid training config before any trial starts: of a
+    # search, every choice and both ends (and the middle) of every range, each key alone.
     if search is not None:
-        values = {key: args[0] for key, (_, args) in parsed.items()}  # a value of each
-        configs = [spec.train_config(values)]
+        configs = []
+        for key, (kind, args) in parsed.items():
+            for value in _domain_samples(kind, args):
+                try:
+                    configs.append(spec.train_config({key: value}))
+                except ValueError as error:
+                    raise ValueError(
+                        f"search.space.{key}: the {kind} value {value!r} makes the training "
+                        f"config invalid ({error})"
+                    ) from None
     else:
         configs = [spec.train_config(variant.values) for variant in spec.variants()]
     for config in configs:

@@ -97,6 +97,16 @@ def test_training_seeds_never_share_robots():
         ({"metric": "reward"}, "unknown metric"),
         ({"resources": {"cpu": 0}}, "resources.cpu"),
         ({"seeds": 200}, "below the evaluation seed"),
+        # every value of a search space, not only its first (issue 25, item 7)
+        ({"search": {"space": {"hyperparameters.gamma": {"choice": [0.99, 5.0]}}}}, "5.0"),
+        ({"search": {"space": {"hyperparameters.n_epochs": {"uniform": [2, 6]}}}}, "uniform"),
+        (
+            {"search": {"space": {"hyperparameters.n_steps": {"randint": [0, 64]}}}},
+            "randint value 0",
+        ),
+        ({"grid": {"hyperparameters.n_epochs": [2, "abc"]}}, "n_epochs"),
+        ({"resources": {"cpu": float("nan")}}, "finite"),
+        ({"resources": {"gpu": float("inf")}}, "finite"),
     ],
 )
 def test_bad_sweeps_are_refused(tmp_path, keys, message):
