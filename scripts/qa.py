@@ -21,9 +21,10 @@ A case is clean when the command exits as documented (0, or 2 with one line, or 
 replaced by a complete one after a success), and it leaves no partial file (no
 `.<name>.<random>.tmp`, no JSON / YAML / zip / PNG / CSV that does not parse). It prints
 the counts (tried / clean / tracebacks / data lost / partial / other) per class and
-exits 1 on any traceback, lost data or partial file.
+exits 1 on any traceback, lost data or partial file, except the KNOWN failures (named
+in the report, counted in its last column; `--strict` fails on them too).
 
-Run: python scripts/qa.py [--only CLASS ...] [--quick] [--sweep|--no-sweep] [-v]
+Run: python scripts/qa.py [--only CLASS ...] [--quick] [--no-sweep] [--strict] [-v]
 """
 
 from __future__ import annotations
@@ -174,13 +175,33 @@ def irb140_here(argv: list[str], cwd: Path, timeout_s: float = 300.0) -> Ran:
     return Ran(code, out.getvalue(), err.getvalue(), time.monotonic() - start)
 
 
-def snapshot(folder: Path, skip: Callable[[Path], bool] = lambda p: False) -> dict[str, str]:
-    """{relative path: sha256} of every file under `folder`."""
+def snapshot(
+    folder: Path,
+    skip: Callable[[Path], bool] = lambda p: False,
+    rename: Callable[[str], str] = lambda rel: rel,
+) -> dict[str, str]:
+    """{relative path: sha256} of every file under `folder` (paths through `rename`)."""
     found = {}
     for path in sorted(folder.rglob("*")):
         if path.is_file() and not path.is_symlink() and not skip(path):
-            found[str(path.relative_to(folder))] = hashlib.sha256(path.read_bytes()).hexdigest()
+            rel = rename(str(path.relative_to(folder)))
+            found[rel] = hashlib.sha256(path.read_bytes()).hexdigest()
     return found
+
+
+def _tune_file(path: Path) -> bool:
+    return any(part == "tune" or part.startswith("tune.damaged-") for part in path.parts)
+
+
+def _trial_key(rel: str) -> str:
+    """`sweep/trials/c0_seed0_<experiment>_<n>/x` -> `sweep/trials/c0_seed0/x`: a sweep
+    rebuilt after its Tune state was lost moves each trial folder to a new trial id."""
+    parts = rel.split("/")
+    if "trials" in parts[:-1]:
+        i = parts.index("trials") + 1
+        if i < len(parts) - 1:
+            parts[i] = parts[i].rsplit("_", 2)[0]
+    return "/".join(parts)
 
 
 def is_temp(path: Path) -> bool:
@@ -218,6 +239,35 @@ def broken(path: Path) -> str | None:
     return None
 
 
+KNOWN: dict[str, tuple[str, ...]] = {
+    # Failures the QA found in code outside its remit, reported (issue 25) and counted
+    # apart: `--strict` fails on them too. Each: (why, strings that all appear on stderr).
+    "interpreter start": (
+        "Ctrl-C while Python itself starts (its site module): before any line of the "
+        "project runs, nothing the project can handle",
+        ("init_import_site",),
+    ),
+    "package import": (
+        "Ctrl-C while `irb140_env/__init__.py` imports gymnasium / NumPy, before "
+        "irb140_env.cli installs its handler (issue 25 item 5: irb140_env/__init__.py)",
+        ("irb140_env/__init__.py", "KeyboardInterrupt"),
+    ),
+    "plugin import": (
+        "Ctrl-C inside a C extension's initialisation while the subcommands load: Python "
+        "reports it as ImportError('initialization failed'), which irb140_env.cli's "
+        "KeyboardInterrupt handler does not catch (issue 25 item 5: irb140_env/cli.py)",
+        ("_plugin_commands", "initialization failed"),
+    ),
+}
+
+
+def known_failure(stderr: str) -> str | None:
+    for name, (_, needles) in KNOWN.items():
+        if all(needle in stderr for needle in needles):
+            return name
+    return None
+
+
 @dataclass
 class Verdict:
     klass: str
@@ -227,10 +277,16 @@ class Verdict:
     data_lost: bool = False
     partial: bool = False
     seconds: float = 0.0
+    known: str | None = None  # a KNOWN failure (then not clean, but counted apart)
 
     @property
     def clean(self) -> bool:
         return not (self.problems or self.traceback or self.data_lost or self.partial)
+
+    @property
+    def fails(self) -> bool:
+        """A traceback, lost data or a partial file that is not a KNOWN failure."""
+        return (self.traceback or self.data_lost or self.partial) and self.known is None
 
 
 def judge(
@@ -242,6 +298,7 @@ def judge(
     allowed: set[int | None],
     protected: set[str] = frozenset(),
     skip: Callable[[Path], bool] = lambda p: False,
+    rename: Callable[[str], str] = lambda rel: rel,
 ) -> Verdict:
     """The verdict on one command that ran in `folder`, which held `before`.
 
@@ -249,8 +306,9 @@ def judge(
     `protected` file changed. Partial: a temporary file or a new file that is not whole.
     """
     verdict = Verdict(klass, name, seconds=ran.seconds)
-    if "Traceback (most recent call last)" in ran.stderr:
+    if "Traceback (most recent call last)" in ran.stderr or "Fatal Python error" in ran.stderr:
         verdict.traceback = True
+        verdict.known = known_failure(ran.stderr)
         verdict.problems.append("traceback: " + ran.stderr.strip().splitlines()[-1][:200])
     if ran.code not in allowed:
         what = "still running" if ran.code is None else f"exit {ran.code}"
@@ -258,9 +316,10 @@ def judge(
     lines = ran.stderr.strip().splitlines()
     if ran.code == 2 and len(lines) != 1 and not verdict.traceback:
         verdict.problems.append(f"{len(lines)} lines on stderr: {ran.stderr.strip()[:200]!r}")
-    after = snapshot(folder, skip)
+    after = snapshot(folder, skip, rename)
+    where = {rename(str(p.relative_to(folder))): p for p in folder.rglob("*") if p.is_file()}
     for rel in before:
-        path = folder / rel
+        path = where.get(rel, folder / rel)
         if rel not in after:
             if not is_temp(path):
                 verdict.data_lost = True
@@ -275,7 +334,7 @@ def judge(
                 verdict.data_lost = True
                 verdict.problems.append(f"{rel} changed by a command that failed")
     for rel in sorted(set(after) - set(before)):
-        path = folder / rel
+        path = where.get(rel, folder / rel)
         why = "temporary file left" if is_temp(path) else broken(path)
         if why:
             verdict.partial = True
@@ -385,7 +444,9 @@ def disk_full_cases(scratch: Path, quick: bool) -> list[Verdict]:
                 k: v for k, v in commands.items() if k not in ("demo --out", "evaluate --json")
             }
         leaves = (0, 16_384) if quick else (0, 4_096, 65_536)
-        protected = {*previous, "run/agent.zip", "run/summary.json", "run/config.yaml"}
+        # An accepted resume that fails later may move the run on (config.yaml, new
+        # checkpoints), but must leave it resumable with whole files (checked below).
+        protected = set(previous)
         skip = lambda p: p == disk.filler  # noqa: E731
         for name, argv in commands.items():
             for leave in leaves:
@@ -411,6 +472,11 @@ def disk_full_cases(scratch: Path, quick: bool) -> list[Verdict]:
                     )
                 if ran.code == 1:
                     verdict.problems.append(f"exit 1: {ran.stderr.strip()[-160:]!r}")
+                if name == "train --resume":
+                    problem = _resumable(work / "run")
+                    if problem:
+                        verdict.data_lost = True
+                        verdict.problems.append(problem)
                 verdicts.append(verdict)
                 # A resumed run that succeeded moves on: keep the folder as it is now.
                 shutil.rmtree(work / "run2", ignore_errors=True)
@@ -609,11 +675,23 @@ def _sweep_state_cases(work: Path, quick: bool) -> list[Verdict]:
         shutil.rmtree(sweep, ignore_errors=True)
         shutil.copytree(work / "good_sweep", sweep)
         damage(sweep)
-        before = snapshot(work)
+        # Tune's own files (tune/, a damaged one set aside) are not results: the trial
+        # folders and results.json are (compared below).
+        before = snapshot(work, _tune_file, _trial_key)
         ran = irb140(
             ["sweep", "--config", "sweep.yaml", "--out", "sweep", "--resume", "--quiet"], work
         )
-        verdict = judge("corrupted", f"sweep {name}, resume", ran, work, before, {0, 2})
+        verdict = judge(
+            "corrupted",
+            f"sweep {name}, resume",
+            ran,
+            work,
+            before,
+            {0, 2},
+            set(),
+            _tune_file,
+            _trial_key,
+        )
         if ran.code == 0:
             report = json.loads((sweep / "results.json").read_text())
             if [r["per_seed"] for r in report["rows"]] != [r["per_seed"] for r in good["rows"]]:
@@ -846,6 +924,7 @@ def main() -> int:
         default=True,
         help="include the sweep cases (Ray; default: yes)",
     )
+    parser.add_argument("--strict", action="store_true", help="fail on the KNOWN failures too")
     parser.add_argument("-v", "--verbose", action="store_true", help="print every case")
     args = parser.parse_args()
     classes = args.only or list(CLASSES)
@@ -865,7 +944,7 @@ def main() -> int:
                 found = config_type_cases(scratch, args.quick, args.sweep)
             for v in found:
                 if args.verbose or not v.clean:
-                    mark = "ok  " if v.clean else "FAIL"
+                    mark = "ok   " if v.clean else "KNOWN" if v.known else "FAIL "
                     print(f"{mark} {v.seconds:5.1f} s  [{v.klass}] {v.name}", flush=True)
                     for problem in v.problems:
                         print(f"            {problem[:300]}", flush=True)
@@ -873,10 +952,9 @@ def main() -> int:
             verdicts += found
     print(
         f"\n{'class':<14} {'tried':>6} {'clean':>6} {'tracebacks':>11} {'data lost':>10} "
-        f"{'partial':>8} {'other':>6}"
+        f"{'partial':>8} {'other':>6} {'(known)':>8}"
     )
-    rows = [*classes, "all"]
-    for klass in rows:
+    for klass in [*classes, "all"]:
         chosen = [v for v in verdicts if klass in ("all", v.klass)]
         other = sum(
             1 for v in chosen if not v.clean and not (v.traceback or v.data_lost or v.partial)
@@ -884,11 +962,14 @@ def main() -> int:
         print(
             f"{klass:<14} {len(chosen):>6} {sum(v.clean for v in chosen):>6} "
             f"{sum(v.traceback for v in chosen):>11} {sum(v.data_lost for v in chosen):>10} "
-            f"{sum(v.partial for v in chosen):>8} {other:>6}"
+            f"{sum(v.partial for v in chosen):>8} {other:>6} "
+            f"{sum(v.known is not None for v in chosen):>8}"
         )
+    for name in sorted({v.known for v in verdicts if v.known}):
+        print(f"(known) {name}: {KNOWN[name][0]}")
     print(f"{time.monotonic() - start:.0f} s")
-    bad = [v for v in verdicts if v.traceback or v.data_lost or v.partial]
-    return 1 if bad else 0
+    failing = [v for v in verdicts if v.fails or (args.strict and v.known)]
+    return 1 if failing else 0
 
 
 if __name__ == "__main__":

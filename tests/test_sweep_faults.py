@@ -319,7 +319,8 @@ def test_damaged_trial_checkpoints_and_results_fall_back_to_a_complete_checkpoin
     newest = checkpoints[-1]
     newest.write_bytes(newest.read_bytes()[:500])
     (folder / "summary.json").write_text("{trunc")
-    run = run_sweep(spec, out, resume=True, verbose=0)
+    # The same trainable (Tune restores only its own); the failure is not injected again.
+    run = run_sweep(spec, out, resume=True, verbose=0, trainable=failing_once)
     (trial,) = run.trials
     assert trial.status == "TERMINATED" and trial.timesteps >= 1536
     steps = [s for s, _ in trial.curve]
