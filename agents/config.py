@@ -344,6 +344,18 @@ class TrainConfig:
             raise ValueError(f"{source}: unknown env_id {self.env_id!r}; choose from {choices}")
         env_class = irb140_env.env_class(env_id)  # v1 has arguments v0 lacks
         _check_keys(source, "env_kwargs", self.env_kwargs, _parameters(env_class.__init__))
+        if self.env_kwargs.get("controller_options") is not None:
+            # The env checks them only after planning its reference: refuse them first.
+            import inspect
+
+            from irb140_env.control.factory import check_controller_options
+
+            default = inspect.signature(env_class.__init__).parameters["base_controller"].default
+            base = self.env_kwargs.get("base_controller", default)
+            try:
+                check_controller_options(str(base), self.env_kwargs["controller_options"])
+            except ValueError as error:
+                raise ValueError(f"{source}: env_kwargs.controller_options: {error}") from None
         from irb140_env.envs.randomization import EVALUATION_ONLY_PRESETS, preset_names
 
         spec = self.env_kwargs.get("randomization")

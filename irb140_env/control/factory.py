@@ -22,9 +22,11 @@ from __future__ import annotations
 
 from ..robot.params import RobotParams
 from .adaptive import ADAPTIVE_OPTIONS, ParameterAdaptation, SlotineLiLaw
+from .adaptive import _check_options as _check_adaptive_options
 from .base import DEFAULT_CONTROL_PERIOD_S
 from .estimator import ModelEstimator
 from .flexible import (
+    _MAX_SMOOTHING_S,
     DEFAULT_ADAPTATION_RATE,
     DEFAULT_SMOOTHING_S,
     FLEXIBLE_OPTIONS,
@@ -44,6 +46,7 @@ __all__ = [
     "CONTROLLER_OPTIONS",
     "FLEXIBLE_CONTROLLERS",
     "check_controller",
+    "check_controller_options",
     "make_controller",
 ]
 
@@ -89,6 +92,43 @@ def check_controller(name: str) -> None:
     """Raises ValueError unless `name` is one of CONTROLLERS (the message lists them)."""
     if name not in CONTROLLERS:
         raise ValueError(f"unknown controller {name!r}; choose from {list(CONTROLLERS)}")
+
+
+def check_controller_options(name: str, options: dict | None) -> dict:
+    """The checks `make_controller` makes of `name` and its `options`, without a
+    reference: for callers that must refuse bad options before any expensive work (a
+    plan, envs, a run folder). Returns the options as a dict.
+
+    Raises:
+        ValueError: an unknown name or option key (listing the allowed ones), a bad value
+            (naming the key).
+    """
+    check_controller(name)
+    options = check_options(name, options, CONTROLLER_OPTIONS[name])
+    tau_max_nm = ModelEstimator(None).params.tau_max_nm
+    if name in FLEXIBLE_CONTROLLERS:
+        integral = {key: value for key, value in options.items() if key in PID_OPTIONS}
+        integral.setdefault("ki", 0.0)
+        IntegralOptions.from_dict(integral, tau_max_nm, name)
+        smoothing = options.get("smoothing_s", DEFAULT_SMOOTHING_S)
+        if (
+            isinstance(smoothing, bool)
+            or not isinstance(smoothing, int | float)
+            or not 0.0 <= smoothing <= _MAX_SMOOTHING_S
+            or (FLEXIBLE_CONTROLLERS[name] == "full" and smoothing <= 0.0)
+        ):
+            low = "(0" if FLEXIBLE_CONTROLLERS[name] == "full" else "[0"
+            raise ValueError(
+                f"controller option smoothing_s of {name!r} must be a number in "
+                f"{low}, {_MAX_SMOOTHING_S:g}] s, got {smoothing!r}"
+            )
+        check_flag("oracle", options.get("oracle", False))
+        check_rate(options.get("adaptation_rate", 0.0))
+    elif "pid" in name:
+        IntegralOptions.from_dict(options, tau_max_nm, name)
+    elif "adaptive" in name:
+        _check_adaptive_options(options, name)
+    return options
 
 
 def make_controller(
