@@ -278,6 +278,7 @@ class Verdict:
     partial: bool = False
     seconds: float = 0.0
     known: str | None = None  # a KNOWN failure (then not clean, but counted apart)
+    stderr: str = ""
 
     @property
     def clean(self) -> bool:
@@ -305,7 +306,7 @@ def judge(
     Data lost: a file that was there is gone or no longer whole, or (after a failure) a
     `protected` file changed. Partial: a temporary file or a new file that is not whole.
     """
-    verdict = Verdict(klass, name, seconds=ran.seconds)
+    verdict = Verdict(klass, name, seconds=ran.seconds, stderr=ran.stderr)
     if "Traceback (most recent call last)" in ran.stderr or "Fatal Python error" in ran.stderr:
         verdict.traceback = True
         verdict.known = known_failure(ran.stderr)
@@ -948,6 +949,9 @@ def main() -> int:
                     print(f"{mark} {v.seconds:5.1f} s  [{v.klass}] {v.name}", flush=True)
                     for problem in v.problems:
                         print(f"            {problem[:300]}", flush=True)
+                    if v.traceback and not v.known:  # the context, for a log of a CI run
+                        for line in v.stderr.strip().splitlines()[-12:]:
+                            print(f"            | {line[:200]}", flush=True)
             print(f"  {klass}: {len(found)} cases in {time.monotonic() - t0:.0f} s", flush=True)
             verdicts += found
     print(
