@@ -384,10 +384,19 @@ def _child_pids() -> set[int]:
     return found
 
 
+def _is_ray_process(pid: int) -> bool:
+    """Whether the command line of `pid` is one of Ray's (its binaries, `ray::` workers
+    and agents, its Python helpers: all under the ray package or named ray)."""
+    try:
+        return b"ray" in Path(f"/proc/{pid}/cmdline").read_bytes()
+    except OSError:
+        return False
+
+
 def _stop_started_ray(before: set[int]) -> None:
     """After a failed `ray.init`: shut down whatever it connected, and end the processes
-    it started (this process's descendants that were not there before), by their ids:
-    SIGTERM, then SIGKILL for those alive 5 s later."""
+    it started (this process's descendants that were not there before and are Ray's), by
+    their ids: SIGTERM, then SIGKILL for those alive 5 s later."""
     import signal
     import time
 
@@ -395,7 +404,7 @@ def _stop_started_ray(before: set[int]) -> None:
 
     with contextlib.suppress(Exception):
         ray.shutdown()
-    started = _child_pids() - before
+    started = {pid for pid in _child_pids() - before if _is_ray_process(pid)}
     for sig, wait_s in ((signal.SIGTERM, 5.0), (signal.SIGKILL, 2.0)):
         for pid in started:
             with contextlib.suppress(OSError):

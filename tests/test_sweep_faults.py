@@ -77,8 +77,11 @@ def test_a_ray_start_that_times_out_is_one_line_and_leaves_no_process(
     started = []
 
     def init_that_times_out(*args, **kwargs):
-        # A stand-in for the GCS and raylet that Ray starts before it gives up.
-        started.append(subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"]))
+        # A stand-in for the GCS and raylet that Ray starts before it gives up, and a
+        # process of someone else's that the clean-up must leave alone.
+        sleep = "import time; time.sleep(60)"
+        started.append(subprocess.Popen([sys.executable, "-c", sleep, "ray::gcs_server"]))
+        started.append(subprocess.Popen([sys.executable, "-c", sleep, "not-ours"]))
         raise Exception(
             "The current node timed out during startup. This could happen because some "
             "of the raylet failed to startup or the GCS has become overloaded."
@@ -90,8 +93,11 @@ def test_a_ray_start_that_times_out_is_one_line_and_leaves_no_process(
     assert main(argv) == 2
     err = _one_line(capsys)
     assert "timed out during startup" in err and "retry" in err and "--address" in err
-    (child,) = started
-    assert child.wait(timeout=10) is not None, "a process the failed start made is alive"
+    ray_child, other = started
+    assert ray_child.wait(timeout=10) is not None, "a process the failed start made is alive"
+    assert other.poll() is None, "the clean-up ended a process that is not Ray's"
+    other.kill()
+    other.wait()
     assert not out.exists(), "a sweep that never started left a folder"
 
 
