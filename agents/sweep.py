@@ -9,12 +9,19 @@ own folder, reporting each periodic evaluation to Tune.
   through its address;
 - a failed trial is retried (`FailureConfig(max_failures)`), from its latest training
   checkpoint when its folder has one; an interrupted sweep continues with `Tuner.restore`
-  (finished trials are kept, not rerun).
+  (finished trials are kept, not rerun);
+- Ray's faults end in one line or are recovered: a Ray that does not start (its
+  startup timeout included) is stopped and named; a Tune state (`tune/`) that is missing
+  or damaged (checked before Tune reads it: Tune itself would silently restart every
+  trial) is rebuilt from the trial folders for a grid, and refused for a search, whose
+  Optuna state cannot be rebuilt; a damaged trial checkpoint falls back to the newest
+  complete one (`agents.train.find_checkpoint`).
 
 Output folder::
 
     sweep.json                  the validated sweep (checked again on --resume)
     tune/                       Tune's experiment state and per-trial results
+    tune.damaged-N/             a damaged state set aside when a grid was rebuilt
     trials/<config>_seed<S>_<trial id>/   the `irb140 train` folder of each trial
     results.json  learning_curves.png     written by agents.sweep_results
 """
