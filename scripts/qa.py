@@ -350,21 +350,25 @@ class Disk:
     """A small tmpfs mounted at `path` (root only), else nothing mounted and a per-file
     size limit stands in for the free space."""
 
-    def __init__(self, path: Path, size_mb: int = 48) -> None:
+    def __init__(self, path: Path, size_mb: int = 48, tmpfs: bool = True) -> None:
         self.path = path
         path.mkdir(parents=True, exist_ok=True)
-        result = subprocess.run(
-            ["mount", "-t", "tmpfs", "-o", f"size={size_mb}m", "irb140_qa", str(path)],
-            capture_output=True,
-            text=True,
-        )
-        self.tmpfs = result.returncode == 0
+        reason = "--no-tmpfs"
+        if tmpfs:
+            result = subprocess.run(
+                ["mount", "-t", "tmpfs", "-o", f"size={size_mb}m", "irb140_qa", str(path)],
+                capture_output=True,
+                text=True,
+            )
+            reason = (
+                "mount not permitted: " + ((result.stderr.strip().splitlines() or ["?"])[-1][:80])
+            )
+            tmpfs = result.returncode == 0
+        self.tmpfs = tmpfs
         self.how = (
             f"a {size_mb} MB tmpfs (ENOSPC)"
             if self.tmpfs
-            else "RLIMIT_FSIZE per file (EFBIG; mount not permitted: "
-            + (result.stderr.strip().splitlines() or ["?"])[-1][:80]
-            + ")"
+            else f"RLIMIT_FSIZE per file (EFBIG; {reason})"
         )
         self.filler = path / "zz_filler"
 
@@ -390,9 +394,9 @@ class Disk:
             subprocess.run(["umount", str(self.path)], capture_output=True)
 
 
-def disk_full_cases(scratch: Path, quick: bool) -> list[Verdict]:
+def disk_full_cases(scratch: Path, quick: bool, tmpfs: bool = True) -> list[Verdict]:
     """Each command with its previous outputs in place, then run again on a full disk."""
-    disk = Disk(scratch / "disk")
+    disk = Disk(scratch / "disk", tmpfs=tmpfs)
     print(f"disk-full: {disk.how}", flush=True)
     verdicts = []
     try:
@@ -926,6 +930,13 @@ def main() -> int:
         help="include the sweep cases (Ray; default: yes)",
     )
     parser.add_argument("--strict", action="store_true", help="fail on the KNOWN failures too")
+    parser.add_argument(
+        "--tmpfs",
+        action=argparse.BooleanOptionalAction,
+        default=True,
+        help="a full disk on a small tmpfs where root may mount one (default), else "
+        "(--no-tmpfs) a per-file size limit",
+    )
     parser.add_argument("-v", "--verbose", action="store_true", help="print every case")
     args = parser.parse_args()
     classes = args.only or list(CLASSES)
@@ -936,7 +947,7 @@ def main() -> int:
         for klass in classes:
             t0 = time.monotonic()
             if klass == "disk-full":
-                found = disk_full_cases(scratch, args.quick)
+                found = disk_full_cases(scratch, args.quick, args.tmpfs)
             elif klass == "signals":
                 found = signal_cases(scratch, args.quick)
             elif klass == "corrupted":
