@@ -252,6 +252,13 @@ KNOWN: dict[str, tuple[str, ...]] = {
         "irb140_env.cli installs its handler (issue 25 item 5: irb140_env/__init__.py)",
         ("irb140_env/__init__.py", "KeyboardInterrupt"),
     ),
+    "SIGTERM mid-write": (
+        "SIGTERM's default action ends a command (plan, simulate, evaluate: only train "
+        "handles it) inside a write, before `irb140_env.files.replace_atomically` removes "
+        "its temporary file: a `.<name>.<random>.tmp` stays (the destination is intact; "
+        "readers ignore it). A SIGTERM handler in irb140_env/cli.py would end it",
+        (),  # no stderr: recognised in signal_cases
+    ),
     "plugin import": (
         "Ctrl-C inside a C extension's initialisation while the subcommands load: Python "
         "reports it as ImportError('initialization failed'), which irb140_env.cli's "
@@ -263,7 +270,7 @@ KNOWN: dict[str, tuple[str, ...]] = {
 
 def known_failure(stderr: str) -> str | None:
     for name, (_, needles) in KNOWN.items():
-        if all(needle in stderr for needle in needles):
+        if needles and all(needle in stderr for needle in needles):
             return name
     return None
 
@@ -525,6 +532,13 @@ def signal_cases(scratch: Path, quick: bool) -> list[Verdict]:
             name = f"{signal.Signals(sig).name} at {after:.2f} s: {' '.join(argv[:3])}"
             allowed = {0, 130, 143, -signal.SIGTERM, -signal.SIGINT}
             verdict = judge("signals", name, ran, work, before, allowed)
+            if (
+                sig == signal.SIGTERM
+                and verdict.partial
+                and not (verdict.traceback or verdict.data_lost)
+                and all("temporary file left" in p for p in verdict.problems)
+            ):
+                verdict.known = "SIGTERM mid-write"
             lines = ran.stderr.strip().splitlines()
             if ran.code in (130, 143) and len(lines) > 2:
                 verdict.problems.append(f"{len(lines)} lines on stderr after {name}")
