@@ -219,6 +219,7 @@ def _results(run) -> dict:
     }
 
 
+@pytest.mark.slow  # a sweep and several resumes: > 30 s (scripts/qa.py runs one in CI)
 def test_a_grid_with_a_lost_or_damaged_tune_state_resumes_from_its_trial_folders(
     tmp_path, ray_local, capsys
 ):
@@ -256,6 +257,7 @@ def test_a_grid_with_a_lost_or_damaged_tune_state_resumes_from_its_trial_folders
     assert report == json.loads(json.dumps(spec.to_dict()))
 
 
+@pytest.mark.slow  # a sweep and several resumes: > 30 s (scripts/qa.py runs one in CI)
 def test_tune_deleted_mid_sweep_then_resume_keeps_every_result(tmp_path, ray_local, capsys):
     """tune/ deleted while the first of 2 sequential trials trains: the sweep still
     finishes with both results, and a later --resume (Tune's tuner.pkl is gone with the
