@@ -286,6 +286,7 @@ class Verdict:
     seconds: float = 0.0
     known: str | None = None  # a KNOWN failure (then not clean, but counted apart)
     stderr: str = ""
+    code: int | None = None
 
     @property
     def clean(self) -> bool:
@@ -313,7 +314,7 @@ def judge(
     Data lost: a file that was there is gone or no longer whole, or (after a failure) a
     `protected` file changed. Partial: a temporary file or a new file that is not whole.
     """
-    verdict = Verdict(klass, name, seconds=ran.seconds, stderr=ran.stderr)
+    verdict = Verdict(klass, name, seconds=ran.seconds, stderr=ran.stderr, code=ran.code)
     if "Traceback (most recent call last)" in ran.stderr or "Fatal Python error" in ran.stderr:
         verdict.traceback = True
         verdict.known = known_failure(ran.stderr)
@@ -971,7 +972,11 @@ def main() -> int:
             for v in found:
                 if args.verbose or not v.clean:
                     mark = "ok   " if v.clean else "KNOWN" if v.known else "FAIL "
-                    print(f"{mark} {v.seconds:5.1f} s  [{v.klass}] {v.name}", flush=True)
+                    last = (v.stderr.strip().splitlines() or [""])[-1][:120]
+                    print(
+                        f"{mark} {v.seconds:5.1f} s  [{v.klass}] {v.name}  (exit {v.code}) {last}",
+                        flush=True,
+                    )
                     for problem in v.problems:
                         print(f"            {problem[:300]}", flush=True)
                     if v.traceback and not v.known:  # the context, for a log of a CI run
