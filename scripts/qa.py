@@ -477,9 +477,7 @@ def disk_full_cases(scratch: Path, quick: bool, tmpfs: bool = True) -> list[Verd
                     protected,
                     skip,
                 )
-                if ran.code == 2 and not any(
-                    s in ran.stderr for s in ("cannot write", "No space", "too large", "space")
-                ):
+                if ran.code == 2 and "cannot write" not in ran.stderr:  # files.WriteError
                     verdict.problems.append(
                         f"the error names no file: {ran.stderr.strip()[:160]!r}"
                     )
