@@ -350,7 +350,8 @@ class TrainConfig:
 
             from irb140_env.control.factory import check_controller_options
 
-            default = inspect.signature(env_class.__init__).parameters["base_controller"].default
+            parameters = inspect.signature(env_class.__init__).parameters
+            default = getattr(parameters.get("base_controller"), "default", "orbital")
             base = self.env_kwargs.get("base_controller", default)
             try:
                 check_controller_options(str(base), self.env_kwargs["controller_options"])
