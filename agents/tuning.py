@@ -53,6 +53,7 @@ sampler and budget, the wall time and the env id.
 
 from __future__ import annotations
 
+import functools
 import inspect
 import math
 import os
@@ -694,12 +695,26 @@ def tuned_file_for(env_id: str) -> Path:
     return shipped_file(CONFIGS, f"baselines_v{env_version(env_id)}.yaml")
 
 
+@functools.lru_cache(maxsize=8)
+def _parse_yaml(path: str, mtime_ns: int, size: int) -> Any:
+    """The YAML file at `path`, parsed once per (path, modification time, size): the
+    shipped v1 file (150 kB) takes ~1 s with PyYAML's Python parser, and an evaluation
+    resolves each tuned baseline from it (libyaml's parser where PyYAML has it: ~10x
+    faster, the same values)."""
+    import yaml
+
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    return yaml.load(Path(path).read_text(), Loader=loader)
+
+
 def load_tuned(path: str | Path) -> dict[str, Any]:
     """A tuned file: {"format", "env_id", "presets": {preset: {baseline: entry}}}.
 
     Raises:
         ValueError: a missing or malformed file (names it).
     """
+    import copy
+
     import yaml
 
     path = Path(path)
@@ -707,8 +722,10 @@ def load_tuned(path: str | Path) -> dict[str, Any]:
         raise ValueError(
             f"tuned baselines file not found: {path} (write it with scripts/tune_baselines.py)"
         )
+    stat = path.stat()
     try:
-        data = yaml.safe_load(path.read_text())
+        # a copy: callers may change it (store_result merges into it)
+        data = copy.deepcopy(_parse_yaml(str(path.resolve()), stat.st_mtime_ns, stat.st_size))
     except yaml.YAMLError:
         raise ValueError(f"{path}: not valid YAML") from None
     if not isinstance(data, dict) or not isinstance(data.get("presets"), dict):
