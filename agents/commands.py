@@ -17,9 +17,14 @@ from irb140_env.argtypes import integer, output_dir, output_file
 
 from .config import MAX_SEED, MAX_TIMESTEPS
 
-__all__ = ["add_train_parser", "add_evaluate_parser", "add_demo_parser", "shipped_agents"]
-
-RANDOMIZATIONS = ("none", "paper", "wide")
+__all__ = [
+    "add_train_parser",
+    "add_evaluate_parser",
+    "add_demo_parser",
+    "add_sweep_parser",
+    "add_benchmark_parser",
+    "shipped_agents",
+]
 
 
 _positive_int = integer(1, what="an integer >= 1")
@@ -94,7 +99,7 @@ def add_train_parser(subparsers) -> None:
         "--overwrite", action="store_true", help="clear a non-empty OUT first (a run folder)"
     )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
-    parser.set_defaults(handler=_train)
+    parser.set_defaults(handler=_needs_extras(_train, "train"))
 
 
 def _ignore_signals() -> None:
@@ -284,7 +289,7 @@ def add_evaluate_parser(subparsers) -> None:
         "orbital PD+ on v0; a given SPEC skips evaluating the other tuned baselines)",
     )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
-    parser.set_defaults(handler=_evaluate)
+    parser.set_defaults(handler=_needs_extras(_evaluate, "demo"))
 
 
 def _plot_path(value: str) -> str:
@@ -380,12 +385,20 @@ def _explain(args: argparse.Namespace) -> int:
 
 # ------------------------------------------------------------------------------ demo
 def add_demo_parser(subparsers) -> None:
+    from .demo import DEMO_EPISODES, DEMO_PRESETS, demo_env_ids
+    from .env_versions import PRESETS_BY_VERSION, latest_env_id
+
+    presets = "; ".join(f"v{v}: {', '.join(names)}" for v, names in PRESETS_BY_VERSION.items())
+    defaults = "; ".join(f"v{v}: {', '.join(names)}" for v, names in DEMO_PRESETS.items())
     parser = subparsers.add_parser(
         "demo",
-        help="plan the time-optimal lap, compare PD+, orbital PD+ and the shipped agents",
+        help="plan the time-optimal lap, compare the best tuned baseline, orbital PD+ and "
+        "the shipped agents",
         description="Plan the time-optimal lap (and the paper's Bezier and the eq. (10) bound), "
-        "evaluate PD+, orbital PD+, computed torque, best-fixed-gains and the shipped agents "
-        "on a small randomised set of unseen robots, print the table and write the figures.",
+        "then, on each preset's unseen robots, evaluate orbital PD+ at the paper's gains and "
+        "the shipped agents of the env's version against the preset's best tuned baseline "
+        "(v1; on v0: PD+, orbital PD+, computed torque, best-fixed-gains and the v0 agents, "
+        "against orbital PD+); print one table a preset and write the figures and report.json.",
     )
     parser.add_argument(
         "--out",
@@ -395,28 +408,88 @@ def add_demo_parser(subparsers) -> None:
         help="folder for the figures and report (default demo_out)",
     )
     parser.add_argument(
+        "--env-id",
+        default=None,
+        metavar="ID",
+        help=f"the version to run: {', '.join(demo_env_ids())} (default {latest_env_id()})",
+    )
+    parser.add_argument(
         "--episodes",
         type=_episodes,
-        default=10,
+        default=DEMO_EPISODES,
         metavar="N",
-        help="robots per policy (default 10)",
+        help=f"robots per policy and preset (default {DEMO_EPISODES})",
     )
-    parser.add_argument("--randomization", choices=RANDOMIZATIONS, default="paper")
+    parser.add_argument(
+        "--randomization",
+        action="append",
+        default=None,
+        metavar="PRESET",
+        help=f"a preset of the env's version ({presets}); repeat for several (default {defaults})",
+    )
     parser.add_argument("--seed", type=_non_negative_int, default=100_000, metavar="S")
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
-    parser.set_defaults(handler=_demo)
+    parser.set_defaults(handler=_needs_extras(_demo, "demo"))
 
 
 def _demo(args: argparse.Namespace) -> int:
-    _check_episode_laps(args.episodes, DEMO_LAPS)
-    from .demo import run_demo
+    from .demo import demo_env_id, demo_presets, run_demo
 
+    _check_episode_laps(args.episodes, DEMO_LAPS)
+    env_id = demo_env_id(args.env_id)
+    presets = demo_presets(env_id, args.randomization)  # before any work
     run_demo(
         args.out,
         args.episodes,
-        args.randomization,
+        presets,
         args.seed,
         progress=not args.no_progress,
         laps=DEMO_LAPS,
+        env_id=env_id,
     )
     return 0
+
+
+# ------------------------------------------------------------------------ extras
+def _needs_extras(handler, extra: str):
+    """`handler`, run once the modules of `extra` are found
+    (`agents.resources.require_extra`), with any other missing optional module
+    (`agents.resources.EXTRAS`) turned into one line naming the extra to install too (a
+    RuntimeError: exit 2, no traceback)."""
+    import functools
+
+    @functools.wraps(handler)
+    def run(args: argparse.Namespace) -> int:
+        from .resources import missing_extra, require_extra
+
+        require_extra(extra)
+        try:
+            return handler(args)
+        except ImportError as error:
+            one_line = missing_extra(error)
+            if one_line is None:
+                raise
+            raise one_line from None
+
+    return run
+
+
+def _wrap_handler(subparsers, name: str, extra: str) -> None:
+    parser = subparsers.choices[name]
+    parser.set_defaults(handler=_needs_extras(parser.get_default("handler"), extra))
+
+
+def add_sweep_parser(subparsers) -> None:
+    """`irb140 sweep` (`agents.sweep_cli`), its missing extras one line."""
+    from .sweep_cli import add_sweep_parser as add
+
+    add(subparsers)
+    _wrap_handler(subparsers, "sweep", "sweep")
+
+
+def add_benchmark_parser(subparsers) -> None:
+    """`irb140 benchmark` (`agents.benchmark`), its missing extras one line."""
+    from .benchmark import add_benchmark_parser as add
+
+    add(subparsers)
+    _wrap_handler(subparsers, "benchmark", "demo")

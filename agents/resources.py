@@ -11,6 +11,10 @@ clone, from `pip install .` and from a wheel:
 
 In a clone, the repository's `configs` is a link to `agents/configs`, so that
 `--config configs/ppo_gains.yaml` and `--config ppo_gains` name the same file.
+
+`EXTRAS` maps the optional modules to the extra of `pyproject.toml` that installs them
+(`pip install irb140-env` alone is the env; `demo`, `train`, `sweep`, `zoo` by job):
+`missing_extra` turns a missing one into a one-line error naming the install command.
 """
 
 from __future__ import annotations
@@ -27,6 +31,12 @@ __all__ = [
     "config_path",
     "CONFIGS",
     "PRETRAINED",
+    "EXTRAS",
+    "EXTRA_INCLUDES",
+    "install_hint",
+    "extra_modules",
+    "require_extra",
+    "missing_extra",
 ]
 
 CONFIGS = "configs"
@@ -100,4 +110,85 @@ def config_path(spec: str | Path) -> Path:
     raise ValueError(
         f"config file not found: {spec} (a path, or a shipped config: "
         f"{', '.join(shipped_configs())})"
+    )
+
+
+# ----------------------------------------------------------------------------- extras
+EXTRAS: dict[str, str] = {
+    # demo: the shipped agents (SB3 models), the tuned baselines (YAML), progress bars
+    "torch": "demo",
+    "stable_baselines3": "demo",
+    "sb3_contrib": "demo",
+    "yaml": "demo",
+    "tqdm": "demo",
+    # train: TensorBoard, SB3's progress bar and monitor reader
+    "tensorboard": "train",
+    "rich": "train",
+    "pandas": "train",
+    # sweep: Ray Tune, Optuna and its CMA-ES sampler, rliable
+    "ray": "sweep",
+    "optuna": "sweep",
+    "cmaes": "sweep",
+    "rliable": "sweep",
+    "arch": "sweep",
+    # zoo: rl-zoo3 and what its entry points import
+    "rl_zoo3": "zoo",
+    "requests": "zoo",
+    "moviepy": "zoo",
+}
+"""Top-level module -> the extra of `pyproject.toml` that installs it (the smallest
+one, where several do)."""
+EXTRA_INCLUDES: dict[str, tuple[str, ...]] = {
+    "demo": (),
+    "train": ("demo",),
+    "sweep": ("train",),
+    "zoo": ("train",),
+}
+"""The extras each extra installs too (`irb140-env[...]` in its requirements)."""
+TORCH_FIRST = "pip install torch==2.13.0"
+"""The CPU torch to install before any extra (every extra needs torch: a bare torch
+requirement with no torch installed pulls a multi-gigabyte CUDA build)."""
+
+
+def install_hint(extra: str) -> str:
+    """The command line that installs `extra` (torch first)."""
+    return f'{TORCH_FIRST} && pip install "irb140-env[{extra}]"'
+
+
+def extra_modules(extra: str) -> list[str]:
+    """The modules of `EXTRAS` that `extra` installs (those of its included extras too)."""
+    extras, todo = set(), [extra]
+    while todo:
+        name = todo.pop()
+        extras.add(name)
+        todo += [e for e in EXTRA_INCLUDES[name] if e not in extras]
+    return [module for module, owner in EXTRAS.items() if owner in extras]
+
+
+def require_extra(extra: str) -> None:
+    """Check, without importing them, that the modules of `extra` are installed.
+
+    Raises:
+        RuntimeError: one line naming the first missing module and the install command.
+    """
+    from importlib.util import find_spec
+
+    for module in extra_modules(extra):
+        if find_spec(module) is None:
+            raise RuntimeError(
+                f"the {extra!r} extra is not installed (no module named {module!r}): "
+                f"{install_hint(extra)}"
+            )
+
+
+def missing_extra(error: ImportError) -> RuntimeError | None:
+    """A one-line error for `error`, a missing module of an extra, naming the extra and
+    how to install it; None if the module is no extra's (a broken install, not a missing
+    extra: raise the original)."""
+    name = (getattr(error, "name", None) or "").split(".")[0]
+    extra = EXTRAS.get(name)
+    if extra is None:
+        return None
+    return RuntimeError(
+        f"the {extra!r} extra is not installed (no module named {name!r}): {install_hint(extra)}"
     )

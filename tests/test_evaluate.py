@@ -294,18 +294,6 @@ def test_corrupted_zip_exits_2(residual_agent, tmp_path, capsys):
     assert "garbage.zip" in capsys.readouterr().err
 
 
-def test_demo_writes_the_table_and_figures(tmp_path, capsys):
-    """`irb140 demo` on one robot: planners, every policy shipped, figures, report."""
-    assert main(["demo", "--episodes", "1", "--out", str(tmp_path), "--no-progress"]) == 0
-    out = capsys.readouterr().out
-    assert "topp" in out and "bezier" in out and "orbital" in out and "pdplus" in out
-    report = json.loads((tmp_path / "report.json").read_text())
-    assert report["planners"]["topp"]["period_s"] < report["planners"]["bezier"]["period_s"]
-    for name in ("path_error_distribution.png", "example_traces.png"):
-        assert (tmp_path / name).is_file()
-    assert len(list(tmp_path.glob("fig*.png"))) >= 3
-
-
 def test_help_lists_every_shipped_agent_of_every_version(capsys):
     from agents.resources import PRETRAINED, shipped_folder
 

@@ -131,3 +131,174 @@ def test_wheel_holds_the_pretrained_agents_configs_and_entry_points(tmp_path):
     for command in ("train", "evaluate", "demo"):
         assert f"{command} = agents.commands:add_{command}_parser" in entry_points
     assert "irb140 = irb140_env.cli:main" in entry_points
+
+
+# ------------------------------------------------------------------- light install
+def _project() -> dict:
+    import tomllib
+
+    return tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+
+
+def _names(requirements: list[str]) -> set[str]:
+    from packaging.requirements import Requirement
+    from packaging.utils import canonicalize_name
+
+    return {canonicalize_name(Requirement(r).name) for r in requirements}
+
+
+def _closure(extra: str) -> set[str]:
+    """The distributions an extra installs by name (its own, and those of the extras it
+    includes through `irb140-env[...]`)."""
+    from packaging.requirements import Requirement
+
+    project = _project()
+    names = set()
+    for line in project["optional-dependencies"][extra]:
+        requirement = Requirement(line)
+        if requirement.name == project["name"]:
+            for included in requirement.extras:
+                names |= _closure(included)
+        else:
+            names |= _names([line])
+    return names
+
+
+def _third_party_imports(package: str) -> dict[str, set[str]]:
+    """Top-level module -> the files of `package` that import it (every import, lazy
+    ones included), stdlib and the project's own packages left out."""
+    import ast
+
+    found: dict[str, set[str]] = {}
+    own = {"irb140_env", "agents"}
+    for path in (ROOT / package).rglob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Import):
+                modules = [alias.name for alias in node.names]
+            elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+                modules = [node.module]
+            else:
+                continue
+            for module in modules:
+                top = module.split(".")[0]
+                if top not in sys.stdlib_module_names and top not in own:
+                    found.setdefault(top, set()).add(str(path.relative_to(ROOT)))
+    return found
+
+
+# Modules the base requirements provide under another name, or through a requirement.
+BASE_MODULES = {
+    "numpy": "numpy",
+    "scipy": "scipy",
+    "mujoco": "mujoco",
+    "gymnasium": "gymnasium",
+    "toppra": "toppra",
+    "matplotlib": "matplotlib",
+    "numba": "numba",
+    "llvmlite": "numba",  # numba's own requirement (physics.py builds IR with it)
+}
+# Distribution of each optional module (the import name differs from the name on PyPI).
+DISTRIBUTIONS = {
+    "yaml": "pyyaml",
+    "stable_baselines3": "stable-baselines3",
+    "sb3_contrib": "sb3-contrib",
+    "ray": "ray",
+    "rl_zoo3": "rl-zoo3",
+}
+
+
+def test_the_env_alone_needs_only_the_base_requirements():
+    """`pip install irb140-env` (no extra) is the environment: every module that
+    irb140_env imports is a base requirement."""
+    base = _names(_project()["dependencies"])
+    assert set(BASE_MODULES.values()) == base
+    imports = _third_party_imports("irb140_env")
+    extra = {module: files for module, files in imports.items() if module not in BASE_MODULES}
+    assert extra == {}, f"irb140_env imports what the base install lacks: {extra}"
+
+
+def test_every_optional_import_names_the_extra_that_installs_it():
+    """Every module of agents/ beyond the base requirements is in `EXTRAS` (the one-line
+    error names it), and the named extra installs its distribution."""
+    from packaging.utils import canonicalize_name
+
+    from agents.resources import EXTRAS
+
+    extras = _project()["optional-dependencies"]
+    imports = _third_party_imports("agents")
+    optional = {module for module in imports if module not in BASE_MODULES}
+    assert optional - set(EXTRAS) == set(), {m: imports[m] for m in optional - set(EXTRAS)}
+    for module, extra in EXTRAS.items():
+        assert extra in extras, (module, extra)
+        distribution = canonicalize_name(DISTRIBUTIONS.get(module, module))
+        assert distribution in _closure(extra), f"{module}: [{extra}] does not install it"
+    # the demo needs the agents (torch, SB3) and the tuned baselines (YAML), no more
+    assert _closure("demo") == {"torch", "stable-baselines3", "sb3-contrib", "pyyaml", "tqdm"}
+    assert "torch" not in _names(_project()["dependencies"])
+
+
+def test_the_env_runs_without_any_extra():
+    """With every optional module blocked (as after `pip install irb140-env`): gym.make on
+    every registered id, and a whole default episode (639 steps) of v1."""
+    blocked = sorted({"torch", "stable_baselines3", "sb3_contrib", "yaml", "tqdm", "ray"})
+    code = f"""
+import sys
+for name in {blocked!r}:
+    sys.modules[name] = None
+import gymnasium as gym
+import numpy as np
+import irb140_env
+for env_id in irb140_env.ENV_IDS:
+    gym.make(env_id).close()
+env = gym.make("IRB140/CircleTracking-v1")
+env.reset(seed=0)
+steps, done = 0, False
+while not done:
+    _, _, terminated, truncated, _ = env.step(np.zeros(env.action_space.shape, np.float32))
+    steps, done = steps + 1, terminated or truncated
+assert steps == 639, steps
+assert not any(sys.modules.get(name) for name in {blocked!r})
+print(len(irb140_env.ENV_IDS), steps)
+"""
+    result = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, timeout=300
+    )
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.split()[1] == "639"
+
+
+def test_the_extras_include_each_other_as_pyproject_says():
+    from packaging.requirements import Requirement
+
+    from agents.resources import EXTRA_INCLUDES, extra_modules
+
+    project = _project()
+    for extra, lines in project["optional-dependencies"].items():
+        included = tuple(
+            e
+            for line in lines
+            if (requirement := Requirement(line)).name == project["name"]
+            for e in sorted(requirement.extras)
+        )
+        assert EXTRA_INCLUDES.get(extra, ()) == included, extra
+    assert set(extra_modules("demo")) < set(extra_modules("train")) < set(extra_modules("sweep"))
+
+
+def test_a_missing_module_of_an_extra_is_one_line_naming_the_command(monkeypatch):
+    import importlib.util
+
+    from agents.resources import missing_extra, require_extra
+
+    real = importlib.util.find_spec
+    monkeypatch.setattr(
+        importlib.util, "find_spec", lambda name, *a: None if name == "tensorboard" else real(name)
+    )
+    require_extra("demo")  # the demo needs no TensorBoard
+    with pytest.raises(RuntimeError) as error:
+        require_extra("sweep")
+    assert str(error.value) == (
+        "the 'sweep' extra is not installed (no module named 'tensorboard'): "
+        'pip install torch==2.13.0 && pip install "irb140-env[sweep]"'
+    )
+    assert "irb140-env[sweep]" in str(missing_extra(ModuleNotFoundError("x", name="ray.tune")))
+    assert missing_extra(ModuleNotFoundError("x", name="not_an_extra")) is None

@@ -1,0 +1,161 @@
+"""`irb140 demo`: v1 by default (a table a preset against its best tuned baseline, the
+shipped v1 agents, orbital PD+), v0 still reachable, figures that name the env id and
+preset with a legend that covers no axes, bad input and a missing extra in one line."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from agents.baselines import TUNED_BASELINES
+from agents.demo import DEMO_POLICIES, demo_env_ids, preset_figure
+from agents.policies import PRETRAINED_V1
+from irb140_env.cli import main
+from tests.cli_helpers import run_cli
+
+V1 = "IRB140/CircleTracking-v1"
+
+
+@pytest.fixture(scope="module")
+def v1_demo(tmp_path_factory):
+    """`irb140 demo --episodes 1` with the defaults: (stdout, report, folder)."""
+    folder = tmp_path_factory.mktemp("demo")
+    capture = pytest.MonkeyPatch()
+    import io
+
+    out = io.StringIO()
+    capture.setattr(sys, "stdout", out)
+    try:
+        code = main(["demo", "--episodes", "1", "--out", str(folder), "--no-progress"])
+    finally:
+        capture.undo()
+    assert code == 0
+    return out.getvalue(), json.loads((folder / "report.json").read_text()), folder
+
+
+def test_demo_runs_v1_on_paper_and_industrial_by_default(v1_demo):
+    out, report, folder = v1_demo
+    assert report["env_id"] == V1
+    assert list(report["presets"]) == ["paper", "industrial"]
+    assert report["planners"]["topp"]["period_s"] < report["planners"]["bezier"]["period_s"]
+    agents = [f"pretrained:{name}" for name in PRETRAINED_V1]
+    for preset, evaluation in report["presets"].items():
+        assert evaluation["env_id"] == V1 and evaluation["randomization"] == preset
+        assert [e["policy"] for e in evaluation["policies"]] == ["orbital", *agents]
+        assert f"randomization={preset!r}" in out
+        assert (folder / f"evaluation_{preset}.png").is_file()
+    for name in ("orbital", *PRETRAINED_V1):
+        assert name in out
+    assert len(list(folder.glob("fig*.png"))) >= 3
+
+
+def test_each_preset_is_compared_with_its_best_tuned_baseline(v1_demo):
+    out, report, _ = v1_demo
+    for preset, evaluation in report["presets"].items():
+        reference = evaluation["reference"]
+        candidates = reference["candidates"]
+        assert set(candidates) == set(TUNED_BASELINES) - {"oracle"}
+        best = min(candidates, key=lambda name: candidates[name]["score_mm_mean"])
+        assert reference["policy"] == best
+        assert f"the best tuned baseline of {preset!r}" in reference["rule"]
+        assert reference["entry"]["ratio_to_reference"] == 1.0
+        for entry in evaluation["policies"]:
+            ratio = entry["score_mm_mean"] / reference["score_mm_mean"]
+            assert entry["ratio_to_reference"] == pytest.approx(ratio)
+        assert f"{best} *" in out  # the reference's row in the preset's table
+    assert "Score / the preset's reference" in out  # the summary over the presets
+
+
+def test_figure_titles_name_env_and_preset_and_the_legend_covers_no_axes(v1_demo):
+    _, report, _ = v1_demo
+    evaluation = report["presets"]["industrial"]
+    fig = preset_figure(evaluation, {}, None)  # traces are optional
+    fig.canvas.draw()
+    title = fig.get_suptitle()
+    assert V1 in title and "'industrial'" in title
+    renderer = fig.canvas.get_renderer()
+    (legend,) = fig.legends
+    box = legend.get_window_extent(renderer)
+    for ax in fig.axes:
+        assert not box.overlaps(ax.get_window_extent(renderer)), ax.get_title()
+    labels = [text.get_text() for text in legend.get_texts()]
+    assert labels[0] == f"{evaluation['reference']['label']} (reference)"
+    assert len(labels) == 1 + len(evaluation["policies"])
+
+
+def test_v0_stays_reachable_with_its_policies_and_orbital_reference(tmp_path, capsys):
+    argv = ["demo", "--env-id", "IRB140/CircleTracking-v0", "--episodes", "1"]
+    assert main([*argv, "--out", str(tmp_path), "--no-progress"]) == 0
+    report = json.loads((tmp_path / "report.json").read_text())
+    assert report["env_id"] == "IRB140/CircleTracking-v0"
+    (evaluation,) = report["presets"].values()
+    assert evaluation["randomization"] == "paper"
+    assert [e["policy"] for e in evaluation["policies"]] == list(DEMO_POLICIES)
+    assert evaluation["reference"]["policy"] == "orbital"
+    assert "pretrained:gains" not in report["skipped"]
+
+
+def test_demo_env_ids_are_one_a_version():
+    assert {"IRB140/CircleTracking-v0", V1} <= set(demo_env_ids())
+    assert all(i.startswith("IRB140/CircleTracking-v") for i in demo_env_ids())
+
+
+@pytest.fixture
+def no_demo(monkeypatch):
+    import agents.demo
+
+    def forbidden(*args, **kwargs):
+        raise AssertionError("the work started")
+
+    monkeypatch.setattr(agents.demo, "run_demo", forbidden)
+
+
+@pytest.mark.parametrize(
+    ("argv", "words"),
+    [
+        (["--randomization", "foo"], "unknown randomization 'foo' for IRB140/CircleTracking-v1"),
+        (
+            ["--env-id", "IRB140/CircleTracking-v0", "--randomization", "industrial"],
+            "unknown randomization 'industrial' for IRB140/CircleTracking-v0; choose from "
+            "['none', 'paper', 'wide']",
+        ),
+        (["--randomization", "paper", "--randomization", "none"], "unknown randomization 'none'"),
+        (["--env-id", "IRB140/CircleTrackingGains-v1"], "the demo runs every policy of one"),
+        (["--env-id", "nope"], "--env-id 'nope'"),
+    ],
+)
+def test_bad_env_id_or_preset_is_one_line_before_any_work(argv, words, capsys, no_demo):
+    line = run_cli(["demo", *argv], capsys)
+    assert words in line, line
+
+
+def test_every_preset_of_the_version_is_accepted(monkeypatch, capsys):
+    import agents.demo
+
+    seen = {}
+    monkeypatch.setattr(agents.demo, "run_demo", lambda *a, **k: seen.update(args=a, kw=k))
+    presets = ["nominal", "paper", "wide", "industrial", "held-out"]
+    argv = ["demo", *(x for p in presets for x in ("--randomization", p))]
+    assert main(argv) == 0
+    assert seen["args"][2] == presets and seen["kw"]["env_id"] == V1
+
+
+def test_a_missing_extra_is_one_line_naming_it(tmp_path):
+    """Without torch (the demo extra), `irb140 demo` says what to install, before any
+    work."""
+    code = (
+        "import sys; sys.modules['torch'] = None\n"
+        "from irb140_env.cli import main\n"
+        f"sys.exit(main(['demo', '--episodes', '1', '--out', {str(tmp_path / 'd')!r}]))"
+    )
+    result = subprocess.run(
+        [sys.executable, "-c", code], capture_output=True, text=True, timeout=120
+    )
+    assert result.returncode == 2, result.stderr
+    lines = result.stderr.strip().splitlines()
+    assert lines == [
+        "irb140 demo: error: the 'demo' extra is not installed (no module named 'torch'): "
+        'pip install torch==2.13.0 && pip install "irb140-env[demo]"'
+    ], result.stderr
+    assert not (tmp_path / "d").exists()
