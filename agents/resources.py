@@ -130,7 +130,6 @@ EXTRAS: dict[str, str] = {
     "optuna": "sweep",
     "cmaes": "sweep",
     "rliable": "sweep",
-    "arch": "sweep",
     # zoo: rl-zoo3 and what its entry points import
     "rl_zoo3": "zoo",
     "requests": "zoo",
