@@ -177,6 +177,11 @@ def run_demo(
     )
     if missing:
         print(f"   (not shipped, skipped: {', '.join(missing)})")
+    if _kernel_cache_empty():
+        print(
+            "   (first run after install: Numba compiles the simulator's kernels first, about "
+            "30 s of CPU, once; later runs load them from its cache)"
+        )
     evaluations: dict[str, Any] = {}
     for preset in presets:
         t0 = time.perf_counter()
@@ -219,6 +224,29 @@ def _one_torch_thread() -> None:
     import torch
 
     torch.set_num_threads(1)
+
+
+def _kernel_cache_empty() -> bool:
+    """Whether Numba's cache holds none of irb140_env's compiled kernels yet (the first
+    run after install compiles them; False also when it cannot tell: the check reads
+    Numba's cache locator, not a public API)."""
+    import sys
+
+    try:
+        from numba.core.dispatcher import Dispatcher
+
+        import irb140_env.sim.batch  # noqa: F401 - loads the kernels' modules
+
+        caches = [
+            value._cache
+            for name, module in list(sys.modules.items())
+            if name.startswith("irb140_env.") and module is not None
+            for value in vars(module).values()
+            if isinstance(value, Dispatcher)
+        ]
+        return bool(caches) and not any(Path(c._cache_file._index_path).is_file() for c in caches)
+    except Exception:  # noqa: BLE001 - another Numba: say nothing
+        return False
 
 
 def _reference_trace(

@@ -302,3 +302,60 @@ def test_a_missing_module_of_an_extra_is_one_line_naming_the_command(monkeypatch
     )
     assert "irb140-env[sweep]" in str(missing_extra(ModuleNotFoundError("x", name="ray.tune")))
     assert missing_extra(ModuleNotFoundError("x", name="not_an_extra")) is None
+
+
+# ------------------------------------------------------------------------ first run
+def _kernels():
+    import importlib
+    import pkgutil
+
+    from numba.core.dispatcher import Dispatcher
+
+    found = {}
+    for info in pkgutil.walk_packages(irb140_env.__path__, "irb140_env."):
+        module = importlib.import_module(info.name)
+        for name, value in vars(module).items():
+            if isinstance(value, Dispatcher) and value.py_func.__module__ == info.name:
+                found[f"{info.name}.{name}"] = value
+    return found
+
+
+def test_every_compiled_kernel_is_cached_on_disk():
+    """A new process loads the kernels from Numba's cache (next to the sources, in
+    site-packages for a wheel install, else the user's cache or NUMBA_CACHE_DIR) instead of
+    compiling them again: every njit function of irb140_env has cache=True."""
+    from numba.core.caching import NullCache
+
+    kernels = _kernels()
+    assert len(kernels) > 20
+    uncached = [name for name, kernel in kernels.items() if isinstance(kernel._cache, NullCache)]
+    assert uncached == []
+
+
+@pytest.mark.slow
+def test_a_second_process_compiles_nothing(tmp_path):
+    """The first episode compiles (cold cache), the next process only loads."""
+    code = """
+import gymnasium as gym, numpy as np
+import irb140_env
+from tests.test_packaging import _kernels
+env = gym.make("IRB140/CircleTracking-v1")
+env.reset(seed=0)
+for _ in range(3):
+    env.step(np.zeros(env.action_space.shape, np.float32))
+kernels = _kernels().values()
+print(sum(sum(k.stats.cache_misses.values()) for k in kernels),
+      sum(sum(k.stats.cache_hits.values()) for k in kernels))
+"""
+    import os
+
+    environment = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path), "PYTHONPATH": str(ROOT)}
+    counts = []
+    for _ in range(2):
+        result = subprocess.run(
+            [sys.executable, "-c", code], env=environment, capture_output=True, text=True
+        )
+        assert result.returncode == 0, result.stderr
+        counts.append([int(x) for x in result.stdout.split()[-2:]])
+    (cold_misses, _), (warm_misses, warm_hits) = counts
+    assert cold_misses > 0 and warm_misses == 0 and warm_hits > 0, counts
