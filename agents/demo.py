@@ -18,8 +18,8 @@
    a summary of the ratios, and writes report.json and one figure per preset,
    `evaluation_<preset>.png`, whose title names the env id and the preset.
 
-Default size (10 robots, 3 laps, 2 presets on v1): about 40 s warm on an idle 2-core
-machine (see README, "The demo").
+Default size (8 robots, 3 laps, 2 presets on v1: 15 policies a preset): about 60 s of
+CPU warm, measured on the 2-core machine under other jobs' load (README, the demo).
 """
 
 from __future__ import annotations
@@ -59,8 +59,9 @@ DEMO_POLICIES = (
 """The v0 demo's policies (its reference is orbital PD+)."""
 DEMO_PRESETS: dict[int, tuple[str, ...]] = {0: ("paper",), 1: ("paper", "industrial")}
 """The presets a version's demo runs by default."""
-DEMO_EPISODES = 10
-"""Robots per policy and preset by default."""
+DEMO_EPISODES = 8
+"""Robots per policy and preset by default (the CPU time grows ~2.8 s a robot: 10 robots
+took 67 s of CPU warm, 6 took 56 s)."""
 
 
 def demo_policies(env_id: str) -> tuple[list[str], list[str]]:
