@@ -18,8 +18,8 @@
    a summary of the ratios, and writes report.json and one figure per preset,
    `evaluation_<preset>.png`, whose title names the env id and the preset.
 
-Default size (8 robots, 3 laps, 2 presets on v1: 15 policies a preset): about 60 s of
-CPU warm, measured on the 2-core machine under other jobs' load (README, the demo).
+Default size (8 robots, 3 laps, 2 presets on v1: 15 policies a preset): 61-67 s of CPU
+warm, measured on the 2-core machine under other jobs' load (README, the demo).
 """
 
 from __future__ import annotations
