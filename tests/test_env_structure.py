@@ -7,7 +7,10 @@ import inspect
 import re
 from pathlib import Path
 
+import pytest
+
 import irb140_env
+from irb140_env.envs.arguments import MAX_LAPS
 from irb140_env.envs.circle_tracking import V0, CircleTrackingEnv
 from irb140_env.envs.circle_tracking_v1 import V1, CircleTrackingEnvV1
 from irb140_env.envs.single import CircleTrackingBase
@@ -119,3 +122,9 @@ def test_no_import_cycle_in_irb140_env():
     for name in sorted(graph):
         visit(name, [], done)
     assert cycles == []
+
+
+def test_an_absurd_episode_length_is_refused_in_one_line():
+    for laps in (1e30, 10**100, MAX_LAPS + 1):
+        with pytest.raises(ValueError, match=r"laps must be an integer >= 1 and <= 10000"):
+            CircleTrackingEnvV1(laps=laps)

@@ -23,6 +23,7 @@ __all__ = [
     "MAX_CONTROL_PERIOD_S",
     "MAX_GAIN",
     "MAX_HISTORY_STEPS",
+    "MAX_LAPS",
     "check_arguments",
     "check_bounded_reward",
 ]
@@ -38,6 +39,9 @@ MAX_CONTROL_PERIOD_S = 0.1
 """25 x the IRC5's 4 ms, an eighth of the lap: a step longer than that only costs time."""
 MAX_HISTORY_STEPS = 64
 """Bound on `history_steps`: 64 frames are 0.26 s, 30 % of a lap."""
+MAX_LAPS = 10_000
+"""Bound on `laps`: 10 000 laps are 2.4 h of simulated motion (hours of computing) in one
+episode; a larger number is a mistake (1e30 overflowed the episode length)."""
 
 
 def check_arguments(version: EnvVersion, args: dict[str, Any]) -> dict[str, Any]:
@@ -54,7 +58,7 @@ def check_arguments(version: EnvVersion, args: dict[str, Any]) -> dict[str, Any]
     check_choice("init", args["init"], INITS)
     check_choice("planner", args["planner"], PLANNERS)
     checked = {
-        "laps": check_integer("laps", args["laps"], low=1),
+        "laps": check_integer("laps", args["laps"], low=1, high=MAX_LAPS),
         "init_error_rad": check_real("init_error_rad", args["init_error_rad"], 0.0, unit="rad"),
         "kp": check_gains("kp", args["kp"], unit="N m/rad"),
         "kd": check_gains("kd", args["kd"], unit="N m s/rad"),
