@@ -18,7 +18,7 @@ ratio.
 
 Run: python scripts/tune_baselines.py [--env-id ID] [--preset P ...] [--baseline B ...]
      [--trials N] [--patience N] [--robots N] [--laps N] [--sampler-seed S] [--env-kwargs JSON]
-     [--out FILE] [--measure]
+     [--out FILE] [--skip-done] [--measure]
 """
 
 from __future__ import annotations
@@ -148,6 +148,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--measure", action="store_true", help="time one candidate and exit")
     parser.add_argument("--quiet", action="store_true", help="no line per trial")
     parser.add_argument(
+        "--skip-done",
+        action="store_true",
+        help="skip a baseline whose tuning on the preset is in --out already (a table run "
+        "that resumes where it stopped)",
+    )
+    parser.add_argument(
         "--warm-file",
         action="append",
         default=[],
@@ -175,6 +181,9 @@ def main(argv: list[str] | None = None) -> int:
     started = time.perf_counter()
     for preset in presets:
         for name in baselines:
+            if args.skip_done and _tuned_values([out], preset, name) is not None:
+                print(f"{name} on {preset}: in {out} already (--skip-done)")
+                continue
             warm_source = SEARCH_SPACES[name].warm_from
             warm_values = _tuned_values([out, *map(Path, args.warm_file)], preset, warm_source)
             if args.warm_self:
