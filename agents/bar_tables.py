@@ -135,7 +135,7 @@ def inputs(env_id: str = "IRB140/CircleTracking-v1") -> tuple[dict, dict | None,
 
     from .env_versions import env_version
     from .resources import PRETRAINED, shipped_folder
-    from .tuning import load_tuned, tuned_file_for
+    from .tuned_store import load_tuned, tuned_file_for
 
     folder, version = shipped_folder(PRETRAINED), env_version(env_id)
     reports = []

@@ -194,7 +194,7 @@ def make_baseline(
         tuned_on = data.get("randomization")
         return ConstantPolicy(name, np.asarray(data["action"]), env_kwargs, env_id, tuned_on)
 
-    from .tuning import load_tuned, tuned_entry, tuned_file_for
+    from .tuned_store import load_tuned, tuned_entry, tuned_file_for
 
     baseline, preset, fixed_preset = name, randomization, False
     if name.startswith("best-fixed-gains:"):

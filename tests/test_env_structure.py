@@ -65,13 +65,14 @@ def test_the_drivers_steps_are_short():
     assert _body_lines(CircleTrackingVectorEnv.step) <= 25
 
 
-def _module_graph() -> dict[str, set[str]]:
-    """irb140_env's modules (dotted, package `__init__` as the package's name) and the
-    modules of irb140_env each imports anywhere in its file (function bodies included,
-    `if TYPE_CHECKING:` blocks not)."""
+def _module_graph(root: Path, absolute: str) -> dict[str, set[str]]:
+    """The modules of the package at `root` (imported as `absolute`; dotted names inside
+    it, a package's `__init__` as the package's name) and the modules of that package
+    each imports anywhere in its file (function bodies included, `if TYPE_CHECKING:`
+    blocks not)."""
     modules = {}
-    for path in PACKAGE.rglob("*.py"):
-        parts = path.relative_to(PACKAGE).with_suffix("").parts
+    for path in root.rglob("*.py"):
+        parts = path.relative_to(root).with_suffix("").parts
         name = ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
         modules[name] = path
     graph = {}
@@ -92,8 +93,8 @@ def _module_graph() -> dict[str, set[str]]:
                 base = package.split(".") if package else []
                 base = base[: len(base) - node.level + 1]
                 module = ".".join([*base, *(node.module.split(".") if node.module else [])])
-            elif isinstance(node, ast.ImportFrom) and (node.module or "").startswith("irb140_env"):
-                module = node.module.removeprefix("irb140_env").lstrip(".")
+            elif isinstance(node, ast.ImportFrom) and (node.module or "").startswith(absolute):
+                module = node.module.removeprefix(absolute).lstrip(".")
             else:
                 continue
             for alias in node.names:
@@ -103,9 +104,7 @@ def _module_graph() -> dict[str, set[str]]:
     return graph
 
 
-def test_no_import_cycle_in_irb140_env():
-    graph = _module_graph()
-    assert len(graph) > 40 and "envs.task" in graph["envs.single"]
+def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
     cycles = []
 
     def visit(name, stack, done):
@@ -121,7 +120,25 @@ def test_no_import_cycle_in_irb140_env():
     done: set[str] = set()
     for name in sorted(graph):
         visit(name, [], done)
-    assert cycles == []
+    return cycles
+
+
+def test_no_import_cycle_in_irb140_env():
+    graph = _module_graph(PACKAGE, "irb140_env")
+    assert len(graph) > 40 and "envs.task" in graph["envs.single"]
+    assert _cycles(graph) == []
+
+
+def test_no_import_cycle_in_agents():
+    import agents
+
+    graph = _module_graph(Path(agents.__file__).resolve().parent, "agents")
+    assert len(graph) > 20 and "tuned_store" in graph["baselines"]
+    assert _cycles(graph) == []
+
+
+def test_the_cycle_finder_finds_one():
+    assert _cycles({"a": {"b"}, "b": {"a"}, "c": set()}) == [["a", "b", "a"]]
 
 
 def test_an_absurd_episode_length_is_refused_in_one_line():
