@@ -156,8 +156,6 @@ def run_demo(
         env_id, [randomization] if isinstance(randomization, str) else randomization
     )
     specs, missing = demo_policies(env_id)
-    if any(s.startswith("pretrained:") for s in specs):
-        _one_torch_thread()
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
@@ -216,15 +214,6 @@ def run_demo(
         print(f"   {path}")
     print(f"   ({result['wall_time_s']:.0f} s)")
     return result
-
-
-def _one_torch_thread() -> None:
-    """Agents' inference on one torch thread: the batched physics already keeps every
-    core busy (`irb140_env.sim.physics`), and torch's own worker threads spinning beside
-    it made a 10-robot evaluation of one agent 10x slower on 2 cores (measured)."""
-    import torch
-
-    torch.set_num_threads(1)
 
 
 def _kernel_cache_empty() -> bool:

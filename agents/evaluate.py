@@ -14,6 +14,7 @@ from .evaluation import EpisodeMetrics, evaluate_policy
 from .policies import resolve_policy
 
 __all__ = [
+    "one_torch_thread",
     "run_evaluation",
     "usable_policies",
     "resolve_policies",
@@ -168,6 +169,18 @@ def _check_action_mode(spec: str, policy: Any, own: str, env_id: str) -> None:
         )
 
 
+def one_torch_thread() -> None:
+    """Agents' inference on one torch thread, if torch is loaded (a trained agent among
+    the policies): the batched physics already keeps every core busy, and torch's own
+    worker threads spinning beside it made a 10-robot evaluation of one agent 10x slower
+    on 2 cores (measured: 27 s against 1.7 s). Nothing to do without an agent."""
+    import sys
+
+    torch = sys.modules.get("torch")
+    if torch is not None:
+        torch.set_num_threads(1)
+
+
 def run_evaluation(
     specs: Sequence[str],
     episodes: int,
@@ -212,6 +225,7 @@ def run_evaluation(
         raise ValueError(f"--episodes must be >= 1, got {episodes}")
     specs = list(dict.fromkeys(specs))
     env_id, policies = resolve_policies(specs, env_id, randomization, tuned_file)
+    one_torch_thread()
     candidates, skipped, rule = [], {}, None
     if reference == BEST_TUNED:
         if env_version(env_id) >= 1:
