@@ -149,6 +149,8 @@ def _train_or_raise(args: argparse.Namespace) -> int:
         out = Path("runs") / config_path.stem
     import warnings
 
+    from irb140_env.files import WriteError
+
     from .train import CheckpointSkipped, train
 
     with warnings.catch_warnings():
@@ -161,15 +163,25 @@ def _train_or_raise(args: argparse.Namespace) -> int:
                 default(message, category, *args, **kwargs)
 
         warnings.showwarning = show
-        summary = train(
-            config,
-            out,
-            timesteps=args.timesteps,
-            seed=args.seed,
-            resume=args.resume,
-            overwrite=args.overwrite,
-            progress_bar=not args.no_progress,
-        )
+        try:
+            summary = train(
+                config,
+                out,
+                timesteps=args.timesteps,
+                seed=args.seed,
+                resume=args.resume,
+                overwrite=args.overwrite,
+                progress_bar=not args.no_progress,
+            )
+        except OSError as error:
+            if error.filename is not None or isinstance(error, WriteError):
+                raise
+            # a write inside SB3 or TensorBoard (its log, monitor or event file) that
+            # names no file: name the run folder it writes into
+            raise ValueError(
+                f"cannot write into the run folder {out}: {error.strerror or error} (the "
+                f"newest complete checkpoint stays; once that is fixed, --resume {out})"
+            ) from error
     _ignore_signals()  # the run is complete
     print(json.dumps(summary, indent=2))
     print(f"wrote {out}/model.zip, vecnormalize.pkl, config.yaml, learning_curve.png, agent.zip")

@@ -235,15 +235,18 @@ def find_checkpoint(path: str | Path, normalize: bool = True) -> _Checkpoint:
             if _readable(newest, _stats_path(newest) if normalize else None):
                 break
             damaged.append(complete.pop(0)[1].name)
+        if not complete:  # one line: what was there and why none is usable
+            skipped = f" ({', '.join(damaged)} truncated or damaged)" if damaged else ""
+            raise ValueError(
+                f"{path}: no complete checkpoint (rl_model_N_steps.zip) to resume{skipped}"
+            )
         if damaged:
             warnings.warn(
-                f"{folder}: skipped {', '.join(damaged)} (truncated or damaged)"
-                + (f"; resuming from {complete[0][1].name}" if complete else ""),
+                f"{folder}: skipped {', '.join(damaged)} (truncated or damaged); resuming "
+                f"from {complete[0][1].name}",
                 CheckpointSkipped,
                 stacklevel=2,
             )
-        if not complete:
-            raise ValueError(f"{path}: no complete checkpoint (rl_model_N_steps.zip) to resume")
         steps, model = complete[0]
     elif path.is_file():
         if path.suffix != ".zip":

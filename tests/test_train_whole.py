@@ -140,8 +140,12 @@ def test_only_truncated_checkpoints_are_refused_in_one_line(tmp_path):
     for steps in (128, 256):
         (folder / f"rl_model_{steps}_steps.zip").write_bytes(b"PK\x03\x04 cut")
         (folder / f"rl_model_vecnormalize_{steps}_steps.pkl").write_bytes(b"\x80")
-    with pytest.warns(UserWarning), pytest.raises(ValueError, match="no complete checkpoint"):
-        find_checkpoint(tmp_path)
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # the refusal is the one line, no warning before it
+        with pytest.raises(ValueError, match="no complete checkpoint .*truncated or damaged"):
+            find_checkpoint(tmp_path)
 
 
 # --------------------------------------------------------- 4. refusals leave nothing
@@ -200,3 +204,21 @@ def test_a_seed_beyond_32_bits_is_refused_in_one_line(tmp_path, capsys):
     with pytest.raises(ValueError, match="seed"):
         TrainConfig.from_dict({**TINY, "seed": 2**32})
     assert not out.exists()
+
+
+def test_a_full_disk_inside_sb3_names_the_run_folder(tmp_path, capsys, monkeypatch):
+    """A write that fails without a file name (SB3's monitor or TensorBoard's event file
+    on a full disk) is reported as one line naming the run folder and how to go on."""
+    import errno
+
+    import agents.train
+
+    def full_disk(*args, **kwargs):
+        raise OSError(errno.ENOSPC, "No space left on device")
+
+    monkeypatch.setattr(agents.train, "train", full_disk)
+    out = tmp_path / "run"
+    code, err = _cli(["train", "--config", str(_config_file(tmp_path)), "--out", str(out)], capsys)
+    assert code == 2 and len(err) == 1
+    assert err[0].startswith(f"irb140 train: error: cannot write into the run folder {out}")
+    assert "No space left on device" in err[0] and "--resume" in err[0]
