@@ -171,6 +171,7 @@ class Episodes:
         self.history = History(n, task.history_steps) if task.history_steps else None
         self.plant_params: list[RobotParams] = [task.nominal] * n
         self.starts: list[dict[str, Any] | None] = [None] * n
+        self._everyone = np.ones(n, dtype=bool)
 
     def reset_robot(self, i: int, rng: np.random.Generator) -> dict[str, Any]:
         """Robot i starts an episode on the robot and start drawn from `rng`
@@ -198,18 +199,14 @@ class Episodes:
         info of arrays over robots, `termination_reason` masked by
         `_termination_reason`)."""
         task, loop = self.task, self.loop
-        standing = None if stepping is None else ~stepping
-        if standing is not None:
-            loop.stopped[standing] = True
+        stepping = self._everyone if stepping is None else stepping
+        standing = ~stepping
+        loop.stopped[standing] = True  # the standing robots do not move this period
         kp, kd, residual, gain_change = actions_to_commands(
             task, actions, self.previous, loop.tau_max_nm
         )
-        running = loop.step(kp, kd, residual)
-        if standing is not None:
-            loop.stopped[standing] = False
-            running &= stepping
-        else:
-            stepping = np.ones(loop.n, dtype=bool)
+        running = loop.step(kp, kd, residual) & stepping
+        loop.stopped[standing] = False
         self.steps[stepping] += 1
         self.previous[stepping] = actions[stepping]
         path_error_mm = 1e3 * loop.path_error_m
