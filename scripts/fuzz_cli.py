@@ -25,6 +25,8 @@ import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 
+from irb140_env.files import write_text
+
 # A small, valid training config: a case that wrongly starts training ends in seconds
 # (and exits 0, which the fuzz reports) instead of running for hours.
 GOOD_CONFIG = """\
@@ -100,7 +102,7 @@ LONG_NAME = "x" * 300  # longer than a file name may be
 def make_fixtures(folder: Path) -> None:
     """The files and folders the cases refer to, inside `folder`."""
     for name, text in FIXTURE_FILES.items():
-        (folder / name).write_text(text)
+        write_text(folder / name, text)
     (folder / "a_dir").mkdir()
     (folder / "empty_run").mkdir()
     with zipfile.ZipFile(folder / "no_config.zip", "w") as archive:

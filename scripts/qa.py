@@ -50,6 +50,8 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from irb140_env.files import write_text
+
 ROOT = Path(__file__).resolve().parents[1]
 CLASSES = ("disk-full", "signals", "corrupted", "config-types")
 SEED = 25
@@ -409,7 +411,7 @@ def disk_full_cases(scratch: Path, quick: bool, tmpfs: bool = True) -> list[Verd
     verdicts = []
     try:
         work = disk.path
-        (work / "train.yaml").write_text(TRAIN_CONFIG)
+        write_text(work / "train.yaml", TRAIN_CONFIG)
         # The previous outputs, made on a disk with room (the run folder trains for real).
         ran = irb140(["train", "--config", "train.yaml", "--out", "run", "--no-progress"], work)
         if ran.code != 0:
@@ -421,7 +423,7 @@ def disk_full_cases(scratch: Path, quick: bool, tmpfs: bool = True) -> list[Verd
         }
         for rel, text in previous.items():
             (work / rel).parent.mkdir(parents=True, exist_ok=True)
-            (work / rel).write_text(text)
+            write_text(work / rel, text)
         commands = {
             "plan --plot": ["plan", "--plot", "plan_plots"],
             "explain --json": [
@@ -505,7 +507,7 @@ def signal_cases(scratch: Path, quick: bool) -> list[Verdict]:
     rng = random.Random(SEED)
     work = scratch / "signals"
     work.mkdir()
-    (work / "train.yaml").write_text(TRAIN_CONFIG)
+    write_text(work / "train.yaml", TRAIN_CONFIG)
     ran = irb140(["train", "--config", "train.yaml", "--out", "run", "--no-progress"], work)
     if ran.code != 0:
         raise RuntimeError(f"the tiny training run failed: {ran.stderr[-500:]}")
@@ -616,7 +618,7 @@ RUN_DAMAGE: dict[str, Callable[[Path], None]] = {
 def corrupted_cases(scratch: Path, quick: bool, sweep: bool) -> list[Verdict]:
     work = scratch / "corrupted"
     work.mkdir()
-    (work / "train.yaml").write_text(TRAIN_CONFIG)
+    write_text(work / "train.yaml", TRAIN_CONFIG)
     ran = irb140(["train", "--config", "train.yaml", "--out", "good", "--no-progress"], work)
     if ran.code != 0:
         raise RuntimeError(f"the tiny training run failed: {ran.stderr[-500:]}")
@@ -659,7 +661,7 @@ def corrupted_cases(scratch: Path, quick: bool, sweep: bool) -> list[Verdict]:
 def _sweep_state_cases(work: Path, quick: bool) -> list[Verdict]:
     """A finished one-trial sweep whose sweep.json or Tune state is damaged, resumed: one
     line, or rebuilt with the finished trial kept (not trained again, same result)."""
-    (work / "sweep.yaml").write_text(SWEEP_CONFIG.format(train=work / "train.yaml"))
+    write_text(work / "sweep.yaml", SWEEP_CONFIG.format(train=work / "train.yaml"))
     argv = ["sweep", "--config", "sweep.yaml", "--out", "good_sweep", "--quiet"]
     ran = irb140(argv, work, timeout_s=600)
     if ran.code != 0:
@@ -792,7 +794,7 @@ def config_type_cases(scratch: Path, quick: bool, sweep: bool) -> list[Verdict]:
                 node = node[part]
             node[target[-1]] = value
             path = work / f"c{n}.yaml"
-            path.write_text(_dump(data))
+            write_text(path, _dump(data))
             out = work / f"run_{n}"
             before = snapshot(work)
             argv = ["train", "--config", path.name, "--out", out.name, "--timesteps", "64"]
@@ -827,7 +829,7 @@ def _sweep_type_cases(work: Path, rng: random.Random, quick: bool) -> list[Verdi
     sys.path.insert(0, str(ROOT))
     from agents.sweep_config import load_sweep
 
-    (work / "train.yaml").write_text(TRAIN_CONFIG)
+    write_text(work / "train.yaml", TRAIN_CONFIG)
     base = yaml.safe_load(SWEEP_CONFIG.format(train="train.yaml"))
     base["scheduler"] = {"asha": {"grace_period": 64, "reduction_factor": 2}}
     targets = [
@@ -881,7 +883,7 @@ def _sweep_type_cases(work: Path, rng: random.Random, quick: bool) -> list[Verdi
                 node = node.setdefault(part, {})
             node[target[-1]] = value
         path = work / "sweep.yaml"
-        path.write_text(_dump(data))
+        write_text(path, _dump(data))
         verdict = Verdict("config-types", f"sweep {name} = {value!r}"[:120])
         try:
             with contextlib.redirect_stderr(io.StringIO()):
