@@ -3,7 +3,9 @@ with one line; whenever it got far enough to have a run, a complete checkpoint e
 `--resume` finishes the run, and the learning-curve history (monitor files, evaluation
 rows) is complete across the interrupt.
 
-The default suite runs 3 trials; `pytest -m slow` runs the 20-trial version."""
+The default suite interrupts one run at a fixed moment (after two rounds of training
+episodes) and resumes it; `pytest -m slow` runs 20 trials at random moments, start-up
+included."""
 
 import csv
 import json
@@ -176,8 +178,11 @@ def _run_trials(tiny_config, tmp_path, trials: int) -> list[str]:
     return outcomes
 
 
-def test_interrupt_then_resume_three_trials(tiny_config, tmp_path):
-    _run_trials(tiny_config, tmp_path, 3)
+def test_interrupt_mid_run_then_resume_keeps_the_whole_history(tiny_config, tmp_path):
+    config, _ = tiny_config
+    after_steps = 2 * EPISODE_STEPS * N_ENVS  # two rounds of episodes: past the first
+    outcome = _trial(config, tmp_path / "mid_run", 0.0, signal.SIGINT, after_steps)
+    assert outcome == "interrupted and resumed"
 
 
 @pytest.mark.slow
