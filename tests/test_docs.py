@@ -1,0 +1,189 @@
+"""The README and the documentation site: the README's commands are CI's, its examples run,
+and every results page, figure and the README's headline are what
+`scripts/render_results.py` renders from the shipped files (a changed file changes them)."""
+
+from __future__ import annotations
+
+import importlib.util
+import re
+import shutil
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+README = ROOT / "README.md"
+CI = ROOT / ".ci" / "run"
+
+
+def _module(name: str, path: Path):
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module
+    spec.loader.exec_module(module)
+    return module
+
+
+render = _module("render_results", ROOT / "scripts" / "render_results.py")
+
+
+def _bash_blocks(text: str, language: str = "bash") -> list[str]:
+    return re.findall(rf"```{language}\n(.*?)```", text, re.S)
+
+
+def _ci_line(marker: str) -> str:
+    return next(line for line in CI.read_text().splitlines() if marker in line)
+
+
+# --------------------------------------------------------------------------- README
+def test_readme_is_short():
+    assert len(README.read_text().splitlines()) <= 250
+
+
+def test_readme_test_command_is_the_ci_command_byte_for_byte():
+    commands = [b.strip() for b in _bash_blocks(README.read_text())]
+    ci = _ci_line("-m pytest").strip()
+    assert ci in commands, "the README's test command must be .ci/run's pytest line"
+
+
+def test_readme_demo_command_sets_up_the_demo_extra_and_runs_the_demo():
+    commands = [b.strip() for b in _bash_blocks(README.read_text())]
+    demo = [c for c in commands if c.endswith("irb140 demo")]
+    assert len(demo) == 1, demo
+    assert demo[0].startswith("python3 -m venv .venv && ")
+    assert '-e ".[demo]"' in demo[0] and "torch==2.13.0" in demo[0]
+
+
+def test_readme_docs_command_is_the_ci_docs_build():
+    commands = [b.strip() for b in _bash_blocks(README.read_text())]
+    ci = _ci_line("-m sphinx").strip()
+    assert ci in commands
+    assert " -W " in ci, "the site is built with warnings as errors"
+
+
+def test_readme_links_into_the_docs_resolve():
+    links = re.findall(r"\]\(((?:docs/)[^)#]+)", README.read_text())
+    assert links
+    missing = [link for link in links if not (ROOT / link).is_file()]
+    assert not missing, missing
+
+
+def test_readme_cites_no_design_document_outside_the_project():
+    assert "../shared" not in README.read_text()
+
+
+def test_readme_v1_example_runs():
+    block = next(b for b in _bash_blocks(README.read_text(), "python") if "gym.make" in b)
+    assert "IRB140/CircleTracking-v1" in block
+    namespace: dict = {}
+    exec(compile(block, "README.md", "exec"), namespace)
+    assert namespace["done"] and len(namespace["errors"]) > 0
+
+
+def test_readme_shipped_agent_example_runs():
+    pytest.importorskip("torch")
+    pytest.importorskip("stable_baselines3")
+    block = next(b for b in _bash_blocks(README.read_text(), "python") if "load_pretrained" in b)
+    namespace: dict = {}
+    exec(compile(block, "README.md", "exec"), namespace)
+    assert namespace["done"]
+
+
+# --------------------------------------------------------------------------- results
+@pytest.fixture(scope="module")
+def outputs() -> dict[str, str]:
+    return render.render_all(render.load_inputs(ROOT))
+
+
+def test_committed_results_pages_are_what_the_script_renders(outputs):
+    stale = render.stale(outputs, ROOT)
+    assert not stale, f"stale: {stale}; run: python scripts/render_results.py"
+
+
+def test_every_results_page_says_what_produced_it(outputs):
+    pages = [p for p in outputs if p.startswith("docs/results/") and p != "docs/results/index.md"]
+    assert len(pages) >= 7
+    for path in pages:
+        text = outputs[path]
+        assert text.startswith(render.GENERATED), path
+        if path.endswith("sweeps.md"):  # configurations only: no result is shipped
+            assert "No sweep result is shipped" in text
+            continue
+        for row in ("| commit |", "| machine |", "| robots |"):
+            assert row in text, (path, row)
+
+
+def test_the_in_progress_tuning_says_so(outputs):
+    assert "In progress" in outputs["docs/results/tuning-v2.md"]
+
+
+def test_figures_carry_the_data_they_plot(outputs):
+    inputs = render.load_inputs(ROOT)
+    _, data = render.benchmark_figure(inputs.benchmark)
+    assert render.figure_data(outputs["docs/figures/benchmark_v1.svg"]) == data
+    committed = (ROOT / "docs" / "figures" / "benchmark_v1.svg").read_text()
+    assert render.figure_data(committed) == data
+
+
+def _copy_inputs(tmp_path: Path) -> Path:
+    for folder in ("agents/pretrained", "agents/configs", "results/tuning_v2"):
+        shutil.copytree(ROOT / folder, tmp_path / folder, ignore=shutil.ignore_patterns("*.zip"))
+    (tmp_path / "docs").mkdir()
+    shutil.copy(ROOT / "docs" / "bar.md", tmp_path / "docs" / "bar.md")
+    shutil.copy(README, tmp_path / "README.md")
+    return tmp_path
+
+
+def test_a_changed_json_changes_the_pages(tmp_path, outputs):
+    import json
+
+    root = _copy_inputs(tmp_path)
+    path = root / "agents" / "pretrained" / "benchmark_v1.json"
+    report = json.loads(path.read_text())
+    report["presets"]["paper"]["best_baseline_score_mm"] = 12.345678
+    path.write_text(json.dumps(report))
+    changed = render.render_all(render.load_inputs(root))
+    differ = {p for p in outputs if not render._same(p, outputs[p], changed[p])}
+    assert {
+        "README.md",
+        "docs/results/index.md",
+        "docs/results/best-baselines.md",
+        "docs/figures/benchmark_v1.svg",
+    } <= differ
+    assert "12.35 mm" in changed["README.md"]
+
+
+def test_check_mode_names_a_stale_page(tmp_path, capsys):
+    root = _copy_inputs(tmp_path)
+    for path, text in render.render_all(render.load_inputs(root)).items():
+        (root / path).parent.mkdir(parents=True, exist_ok=True)
+        (root / path).write_text(text)
+    assert render.main(["--check", "--root", str(root)]) == 0
+    page = root / "docs" / "results" / "v0.md"
+    page.write_text(page.read_text() + "typed by hand\n")
+    assert render.main(["--check", "--root", str(root)]) == 1
+    assert "docs/results/v0.md" in capsys.readouterr().err
+
+
+# --------------------------------------------------------------------------- the site
+def test_generated_pages_come_from_the_code():
+    docs = _module("irb140_docs", ROOT / "docs" / "_ext" / "irb140_docs.py")
+    envs = docs.envs_page()
+    for version in (0, 1, 2):
+        assert f"## `IRB140/CircleTracking-v{version}`" in envs
+    assert envs.count("### Version History") == 3
+    cli = docs.cli_page()
+    for command in ("info", "plan", "simulate", "train", "evaluate", "demo", "sweep"):
+        assert f"## `irb140 {command}`" in cli
+
+
+def test_every_site_page_is_in_the_navigation():
+    index = (ROOT / "docs" / "index.md").read_text()
+    pages = [
+        p.relative_to(ROOT / "docs").with_suffix("").as_posix()
+        for p in (ROOT / "docs").rglob("*.md")
+        if "_build" not in p.parts and "_generated" not in p.parts
+    ]
+    missing = [p for p in pages if p != "index" and f"\n{p}\n" not in index]
+    assert not missing, missing
