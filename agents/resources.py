@@ -142,6 +142,7 @@ EXTRA_INCLUDES: dict[str, tuple[str, ...]] = {
     "train": ("demo",),
     "sweep": ("train",),
     "zoo": ("train",),
+    "docs": ("train",),
 }
 """The extras each extra installs too (`irb140-env[...]` in its requirements)."""
 TORCH_FIRST = "pip install torch==2.13.0"
