@@ -150,13 +150,16 @@ def test_usable_cores_follow_affinity_and_omp_num_threads(monkeypatch):
     from irb140_env.sim.physics import usable_cores
 
     monkeypatch.delenv("OMP_NUM_THREADS", raising=False)
-    affinity = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else None
-    if affinity is not None:
-        assert usable_cores() == affinity
+    # The process's cores: its affinity where the OS has one (Linux), else the machine's.
+    if hasattr(os, "sched_getaffinity"):
+        cores = len(os.sched_getaffinity(0))
+    else:
+        cores = os.cpu_count() or 1
+    assert usable_cores() == cores
     monkeypatch.setenv("OMP_NUM_THREADS", "1")  # what Ray Tune sets for a 1-CPU trial
     assert usable_cores() == 1
     monkeypatch.setenv("OMP_NUM_THREADS", "4096")  # never above the affinity
-    assert usable_cores() == (affinity or usable_cores())
+    assert usable_cores() == cores
     for ignored in ("", "0", "two"):
         monkeypatch.setenv("OMP_NUM_THREADS", ignored)
         assert usable_cores() >= 1
