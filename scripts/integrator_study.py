@@ -240,8 +240,7 @@ def period_cost_us(setting: Setting, plant: str) -> float:
     model = build_model(params, setting.timestep_s, setting.integrator, plant=plant)
     index = plant_indices(model)
     physics = Physics([model], index, config.substeps, config.limits_speed)
-    row, dyn = drive_params(params, index.flexible)
-    drive, dyn = row[None], dyn[None]
+    drives, bodies = (np.array([record]) for record in drive_params(params, index.flexible))
     rows = np.arange(1)
     qpos, qvel = plant_state(model, POSE, np.zeros(3))
     data = mujoco.MjData(model)
@@ -249,10 +248,10 @@ def period_cost_us(setting: Setting, plant: str) -> float:
     mujoco.mj_inverse(model, data)  # hold the arm: gravity torque, no motion
     command = np.clip(data.qfrc_inverse[index.drive_dof], -100, 100)[None]
     physics.set_state(0, qpos, qvel)
-    physics.step(command, rows, drive, dyn)  # compile, warm caches
+    physics.step(command, rows, drives, bodies)  # compile, warm caches
     start = time.process_time()
     for _ in range(COST_PERIODS):
-        physics.step(command, rows, drive, dyn)
+        physics.step(command, rows, drives, bodies)
     cost = (time.process_time() - start) / COST_PERIODS
     physics.close()
     return 1e6 * cost

@@ -38,9 +38,8 @@ def shipped(version):
 
 def test_plan_reference_of_plan_v1_is_the_v1_reference():
     ours, v1 = plan_reference(PLAN_V1), make_reference("topp", NOMINAL)
-    assert all(
-        np.array_equal(a, b) for a, b in zip(ours.kernel_arrays, v1.kernel_arrays, strict=True)
-    )
+    ours_arrays, v1_arrays = ((t.table.hermite, *t.table.profile) for t in (ours, v1))
+    assert all(np.array_equal(a, b) for a, b in zip(ours_arrays, v1_arrays, strict=True))
     assert plan_reference(PLAN_V1) is ours  # cached
 
 

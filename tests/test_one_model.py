@@ -5,9 +5,8 @@ friction as the compiled `simulator` compensation computes it."""
 import numpy as np
 import pytest
 
-from irb140_env.control import kernel
 from irb140_env.control.estimator import ModelEstimator
-from irb140_env.control.friction import simulator_friction_params
+from irb140_env.control.friction import CoulombViscous, SimulatorFriction, friction_torque
 from irb140_env.robot import Dynamics, RobotParams, forward_kinematics
 from irb140_env.robot.kinematics import arm_geometry, flange_position
 
@@ -23,15 +22,13 @@ def test_compiled_flange_position_is_forward_kinematics():
 
 
 def test_compiled_static_friction_is_the_dynamics_friction():
-    """kernel.friction (static, no hold, Coulomb on the measured speed) is
+    """friction_torque (static, no hold, Coulomb on the measured speed) is
     `Dynamics.friction`: F_c tanh(v / v_s) + B v."""
     params = RobotParams.nominal()
     smoothing = 1e-3
-    fric = np.concatenate([params.coulomb_nm, params.viscous_nm_s_rad, [smoothing, 0.0]])
+    model = CoulombViscous(params, smoothing, coulomb_from="measured").record(params)
     for qd in RNG.normal(0.0, 0.5, (50, 3)):
-        compiled = kernel.friction(
-            kernel.FRICTION_STATIC, fric, np.zeros(3), qd, qd, np.zeros(3), 0.0, 1
-        )
+        compiled = friction_torque(model, qd, qd, np.zeros(3), 0.0)
         np.testing.assert_allclose(
             compiled, Dynamics(params).friction(qd, smoothing), rtol=1e-14, atol=1e-12
         )
@@ -44,10 +41,10 @@ def test_compiled_simulator_friction_is_mujocos_inverse_dynamics(speed):
     near rest, where the soft constraint is not saturated, as well as in motion."""
     params = RobotParams.nominal()
     estimator = ModelEstimator(params)
-    fric = simulator_friction_params(params)
+    model = SimulatorFriction(samples_per_ms=1).record(params)
     q = np.array([0.1, 0.4, 0.6])
     for _ in range(20):
         qd = RNG.choice([-1.0, 1.0], 3) * speed * RNG.uniform(0.5, 1.5, 3)
         qdd = RNG.normal(0.0, 2.0, 3)
-        compiled = kernel.friction(kernel.FRICTION_SIMULATOR, fric, q, qd, qd, qdd, 0.0, 1)
+        compiled = friction_torque(model, qd, qd, qdd, 0.0)
         np.testing.assert_allclose(compiled, estimator.friction(q, qd, qdd), rtol=1e-9, atol=1e-9)

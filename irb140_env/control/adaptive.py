@@ -20,10 +20,10 @@ why it is the default).
 
 Form: the kernel's law on the nominal model, plus the correction Y(q̂, q̂̇, v, a)
 (π̂ − π_nominal) with (v, a) what the law's model terms act on: (q̇r, q̈r) for the
-Slotine-Li law (`kernel.LAW_SLOTINE_LI`, PD+ with q̇r, q̈r; `form="slotine-li"`), or
-(q̇*, q̈*) for adaptive PD+ (`kernel.LAW_PDPLUS`, the default `form="pd+"`, see FORMS);
-both at the state the kernel predicts over the delay and the hold
-(`kernel.STATE_COLUMNS`), so that hold and delay compensation are the kernel's. The
+Slotine-Li law (`Law.SLOTINE_LI`, PD+ with q̇r, q̈r; `form="slotine-li"`), or
+(q̇*, q̈*) for adaptive PD+ (`Law.PDPLUS`, the default `form="pd+"`, see FORMS);
+both at the state the kernel predicts over the delay and the hold (its `LAW_OUTPUT`,
+`control.law_kernel`), so that hold and delay compensation are the kernel's. The
 update is integrated once per control period (explicit Euler, π̂ ← Proj(π̂ − T Γ Yᵀ s)).
 
 Projection: a box around the nominal π that admits a payload allowance
@@ -50,8 +50,8 @@ import numpy as np
 
 from ..robot.params import RobotParams
 from ..robot.regressor import Link3Regressor, link3_parameters
-from . import kernel
 from .base import DEFAULT_CONTROL_PERIOD_S
+from .law_kernel import Law
 from .law_state import LawState, check_options, number_array
 from .laws import TrackingLaw
 
@@ -101,7 +101,7 @@ class SlotineLiLaw(TrackingLaw):
     τ = M̂ q̈r + Ĉ q̇r + Ĝ − Kp e − Kd ė, q̇r = q̇* − Kd⁻¹Kp e (Kp [N m/rad], Kd [N m s/rad])."""
 
     name = "adaptive"
-    code = kernel.LAW_SLOTINE_LI
+    code = Law.SLOTINE_LI
 
 
 def is_physical(pi: np.ndarray) -> np.ndarray:
@@ -283,15 +283,15 @@ class ParameterAdaptation(LawState):
 
     def _apply(self, kernel_out, tau, kp, kd, estimate) -> None:
         """Torque and update for rows that all run (arrays modified in place)."""
-        q, qd = kernel_out[:, 10:13], kernel_out[:, 13:16]
-        v, a = kernel_out[:, 16:19], kernel_out[:, 19:22]
+        q, qd = kernel_out["q_hat"], kernel_out["qd_hat"]
+        v, a = kernel_out["v"], kernel_out["a"]
         y = self.regressor(q, qd, v, a)  # (n, 3, 10)
         tau += np.einsum("nji,ni->nj", y, estimate - self.nominal)
         if self.options["form"] == "slotine-li":
             s = qd - v  # = ė + Λe, v = q̇r
         else:  # v = q̇*: s = ė + Λe from the kernel's error
             lam = np.divide(kp, kd, out=np.zeros_like(kp), where=kd > 0)
-            s = qd - v + lam * (q - kernel_out[:, 0:3])
+            s = qd - v + lam * (q - kernel_out["q_ref"])
         # A joint at its speed limit (the drive clamps it) or its torque limit does not
         # follow the law: its error says nothing about the model (anti-windup).
         limited = (np.abs(qd) >= SPEED_LIMIT_FRACTION * self.qd_max_rad_s) | (

@@ -25,14 +25,8 @@ from .adaptive import ADAPTIVE_OPTIONS, ParameterAdaptation, SlotineLiLaw
 from .adaptive import _check_options as _check_adaptive_options
 from .base import DEFAULT_CONTROL_PERIOD_S
 from .estimator import ModelEstimator
-from .flexible import (
-    _MAX_SMOOTHING_S,
-    DEFAULT_ADAPTATION_RATE,
-    DEFAULT_SMOOTHING_S,
-    FLEXIBLE_OPTIONS,
-    FlexibleFeedforward,
-    check_rate,
-)
+from .flexible import DEFAULT_ADAPTATION_RATE, FLEXIBLE_OPTIONS, FlexibleFeedforward, check_rate
+from .flexible_trajectory import DEFAULT_SMOOTHING_S, MAX_SMOOTHING_S
 from .friction import make_friction
 from .integral import PID_OPTIONS, IntegralAction, IntegralOptions
 from .law_state import check_flag, check_options
@@ -114,13 +108,13 @@ def check_controller_options(name: str, options: dict | None) -> dict:
         if (
             isinstance(smoothing, bool)
             or not isinstance(smoothing, int | float)
-            or not 0.0 <= smoothing <= _MAX_SMOOTHING_S
+            or not 0.0 <= smoothing <= MAX_SMOOTHING_S
             or (FLEXIBLE_CONTROLLERS[name] == "full" and smoothing <= 0.0)
         ):
             low = "(0" if FLEXIBLE_CONTROLLERS[name] == "full" else "[0"
             raise ValueError(
                 f"controller option smoothing_s of {name!r} must be a number in "
-                f"{low}, {_MAX_SMOOTHING_S:g}] s, got {smoothing!r}"
+                f"{low}, {MAX_SMOOTHING_S:g}] s, got {smoothing!r}"
             )
         check_flag("oracle", options.get("oracle", False))
         check_rate(options.get("adaptation_rate", 0.0))

@@ -15,39 +15,142 @@ Two models of what the joints' friction is:
   friction model means for this plant.
 
 Both return the mean friction torque over the coming hold interval (see `tracking`).
+The arithmetic of both is compiled once, `friction_torque`, on a `FRICTION` record (the
+law's kernel adds it to its torque, `control.law_kernel`); an object names a model and
+makes its record for an estimator.
 """
 
 from __future__ import annotations
 
+import math
 from abc import ABC, abstractmethod
+from enum import IntEnum
 
 import numpy as np
+from numba import njit
 
 from ..robot.model import build_model
 from ..robot.params import RobotParams
-from . import kernel
 from .reference import ReferenceState
 
 __all__ = [
-    "FrictionCompensation",
-    "CoulombViscous",
-    "SimulatorFriction",
+    "FRICTION",
     "FRICTION_MODELS",
-    "simulator_friction_params",
+    "CoulombViscous",
+    "FrictionCompensation",
+    "FrictionKind",
+    "SimulatorFriction",
+    "friction_torque",
+    "make_friction",
+    "no_friction",
 ]
 
 FRICTION_MODELS = ("none", "static", "simulator")
 
 
+class FrictionKind(IntEnum):
+    """Which friction a `FRICTION` record compensates."""
+
+    NONE = 0
+    STATIC = 1
+    SIMULATOR = 2
+
+
+FRICTION = np.dtype(
+    [
+        ("kind", np.int64),
+        ("coulomb_nm", np.float64, (3,)),
+        ("viscous_nm_s_rad", np.float64, (3,)),
+        ("smoothing_rad_s", np.float64),
+        ("coulomb_from_reference", np.bool_),
+        ("regulariser", np.float64, (3,)),
+        ("reference_damping_per_s", np.float64),
+        ("samples_per_ms", np.int64),
+    ]
+)
+"""A friction compensation's parameters: kind (`FrictionKind`); Coulomb F_c [N m] and
+viscous B [N m s/rad] per joint (for `SIMULATOR` MuJoCo's frictionloss and damping);
+`STATIC`: the tanh width v_s [rad/s] and whether the Coulomb sign follows q̇* (else q̇);
+`SIMULATOR`: the soft constraint's regulariser R [rad/(N m s²)] per joint and reference
+damping b [1/s] (force clip(−(q̈ + b q̇) / R, ±F_c)), and the sample points per ms of
+hold where the Coulomb force flips inside it."""
+
+
+def no_friction() -> np.void:
+    """The `FRICTION` record of no compensation."""
+    return np.zeros((), FRICTION)[()]
+
+
+@njit(cache=True)
+def _simulator_friction(model, qd, qdd):
+    """Viscous damping + MuJoCo's frictionloss force as inverse dynamics sees it [N m]."""
+    out = np.empty(3)
+    for j in range(3):
+        force = -(qdd[j] + model.reference_damping_per_s * qd[j]) / model.regulariser[j]
+        force = min(max(force, -model.coulomb_nm[j]), model.coulomb_nm[j])
+        out[j] = model.viscous_nm_s_rad[j] * qd[j] - force
+    return out
+
+
+@njit(cache=True)
+def friction_torque(model, qd, ref_qd, qdd, hold_s: float) -> np.ndarray:
+    """The mean friction compensation over a hold.
+
+    Args:
+        model: a `FRICTION` record.
+        qd: the measured joint velocities [rad/s], (3,).
+        ref_qd: the reference velocities q̇* [rad/s], (3,) (the static model's sign).
+        qdd: the acceleration over the hold [rad/s²], (3,) (the reference's mean).
+        hold_s: the hold [s]; 0 for the compensation at once.
+
+    Returns:
+        τ_f [N m], (3,).
+    """
+    out = np.zeros(3)
+    if model.kind == FrictionKind.STATIC:
+        for j in range(3):
+            mid = qd[j] + 0.5 * hold_s * qdd[j]
+            v = ref_qd[j] if model.coulomb_from_reference else mid
+            out[j] = (
+                model.coulomb_nm[j] * math.tanh(v / model.smoothing_rad_s)
+                + model.viscous_nm_s_rad[j] * mid
+            )
+        return out
+    if model.kind == FrictionKind.NONE:
+        return out
+    if hold_s == 0.0:
+        return _simulator_friction(model, qd, qdd)
+    # Damping is linear along the hold and a saturated Coulomb force constant: when
+    # both ends saturate alike the mean is the mean of the ends, exactly.
+    end_qd = (qd[0] + hold_s * qdd[0], qd[1] + hold_s * qdd[1], qd[2] + hold_s * qdd[2])
+    start = _simulator_friction(model, qd, qdd)
+    end = _simulator_friction(model, end_qd, qdd)
+    same = True
+    for j in range(3):
+        damping = model.viscous_nm_s_rad[j]
+        damping0, damping1 = damping * qd[j], damping * end_qd[j]
+        coulomb0, coulomb1 = start[j] - damping0, end[j] - damping1
+        if abs(coulomb1 - coulomb0) >= 1e-9:
+            same = False
+        out[j] = 0.5 * (damping0 + damping1) + coulomb0
+    if same:
+        return out
+    n = max(1, math.ceil(hold_s * 1000.0 * model.samples_per_ms - 1e-9))
+    out[:] = 0.0
+    for k in range(n):
+        tau = (k + 0.5) * hold_s / n
+        mid_qd = (qd[0] + tau * qdd[0], qd[1] + tau * qdd[1], qd[2] + tau * qdd[2])
+        out += _simulator_friction(model, mid_qd, qdd)
+    return out / n
+
+
 class FrictionCompensation(ABC):
     """τ_f [N m], (3,): the torque that cancels the joints' friction (its arithmetic is
-    `kernel._friction`; an object carries the kernel's code and parameters)."""
-
-    code: int
+    `friction_torque`; an object makes its `FRICTION` record)."""
 
     @abstractmethod
-    def kernel_params(self, params: RobotParams) -> np.ndarray:
-        """The kernel's parameter vector for an estimator of `params`."""
+    def record(self, params: RobotParams) -> np.void:
+        """The `FRICTION` record of this compensation for an estimator of `params`."""
 
     def torque(
         self,
@@ -62,16 +165,12 @@ class FrictionCompensation(ABC):
         [rad/s²], for an estimator of `params` (nominal if None); `reference` is the law's
         reference point (mid-interval for a hold)."""
         params = getattr(params, "params", params)  # a ModelEstimator gives its parameters
-        fric = self.kernel_params(params or RobotParams.nominal())
-        return kernel.friction(
-            self.code,
-            fric,
-            np.asarray(q, dtype=float),
+        return friction_torque(
+            self.record(params or RobotParams.nominal()),
             np.asarray(qd, dtype=float),
             np.asarray(reference.qd, dtype=float),
             np.asarray(reference.qdd, dtype=float),
             float(hold_s),
-            getattr(self, "samples_per_ms", 1),
         )
 
 
@@ -84,8 +183,6 @@ class CoulombViscous(FrictionCompensation):
         smoothing_rad_s: v_s [rad/s], > 0: the Coulomb term's width around v = 0.
         coulomb_from: "reference" (v = q̇*) or "measured" (v = q̇).
     """
-
-    code = kernel.FRICTION_STATIC
 
     def __init__(
         self,
@@ -105,14 +202,14 @@ class CoulombViscous(FrictionCompensation):
         self.smoothing_rad_s = float(smoothing_rad_s)
         self.coulomb_from = coulomb_from
 
-    def kernel_params(self, params: RobotParams) -> np.ndarray:
-        return np.concatenate(
-            [
-                self.coulomb_nm,
-                self.viscous_nm_s_rad,
-                [self.smoothing_rad_s, 1.0 if self.coulomb_from == "reference" else 0.0],
-            ]
-        )
+    def record(self, params: RobotParams) -> np.void:
+        record = no_friction()
+        record["kind"] = FrictionKind.STATIC
+        record["coulomb_nm"] = self.coulomb_nm
+        record["viscous_nm_s_rad"] = self.viscous_nm_s_rad
+        record["smoothing_rad_s"] = self.smoothing_rad_s
+        record["coulomb_from_reference"] = self.coulomb_from == "reference"
+        return record
 
 
 class SimulatorFriction(FrictionCompensation):
@@ -131,33 +228,30 @@ class SimulatorFriction(FrictionCompensation):
             (>= 1; one point at least).
     """
 
-    code = kernel.FRICTION_SIMULATOR
-
     def __init__(self, samples_per_ms: int = 4) -> None:
         if int(samples_per_ms) != samples_per_ms or samples_per_ms < 1:
             raise ValueError(f"samples_per_ms must be an integer >= 1, got {samples_per_ms!r}")
         self.samples_per_ms = int(samples_per_ms)
 
-    def kernel_params(self, params: RobotParams) -> np.ndarray:
-        return simulator_friction_params(params)
-
-
-def simulator_friction_params(params: RobotParams) -> np.ndarray:
-    """(damping (3), frictionloss F_c (3), regulariser R (3), b): MuJoCo's soft
-    frictionloss constraint of the model `build_model(params)`, whose inverse-dynamics
-    force is clip(−(q̈ + b q̇) / R, ±F_c) (impedance d₀ at zero violation, reference
-    damping b = 2 / (d_max timeconst), R = (1 − d₀) / d₀ · dof_invweight0)."""
-    model = build_model(params)
-    solref, solimp = model.dof_solref, model.dof_solimp
-    timeconst = np.maximum(solref[:, 0], 2 * model.opt.timestep)
-    if not np.all(solref[:, 1] == 1.0) or not np.allclose(timeconst, timeconst[0]):
-        raise ValueError("simulator friction needs the default joint solref")
-    d0 = np.clip(solimp[:, 0], 1e-4, 0.9999)
-    regulariser = np.maximum((1 - d0) / d0 * model.dof_invweight0, 1e-15)
-    b = 2.0 / (solimp[0, 1] * timeconst[0])
-    return np.concatenate([model.dof_damping, model.dof_frictionloss, regulariser, [b]]).astype(
-        float
-    )
+    def record(self, params: RobotParams) -> np.void:
+        """MuJoCo's soft frictionloss constraint of the model `build_model(params)`,
+        whose inverse-dynamics force is clip(−(q̈ + b q̇) / R, ±F_c) (impedance d₀ at zero
+        violation, reference damping b = 2 / (d_max timeconst),
+        R = (1 − d₀) / d₀ · dof_invweight0), and its damping."""
+        model = build_model(params)
+        solref, solimp = model.dof_solref, model.dof_solimp
+        timeconst = np.maximum(solref[:, 0], 2 * model.opt.timestep)
+        if not np.all(solref[:, 1] == 1.0) or not np.allclose(timeconst, timeconst[0]):
+            raise ValueError("simulator friction needs the default joint solref")
+        d0 = np.clip(solimp[:, 0], 1e-4, 0.9999)
+        record = no_friction()
+        record["kind"] = FrictionKind.SIMULATOR
+        record["viscous_nm_s_rad"] = model.dof_damping
+        record["coulomb_nm"] = model.dof_frictionloss
+        record["regulariser"] = np.maximum((1 - d0) / d0 * model.dof_invweight0, 1e-15)
+        record["reference_damping_per_s"] = 2.0 / (solimp[0, 1] * timeconst[0])
+        record["samples_per_ms"] = self.samples_per_ms
+        return record
 
 
 def make_friction(name: str, params: RobotParams | None = None) -> FrictionCompensation | None:

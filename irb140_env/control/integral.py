@@ -150,7 +150,7 @@ class IntegralAction(LawState):
     def apply(self, kernel_out, tau, kp, kd, active=None) -> None:
         np.multiply(self.options.ki, self.integral, out=self._torque)
         tau -= self._torque
-        error = kernel_out[:, 10:13] - kernel_out[:, 0:3]
+        error = kernel_out["q_hat"] - kernel_out["q_ref"]
         mode = self.options.anti_windup
         if mode == "conditional":
             pushing = (np.abs(tau) >= self.tau_max_nm) & (tau * error < 0.0)

@@ -1,10 +1,11 @@
 """The internal state of a law over N robots: what integral action and parameter
 adaptation add to a kernel law, and how the single and batched loops drive it.
 
-A kernel law (`kernel.batch_torque`) is memoryless. A `LawState` keeps per-robot state
-(an error integral, a parameter estimate) in arrays over N robots, adds its torque to the
-kernel's and advances its state once per control period from what the kernel used
-(`kernel.STATE_COLUMNS`: the reference, the predicted state q̂, q̂̇ and the law's v, a).
+A kernel law (`law_kernel.batch_torque`) is memoryless. A `LawState` keeps per-robot
+state (an error integral, a parameter estimate) in arrays over N robots, adds its torque
+to the kernel's and advances its state once per control period from what the kernel
+used (its `law_kernel.LAW_OUTPUT` records: the reference, the predicted state q̂, q̂̇ and
+the law's v, a).
 One object serves both loops: `LawController.compute` is the case N = 1, and
 `sim.batch.BatchedLoop` holds a `resized(N)` copy, one row per robot; no Python loop over
 robots.
@@ -53,7 +54,7 @@ class LawState(ABC):
         the `active` rows (N,) bool (None: all) by one period.
 
         Args:
-            kernel_out: (N, `kernel.STATE_COLUMNS`) from the kernel call that gave `tau`.
+            kernel_out: (N,) `law_kernel.LAW_OUTPUT` of the kernel call that gave `tau`.
             kp, kd: the gains of that call, (N, 3).
         """
 

@@ -4,13 +4,13 @@ A law maps an error (e, ė), a reference Q* = (q*, q̇*, q̈*) and the measured 
 torque, using M̂, Ĉ, Ĝ at the (predicted) q. A law does not know where the error comes
 from: a time-based tracker gives e = q − q*(t), the orbital re-design gives
 y = q − Φ(θ) (eq. 14); that is what makes the re-design a wrapper rather than a second
-law. The arithmetic of both laws is written once, in `kernel._torque_one`; these
-objects name a law and carry its kernel code.
+law. The arithmetic of every law is written once, in `control.law_kernel`; these
+objects name a law and carry its `Law` code.
 """
 
 from __future__ import annotations
 
-from . import kernel
+from .law_kernel import Law
 
 __all__ = ["TrackingLaw", "PDLaw", "PDPlusLaw", "ComputedTorqueLaw"]
 
@@ -20,11 +20,11 @@ class TrackingLaw:
 
     Attributes:
         name: the law's CLI name.
-        code: the law's number in `kernel` (LAW_*).
+        code: the law's `Law` code in the compiled kernel.
     """
 
     name: str
-    code: int
+    code: Law
 
 
 class PDLaw(TrackingLaw):
@@ -33,7 +33,7 @@ class PDLaw(TrackingLaw):
     adds (`control.flexible`)."""
 
     name = "pd"
-    code = kernel.LAW_PD
+    code = Law.PD
 
 
 class PDPlusLaw(TrackingLaw):
@@ -41,7 +41,7 @@ class PDPlusLaw(TrackingLaw):
     τ = M̂(q) q̈* + Ĉ(q, q̇) q̇* + Ĝ(q) − Kp e − Kd ė, with Kp [N m/rad], Kd [N m s/rad]."""
 
     name = "pdplus"
-    code = kernel.LAW_PDPLUS
+    code = Law.PDPLUS
 
 
 class ComputedTorqueLaw(TrackingLaw):
@@ -50,4 +50,4 @@ class ComputedTorqueLaw(TrackingLaw):
     dynamics are ë + Kd ė + Kp e = 0 when the model is exact."""
 
     name = "computed-torque"
-    code = kernel.LAW_COMPUTED_TORQUE
+    code = Law.COMPUTED_TORQUE

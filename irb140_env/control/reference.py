@@ -10,7 +10,8 @@ O(Δ⁶), O(Δ⁵) and O(Δ⁴) for a grid step Δ (4096 segments: Δ = 1.5e-3 r
 θ̈ = h′h come from the profile itself: a time-optimal profile has corners that a table
 would round off. A profile that is not a `SampledProfile` (the Bezier one) is sampled
 on `RESAMPLE_KNOTS` knots first (h² linear between them; its lap time changes by < 1e-9
-relative). The scalar lookups run in `kernel`, the code the controllers run.
+relative). The table is a `ReferenceTable`; its lookups (`control.reference_table`)
+are the code the controllers run.
 
 `make_reference` builds (and caches) the reference of the paper's circle for a named
 planner and robot: the one every controller, scenario and env of that robot tracks.
@@ -29,9 +30,10 @@ import numpy as np
 from ..planning.joint_path import JointPath
 from ..planning.paths import Circle
 from ..planning.planners import plan
+from ..planning.profile_table import speed_at, theta_at, time_at_theta
 from ..planning.profiles import SampledProfile, VelocityProfile
 from ..robot.params import RobotParams
-from . import kernel
+from .reference_table import ReferenceTable, path_at, reference_at_theta, velocity_at_time
 
 __all__ = ["PathReference", "ReferenceState", "RESAMPLE_KNOTS", "make_reference"]
 
@@ -84,14 +86,8 @@ class PathReference:
             raise ValueError(f"segments must be an integer >= 64, got {segments!r}")
         self.profile = profile
         sampled = profile if isinstance(profile, SampledProfile) else _resample(profile)
-        theta_knots = np.ascontiguousarray(sampled.grid_theta, dtype=float)
-        speed = np.ascontiguousarray(sampled.speed_knots, dtype=float)
-        width = np.diff(theta_knots)
-        accel = np.diff(speed**2) / (2 * width)
-        times = np.concatenate([[0.0], np.cumsum(2 * width / (speed[:-1] + speed[1:]))])
-        # (θ knots, h knots, h², θ̈ per segment, times of the knots): the kernels' profile
-        self.profile_arrays = (theta_knots, speed, speed**2, accel, times)
-        self.period_s = float(times[-1])
+        profile_table = sampled.table
+        self.period_s = float(profile_table.time_s[-1])
         self.joint_path: JointPath = profile.joint_path
         self.segments = int(segments)
         self.step_rad = _TWO_PI / self.segments
@@ -111,14 +107,14 @@ class PathReference:
             ],
             axis=1,
         )  # (segments, 6 data, 3 joints)
-        self._coef = np.ascontiguousarray(np.einsum("pd,sdj->spj", _HERMITE, data))
-        self.kernel_arrays = (self._coef, *self.profile_arrays)
-        """(Hermite table (segments, 6 powers, 3), θ knots, h, h², θ̈, knot times)."""
+        coef = np.ascontiguousarray(np.einsum("pd,sdj->spj", _HERMITE, data))
+        self.table = ReferenceTable(coef, profile_table)
+        """The Hermite table and the profile's knots, as the compiled lookups read them."""
 
     # --------------------------------------------------------------------------- path
     def path(self, theta: float) -> np.ndarray:
         """(Φ, Φ′, Φ″) at one θ [rad], as the rows of a (3, 3) array (row r, joint j)."""
-        return np.array(kernel.path(self._coef, float(theta)))
+        return np.array(path_at(self.table, float(theta)))
 
     def path_array(self, theta: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Vectorised (Φ, Φ′, Φ″) at θ of any shape; each result (..., 3)."""
@@ -126,7 +122,7 @@ class PathReference:
         s = np.mod(theta + math.pi, _TWO_PI) / self.step_rad
         i = np.minimum(s.astype(int), self.segments - 1)
         u = (s - i)[..., None]
-        coef = self._coef[i]  # (..., 6, 3)
+        coef = self.table.hermite[i]  # (..., 6, 3)
         k = np.arange(6)
         pw = u**k
         dpw = np.where(k >= 1, k * u ** np.maximum(k - 1, 0), 0.0) / self.step_rad
@@ -140,8 +136,7 @@ class PathReference:
     def at_theta(self, theta: float) -> ReferenceState:
         """(q*, q̇*, q̈*) at path position θ [rad] (any real θ; the lap is periodic)."""
         theta = float(theta)
-        theta_knots, _, b, accel, _ = self.profile_arrays
-        q, qd, qdd = kernel.reference_at_theta(self._coef, theta_knots, b, accel, theta)
+        q, qd, qdd = reference_at_theta(self.table, theta)
         return ReferenceState(theta, np.array(q), np.array(qd), np.array(qdd))
 
     def at_time(self, time_s: float) -> ReferenceState:
@@ -150,21 +145,19 @@ class PathReference:
 
     def theta_at(self, time_s: float) -> float:
         """θ*(t) [rad], unwrapped."""
-        theta, speed, _, accel, times = self.profile_arrays
-        return kernel.theta_at(theta, speed, accel, times, float(time_s))
+        return theta_at(self.table.profile, float(time_s))
 
     def velocity_at_time(self, time_s: float) -> np.ndarray:
         """q̇*(t) = Φ′(θ*(t)) h(θ*(t)) [rad/s], (3,)."""
-        return np.array(kernel.velocity_at_time(self._coef, *self.profile_arrays, float(time_s)))
+        return np.array(velocity_at_time(self.table, float(time_s)))
 
     def speed_and_acceleration(self, theta: float) -> tuple[float, float]:
         """(h [rad/s], θ̈ [rad/s²]) at θ ∈ [−π, π)."""
-        theta_knots, _, b, accel, _ = self.profile_arrays
-        return kernel.speed(theta_knots, b, accel, float(theta))
+        return speed_at(self.table.profile, float(theta))
 
     def time_at_theta(self, theta: float) -> float:
         """The time in the lap [s], in [0, T), at which the reference passes θ [rad]."""
-        return kernel.time_at_theta(*self.profile_arrays, float(theta))
+        return time_at_theta(self.table.profile, float(theta))
 
     def sync_error(self, q: np.ndarray, theta: np.ndarray) -> np.ndarray:
         """y = q − Φ(θ) of eq. (14)/(17) [rad], vectorised: q (..., 3), θ (...)."""

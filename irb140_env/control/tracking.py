@@ -27,10 +27,11 @@ from ..planning.paths import Circle
 from ..planning.profiles import VelocityProfile
 from ..robot.kinematics import arm_geometry
 from ..robot.params import RobotParams
-from . import kernel
+from ..robot.rnea import rigid_bodies
 from .base import Controller, check_gains
 from .estimator import ModelEstimator
-from .friction import FrictionCompensation
+from .friction import FrictionCompensation, no_friction
+from .law_kernel import LAW_OUTPUT, batch_torque, law_settings
 from .law_state import LawState
 from .laws import ComputedTorqueLaw, PDPlusLaw, TrackingLaw
 from .reference import PathReference, ReferenceState
@@ -41,8 +42,8 @@ __all__ = ["LawController", "TrackingController", "pd_plus", "computed_torque"]
 class LawController(Controller):
     """τ = U(e, ė, Q*) + friction compensation, with e, ė, Q* from `reference`.
 
-    The arithmetic is `kernel.batch_torque` (one robot here; the batched loop calls it
-    for N); `kernel_args` are its constant arguments.
+    The arithmetic is `law_kernel.batch_torque` (one robot here; the batched loop calls
+    it for N) on this controller's `settings` and its reference's `table`.
 
     Args:
         law: the tracking law U.
@@ -86,59 +87,54 @@ class LawController(Controller):
             raise ValueError(f"a controller's law state has one row, got {state.n}")
         self.state = state
         self.last_reference: ReferenceState | None = None
-        self._kernel_args: tuple | None = None
+        self._settings: np.ndarray | None = None
         self._torque = np.empty((1, 3))
-        columns = kernel.REFERENCE_COLUMNS if state is None else kernel.STATE_COLUMNS
-        self._reference_out = np.empty((1, columns))
+        self._reference_out = np.zeros(1, LAW_OUTPUT)
         self._time = np.empty(1)
-        self._delay_mask = np.ones(1, dtype=bool)
+        self._delay_scale = np.ones(1)
 
     @property
-    def kernel_args(self) -> tuple:
-        """The constant leading arguments of `kernel.batch_torque` for this controller."""
-        if self._kernel_args is None:
+    def settings(self) -> np.ndarray:
+        """This controller's `law_kernel.LAW_SETTINGS` record (0-d)."""
+        if self._settings is None:
             path = self.path_reference.joint_path.path
             if self.orbital and not isinstance(path, Circle):
                 raise ValueError(f"the orbital kernel projects onto a Circle, got {path!r}")
-            center = np.array(path.center_m if isinstance(path, Circle) else np.zeros(3))
             friction = self.friction
-            fric = np.zeros(10) if friction is None else friction.kernel_params(self.estimator)
-            self._kernel_args = (
+            self._settings = law_settings(
                 self.law.code,
-                self.orbital,
-                self.hold_s,
-                self.delay_s,
-                kernel.FRICTION_NONE if friction is None else friction.code,
-                getattr(friction, "samples_per_ms", 1),
-                kernel.pack_dynamics(self.estimator),
-                fric,
-                arm_geometry(self.estimator),
-                center,
-                *self.path_reference.kernel_arrays,
+                orbital=self.orbital,
+                hold_s=self.hold_s,
+                delay_s=self.delay_s,
+                bodies=rigid_bodies(self.estimator),
+                friction=no_friction() if friction is None else friction.record(self.estimator),
+                geometry_m=arm_geometry(self.estimator),
+                center_m=path.center_m if isinstance(path, Circle) else np.zeros(3),
             )
-        return self._kernel_args
+        return self._settings
 
     def compute(self, q, qd, time_s, kp, kd):
         kp, kd = check_gains(kp, kd)
         q = np.asarray(q, dtype=float).reshape(1, 3)
         qd = np.asarray(qd, dtype=float).reshape(1, 3)
         self._time[0] = time_s
-        kernel.batch_torque(
-            *self.kernel_args,
+        batch_torque(
+            self.settings,
+            self.path_reference.table,
             q,
             qd,
             self._time,
-            kp.reshape(1, 3),
-            kd.reshape(1, 3),
-            self._delay_mask,
-            self._torque,
-            self._reference_out,
+            kp=kp.reshape(1, 3),
+            kd=kd.reshape(1, 3),
+            delay_scale=self._delay_scale,
+            torque_out=self._torque,
+            reference_out=self._reference_out,
         )
         if self.state is not None:
             self.state.apply(self._reference_out, self._torque, kp.reshape(1, 3), kd.reshape(1, 3))
         out = self._reference_out[0]
         self.last_reference = ReferenceState(
-            float(out[9]), out[:3].copy(), out[3:6].copy(), out[6:9].copy()
+            float(out["theta"]), out["q_ref"].copy(), out["qd_ref"].copy(), out["qdd_ref"].copy()
         )
         return self._torque[0].copy()
 

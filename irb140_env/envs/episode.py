@@ -12,7 +12,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ..control import kernel
+from ..control.reference_table import observe
+from ..planning.profile_table import theta_at, thetas_at, time_at_theta
 from .randomization import RandomizationMixture
 
 if TYPE_CHECKING:
@@ -104,8 +105,7 @@ def observations(
     previous actions (N, n) (see the env's docstring); never NaN."""
     n = q_m.shape[0]
     path = np.empty((n, 8))
-    coef, theta_knots, _, b, accel, _ = task.reference.kernel_arrays
-    kernel.observe(task.geometry, task.center_m, coef, theta_knots, b, accel, q_m, path)
+    observe(task.reference.table, q_m, geometry=task.geometry, center_m=task.center_m, out=path)
     theta, h = path[:, 0], path[:, 1:2]
     obs = np.empty((n, task.base_observation_size))
     obs[:, 0], obs[:, 1] = np.sin(theta), np.cos(theta)
@@ -137,9 +137,7 @@ class Progress:
 
     def __init__(self, task: CircleTask, n: int) -> None:
         self._task = task
-        self._arrays = task.plan.profile_arrays
-        theta_knots, speed, b, accel, times = self._arrays
-        self._theta_args = (theta_knots, speed, accel, times)
+        self._profile = task.plan.table.profile
         self._radius_mm = 1e3 * task.circle.radius_m
         self.theta = np.zeros(n)  # Pr(q) after the last step, wrapped
         self.progress_rad = np.zeros(n)  # actual, since θ0
@@ -152,8 +150,8 @@ class Progress:
         """Robot i starts an episode at plan position θ0 [rad] with links at q (3,)."""
         theta = self._positions(q[None])[0]
         self._theta0[i] = theta0
-        self._time0_s[i] = kernel.time_at_theta(*self._arrays, float(theta0))
-        self._planned0[i] = kernel.theta_at(*self._theta_args, self._time0_s[i])
+        self._time0_s[i] = time_at_theta(self._profile, float(theta0))
+        self._planned0[i] = theta_at(self._profile, self._time0_s[i])
         self.theta[i] = theta
         self.progress_rad[i] = _wrap(theta - theta0)
         self.lag_mm[i] = -self._radius_mm * self.progress_rad[i]
@@ -166,7 +164,7 @@ class Progress:
         self.progress_rad[live] += _wrap(theta[live] - self.theta[live])
         self.theta[live] = theta[live]
         times_s = self._time0_s[live] + steps[live] * self._task.dt
-        planned = kernel.thetas_at(*self._theta_args, times_s) - self._planned0[live]
+        planned = thetas_at(self._profile, times_s) - self._planned0[live]
         self.lag_mm[live] = self._radius_mm * (planned - self.progress_rad[live])
         return self.lag_mm.copy()
 
@@ -178,8 +176,7 @@ def path_state(task: CircleTask, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]
     """(θ = Pr(q) (N,) [rad], the sync error |q − Φ(θ)| (N,) [rad]) of links at q (N, 3):
     where each robot is along the path and how far its joints are from the path's."""
     out = np.empty((q.shape[0], 8))
-    coef, theta_knots, _, b, accel, _ = task.reference.kernel_arrays
-    kernel.observe(task.geometry, task.center_m, coef, theta_knots, b, accel, q, out)
+    observe(task.reference.table, q, geometry=task.geometry, center_m=task.center_m, out=out)
     sync = q - out[:, 2:5]
     return out[:, 0], np.sqrt(np.einsum("ij,ij->i", sync, sync))
 

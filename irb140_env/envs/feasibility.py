@@ -33,7 +33,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from ..control.flexible import DEFAULT_SMOOTHING_S, flexible_trajectory
+from ..control.flexible_trajectory import DEFAULT_SMOOTHING_S, flexible_trajectory
 from ..control.reference import PathReference
 from ..planning import Circle, JointPath, PlanSpec
 from ..robot.params import RobotParams

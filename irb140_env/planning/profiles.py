@@ -17,6 +17,7 @@ from abc import ABC, abstractmethod
 import numpy as np
 
 from .joint_path import JointPath
+from .profile_table import ProfileTable
 
 __all__ = ["VelocityProfile", "SampledProfile", "velocity_bound", "velocity_bound_profile"]
 
@@ -132,6 +133,17 @@ class SampledProfile(VelocityProfile):
     @property
     def period_s(self) -> float:
         return float(self._t_knots[-1])
+
+    @property
+    def table(self) -> ProfileTable:
+        """The knots as the compiled lookups read them (`planning.profile_table`)."""
+        return ProfileTable(
+            np.ascontiguousarray(self.grid_theta),
+            np.ascontiguousarray(self.speed_knots),
+            self._b,
+            self._accel,
+            self._t_knots,
+        )
 
     def _segment(self, theta: np.ndarray) -> np.ndarray:
         index = np.searchsorted(self.grid_theta, theta, side="right") - 1

@@ -1,5 +1,5 @@
 """N closed loops of one law-based controller stepped at once: one compiled controller
-call for all robots (`control.kernel.batch_torque`),
+call for all robots (`control.law_kernel.batch_torque`),
 then `sim.plants.Plants` for everything after it (delay line, torque limit, the drives'
 speed clamp and MuJoCo's `mj_step` on each robot's own MjData (`sim.physics`), the
 checks, the sensors).
@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..control import kernel
+from ..control.law_kernel import LAW_OUTPUT, batch_torque
 from ..control.tracking import LawController
 from ..planning.paths import ClosedPath
 from .loop_config import LoopConfig
@@ -31,7 +31,7 @@ class BatchedLoop(Plants):
     """`n` closed loops of one controller, path and loop configuration.
 
     Args:
-        controller: a law-based controller (its kernel arguments are used for all robots).
+        controller: a law-based controller (its settings and reference serve all robots).
         path: the flange path (path error and divergence check).
         n: number of robots, >= 1.
         config: timing and safety limits (its `measurement` and `seed` are per robot, see
@@ -55,14 +55,13 @@ class BatchedLoop(Plants):
         self._torque = np.zeros((n, 3))
         state = getattr(controller, "state", None)
         self.state = None if state is None else state.resized(n)
-        columns = kernel.REFERENCE_COLUMNS if state is None else kernel.STATE_COLUMNS
-        self._reference = np.zeros((n, columns))
+        self._reference = np.zeros(n, LAW_OUTPUT)
         # Robot i compensates its own delay, delay_steps[i] x T, as the controller
         # `make_loop_controller` builds for it alone would: the kernel scales the
         # controller's known delay (one sample, or none for a delay-unaware controller).
         known_s = float(getattr(controller, "delay_s", 0.0))
         self._delay_per_step = self.period_s / known_s if known_s > 0 else 0.0
-        self._delay_mask = np.zeros(n)
+        self._delay_scale = np.zeros(n)
 
     def reset(
         self,
@@ -93,18 +92,19 @@ class BatchedLoop(Plants):
         stopped robots stay where they stopped until their `reset`."""
         running = ~self.stopped
         tau = self._torque
-        np.multiply(self.delay_steps, self._delay_per_step, out=self._delay_mask)
+        np.multiply(self.delay_steps, self._delay_per_step, out=self._delay_scale)
         # One thread: the law costs ~1.5 µs a robot, less than handing a block to the pool.
-        kernel.batch_torque(
-            *self.controller.kernel_args,
+        batch_torque(
+            self.controller.settings,
+            self.controller.path_reference.table,
             self.measured_q,
             self.measured_qd,
             self.time_s,
-            kp,
-            kd,
-            self._delay_mask,
-            tau,
-            self._reference,
+            kp=kp,
+            kd=kd,
+            delay_scale=self._delay_scale,
+            torque_out=tau,
+            reference_out=self._reference,
         )
         if self.state is not None:
             self.state.apply(self._reference, tau, kp, kd, running)

@@ -33,33 +33,41 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from ..control.kernel import _rnea, pack_dynamics
 from ..robot.params import RobotParams
+from ..robot.rnea import rigid_bodies, rnea
 
-__all__ = ["drive_params", "clamp_torque", "clamp_one", "DRIVE_PARAMS"]
+__all__ = ["DRIVES", "clamp_one", "drive_params"]
 
-DRIVE_PARAMS = 21
-"""Length of a robot's drive parameter row: K, D, B, F_c, J, ω_lim, τ_max (3 each)."""
+DRIVES = np.dtype(
+    [
+        ("stiffness_nm_rad", np.float64, (3,)),
+        ("damping_nm_s_rad", np.float64, (3,)),
+        ("viscous_nm_s_rad", np.float64, (3,)),
+        ("coulomb_nm", np.float64, (3,)),
+        ("inertia_kg_m2", np.float64, (3,)),
+        ("speed_limit_rad_s", np.float64, (3,)),
+        ("torque_limit_nm", np.float64, (3,)),
+    ]
+)
+"""A robot's three drives, per joint: gear stiffness K [N m/rad] and damping D
+[N m s/rad] (zero on the rigid plant), viscous B [N m s/rad] and Coulomb F_c [N m]
+friction, reflected rotor inertia J [kg m²], speed limit ω_lim [rad/s, link units] and
+torque limit τ_max [N m]."""
 
 
-def drive_params(params: RobotParams, flexible: bool) -> tuple[np.ndarray, np.ndarray]:
-    """(drive row (21,), packed true dynamics (52,)) of a robot for `clamp_torque`:
-    gear stiffness K [N m/rad] and damping D (zero on the rigid plant), viscous B,
-    Coulomb F_c, reflected rotor inertia J [kg m²], speed limit ω_lim [rad/s, link
-    units] and torque limit τ_max [N m]; the dynamics are used by the rigid plant."""
-    zero = np.zeros(3)
-    row = np.concatenate(
-        [
-            params.gear_stiffness_nm_rad if flexible else zero,
-            params.gear_damping_nm_s_rad if flexible else zero,
-            params.viscous_nm_s_rad,
-            params.coulomb_nm,
-            params.armature_kg_m2,
-            params.motor_speed_limit_rad_s / params.gear_ratio,
-            params.tau_max_nm,
-        ]
-    )
-    return row, pack_dynamics(params)
+def drive_params(params: RobotParams, flexible: bool) -> tuple[np.void, np.void]:
+    """(`DRIVES` record, `robot.rnea.BODIES` record of the true dynamics) of a robot for
+    `clamp_one`; the bodies are used by the rigid plant."""
+    drives = np.zeros((), DRIVES)
+    if flexible:
+        drives["stiffness_nm_rad"] = params.gear_stiffness_nm_rad
+        drives["damping_nm_s_rad"] = params.gear_damping_nm_s_rad
+    drives["viscous_nm_s_rad"] = params.viscous_nm_s_rad
+    drives["coulomb_nm"] = params.coulomb_nm
+    drives["inertia_kg_m2"] = params.armature_kg_m2
+    drives["speed_limit_rad_s"] = params.motor_speed_limit_rad_s / params.gear_ratio
+    drives["torque_limit_nm"] = params.tau_max_nm
+    return drives[()], rigid_bodies(params)
 
 
 @njit(cache=True)
@@ -68,50 +76,39 @@ def _sign(x):
 
 
 @njit(cache=True)
-def clamp_torque(
-    flexible, drive, dyn, qpos, qvel, link_q, drive_q, link_d, drive_d, command, dt_s, out
-):
-    """Apply the speed clamp to the (torque-clipped) commands of N robots.
+def clamp_one(
+    flexible: bool,
+    drives: np.void,
+    bodies: np.void,
+    qpos: np.ndarray,
+    qvel: np.ndarray,
+    link_q: np.ndarray,
+    drive_q: np.ndarray,
+    link_d: np.ndarray,
+    drive_d: np.ndarray,
+    command: np.ndarray,
+    dt_s: float,
+    out: np.ndarray,
+) -> bool:
+    """The speed clamp of one robot's drives for one physics step.
 
     Args:
-        flexible: the plant (bool).
-        drive: (N, 21) rows of `drive_params`; dyn: (N, 52) packed true dynamics.
-        qpos, qvel: (N, nq), (N, nv) states at the start of the physics step.
+        flexible: the plant.
+        drives: the robot's `DRIVES` record; bodies: its true `BODIES` record.
+        qpos, qvel: the state at the start of the physics step, (nq,), (nv,).
         link_q, drive_q, link_d, drive_d: `PlantIndices` arrays (3,).
-        command: (N, 3) torques [N m], within ±τ_max.
-        dt_s: physics step [s].
-        out: (N, 3) the torques to apply [N m].
+        command: the torques [N m], (3,), within ±τ_max.
+        dt_s: the physics step [s].
+        out: output, the torques to apply [N m], (3,).
 
     Returns:
-        (N,) bool: the clamp changed robot i's torque.
+        True if the clamp changed the torque.
     """
-    n = command.shape[0]
-    active = np.zeros(n, dtype=np.bool_)
-    for i in range(n):
-        active[i] = clamp_one(
-            flexible,
-            drive[i],
-            dyn[i],
-            qpos[i],
-            qvel[i],
-            link_q,
-            drive_q,
-            link_d,
-            drive_d,
-            command[i],
-            dt_s,
-            out[i],
-        )
-    return active
-
-
-@njit(cache=True)
-def clamp_one(flexible, row, dyn, qpos, qvel, link_q, drive_q, link_d, drive_d, command, dt_s, out):
-    """`clamp_torque` for one robot: its drive row (21,), dynamics (52,), state
-    qpos (nq,), qvel (nv,), command (3,) [N m] into out (3,) [N m]; True if the clamp
-    changed the torque."""
     active = False
     tau = command.copy()
+    stiffness, damping = drives.stiffness_nm_rad, drives.damping_nm_s_rad
+    viscous, coulomb = drives.viscous_nm_s_rad, drives.coulomb_nm
+    speed_limit = drives.speed_limit_rad_s
     if flexible:
         for j in range(3):
             theta, omega = qpos[drive_q[j]], qvel[drive_d[j]]
@@ -120,13 +117,17 @@ def clamp_one(flexible, row, dyn, qpos, qvel, link_q, drive_q, link_d, drive_d, 
             # q̇ − θ̇_m) and the rotor's own speed change in the spring and dampers.
             relative = qvel[link_d[j]] - omega
             load = (
-                row[j] * (qpos[link_q[j]] - theta + 0.5 * dt_s * relative)
-                + row[3 + j] * relative
-                - row[6 + j] * omega
-                - row[9 + j] * _sign(omega)
+                stiffness[j] * (qpos[link_q[j]] - theta + 0.5 * dt_s * relative)
+                + damping[j] * relative
+                - viscous[j] * omega
+                - coulomb[j] * _sign(omega)
             )
-            limit = row[15 + j]
-            gain = row[12 + j] / dt_s + row[j] * dt_s / 6.0 + 0.5 * (row[3 + j] + row[6 + j])
+            limit = speed_limit[j]
+            gain = (
+                drives.inertia_kg_m2[j] / dt_s
+                + stiffness[j] * dt_s / 6.0
+                + 0.5 * (damping[j] + viscous[j])
+            )
             predicted = omega + (tau[j] + load) / gain
             if abs(predicted) > limit:
                 target = limit if predicted > 0.0 else -limit
@@ -137,22 +138,22 @@ def clamp_one(flexible, row, dyn, qpos, qvel, link_q, drive_q, link_d, drive_d, 
         for j in range(3):
             q[j], qd[j] = qpos[link_q[j]], qvel[link_d[j]]
         zero = np.zeros(3)
-        gravity = _rnea(dyn, q, zero, zero)
-        bias = _rnea(dyn, q, qd, zero)
+        gravity = rnea(bodies, q, zero, zero)
+        bias = rnea(bodies, q, qd, zero)
         mass = np.empty((3, 3))
         for j in range(3):
             unit = np.zeros(3)
             unit[j] = 1.0
-            mass[:, j] = _rnea(dyn, q, zero, unit) - gravity
+            mass[:, j] = rnea(bodies, q, zero, unit) - gravity
         inverse = np.linalg.inv(mass)
         force = tau - bias
         for j in range(3):
-            force[j] -= row[6 + j] * qd[j] + row[9 + j] * _sign(qd[j])
+            force[j] -= viscous[j] * qd[j] + coulomb[j] * _sign(qd[j])
         predicted = qd + dt_s * (inverse @ force)
         over = np.zeros(3, dtype=np.bool_)
         count = 0
         for j in range(3):
-            if abs(predicted[j]) > row[15 + j]:
+            if abs(predicted[j]) > speed_limit[j]:
                 over[j] = True
                 count += 1
         if count > 0:
@@ -166,7 +167,7 @@ def clamp_one(flexible, row, dyn, qpos, qvel, link_q, drive_q, link_d, drive_d, 
             miss = np.empty(count)
             for a in range(count):
                 j = rows[a]
-                target = row[15 + j] if predicted[j] > 0.0 else -row[15 + j]
+                target = speed_limit[j] if predicted[j] > 0.0 else -speed_limit[j]
                 miss[a] = target - predicted[j]
                 for b in range(count):
                     block[a, b] = dt_s * inverse[j, rows[b]]
@@ -174,7 +175,7 @@ def clamp_one(flexible, row, dyn, qpos, qvel, link_q, drive_q, link_d, drive_d, 
             for a in range(count):
                 tau[rows[a]] += change[a]
     for j in range(3):
-        limit = row[18 + j]
+        limit = drives.torque_limit_nm[j]
         value = min(max(tau[j], -limit), limit)
         if value != command[j]:
             active = True

@@ -50,14 +50,18 @@ def usable_cores() -> int:
 
 @njit(cache=True, nogil=True)
 def _clamp_into(
-    flexible, row, dyn, qpos, qvel, link_q, drive_q, link_d, drive_d, command, dt_s, ctrl, total
-):
-    """The drives' torque for the physics step starting at (qpos (nq,), qvel (nv,)):
-    `clamp_one` of command (3,) [N m] written into ctrl (3,) (the robot's `MjData.ctrl`)
-    and added to total (3,) [N m]; True if the clamp changed it."""
+    flexible, drives, bodies, i, qpos, qvel, link_q, drive_q, link_d, drive_d, command, dt_s,
+    ctrl, total,
+):  # fmt: skip
+    """The drives' torque of robot i (its rows of drives, bodies (N,)) for the physics
+    step starting at (qpos (nq,), qvel (nv,)): `clamp_one` of command (3,) [N m] written
+    into ctrl (3,) (the robot's `MjData.ctrl`) and added to total (3,) [N m]; True if
+    the clamp changed it. (The whole arrays, not robot i's records, cross into compiled
+    code: a record scalar costs ~3 µs more per call to hand over.)"""
     acted = clamp_one(
-        flexible, row, dyn, qpos, qvel, link_q, drive_q, link_d, drive_d, command, dt_s, ctrl
-    )
+        flexible, drives[i], bodies[i], qpos, qvel, link_q, drive_q, link_d, drive_d, command,
+        dt_s, ctrl,
+    )  # fmt: skip
     for j in range(3):
         total[j] += ctrl[j]
     return acted
@@ -121,22 +125,25 @@ class Physics:
         self.qpos[i], self.qvel[i] = data.qpos, data.qvel
         self.bad_acceleration[i] = False
 
-    def step(self, command_nm: np.ndarray, rows: np.ndarray, drive: np.ndarray, dyn: np.ndarray):
+    def step(
+        self, command_nm: np.ndarray, rows: np.ndarray, drives: np.ndarray, bodies: np.ndarray
+    ) -> None:
         """Step the robots `rows` (int array) one control period holding command_nm
-        (N, 3) [N m] (already within the torque limits), with drive rows (N, 21) and
-        dynamics (N, 52) of `drive.drive_params` for the clamp; other rows untouched."""
+        (N, 3) [N m] (already within the torque limits), with the drives (N,) `DRIVES`
+        and true bodies (N,) `BODIES` records of `drive.drive_params` for the clamp;
+        other rows untouched."""
         if self._pool is None or rows.size < 2 * self.nthread:
-            self._step_rows(command_nm, rows, drive, dyn)
+            self._step_rows(command_nm, rows, drives, bodies)
             return
         chunks = np.array_split(rows, self.nthread)
         futures = [
-            self._pool.submit(self._step_rows, command_nm, c, drive, dyn) for c in chunks[1:]
+            self._pool.submit(self._step_rows, command_nm, c, drives, bodies) for c in chunks[1:]
         ]
-        self._step_rows(command_nm, chunks[0], drive, dyn)
+        self._step_rows(command_nm, chunks[0], drives, bodies)
         for future in futures:
             future.result()
 
-    def _step_rows(self, command_nm, rows, drive, dyn) -> None:
+    def _step_rows(self, command_nm, rows, drives, bodies) -> None:
         """One control period of each robot of rows, on the calling thread."""
         index, substeps, dt_s = self.index, self.substeps, self.dt_s
         flexible, limits_speed, totals = index.flexible, self.limits_speed, self._totals
@@ -151,11 +158,10 @@ class Physics:
             if limits_speed:
                 total = totals[i]
                 total[:] = 0.0
-                row, dynamics = drive[i], dyn[i]
                 for _ in range(substeps):
                     acted |= _clamp_into(
-                        flexible, row, dynamics, qpos, qvel, link_q, drive_q, link_d, drive_d,
-                        command, dt_s, ctrl, total,
+                        flexible, drives, bodies, i, qpos, qvel, link_q, drive_q, link_d,
+                        drive_d, command, dt_s, ctrl, total,
                     )  # fmt: skip
                     step(model, data)
             else:

@@ -20,6 +20,7 @@ what the path error and the checks use; on the rigid plant both are the links.
 from __future__ import annotations
 
 import math
+from enum import IntEnum
 
 import mujoco
 import numpy as np
@@ -30,15 +31,25 @@ from ..planning.paths import Circle, ClosedPath
 from ..robot.kinematics import arm_geometry, flange_position, forward_kinematics
 from ..robot.model import apply_params, build_model, plant_indices, plant_state
 from ..robot.params import RobotParams
-from .drive import drive_params
+from ..robot.rnea import BODIES
+from .drive import DRIVES, drive_params
 from .loop_config import LoopConfig
 from .measurement import MeasurementConfig, SensorBank, sample_one
 from .physics import Physics, usable_cores
 
 __all__ = ["Plants"]
 
-# The outcome of a robot's period (`_period`'s status), checked in this order.
-RUNNING, BAD_TORQUE, NOT_FINITE, BAD_ACCELERATION, TOO_FAST, TOO_FAR = range(6)
+
+class Status(IntEnum):
+    """The outcome of a robot's period (`_command`'s and `_settle`'s), checked in this
+    order."""
+
+    RUNNING = 0
+    BAD_TORQUE = 1
+    NOT_FINITE = 2
+    BAD_ACCELERATION = 3
+    TOO_FAST = 4
+    TOO_FAR = 5
 
 
 @njit(cache=True, nogil=True)
@@ -53,9 +64,9 @@ def _command(rows, tau, delay_steps, line, filled, tau_max, command, saturated, 
         for j in range(3):
             finite &= math.isfinite(tau[i, j])
         if not finite:
-            status[i] = BAD_TORQUE
+            status[i] = Status.BAD_TORQUE
             continue
-        status[i] = RUNNING
+        status[i] = Status.RUNNING
         k = delay_steps[i]
         if k > 0:  # a line of k torques, filled with the first one
             if not filled[i]:
@@ -103,15 +114,15 @@ def _settle(
                 error = math.hypot(rho - circle[3], z - circle[2])
         path_error[i] = error
         if not finite:
-            status[i] = NOT_FINITE
+            status[i] = Status.NOT_FINITE
         elif bad_acceleration[i]:
-            status[i] = BAD_ACCELERATION
+            status[i] = Status.BAD_ACCELERATION
         elif speed > max_speed:
-            status[i] = TOO_FAST
+            status[i] = Status.TOO_FAST
         elif error > max_error:
-            status[i] = TOO_FAR
+            status[i] = Status.TOO_FAR
         else:
-            status[i] = RUNNING
+            status[i] = Status.RUNNING
             drive_position = np.empty(3)
             drive_velocity = np.empty(3)
             for j in range(3):
@@ -186,9 +197,8 @@ class Plants:
         )
         self.sensors: list[MeasurementConfig] = self.sensor_bank.configs
         self.delay_steps = np.zeros(n, dtype=np.int64)
-        row, packed = drive_params(nominal, index.flexible)
-        self._drive = np.tile(row, (n, 1))
-        self._dyn = np.tile(packed, (n, 1))
+        self._drives = np.zeros(n, DRIVES)
+        self._bodies = np.zeros(n, BODIES)
         self.qpos, self.qvel = self.physics.qpos, self.physics.qvel
         self.q = np.zeros((n, 3))
         self.qd = np.zeros((n, 3))
@@ -220,7 +230,7 @@ class Plants:
         flexible = self.index.flexible
         apply_params(self.models[i], plant_params, self._scratch[i])
         self.plant_params[i] = plant_params
-        self._drive[i], self._dyn[i] = drive_params(plant_params, flexible)
+        self._drives[i], self._bodies[i] = drive_params(plant_params, flexible)
         self.tau_max_nm[i] = plant_params.tau_max_nm
         self.q_min_rad[i] = plant_params.q_min_rad
         self.q_max_rad[i] = plant_params.q_max_rad
@@ -273,8 +283,8 @@ class Plants:
             rows, tau, self.delay_steps, self._line, self._line_filled, self.tau_max_nm,
             self._command_nm, self.last_saturated, self._status,
         )  # fmt: skip
-        stepped = rows[self._status[rows] != BAD_TORQUE]
-        physics.step(self._command_nm, stepped, self._drive, self._dyn)
+        stepped = rows[self._status[rows] != Status.BAD_TORQUE]
+        physics.step(self._command_nm, stepped, self._drives, self._bodies)
         self.last_speed_saturated[stepped] = physics.clamped[stepped]
         _settle(
             stepped, physics.bad_acceleration, index.link_qpos, index.drive_qpos,
@@ -288,23 +298,25 @@ class Plants:
             # (a robot stopped here was sampled by the kernel, unlike one the kernel
             # stops: its last sensor sample is one period newer)
             error = self.path.distance(self._flange[rows])
-            finite = self._status[rows] != NOT_FINITE
+            finite = self._status[rows] != Status.NOT_FINITE
             self.path_error_m[rows] = np.where(finite, error, math.nan)
-            far = finite & (self._status[rows] == RUNNING) & (error > config.max_path_error_m)
-            self._status[rows[far]] = TOO_FAR
-        for i in rows[self._status[rows] != RUNNING]:
+            far = (
+                finite & (self._status[rows] == Status.RUNNING) & (error > config.max_path_error_m)
+            )
+            self._status[rows[far]] = Status.TOO_FAR
+        for i in rows[self._status[rows] != Status.RUNNING]:
             self._stop(i, self._reason(i))
 
     def _reason(self, i: int) -> str:
         """Why robot i stopped in its last period (its `_status`)."""
         status, t, config = self._status[i], self.time_s[i], self.config
-        if status == BAD_TORQUE:
+        if status == Status.BAD_TORQUE:
             return f"non-finite controller torque at t = {t:.4f} s"
-        if status == NOT_FINITE:
+        if status == Status.NOT_FINITE:
             return f"non-finite state at t = {t:.4f} s"
-        if status == BAD_ACCELERATION:  # MuJoCo resets the state to the zero pose
+        if status == Status.BAD_ACCELERATION:  # MuJoCo resets the state to the zero pose
             return f"MuJoCo reported a bad acceleration at t = {t:.4f} s"
-        if status == TOO_FAST:
+        if status == Status.TOO_FAST:
             speed = float(np.abs(self.qvel[i]).max())
             limit = config.max_speed_rad_s
             return f"joint speed {speed:.1f} rad/s above {limit} rad/s at t = {t:.4f} s"
