@@ -59,7 +59,9 @@ from irb140_env.control import make_reference  # noqa: E402
 from irb140_env.envs.task import Episodes  # noqa: E402
 from irb140_env.files import write_text  # noqa: E402
 from irb140_env.robot import RobotParams, build_model  # noqa: E402
-from irb140_env.robot.model import INTEGRATORS, plant_indices, plant_state  # noqa: E402
+from irb140_env.robot.model import INTEGRATORS  # noqa: E402
+from irb140_env.robot.model_layout import plant_indices  # noqa: E402
+from irb140_env.robot.model_update import plant_state  # noqa: E402
 from irb140_env.sim import Experiment, LoopConfig, run_experiment  # noqa: E402
 from irb140_env.sim.batch import BatchedLoop  # noqa: E402
 from irb140_env.sim.drive import drive_params  # noqa: E402

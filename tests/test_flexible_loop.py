@@ -11,7 +11,8 @@ from irb140_env.control.base import Controller
 from irb140_env.envs import CircleTrackingEnv
 from irb140_env.robot import Dynamics, RobotParams, build_model
 from irb140_env.robot.kinematics import forward_kinematics
-from irb140_env.robot.model import plant_indices, plant_state
+from irb140_env.robot.model_layout import plant_indices
+from irb140_env.robot.model_update import plant_state
 from irb140_env.sim import (
     ClosedLoop,
     Experiment,

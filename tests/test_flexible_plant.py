@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from irb140_env.robot import Dynamics, RobotParams, apply_params, build_model
-from irb140_env.robot.model import plant_indices, plant_state
+from irb140_env.robot.model_layout import plant_indices
+from irb140_env.robot.model_update import plant_state
 
 POSE = np.array([0.1, 0.4249, 0.5985])  # on the paper's circle at theta = -pi (elbow up)
 

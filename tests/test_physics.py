@@ -14,7 +14,9 @@ import pytest
 import irb140_env
 from irb140_env.planning.paths import Circle
 from irb140_env.robot import RobotParams, build_model
-from irb140_env.robot.model import INTEGRATORS, plant_indices, plant_state
+from irb140_env.robot.model import INTEGRATORS
+from irb140_env.robot.model_layout import plant_indices
+from irb140_env.robot.model_update import plant_state
 from irb140_env.sim import LoopConfig
 from irb140_env.sim.drive import clamp_one, drive_params
 from irb140_env.sim.physics import Physics

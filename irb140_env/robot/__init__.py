@@ -1,6 +1,7 @@
 """Robot layer: parameters, kinematics, MuJoCo model and rigid-body dynamics of the IRB 140."""
 
 from .dynamics import Dynamics
+from .inertials import LinkInertial, Payload
 from .kinematics import (
     dh_frames,
     forward_kinematics,
@@ -9,8 +10,10 @@ from .kinematics import (
     jacobian_derivative,
     wrist_center,
 )
-from .model import apply_params, build_model
-from .params import ASSUMPTIONS, FACTS, LinkInertial, Payload, RobotParams
+from .model import build_model
+from .model_update import apply_params
+from .nominal import ASSUMPTIONS, FACTS
+from .params import RobotParams
 
 __all__ = [
     "ASSUMPTIONS",

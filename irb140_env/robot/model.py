@@ -4,8 +4,8 @@ The model is generated, never kept as XML, so it cannot drift from the parameter
 Bodies `link1..link3` carry the link inertials (the payload lumped into link 3), hinge
 joints `q1..q3` use ABB's signs and zero pose, motors `tau1..tau3` apply joint torque
 limited to `tau_max_nm`, and the site `flange` marks the flange. Geometry is visual only
-(no contacts). `apply_params` writes another `RobotParams` into a compiled model in
-place, which is how per-episode randomisation avoids recompiling.
+(no contacts). `robot.model_update.apply_params` writes another `RobotParams` into a
+compiled model in place, which is how per-episode randomisation avoids recompiling.
 
 Two plants share the links and their joints `q1..q3`:
 
@@ -20,43 +20,35 @@ Two plants share the links and their joints `q1..q3`:
   (the gyroscopic coupling of the rotors is neglected, as in Spong's model), so with
   infinite stiffness the flexible plant is the rigid one.
 
-`plant_indices(model)` gives where the link and rotor angles sit in `qpos` / `qvel`.
+`robot.model_layout.plant_indices(model)` gives where the link and rotor angles sit in
+`qpos` / `qvel`.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import mujoco
 import numpy as np
 
-from .params import LinkInertial, RobotParams
+from .inertials import LinkInertial
+from .model_layout import BODY_NAMES, GEAR_NAMES, JOINT_NAMES, ROTOR_NAMES, plant_indices
+from .params import RobotParams
 
 __all__ = [
-    "build_model",
-    "apply_params",
-    "check_integrator",
-    "plant_indices",
-    "plant_state",
-    "principal_inertia",
-    "PlantIndices",
-    "JOINT_NAMES",
-    "ROTOR_NAMES",
-    "PLANTS",
     "DEFAULT_TIMESTEP_S",
     "INTEGRATORS",
     "MAX_TIMESTEP_S",
+    "PLANTS",
+    "build_model",
+    "check_integrator",
+    "match_rotor_friction",
+    "principal_inertia",
 ]
 
-JOINT_NAMES = ("q1", "q2", "q3")
-ROTOR_NAMES = ("m1", "m2", "m3")
-GEAR_NAMES = ("gear1", "gear2", "gear3")
 PLANTS = ("rigid", "flexible")
 # The rotors are point-like: their inertia about the axis is the armature (in link units);
 # MuJoCo needs a positive body mass and inertia, negligible against the links'.
 _ROTOR_MASS_KG = 1e-6
 _ROTOR_INERTIA_KG_M2 = 1e-9
-BODY_NAMES = ("link1", "link2", "link3")
 DEFAULT_TIMESTEP_S = 0.001
 MAX_TIMESTEP_S = 0.004
 """Longest physics step a plant may take [s]: one default control period."""
@@ -232,34 +224,8 @@ def build_model(
         actuator.forcerange = (-params.tau_max_nm[i], params.tau_max_nm[i])
     model = spec.compile()
     if flexible:
-        _match_rotor_friction(model, params, mujoco.MjData(model))
+        match_rotor_friction(model, params, mujoco.MjData(model))
     return model
-
-
-def _match_rotor_friction(model: mujoco.MjModel, params: RobotParams, data: mujoco.MjData) -> None:
-    """Give the rotors' Coulomb friction the rigid plant's soft-constraint law.
-
-    MuJoCo's `frictionloss` is a soft constraint whose force, as inverse dynamics
-    computes it, is clip(−(q̈ + b q̇) / R, ±F_c) with b = 2 / (d_max timeconst) and
-    R = (1 − d₀) / d₀ · dof_invweight0: R scales with the inverse inertia of the dof it
-    sits on at qpos0. On the light rotor (0.3 kg m²) that regulariser is ~10× the rigid
-    plant's (whole arm + armature), so the same F_c sticks and slips differently (1 mrad
-    apart after 0.25 s with K × 1e4). Choosing the rotor's impedance d₀ so that its R
-    equals the rigid plant's makes the friction law identical, function of the rotor's
-    own q̈ and q̇, and the K -> inf limit the rigid plant friction included (measured:
-    1.1e-3 -> 1.2e-7 rad). The rigid plant's dof_invweight0 = diag(M⁻¹) at qpos0 of the
-    links plus armature, taken from this model's link block.
-    """
-    index = plant_indices(model)
-    data.qpos[:] = model.qpos0
-    mujoco.mj_forward(model, data)
-    full = np.zeros((model.nv, model.nv))
-    mujoco.mj_fullM(model, data, full)
-    links = full[np.ix_(index.link_dof, index.link_dof)] + np.diag(params.armature_kg_m2)
-    rigid_invweight = np.diag(np.linalg.inv(links))
-    d0 = model.dof_solimp[index.link_dof, 0]  # the default impedance, as the rigid plant's
-    ratio = (1 - d0) / d0 * rigid_invweight / model.dof_invweight0[index.drive_dof]
-    model.dof_solimp[index.drive_dof, 0] = 1.0 / (1.0 + ratio)
 
 
 def _drive_side(params: RobotParams, i: int) -> dict:
@@ -283,128 +249,27 @@ def _capsule(body, start, end, radius: float, rgba) -> None:
     )
 
 
-@dataclass(frozen=True)
-class PlantIndices:
-    """Where each axis lives in a model from `build_model`.
+def match_rotor_friction(model: mujoco.MjModel, params: RobotParams, data: mujoco.MjData) -> None:
+    """Give the rotors' Coulomb friction the rigid plant's soft-constraint law.
 
-    Attributes:
-        flexible: True for the flexible plant.
-        link_qpos, link_dof: the link joints q1..q3 in qpos / qvel, shape (3,).
-        drive_qpos, drive_dof: the joints the motors drive and that carry armature and
-            friction: the rotors m1..m3 on the flexible plant, the links on the rigid one.
-        gear_tendon: tendon ids of the gear springs, shape (3,) (empty when rigid).
+    MuJoCo's `frictionloss` is a soft constraint whose force, as inverse dynamics
+    computes it, is clip(−(q̈ + b q̇) / R, ±F_c) with b = 2 / (d_max timeconst) and
+    R = (1 − d₀) / d₀ · dof_invweight0: R scales with the inverse inertia of the dof it
+    sits on at qpos0. On the light rotor (0.3 kg m²) that regulariser is ~10× the rigid
+    plant's (whole arm + armature), so the same F_c sticks and slips differently (1 mrad
+    apart after 0.25 s with K × 1e4). Choosing the rotor's impedance d₀ so that its R
+    equals the rigid plant's makes the friction law identical, function of the rotor's
+    own q̈ and q̇, and the K -> inf limit the rigid plant friction included (measured:
+    1.1e-3 -> 1.2e-7 rad). The rigid plant's dof_invweight0 = diag(M⁻¹) at qpos0 of the
+    links plus armature, taken from this model's link block.
     """
-
-    flexible: bool
-    link_qpos: np.ndarray
-    link_dof: np.ndarray
-    drive_qpos: np.ndarray
-    drive_dof: np.ndarray
-    gear_tendon: np.ndarray
-
-
-def plant_indices(model: mujoco.MjModel) -> PlantIndices:
-    """The `PlantIndices` of a model compiled by `build_model` (either plant)."""
-    flexible = model.nv == 6
-    if model.nv not in (3, 6) or model.nu != 3:
-        raise ValueError("plant_indices needs a model built by irb140_env.robot.build_model")
-    links = [model.joint(name) for name in JOINT_NAMES]
-    drives = [model.joint(name) for name in ROTOR_NAMES] if flexible else links
-    gears = [model.tendon(name).id for name in GEAR_NAMES] if flexible else []
-    return PlantIndices(
-        flexible=flexible,
-        link_qpos=np.array([int(j.qposadr[0]) for j in links]),
-        link_dof=np.array([int(j.dofadr[0]) for j in links]),
-        drive_qpos=np.array([int(j.qposadr[0]) for j in drives]),
-        drive_dof=np.array([int(j.dofadr[0]) for j in drives]),
-        gear_tendon=np.array(gears, dtype=int),
-    )
-
-
-def apply_params(
-    model: mujoco.MjModel, params: RobotParams, data: mujoco.MjData | None = None
-) -> None:
-    """Write the physical parameters of `params` into a model compiled by `build_model`,
-    in place: link inertials (payload included), joint limits, friction, damping,
-    armature, torque limits, gravity and, on the flexible plant, the gear stiffness and
-    damping. Kinematic dimensions are not changed: they are facts and must be the ones
-    the model was built with.
-
-    Args:
-        model: model from `build_model` (either plant, any params with the same DH table).
-        params: the parameters to write.
-        data: optional MjData of the model, used to refresh derived constants.
-    """
-    if model.nv not in (3, 6) or model.nbody != 1 + model.nv:
-        raise ValueError("apply_params needs a model built by irb140_env.robot.build_model")
-    if not np.allclose(model.body_pos[1:4], params.link_origins_m, atol=1e-12):
-        raise ValueError("params.link_origins_m differ from the model's: rebuild the model instead")
     index = plant_indices(model)
-    for i, body in enumerate(params.body_inertials()):
-        moments, iquat = principal_inertia(body)
-        model.body_mass[i + 1] = body.mass_kg
-        model.body_ipos[i + 1] = body.com_m
-        model.body_iquat[i + 1] = iquat
-        model.body_inertia[i + 1] = moments
-    model.jnt_range[[model.joint(name).id for name in JOINT_NAMES]] = np.stack(
-        [params.q_min_rad, params.q_max_rad], axis=1
-    )
-    model.dof_armature[index.drive_dof] = params.armature_kg_m2
-    model.dof_damping[index.drive_dof] = params.viscous_nm_s_rad
-    model.dof_frictionloss[index.drive_dof] = params.coulomb_nm
-    if index.flexible:
-        model.tendon_stiffness[index.gear_tendon] = params.gear_stiffness_nm_rad
-        model.tendon_damping[index.gear_tendon] = params.gear_damping_nm_s_rad
-    limits = np.stack([-params.tau_max_nm, params.tau_max_nm], axis=1)
-    model.actuator_ctrlrange[:] = limits
-    model.actuator_forcerange[:] = limits
-    model.opt.gravity[:] = (0.0, 0.0, -params.gravity_m_s2)
-    # Subtree masses, dof_invweight0 and friend depend on the inertials.
-    scratch = data if data is not None else mujoco.MjData(model)
-    qpos, qvel = scratch.qpos.copy(), scratch.qvel.copy()
-    mujoco.mj_setConst(model, scratch)
-    if index.flexible:
-        _match_rotor_friction(model, params, scratch)
-    scratch.qpos[:], scratch.qvel[:] = qpos, qvel
-    mujoco.mj_forward(model, scratch)
-
-
-def plant_state(
-    model: mujoco.MjModel,
-    q: np.ndarray,
-    qd: np.ndarray,
-    qdd: np.ndarray | None = None,
-    data: mujoco.MjData | None = None,
-) -> tuple[np.ndarray, np.ndarray]:
-    """(qpos (nq,), qvel (nv,)) of a model from `build_model` with the links at (q, q̇).
-
-    Rigid plant: (q, q̇). Flexible plant: each rotor at its link angle plus the static gear
-    deflection that carries the link's own inverse dynamics,
-    θ_m = q + τ_link / K with τ_link = M_link(q) q̈ + C(q, q̇) q̇ + G(q) (MuJoCo's inverse
-    dynamics of the links, no armature, no friction), and θ̇_m = q̇: a start on the
-    orbit does not set the gear ringing (it rings by the neglected d/dt (τ / K) only).
-
-    Args:
-        q, qd: link angles [rad] and velocities [rad/s], (3,).
-        qdd: link accelerations [rad/s²], (3,) (None: zero).
-        data: scratch MjData of `model` (overwritten; a fresh one if None).
-    """
-    q = np.asarray(q, dtype=float)
-    qd = np.asarray(qd, dtype=float)
-    index = plant_indices(model)
-    if not index.flexible:
-        return q.copy(), qd.copy()
-    scratch = data if data is not None else mujoco.MjData(model)
-    mujoco.mj_resetData(model, scratch)
-    pairs = ((index.link_qpos, index.link_dof), (index.drive_qpos, index.drive_dof))
-    for qpos_at, qvel_at in pairs:
-        scratch.qpos[qpos_at] = q
-        scratch.qvel[qvel_at] = qd
-        scratch.qacc[qvel_at] = 0.0 if qdd is None else np.asarray(qdd, dtype=float)
-    # No deflection and no relative speed: the gear carries nothing yet, and the link
-    # dofs' inverse-dynamics force is what the gear spring must supply.
-    mujoco.mj_inverse(model, scratch)
-    torque = scratch.qfrc_inverse[index.link_dof].copy()
-    qpos, qvel = scratch.qpos.copy(), scratch.qvel.copy()
-    qpos[index.drive_qpos] = q + torque / model.tendon_stiffness[index.gear_tendon]
-    return qpos, qvel
+    data.qpos[:] = model.qpos0
+    mujoco.mj_forward(model, data)
+    full = np.zeros((model.nv, model.nv))
+    mujoco.mj_fullM(model, data, full)
+    links = full[np.ix_(index.link_dof, index.link_dof)] + np.diag(params.armature_kg_m2)
+    rigid_invweight = np.diag(np.linalg.inv(links))
+    d0 = model.dof_solimp[index.link_dof, 0]  # the default impedance, as the rigid plant's
+    ratio = (1 - d0) / d0 * rigid_invweight / model.dof_invweight0[index.drive_dof]
+    model.dof_solimp[index.drive_dof, 0] = 1.0 / (1.0 + ratio)

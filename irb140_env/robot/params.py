@@ -2,8 +2,8 @@
 
 `RobotParams.nominal()` gives the project's nominal robot. Which numbers are facts
 (ABB's product specification, the paper's Table I) and which are the project's
-assumptions is recorded per field in `FACTS` and `ASSUMPTIONS` and printed by
-`irb140 info`.
+assumptions is recorded per field in `robot.nominal` (`FACTS`, `ASSUMPTIONS`), printed
+by `irb140 info`; the mass properties are `robot.inertials`.
 
 Frames: every link frame sits at its joint and is parallel to the base frame at the
 zero pose (x forward, z up). Joint 1 turns about +z, joints 2 and 3 about +y, so that
@@ -19,197 +19,12 @@ from typing import Any
 import numpy as np
 
 from .dh import chain_frames
+from .inertials import LinkInertial, Payload, as_vector, lump_inertials
+from .nominal import DH_TABLE, JOINT_ORIGINS, ROS_LINKS
 
-__all__ = ["LinkInertial", "Payload", "RobotParams", "lump_inertials", "FACTS", "ASSUMPTIONS"]
+__all__ = ["RobotParams"]
 
 GRAVITY_M_S2 = 9.81
-
-# Standard DH rows (a [m], d [m], alpha [rad], offset [rad]) for axes 1-6; theta_i = q_i + offset_i.
-# Source: ABB IRB 140 product specification dimensions (docs/facts.md, "Robot facts").
-_DH_TABLE = (
-    (0.070, 0.352, -np.pi / 2, 0.0),
-    (0.360, 0.0, 0.0, -np.pi / 2),
-    (0.0, 0.0, -np.pi / 2, 0.0),
-    (0.0, 0.380, np.pi / 2, 0.0),
-    (0.0, 0.0, -np.pi / 2, 0.0),
-    (0.0, 0.065, 0.0, np.pi),
-)
-
-# Mesh-volume estimates (uniform density, 98 kg in all) from a public ROS description of
-# the IRB 140: mass [kg], COM in the link frame [m], (Ixx, Iyy, Izz, Ixy, Ixz, Iyz) about
-# the COM [kg m^2]. No identified values are public (docs/facts.md, "Link inertials").
-_ROS_LINKS = (
-    (34.56, (0.0281, 0.0438, 0.2634), (0.5087, 0.4612, 0.4567, -0.0014, -0.0524, -0.0688)),
-    (15.99, (-0.0097, -0.0924, 0.1983), (0.3286, 0.2775, 0.0948, 0.0010, -0.0038, 0.0379)),
-    (16.9793, (0.0196, 0.0725, -0.0057), (0.0682, 0.1990, 0.1823, 0.0063, 0.004, 0.0007)),
-    (3.7398, (0.0726, -0.0012, -0.0014), (0.0073, 0.0153, 0.0172, 0.0004, -0.0001, 0.0)),
-    (0.3039, (-0.0014, 0.0006, -0.0002), (0.001, 0.002, 0.001, 0.0, 0.0, 0.0)),
-    (0.0549, (-0.013, 0.0, 0.0), (1e-5, 1e-5, 1e-5, 0.0, 0.0, 0.0)),
-)
-# Joint origins j1..j6 in the base frame at the zero pose [m] (same ROS description).
-_J2 = np.array([0.07, 0.0, 0.352])
-_J3 = _J2 + np.array([0.0, -0.065, 0.360])
-_J4 = _J3 + np.array([0.239, 0.065, 0.0])
-_J5 = _J4 + np.array([0.141, 0.0, 0.0])
-_J6 = _J5 + np.array([0.065, 0.0, 0.0])
-_JOINT_ORIGINS = (np.zeros(3), _J2, _J3, _J4, _J5, _J6)
-
-FACTS: dict[str, str] = {
-    "dh": "ABB IRB 140 product specification dimensions (standard DH, ABB signs)",
-    "q_min_rad / q_max_rad": "ABB product specification = the paper's Table I",
-    "qd_max_rad_s": "ABB product specification = the paper's Table I",
-    "total robot mass 98 kg": "ABB product specification",
-    "max payload 6 kg": "ABB product specification",
-}
-ASSUMPTIONS: dict[str, str] = {
-    "links (mass, COM, inertia)": "mesh-volume estimates at uniform density from a public "
-    "ROS description (no identified values are public); links 4-6 lumped into link 3",
-    "tau_max_nm": "not public; axis 1 from the +-250 N m base torque in ABB's foundation "
-    "loads, axes 2-3 chosen so that the paper's 0.915 s lap is feasible with a 6 kg payload",
-    "coulomb_nm / viscous_nm_s_rad": "not public; small values of the order seen on "
-    "comparable arms, for the simulated plant (the controllers know them only if asked)",
-    "armature_kg_m2": "not public; reflected rotor inertia of a small servo through ~100:1 gearing",
-    "payload": "none by default; the flange frame's z axis points along the forearm",
-    "gear_ratio": "not public; 100:1 on every axis, so that the motor speed limits "
-    "(Table I x N: 3333, 3333, 4333 rpm) are those of common AC servo motors",
-    "rotor inertia (derived)": "armature / N^2 (3e-5, 3e-5, 1e-5 kg m^2), so that the "
-    "flexible plant's reflected inertia equals the rigid plant's armature",
-    "gear_stiffness_nm_rad": "not public; 5e4, 5e4, 1.5e4 N m/rad put the locked-rotor "
-    "eigenfrequencies of the nominal arm on the paper's circle at 13-22 Hz (axis 1), "
-    "15-19 Hz (axis 2) and 24 Hz (axis 3), inside 10-30 Hz, the project's assumption of "
-    "where the lowest resonances of a 6 kg-class arm lie (no identified values are public; "
-    "flexible plant only)",
-    "gear_damping_nm_s_rad": "not public; 50, 50, 10 N m s/rad, about 5 % of critical "
-    "damping of the locked-rotor modes (flexible plant only)",
-    "encoder_resolution_bits": "not public; 17 bits per motor turn, a common servo encoder "
-    "(link-side step 4.8e-7 rad through 100:1)",
-}
-
-
-def _as_vector(name: str, value: Any, size: int) -> np.ndarray:
-    array = np.array(value, dtype=float)
-    if array.shape != (size,):
-        raise ValueError(f"{name} must have shape ({size},), got {array.shape}: {value!r}")
-    if not np.all(np.isfinite(array)):
-        raise ValueError(f"{name} must be finite, got {value!r}")
-    array.flags.writeable = False
-    return array
-
-
-def _inertia_matrix(name: str, value: Any) -> np.ndarray:
-    array = np.array(value, dtype=float)
-    if array.shape == (6,):
-        ixx, iyy, izz, ixy, ixz, iyz = array
-        array = np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
-    if array.shape != (3, 3):
-        raise ValueError(f"{name} must be a 3x3 matrix or (Ixx, Iyy, Izz, Ixy, Ixz, Iyz)")
-    if not np.all(np.isfinite(array)) or not np.allclose(array, array.T, rtol=0, atol=1e-12):
-        raise ValueError(f"{name} must be finite and symmetric, got {array.tolist()}")
-    array.flags.writeable = False
-    return array
-
-
-@dataclass(frozen=True, eq=False)
-class LinkInertial:
-    """Mass properties of one rigid link.
-
-    Attributes:
-        mass_kg: mass [kg], > 0.
-        com_m: centre of mass in the link frame, shape (3,) [m].
-        inertia_kg_m2: inertia tensor about the COM in link-frame axes, shape (3, 3)
-            [kg m^2]; (Ixx, Iyy, Izz, Ixy, Ixz, Iyz) is accepted too. Positive definite
-            and physically realisable (each principal moment at most the sum of the others).
-    """
-
-    mass_kg: float
-    com_m: np.ndarray
-    inertia_kg_m2: np.ndarray
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "mass_kg", float(self.mass_kg))
-        object.__setattr__(self, "com_m", _as_vector("com_m", self.com_m, 3))
-        object.__setattr__(
-            self, "inertia_kg_m2", _inertia_matrix("inertia_kg_m2", self.inertia_kg_m2)
-        )
-        if not np.isfinite(self.mass_kg) or self.mass_kg <= 0:
-            raise ValueError(f"mass_kg must be positive, got {self.mass_kg}")
-        moments = np.linalg.eigvalsh(self.inertia_kg_m2)
-        if moments[0] <= 0:
-            raise ValueError(
-                f"inertia_kg_m2 must be positive definite, got principal moments {moments.tolist()}"
-            )
-        if moments[2] > moments[0] + moments[1] + 1e-12:
-            raise ValueError(
-                "inertia_kg_m2 violates the triangle inequality of a rigid body "
-                f"(principal moments {moments.tolist()})"
-            )
-
-    def moved(self, offset_m: np.ndarray) -> LinkInertial:
-        """The same body expressed in a frame whose origin is at -offset_m (COM + offset)."""
-        return LinkInertial(self.mass_kg, self.com_m + np.asarray(offset_m), self.inertia_kg_m2)
-
-    def scaled(self, mass_factor: float = 1.0, com_factor: float = 1.0) -> LinkInertial:
-        """A copy with mass (and, at constant density and shape, inertia) times
-        `mass_factor` and the COM vector times `com_factor`."""
-        if mass_factor <= 0:
-            raise ValueError(f"mass_factor must be positive, got {mass_factor}")
-        return LinkInertial(
-            self.mass_kg * mass_factor, self.com_m * com_factor, self.inertia_kg_m2 * mass_factor
-        )
-
-    def __eq__(self, other: object) -> bool:
-        if not isinstance(other, LinkInertial):
-            return NotImplemented
-        return (
-            self.mass_kg == other.mass_kg
-            and np.array_equal(self.com_m, other.com_m)
-            and np.array_equal(self.inertia_kg_m2, other.inertia_kg_m2)
-        )
-
-    __hash__ = None  # type: ignore[assignment]
-
-
-def lump_inertials(bodies: list[LinkInertial | Payload]) -> LinkInertial:
-    """One rigid body equivalent to several expressed in the same frame (parallel axes).
-
-    Each body needs `mass_kg`, `com_m` (3,) and `inertia_kg_m2` (3, 3) about its COM; a
-    point mass (zero inertia, e.g. a `Payload`) is allowed as long as the sum is valid."""
-    masses = np.array([b.mass_kg for b in bodies])
-    coms = np.array([b.com_m for b in bodies])
-    total = masses.sum()
-    com = masses @ coms / total
-    inertia = np.zeros((3, 3))
-    for body in bodies:
-        r = body.com_m - com
-        inertia += body.inertia_kg_m2 + body.mass_kg * (r @ r * np.eye(3) - np.outer(r, r))
-    return LinkInertial(total, com, inertia)
-
-
-@dataclass(frozen=True, eq=False)
-class Payload:
-    """A payload rigidly fixed to the flange.
-
-    Attributes:
-        mass_kg: mass [kg], >= 0 (ABB's rated maximum is 6 kg).
-        com_m: centre of mass in the flange frame (z along the tool axis), shape (3,) [m].
-        inertia_kg_m2: inertia about its COM in flange axes, shape (3, 3) [kg m^2]
-            (default zero: a point mass).
-    """
-
-    mass_kg: float = 0.0
-    com_m: np.ndarray = field(default_factory=lambda: np.zeros(3))
-    inertia_kg_m2: np.ndarray = field(default_factory=lambda: np.zeros((3, 3)))
-
-    def __post_init__(self) -> None:
-        object.__setattr__(self, "mass_kg", float(self.mass_kg))
-        object.__setattr__(self, "com_m", _as_vector("payload com_m", self.com_m, 3))
-        object.__setattr__(
-            self, "inertia_kg_m2", _inertia_matrix("payload inertia_kg_m2", self.inertia_kg_m2)
-        )
-        if not np.isfinite(self.mass_kg) or self.mass_kg < 0:
-            raise ValueError(f"payload mass_kg must be >= 0, got {self.mass_kg}")
-        if np.linalg.eigvalsh(self.inertia_kg_m2)[0] < -1e-12:
-            raise ValueError("payload inertia_kg_m2 must be positive semi-definite")
 
 
 @dataclass(frozen=True, eq=False)
@@ -285,7 +100,7 @@ class RobotParams:
             "gear_stiffness_nm_rad",
             "gear_damping_nm_s_rad",
         ):
-            object.__setattr__(self, name, _as_vector(name, getattr(self, name), 3))
+            object.__setattr__(self, name, as_vector(name, getattr(self, name), 3))
         origins = np.array(self.link_origins_m, dtype=float)
         if origins.shape != (3, 3):
             raise ValueError(f"link_origins_m must have shape (3, 3), got {origins.shape}")
@@ -323,19 +138,19 @@ class RobotParams:
     @classmethod
     def nominal(cls) -> RobotParams:
         """The project's nominal IRB 140 (no payload); see FACTS and ASSUMPTIONS."""
-        ros = [LinkInertial(m, com, inertia) for m, com, inertia in _ROS_LINKS]
-        j3 = _JOINT_ORIGINS[2]
+        ros = [LinkInertial(m, com, inertia) for m, com, inertia in ROS_LINKS]
+        j3 = JOINT_ORIGINS[2]
         # Links 3-6 in the link-3 frame (all frames are parallel at the zero pose).
-        forearm = lump_inertials([ros[i].moved(_JOINT_ORIGINS[i] - j3) for i in range(2, 6)])
+        forearm = lump_inertials([ros[i].moved(JOINT_ORIGINS[i] - j3) for i in range(2, 6)])
         return cls(
-            dh=np.array(_DH_TABLE),
+            dh=np.array(DH_TABLE),
             q_min_rad=np.array([-3.1415, -1.5708, -4.0143]),
             q_max_rad=np.array([3.1415, 1.9199, 0.8727]),
             qd_max_rad_s=np.array([3.4907, 3.4907, 4.5379]),
             tau_max_nm=np.array([250.0, 400.0, 120.0]),
             links=(ros[0], ros[1], forearm),
-            link_origins_m=np.array([np.zeros(3), _J2, _J3 - _J2]),
-            flange_m=_J6 - j3,
+            link_origins_m=np.array([np.zeros(3), JOINT_ORIGINS[1], j3 - JOINT_ORIGINS[1]]),
+            flange_m=JOINT_ORIGINS[5] - j3,
             coulomb_nm=np.array([4.0, 4.0, 2.0]),
             viscous_nm_s_rad=np.array([2.0, 2.0, 1.0]),
             armature_kg_m2=np.array([0.3, 0.3, 0.1]),

@@ -19,7 +19,8 @@ from __future__ import annotations
 import numpy as np
 
 from .dynamics import Dynamics, _cross, _skew
-from .params import LinkInertial, RobotParams
+from .inertials import LinkInertial
+from .params import RobotParams
 
 __all__ = ["LINK3_PARAMETER_NAMES", "link3_parameters", "link3_inertial", "Link3Regressor"]
 

@@ -150,7 +150,7 @@ class ClosedLoop:
     ) -> None:
         """Put the links at (q0, q̇0) at time t and reset controller, sensors and counters.
         On the flexible plant the rotors start at the static gear deflection that carries
-        the links' inverse dynamics at (q0, q̇0, q̈0) (`robot.model.plant_state`; q̈0 = 0
+        the links' inverse dynamics at (q0, q̇0, q̈0) (`robot.model_update.plant_state`; q̈0 = 0
         if None)."""
         plants = self.plants
         plants.reset(0, q0, qd0, time_s, qdd0)

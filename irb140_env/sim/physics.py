@@ -30,7 +30,7 @@ import mujoco
 import numpy as np
 from numba import njit
 
-from ..robot.model import PlantIndices
+from ..robot.model_layout import PlantIndices
 from .drive import clamp_one
 
 __all__ = ["Physics", "usable_cores"]

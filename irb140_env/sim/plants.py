@@ -29,7 +29,9 @@ from numba import njit
 from ..control.saturation import clip_torque
 from ..planning.paths import Circle, ClosedPath
 from ..robot.kinematics import arm_geometry, flange_position, forward_kinematics
-from ..robot.model import apply_params, build_model, plant_indices, plant_state
+from ..robot.model import build_model
+from ..robot.model_layout import plant_indices
+from ..robot.model_update import apply_params, plant_state
 from ..robot.params import RobotParams
 from ..robot.rnea import BODIES
 from .drive import DRIVES, drive_params
@@ -248,7 +250,7 @@ class Plants:
     ) -> None:
         """Put robot i's links at (q0, q̇0) at time t, on the flexible plant its rotors at
         the static gear deflection that carries the links' inverse dynamics at
-        (q0, q̇0, q̈0) (`robot.model.plant_state`; q̈0 = 0 if None); restart its sensors
+        (q0, q̇0, q̈0) (`robot.model_update.plant_state`; q̈0 = 0 if None); restart its sensors
         (noise stream from its seed) and its delay line."""
         q0 = np.asarray(q0, dtype=float)
         qd0 = np.asarray(qd0, dtype=float)
