@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from irb140_env.control.factory import CONTROLLER_OPTIONS, make_controller
-from irb140_env.control.flexible import flexible_trajectory
+from irb140_env.control.flexible_trajectory import flexible_trajectory
 from irb140_env.control.reference import PathReference, make_reference
 from irb140_env.envs.feasibility import TORQUE_MARGIN, robot_feasibility, slowest_reference
 from irb140_env.envs.speed import scaled_profile

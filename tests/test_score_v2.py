@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from irb140_env.control.flexible import flexible_trajectory
+from irb140_env.control.flexible_trajectory import flexible_trajectory
 from irb140_env.envs.feasibility import plan_reference
 from irb140_env.envs.score import (
     CHATTER_LIMIT,
