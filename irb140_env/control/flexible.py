@@ -254,7 +254,8 @@ class FlexibleFeedforward(LawState):
         if self._motor_reference is None or self._motor_reference.shape != kernel_out.shape:
             self._motor_reference = np.empty_like(kernel_out)
         motor = self._motor_reference
-        motor[:] = kernel_out
+        # as floats: numpy copies a structured array field by field, 2x slower
+        motor.view(np.float64)[:] = kernel_out.view(np.float64)
         motor["q_ref"] = row[:, 0:3]  # the integral acts on q̂ − θ_d, not on q̂ − q*
         motor["qd_ref"] = row[:, 3:6]
         self.integral.apply(motor, tau, kp, kd, active)

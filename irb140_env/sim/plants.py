@@ -54,6 +54,15 @@ class Status(IntEnum):
     TOO_FAR = 5
 
 
+# The per-period checks in Python compare with these ints: Python 3.11 looks an IntEnum
+# member up in ~1.5 µs, and numpy compares an array with one ~3 µs slower than with an int.
+_RUNNING, _BAD_TORQUE, _NOT_FINITE = (
+    int(Status.RUNNING),
+    int(Status.BAD_TORQUE),
+    int(Status.NOT_FINITE),
+)
+
+
 @njit(cache=True, nogil=True)
 def _command(rows, tau, delay_steps, line, filled, tau_max, command, saturated, status):
     """The drives' input of each robot of rows (over arrays of all N robots; other rows
@@ -285,7 +294,7 @@ class Plants:
             rows, tau, self.delay_steps, self._line, self._line_filled, self.tau_max_nm,
             self._command_nm, self.last_saturated, self._status,
         )  # fmt: skip
-        stepped = rows[self._status[rows] != Status.BAD_TORQUE]
+        stepped = rows[self._status[rows] != _BAD_TORQUE]
         physics.step(self._command_nm, stepped, self._drives, self._bodies)
         self.last_speed_saturated[stepped] = physics.clamped[stepped]
         _settle(
@@ -300,18 +309,16 @@ class Plants:
             # (a robot stopped here was sampled by the kernel, unlike one the kernel
             # stops: its last sensor sample is one period newer)
             error = self.path.distance(self._flange[rows])
-            finite = self._status[rows] != Status.NOT_FINITE
+            finite = self._status[rows] != _NOT_FINITE
             self.path_error_m[rows] = np.where(finite, error, math.nan)
-            far = (
-                finite & (self._status[rows] == Status.RUNNING) & (error > config.max_path_error_m)
-            )
+            far = finite & (self._status[rows] == _RUNNING) & (error > config.max_path_error_m)
             self._status[rows[far]] = Status.TOO_FAR
-        for i in rows[self._status[rows] != Status.RUNNING]:
+        for i in rows[self._status[rows] != _RUNNING]:
             self._stop(i, self._reason(i))
 
     def _reason(self, i: int) -> str:
         """Why robot i stopped in its last period (its `_status`)."""
-        status, t, config = self._status[i], self.time_s[i], self.config
+        status, t, config = Status(self._status[i]), self.time_s[i], self.config
         if status == Status.BAD_TORQUE:
             return f"non-finite controller torque at t = {t:.4f} s"
         if status == Status.NOT_FINITE:
