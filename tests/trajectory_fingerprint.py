@@ -1,6 +1,8 @@
 """Hash single and batched env trajectories, to check that a refactor changes no bit.
 
-    python tests/trajectory_fingerprint.py OUT.json [--against REF.json] [CASE ...]
+    PYTHONPATH=. python tests/trajectory_fingerprint.py OUT.json [--against REF.json] [CASE ...]
+
+(PYTHONPATH: the tree being checked, not whichever checkout is installed.)
 
 Each case (version, constructor kwargs) runs 260 random actions through the single env
 (resetting on termination) and through a batch of 3 (alternating autoreset modes) and
