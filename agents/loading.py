@@ -43,6 +43,8 @@ def load_pretrained(name: str, **env_kwargs: Any) -> tuple[Any, gym.Env]:
             that change the action or observation size (`action_mode`, `history_steps`)
             are refused.
 
+    Needs the `demo` extra (torch and Stable-Baselines3).
+
     Returns:
         model: a `TrainedPolicy`: `model.predict(obs) -> (action, None)` takes the raw
             observation (n_obs,) or a batch (N, n_obs), normalises it with the training's
@@ -57,7 +59,12 @@ def load_pretrained(name: str, **env_kwargs: Any) -> tuple[Any, gym.Env]:
     Raises:
         ValueError: an unknown name (listing the shipped ones), or `env_kwargs` that give
             the env another action or observation size than the agent's.
+        RuntimeError: the `demo` extra is not installed (one line: the missing module and
+            the install command).
     """
+    from .resources import require_extra
+
+    require_extra("demo")
     from .factory import load_trained  # torch and SB3
 
     bare = name.removeprefix("pretrained:")

@@ -218,6 +218,13 @@ def main(argv: list[str] | None = None) -> int:
     except ValueError as error:
         print(f"python -m agents.zoo {command}: error: {error}", file=sys.stderr)
         return 2
+    from .resources import require_extra
+
+    try:
+        require_extra("zoo")
+    except RuntimeError as error:
+        print(f"python -m agents.zoo {command}: error: {error}", file=sys.stderr)
+        return 2
     import irb140_env  # noqa: F401  (registers the ids in this process)
 
     _forkserver_preload_irb140_env()

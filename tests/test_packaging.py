@@ -304,6 +304,27 @@ def test_a_missing_module_of_an_extra_is_one_line_naming_the_command(monkeypatch
     assert missing_extra(ModuleNotFoundError("x", name="not_an_extra")) is None
 
 
+def test_load_pretrained_and_the_zoo_launcher_name_their_missing_extra(monkeypatch, capsys):
+    """The two entry points outside the CLI: without torch (`pip install irb140-env`)
+    `load_pretrained` raises one line naming the demo extra, `python -m agents.zoo` exits 2
+    naming the zoo extra; neither reaches the import that would fail."""
+    import importlib.util
+
+    from agents import load_pretrained
+    from agents.zoo import main as zoo_main
+
+    real = importlib.util.find_spec
+    missing = {"torch", "rl_zoo3"}
+    monkeypatch.setattr(
+        importlib.util, "find_spec", lambda name, *a: None if name in missing else real(name)
+    )
+    with pytest.raises(RuntimeError, match=r"^the 'demo' extra is not installed .*torch"):
+        load_pretrained("gains-v1")
+    assert zoo_main(["train", "--algo", "ppo", "--env", "IRB140/CircleTracking-v1"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "irb140-env[zoo]" in err[0], err
+
+
 # ------------------------------------------------------------------------ first run
 def _kernels():
     import importlib
