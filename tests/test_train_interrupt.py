@@ -126,7 +126,9 @@ def _trial(config: Path, out: Path, delay_s: float, signum: int, after_steps: in
     try:
         checkpoint = find_checkpoint(out)
     except ValueError:
-        assert "nothing saved" in lines[0]
+        # Before `irb140 train` had a run: while the CLI loaded (`irb140 train:
+        # interrupted`) or while the run was being set up ("... nothing saved").
+        assert "nothing saved" in lines[0] or lines[0] == "irb140 train: interrupted", stderr
         assert not out.exists() or not any(out.iterdir())
         return "interrupted before the run existed"
     assert f"continue with --resume {out}" in lines[0]
