@@ -98,13 +98,13 @@ _non_negative_float = number(0.0, MAX_PAYLOAD_KG, what=f"a payload in [0, {MAX_P
 
 
 def _add_plan(subparsers) -> None:
-    from .planning.cli_plan import add_parser
+    from .commands.plan import add_parser
 
     add_parser(subparsers)
 
 
 def _add_simulate(subparsers) -> None:
-    from .sim.cli_simulate import add_parser
+    from .commands.simulate import add_parser
 
     add_parser(subparsers)
 

@@ -19,10 +19,11 @@ import numpy as np
 
 from irb140_env.control import make_controller, make_reference
 from irb140_env.envs.randomization import make_randomization
+from irb140_env.experiments import simulate
+from irb140_env.experiments.scenarios import make_scenario
 from irb140_env.robot import RobotParams
 from irb140_env.robot.regressor import link3_parameters
-from irb140_env.sim import ClosedLoop, LoopConfig, MeasurementConfig, simulate
-from irb140_env.sim.scenarios import make_loop_controller, make_scenario
+from irb140_env.sim import ClosedLoop, LoopConfig, MeasurementConfig, make_loop_controller
 
 RUNS = (
     ("pdplus", None),

@@ -23,8 +23,9 @@ import sys  # noqa: E402
 import time  # noqa: E402
 
 from irb140_env.control import CONTROLLERS, make_reference  # noqa: E402
+from irb140_env.experiments import Experiment, run_experiment  # noqa: E402
 from irb140_env.robot.model import INTEGRATORS  # noqa: E402
-from irb140_env.sim import Experiment, LoopConfig, run_experiment  # noqa: E402
+from irb140_env.sim import LoopConfig  # noqa: E402
 
 REPEATS = 3
 

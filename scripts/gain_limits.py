@@ -31,8 +31,9 @@ from pathlib import Path
 import numpy as np
 
 from irb140_env.control import PAPER_KD, PAPER_KP, make_reference
+from irb140_env.experiments import Experiment, run_experiment
 from irb140_env.files import save_figure, write_json, write_text
-from irb140_env.sim import Experiment, LoopConfig, MeasurementConfig, run_experiment
+from irb140_env.sim import LoopConfig, MeasurementConfig
 
 ROBOTS = {"nominal": ("nominal", 0.0), "link3 -10 %": ("link3-mass", -0.1)}
 ROBOTS["link3 +10 %"] = ("link3-mass", 0.1)

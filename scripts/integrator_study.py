@@ -5,7 +5,7 @@ Settings: RK4 at 1 ms (every env version so far), `implicitfast` and `implicit` 
 and 4 ms, RK4 at 2 ms and 0.5 ms, and the reference, RK4 at 0.1 ms. Measured per
 setting, in one run:
 
-- the paper's scenarios (`sim.scenarios`, orbital PD+ with the paper's gains, LAPS laps,
+- the paper's scenarios (`experiments.scenarios`, orbital PD+ with the paper's gains, LAPS laps,
   `run_experiment`) on both plants: the path-error RMS [mm] after the first lap, the
   RMS over time of its difference to the reference run's [mm], the lap period [s] and
   the drive speed ratio max |q̇_drive| / q̇_max over the control samples (the rigid
@@ -57,12 +57,13 @@ import numpy as np  # noqa: E402
 
 from irb140_env.control import make_reference  # noqa: E402
 from irb140_env.envs.task import Episodes  # noqa: E402
+from irb140_env.experiments import Experiment, run_experiment  # noqa: E402
 from irb140_env.files import write_text  # noqa: E402
 from irb140_env.robot import RobotParams, build_model  # noqa: E402
 from irb140_env.robot.model import INTEGRATORS  # noqa: E402
 from irb140_env.robot.model_layout import plant_indices  # noqa: E402
 from irb140_env.robot.model_update import plant_state  # noqa: E402
-from irb140_env.sim import Experiment, LoopConfig, run_experiment  # noqa: E402
+from irb140_env.sim import LoopConfig  # noqa: E402
 from irb140_env.sim.batch import BatchedLoop  # noqa: E402
 from irb140_env.sim.drive import drive_params  # noqa: E402
 from irb140_env.sim.physics import Physics  # noqa: E402

@@ -30,18 +30,12 @@ from dataclasses import replace
 from pathlib import Path
 
 from irb140_env.control import PAPER_KD, PAPER_KP, make_controller, make_reference
+from irb140_env.experiments import SWEEP_VARIATIONS, Experiment, run_experiment, simulate
+from irb140_env.experiments.plots import plot_run, plot_sync_error_sweep
+from irb140_env.experiments.scenarios import DEFAULT_INITIAL_ERROR_RAD
 from irb140_env.files import write_json, write_text
 from irb140_env.robot import RobotParams
-from irb140_env.sim import (
-    SWEEP_VARIATIONS,
-    ClosedLoop,
-    Experiment,
-    LoopConfig,
-    run_experiment,
-    simulate,
-)
-from irb140_env.sim.plots import plot_run, plot_sync_error_sweep
-from irb140_env.sim.scenarios import DEFAULT_INITIAL_ERROR_RAD
+from irb140_env.sim import ClosedLoop, LoopConfig
 
 CONTROLLERS = ("pdplus", "orbital")
 NAMES = {"pdplus": "PD+ (11)", "orbital": "orbital PD+ (16)"}

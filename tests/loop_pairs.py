@@ -6,9 +6,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from irb140_env.sim import ClosedLoop, LoopConfig, make_scenario, simulate
+from irb140_env.experiments import make_scenario, simulate
+from irb140_env.sim import ClosedLoop, LoopConfig, make_loop_controller
 from irb140_env.sim.batch import BatchedLoop
-from irb140_env.sim.scenarios import make_loop_controller
 
 
 def batched_and_single_loops(controller_name, reference, plants, steps=60):

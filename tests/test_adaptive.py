@@ -14,10 +14,10 @@ from irb140_env.control.adaptive import (
     parameter_bounds,
 )
 from irb140_env.envs import CircleTrackingEnv
+from irb140_env.experiments import make_scenario
 from irb140_env.robot import Dynamics, RobotParams
 from irb140_env.robot.regressor import link3_inertial, link3_parameters
-from irb140_env.sim import ClosedLoop, LoopConfig, make_scenario
-from irb140_env.sim.scenarios import make_loop_controller
+from irb140_env.sim import ClosedLoop, LoopConfig, make_loop_controller
 
 NOMINAL = RobotParams.nominal()
 HEAVY = NOMINAL.with_link_scaled(3, 1.1, 1.05).with_payload(3.0, com_m=(0.0, 0.02, 0.08))

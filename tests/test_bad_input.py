@@ -11,7 +11,7 @@ import numpy as np
 import pytest
 from cli_helpers import run_cli
 
-import irb140_env.sim.cli_simulate
+import irb140_env.commands.simulate
 from irb140_env.argtypes import output_dir, output_file
 from irb140_env.cli import main
 from irb140_env.envs import CircleTrackingEnv
@@ -36,11 +36,11 @@ def no_work(monkeypatch):
 
     import agents.demo
     import agents.evaluate
-    import irb140_env.planning.cli_plan
+    import irb140_env.commands.plan
 
-    monkeypatch.setattr(irb140_env.sim.cli_simulate, "make_reference", forbidden)
-    monkeypatch.setattr(irb140_env.sim.cli_simulate, "run_experiment", forbidden)
-    monkeypatch.setattr(irb140_env.planning.cli_plan, "plan", forbidden)
+    monkeypatch.setattr(irb140_env.commands.simulate, "make_reference", forbidden)
+    monkeypatch.setattr(irb140_env.commands.simulate, "run_experiment", forbidden)
+    monkeypatch.setattr(irb140_env.commands.plan, "plan", forbidden)
     monkeypatch.setattr(agents.evaluate, "run_evaluation", forbidden)
     monkeypatch.setattr(agents.demo, "run_demo", forbidden)
 
@@ -121,7 +121,7 @@ def test_simulate_refuses_runs_that_exhaust_memory_or_time(capsys, monkeypatch, 
     def forbidden(*args, **kwargs):
         raise AssertionError("the run started")
 
-    monkeypatch.setattr(irb140_env.sim.cli_simulate, "run_experiment", forbidden)
+    monkeypatch.setattr(irb140_env.commands.simulate, "run_experiment", forbidden)
     line = run_cli(["simulate", *argv], capsys)
     assert words in line and line.startswith("irb140 simulate: error: --laps")
 
@@ -149,7 +149,7 @@ def test_main_turns_expected_failures_into_one_line(capsys, monkeypatch, error, 
     def fail(*args, **kwargs):
         raise error
 
-    monkeypatch.setattr(irb140_env.sim.cli_simulate, "make_reference", fail)
+    monkeypatch.setattr(irb140_env.commands.simulate, "make_reference", fail)
     line = run_cli(["simulate"], capsys)
     assert line == f"irb140 simulate: error: {words}"
 
@@ -158,7 +158,7 @@ def test_ctrl_c_is_one_line_and_exit_130(capsys, monkeypatch):
     def interrupt(*args, **kwargs):
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(irb140_env.sim.cli_simulate, "make_reference", interrupt)
+    monkeypatch.setattr(irb140_env.commands.simulate, "make_reference", interrupt)
     assert main(["simulate"]) == 130
     assert capsys.readouterr().err == "irb140 simulate: interrupted\n"
 

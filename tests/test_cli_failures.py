@@ -9,7 +9,7 @@ import pytest
 from cli_helpers import run_cli
 
 import irb140_env.cli
-import irb140_env.sim.cli_simulate
+import irb140_env.commands.simulate
 from irb140_env.cli import main
 from irb140_env.control import adaptive
 from irb140_env.control.integral import IntegralOptions
@@ -22,11 +22,11 @@ def no_work(monkeypatch):
         raise AssertionError("the work started")
 
     import agents.evaluate
-    import irb140_env.planning.cli_plan
+    import irb140_env.commands.plan
 
-    monkeypatch.setattr(irb140_env.sim.cli_simulate, "make_reference", forbidden)
-    monkeypatch.setattr(irb140_env.sim.cli_simulate, "run_experiment", forbidden)
-    monkeypatch.setattr(irb140_env.planning.cli_plan, "JointPath", forbidden)
+    monkeypatch.setattr(irb140_env.commands.simulate, "make_reference", forbidden)
+    monkeypatch.setattr(irb140_env.commands.simulate, "run_experiment", forbidden)
+    monkeypatch.setattr(irb140_env.commands.plan, "JointPath", forbidden)
     monkeypatch.setattr(agents.evaluate, "run_evaluation", forbidden)
 
 

@@ -12,10 +12,10 @@ from gymnasium.utils.env_checker import check_env
 
 import irb140_env  # noqa: F401  (registers the ids)
 from irb140_env.envs import CircleTrackingEnv
+from irb140_env.experiments.runner import simulate
 from irb140_env.robot import RobotParams
+from irb140_env.sim import make_loop_controller
 from irb140_env.sim.loop import ClosedLoop, LoopConfig
-from irb140_env.sim.runner import simulate
-from irb140_env.sim.scenarios import make_loop_controller
 
 ENV_ID = "IRB140/CircleTracking-v0"
 

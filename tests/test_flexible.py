@@ -14,13 +14,13 @@ from irb140_env.control.flexible_trajectory import flexible_trajectory
 from irb140_env.control.reference import PathReference, make_reference
 from irb140_env.envs.feasibility import TORQUE_MARGIN, robot_feasibility, slowest_reference
 from irb140_env.envs.speed import scaled_profile
+from irb140_env.experiments.scenarios import Experiment, run_experiment
 from irb140_env.planning.paths import Circle
 from irb140_env.robot.dynamics import Dynamics
 from irb140_env.robot.kinematics import forward_kinematics, jacobian
 from irb140_env.robot.params import RobotParams
 from irb140_env.sim.loop_config import LoopConfig
 from irb140_env.sim.measurement import MeasurementConfig
-from irb140_env.sim.scenarios import Experiment, run_experiment
 
 NOMINAL = RobotParams.nominal()
 

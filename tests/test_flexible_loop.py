@@ -9,19 +9,12 @@ import pytest
 from irb140_env.control import make_controller, make_reference
 from irb140_env.control.base import Controller
 from irb140_env.envs import CircleTrackingEnv
+from irb140_env.experiments import Experiment, make_scenario, run_experiment, simulate
 from irb140_env.robot import Dynamics, RobotParams, build_model
 from irb140_env.robot.kinematics import forward_kinematics
 from irb140_env.robot.model_layout import plant_indices
 from irb140_env.robot.model_update import plant_state
-from irb140_env.sim import (
-    ClosedLoop,
-    Experiment,
-    LoopConfig,
-    MeasurementConfig,
-    make_scenario,
-    run_experiment,
-    simulate,
-)
+from irb140_env.sim import ClosedLoop, LoopConfig, MeasurementConfig
 
 POSE = np.array([0.1, 0.4249, 0.5985])
 

@@ -1,7 +1,8 @@
 """Layers and API: irb140_env imports neither agents, torch nor Stable-Baselines3 (read
 from the source, every module); its layers import only the ones below them (robot →
-planning → control → sim → envs); `__all__` in every package; the `irb140` command is
-assembled from irb140_env's own subcommands and the entry points of other packages."""
+planning → control → sim → envs, then experiments and commands); `__all__` in every
+package; the `irb140` command is assembled from irb140_env's own subcommands and the
+entry points of other packages."""
 
 import ast
 import importlib
@@ -63,8 +64,10 @@ def test_irb140_env_imports_no_upper_layer():
     assert {k: v for k, v in offenders.items() if v} == {}
 
 
-LAYERS = ("argtypes", "robot", "planning", "control", "sim", "envs")
-"""irb140_env's layers, lowest first (`argtypes`: the CLIs' shared argument types)."""
+LAYERS = ("argtypes", "robot", "planning", "control", "sim", "envs", "experiments", "commands")
+"""irb140_env's layers, lowest first (`argtypes`: the CLIs' shared argument types): the
+library (robot to envs), then its applications (the paper's experiments, the subcommands),
+which nothing in the library imports."""
 
 
 def package_imports(path: Path) -> set[str]:
@@ -95,7 +98,8 @@ def package_imports(path: Path) -> set[str]:
 
 
 def test_package_imports_resolves_relative_imports():
-    assert package_imports(PACKAGE / "sim" / "scenarios.py") >= {"control.factory", "sim.loop"}
+    scenarios = PACKAGE / "experiments" / "scenarios.py"
+    assert package_imports(scenarios) >= {"control.factory", "sim.loop"}
     assert "robot.params" in package_imports(PACKAGE / "control" / "reference.py")
 
 

@@ -7,9 +7,9 @@ from loop_pairs import batched_and_single_loops, lap_run
 
 from irb140_env.control import make_controller, make_reference
 from irb140_env.control.integral import PID_OPTIONS
+from irb140_env.experiments import make_scenario
 from irb140_env.robot import RobotParams
-from irb140_env.sim import ClosedLoop, LoopConfig, make_scenario
-from irb140_env.sim.scenarios import make_loop_controller
+from irb140_env.sim import ClosedLoop, LoopConfig, make_loop_controller
 
 PAYLOAD = RobotParams.nominal().with_payload(5.0)  # unknown to the controllers
 

@@ -12,11 +12,11 @@ from irb140_env.cli import main
 from irb140_env.control import make_controller, make_reference
 from irb140_env.envs import CircleTrackingEnv
 from irb140_env.envs.randomization import Randomization
+from irb140_env.experiments.runner import simulate
+from irb140_env.experiments.scenarios import Experiment, run_experiment
 from irb140_env.sim import loop as loop_module
 from irb140_env.sim.loop import ClosedLoop, LoopConfig
 from irb140_env.sim.measurement import MeasurementConfig
-from irb140_env.sim.runner import simulate
-from irb140_env.sim.scenarios import Experiment, run_experiment
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -8,19 +8,11 @@ import numpy as np
 import pytest
 
 from irb140_env.control import make_controller, make_reference
+from irb140_env.experiments import Experiment, make_scenario, run_experiment, simulate
+from irb140_env.experiments.metrics import time_to_stay_below
 from irb140_env.planning.paths import ClosedPath
 from irb140_env.robot import RobotParams
-from irb140_env.sim import (
-    ClosedLoop,
-    Experiment,
-    LoopConfig,
-    MeasurementConfig,
-    Push,
-    make_scenario,
-    run_experiment,
-    simulate,
-)
-from irb140_env.sim.metrics import time_to_stay_below
+from irb140_env.sim import ClosedLoop, LoopConfig, MeasurementConfig, Push
 
 
 @pytest.fixture(scope="module")

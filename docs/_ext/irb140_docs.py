@@ -40,6 +40,7 @@ API_PACKAGES: tuple[str, ...] = (
     "irb140_env.planning",
     "irb140_env.control",
     "irb140_env.sim",
+    "irb140_env.experiments",
     "irb140_env.envs",
     "agents",
 )

@@ -14,7 +14,7 @@ settings of `pid` (`control.integral.PID_OPTIONS`), `adaptive`
 (`control.adaptive.ADAPTIVE_OPTIONS`) and the flexible-joint controllers (`smoothing_s`
 and the integral action's keys, `ki` defaulting to 0: PD); the others take none.
 
-`sim.scenarios.make_loop_controller` derives the hold, delay and period from a closed
+`sim.loop_controller.make_loop_controller` derives the hold, delay and period from a closed
 loop's configuration and calls `make_controller`.
 """
 

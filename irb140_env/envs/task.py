@@ -23,8 +23,8 @@ from ..robot.kinematics import arm_geometry
 from ..robot.params import RobotParams
 from ..sim.batch import BatchedLoop
 from ..sim.loop import LoopConfig
+from ..sim.loop_controller import make_loop_controller
 from ..sim.measurement import MeasurementConfig
-from ..sim.scenarios import make_loop_controller
 from .arguments import check_arguments
 from .episode import (
     HISTORY_FRAME_SIZE,

@@ -14,12 +14,12 @@ from ..control.base import DEFAULT_CONTROL_PERIOD_S, PAPER_KD, PAPER_KP
 from ..control.factory import CONTROLLER_OPTIONS, CONTROLLERS
 from ..control.friction import FRICTION_MODELS
 from ..control.reference import make_reference
+from ..experiments.scenarios import SCENARIOS, Experiment, run_experiment
 from ..planning.planners import PLANNERS
 from ..robot.model import PLANTS
 from ..robot.params import RobotParams
-from .loop import LoopConfig
-from .measurement import DELAY_STEPS, MeasurementConfig
-from .scenarios import SCENARIOS, Experiment, run_experiment
+from ..sim.loop import LoopConfig
+from ..sim.measurement import DELAY_STEPS, MeasurementConfig
 
 __all__ = ["add_parser"]
 
@@ -326,7 +326,7 @@ def _simulate(args: argparse.Namespace) -> int:
     if args.plot:
         stem = f"{args.controller}_{args.scenario}"
         title = f"{args.controller}, {args.scenario}, T = {args.control_period * 1e3:g} ms"
-        from .plots import plot_run
+        from ..experiments.plots import plot_run
 
         report["figures"] = [str(p) for p in plot_run(result.log, args.plot, stem, title)]
     if args.json:

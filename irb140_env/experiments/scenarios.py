@@ -11,8 +11,8 @@ Scenarios (Section III-C/D of the paper):
 - `push`: start on the orbit; a force on the flange during the second lap (default
   150 N downwards for 50 ms from a quarter of the way into lap 2).
 
-The controllers are `control.factory`'s (`make_controller`); `make_loop_controller` builds
-one for a closed loop's `LoopConfig` (its hold, delay and period).
+The controllers are `control.factory`'s, built for a closed loop's `LoopConfig` (its hold,
+delay and period) by the engine's `sim.loop_controller.make_loop_controller`.
 """
 
 from __future__ import annotations
@@ -22,11 +22,11 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from ..control.base import PAPER_KD, PAPER_KP
-from ..control.factory import check_controller, make_controller
+from ..control.factory import check_controller
 from ..control.reference import PathReference
-from ..control.tracking import LawController
 from ..robot.params import RobotParams
-from .loop import ClosedLoop, LoopConfig, Push
+from ..sim.loop import ClosedLoop, LoopConfig, Push
+from ..sim.loop_controller import make_loop_controller
 from .runner import SimulationResult, simulate
 
 __all__ = [
@@ -34,7 +34,6 @@ __all__ = [
     "SWEEP_VARIATIONS",
     "DEFAULT_INITIAL_ERROR_RAD",
     "Scenario",
-    "make_loop_controller",
     "make_scenario",
     "Experiment",
     "run_experiment",
@@ -116,34 +115,6 @@ def make_scenario(
         push = Push(1.25 * lap, push_duration_s, tuple(float(f) for f in push_force_n))
         return Scenario(name, params, q0, qd0, push=push, qdd0=qdd0)
     return Scenario(name, params, q0, qd0, qdd0=qdd0)
-
-
-def make_loop_controller(
-    name: str,
-    reference: PathReference,
-    config: LoopConfig,
-    friction: str = "simulator",
-    hold_compensation: bool = True,
-    options: dict | None = None,
-) -> LawController:
-    """The controller `irb140 simulate` and the gym environment put into a closed loop of
-    `config`: with `hold_compensation`, the zero-order hold of the control period is
-    compensated, after the sensors' one-sample delay when `config.measurement` has one
-    (a known delay); without it, the plain continuous-time law. `options`: the
-    controller's `controller_options` (see `control.factory.make_controller`)."""
-    hold = delay = 0.0
-    if hold_compensation:
-        hold = config.control_period_s
-        delay = config.measurement.delay_steps * config.control_period_s
-    return make_controller(
-        name,
-        reference,
-        hold,
-        friction,
-        delay_s=delay,
-        options=options,
-        period_s=config.control_period_s,
-    )
 
 
 @dataclass(frozen=True)

@@ -9,13 +9,13 @@ import time
 import numpy as np
 
 from ..argtypes import MAX_PAYLOAD_KG, number, output_dir
+from ..planning.feasibility import feasibility_report
+from ..planning.joint_path import JointPath
+from ..planning.paths import Circle
+from ..planning.planners import PLANNERS, plan
+from ..planning.topp import CONSTRAINTS, DEFAULT_TORQUE_MARGIN
 from ..robot.dynamics import Dynamics
 from ..robot.params import RobotParams
-from .feasibility import feasibility_report
-from .joint_path import JointPath
-from .paths import Circle
-from .planners import PLANNERS, plan
-from .topp import CONSTRAINTS, DEFAULT_TORQUE_MARGIN
 
 __all__ = ["add_parser"]
 
@@ -150,7 +150,7 @@ def run(args: argparse.Namespace) -> int:
         "compute_time_s": compute_time_s,
     }
     if args.plot:
-        from .plots import plot_planning
+        from ..planning.plots import plot_planning
 
         others = [plan(name, joint_path) for name in PLANNERS if name != args.planner]
         result["figures"] = [

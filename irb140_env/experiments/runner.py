@@ -9,8 +9,8 @@ import numpy as np
 
 from ..control.reference import PathReference
 from ..robot.kinematics import forward_kinematics
+from ..sim.loop import ClosedLoop
 from .log import SimulationLog
-from .loop import ClosedLoop
 from .metrics import Metrics, compute_metrics
 
 __all__ = ["SimulationResult", "simulate"]

@@ -29,8 +29,8 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
+from ..sim.loop import Push
 from .log import SimulationLog
-from .loop import Push
 
 __all__ = ["Metrics", "compute_metrics", "time_to_stay_below", "CONVERGENCE_THRESHOLD_MM"]
 
