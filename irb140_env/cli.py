@@ -13,15 +13,21 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import signal
 import sys
+import threading
 import zipfile
 from collections.abc import Callable, Sequence
+from typing import Any
 
 import numpy as np
 
 from .argtypes import MAX_PAYLOAD_KG, number
 
-__all__ = ["main", "build_parser", "ENTRY_POINT_GROUP"]
+__all__ = ["main", "build_parser", "ENTRY_POINT_GROUP", "INTERRUPTED", "Interrupted"]
+
+INTERRUPTED = 130
+"""The exit code after Ctrl-C or SIGTERM (= `irb140_launcher.INTERRUPTED`)."""
 
 
 class _Parser(argparse.ArgumentParser):
@@ -139,29 +145,86 @@ def build_parser() -> argparse.ArgumentParser:
 EXPECTED_ERRORS = (ValueError, RuntimeError, OSError, EOFError, MemoryError, zipfile.BadZipFile)
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    """Run `irb140 ARGV`. Returns the exit code: 0, or 2 with one line on stderr for any
-    expected failure (never a traceback), 130 on Ctrl-C.
+class Interrupted(KeyboardInterrupt):
+    """SIGINT or SIGTERM during a command (`signum`): a KeyboardInterrupt, so that the
+    command's `finally` blocks and `except KeyboardInterrupt` clean-ups run (an atomic
+    write removes its temporary file, a training saves a checkpoint) rather than the
+    process dying inside a write, as SIGTERM's default action does."""
 
-    Ctrl-C is caught from the first line on: building the parser imports the plugins'
-    modules (torch, SB3, Ray: seconds), and a Ctrl-C then is one line too."""
+    def __init__(self, signum: int) -> None:
+        super().__init__(signal.Signals(signum).name)
+        self.signum = signum
+
+
+class _CommandSignals:
+    """While a command runs (in the main thread): SIGINT and SIGTERM raise `Interrupted`
+    and are remembered in `signum`, so that whatever a late import or a library turns
+    the interruption into (an ImportError from inside a C extension, say) still ends as
+    an interruption. A command may install its own handlers meanwhile (`train` does).
+
+    On leaving: `console` (the process ends next) ignores both signals, since the
+    outcome is decided and a late Ctrl-C must not add a traceback while Python shuts
+    down; otherwise (`main` called from Python) the previous handlers come back."""
+
+    def __init__(self, console: bool) -> None:
+        self.console = console
+        self.signum: int | None = None
+        self._previous: dict[int, Any] = {}
+
+    def _handle(self, signum: int, frame: object) -> None:
+        self.signum = signum
+        raise Interrupted(signum)
+
+    def __enter__(self) -> _CommandSignals:
+        if threading.current_thread() is threading.main_thread():
+            for signum in (signal.SIGINT, signal.SIGTERM):
+                self._previous[signum] = signal.signal(signum, self._handle)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        for signum, previous in self._previous.items():
+            if self.console:
+                previous = signal.SIG_IGN
+            signal.signal(signum, signal.SIG_DFL if previous is None else previous)
+
+
+def main(
+    argv: Sequence[str] | None = None, *, startup: Any = None, console: bool | None = None
+) -> int:
+    """Run `irb140 ARGV`. Returns the exit code: 0, or 2 with one line on stderr for any
+    expected failure (never a traceback), 130 with one line on Ctrl-C or SIGTERM.
+
+    `startup`: the console script's `irb140_launcher.Startup`, which has handled both
+    signals from the process's first instruction, while the subcommands' modules load
+    (torch, SB3, MuJoCo: seconds); it is ended once the arguments are parsed, and from
+    then on the signals raise `Interrupted` inside the command, whose clean-ups run.
+    `console` (default: whether `startup` is given): the process ends after this call
+    (see `_CommandSignals`). Called from Python, a KeyboardInterrupt while the parser is
+    built is one line too."""
     argv = sys.argv[1:] if argv is None else list(argv)
     command = next((word for word in argv if not word.startswith("-")), None)
     prefix = f"irb140 {command}" if command else "irb140"
+    signals = _CommandSignals(startup is not None if console is None else console)
     try:
         args = build_parser().parse_args(argv)
         prefix = f"irb140 {args.command}"
-        return args.handler(args)
+        with signals:
+            if startup is not None:
+                startup.end()  # a signal it held back is delivered here, to `signals`
+            return args.handler(args)
     except BrokenPipeError:  # `irb140 info | head`: the reader left, not an error of ours
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())
         return 1
-    except KeyboardInterrupt:
-        print(f"{prefix}: interrupted", file=sys.stderr)
-        return 130
-    except EXPECTED_ERRORS as error:
-        print(f"{prefix}: error: {_one_line(error)}", file=sys.stderr)
-        return 2
+    except BaseException as error:
+        if isinstance(error, KeyboardInterrupt) or signals.signum is not None:
+            what = "terminated" if signals.signum == signal.SIGTERM else "interrupted"
+            print(f"{prefix}: {what}", file=sys.stderr)
+            return INTERRUPTED
+        if isinstance(error, EXPECTED_ERRORS):
+            print(f"{prefix}: error: {_one_line(error)}", file=sys.stderr)
+            return 2
+        raise
 
 
 def _one_line(error: BaseException) -> str:
@@ -174,4 +237,4 @@ def _one_line(error: BaseException) -> str:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(main(console=True))

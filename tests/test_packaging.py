@@ -130,7 +130,8 @@ def test_wheel_holds_the_pretrained_agents_configs_and_entry_points(tmp_path):
     assert "[irb140.commands]" in entry_points
     for command in ("train", "evaluate", "demo"):
         assert f"{command} = agents.commands:add_{command}_parser" in entry_points
-    assert "irb140 = irb140_env.cli:main" in entry_points
+    assert "irb140 = irb140_launcher:main" in entry_points
+    assert "irb140_launcher.py" in names  # the console script's module
 
 
 # ------------------------------------------------------------------- light install
