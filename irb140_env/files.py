@@ -1,11 +1,21 @@
 """Atomic file writes: every file the project writes goes through `replace_atomically`.
 
 The content goes to a temporary file in the destination's folder
-(`.<name>.<random>.tmp`), is flushed and fsync'ed, and only then renamed over the
-destination (`os.replace`, atomic on POSIX). So a reader, a crash or a full disk sees
-either the previous file, byte for byte, or the complete new one; never a half-written
-file. On any failure the temporary file is removed, and an OSError is raised again as a
-`WriteError` naming the destination: ``cannot write FILE: No space left on device``.
+(`.<name>.<host>-<pid>.<random>.tmp`), is flushed and fsync'ed, and only then renamed
+over the destination (`os.replace`, atomic on POSIX). So a reader, a crash or a full
+disk sees either the previous file, byte for byte, or the complete new one; never a
+half-written file. On any failure the temporary file is removed, and an OSError is
+raised again as a `WriteError` naming the destination: ``cannot write FILE: No space
+left on device``.
+
+Interruptions: an exception of any kind (KeyboardInterrupt included) removes the
+temporary file; the `irb140` CLI turns SIGTERM into one (`irb140_env.cli.Interrupted`),
+so a SIGTERM mid-write leaves nothing either. Only a process that dies without running
+Python code (SIGKILL, power loss, SIGTERM's default action outside the CLI) leaves a
+temporary file. Every reader ignores it (`is_temp_file`: a hidden name), `irb140 train
+--overwrite` clears it, `--resume` removes those of its checkpoints, and the next
+successful write of the same destination removes those whose writer is gone (the
+`<host>-<pid>` of the name: this host's and no longer running).
 
 Not through here: the logs that grow while a training runs, written by the libraries
 (SB3's `*.monitor.csv`, TensorBoard's event files), which are appended, not replaced.
@@ -19,8 +29,10 @@ from __future__ import annotations
 import contextlib
 import json
 import os
+import re
 import secrets
 import shutil
+import socket
 from collections.abc import Callable
 from pathlib import Path
 from typing import IO, Any
@@ -35,11 +47,13 @@ __all__ = [
     "copy_file",
     "TEMP_SUFFIX",
     "is_temp_file",
+    "remove_stale_temp_files",
 ]
 
 TEMP_SUFFIX = ".tmp"
-"""The suffix of a temporary file (`.<name>.<random>.tmp`): only a process killed
-mid-write (SIGKILL, power loss) leaves one behind."""
+"""The suffix of a temporary file (`.<name>.<host>-<pid>.<random>.tmp`): only a process
+killed mid-write without running Python code (SIGKILL, power loss) leaves one behind."""
+_HOST = re.sub(r"[^A-Za-z0-9_-]", "_", socket.gethostname())[:32] or "host"
 
 
 class WriteError(OSError):
@@ -74,17 +88,58 @@ def _fsync_folder(folder: Path) -> None:
             os.close(fd)
 
 
+def _temp_path(path: Path) -> Path:
+    return path.with_name(f".{path.name}.{_HOST}-{os.getpid()}.{secrets.token_hex(4)}{TEMP_SUFFIX}")
+
+
+def _writer_gone(tmp: Path, name: str) -> bool:
+    """Whether the temporary file `tmp` of destination `name` was left by a writer that
+    no longer runs: one of this host (its name says which), not this process, whose
+    pid is free. A name of the older `.<name>.<random>.tmp` scheme says nothing: kept."""
+    middle = tmp.name[len(name) + 2 : -len(TEMP_SUFFIX)]  # <host>-<pid>.<random>
+    writer, _, _ = middle.rpartition(".")
+    host, _, pid = writer.rpartition("-")
+    if host != _HOST or not pid.isdigit() or int(pid) in (0, os.getpid()):
+        return False
+    try:
+        os.kill(int(pid), 0)
+    except ProcessLookupError:
+        return True
+    except OSError:  # it runs, as another user
+        return False
+    return False
+
+
+def remove_stale_temp_files(path: str | Path) -> list[Path]:
+    """Remove the temporary files of destination `path` that writers killed mid-write
+    left (see the module docstring); returns them. A live writer's are kept."""
+    path = Path(path)
+    removed = []
+    with contextlib.suppress(OSError):
+        for entry in os.scandir(path.parent):
+            name = entry.name
+            if not (name.startswith(f".{path.name}.") and name.endswith(TEMP_SUFFIX)):
+                continue
+            tmp = path.parent / name
+            if entry.is_file(follow_symlinks=False) and _writer_gone(tmp, path.name):
+                with contextlib.suppress(FileNotFoundError):
+                    tmp.unlink()
+                    removed.append(tmp)
+    return removed
+
+
 def replace_atomically(path: str | Path, write: Callable[[IO[bytes]], Any]) -> Path:
     """Write `path` atomically: `write(file)` fills a binary file opened on a temporary
     file in the same folder (or writes the path `file.name` itself), which is flushed,
     fsync'ed and renamed to `path`.
 
     Returns `path`. The folder must exist. Whatever `write` raises propagates (the
-    temporary file removed, `path` untouched); an OSError becomes a `WriteError` naming
-    `path`.
+    temporary file removed, `path` untouched), a KeyboardInterrupt included; an OSError
+    becomes a `WriteError` naming `path`. Once renamed, temporary files of `path` that
+    killed writers left are removed (`remove_stale_temp_files`).
     """
     path = Path(path)
-    tmp = path.with_name(f".{path.name}.{secrets.token_hex(4)}{TEMP_SUFFIX}")
+    tmp = _temp_path(path)
     try:
         # Created by us ("x": exclusive), with the umask's permissions (mkstemp would
         # give 0600); `file.name` is the temporary path, for writers that want a path.
@@ -93,13 +148,14 @@ def replace_atomically(path: str | Path, write: Callable[[IO[bytes]], Any]) -> P
             file.flush()
             os.fsync(file.fileno())
         os.replace(tmp, path)
-    except BaseException as error:  # a Ctrl-C mid-write removes the temporary file too
+    except BaseException as error:  # a Ctrl-C or the CLI's SIGTERM mid-write too
         with contextlib.suppress(OSError):
-            tmp.unlink()
+            os.unlink(tmp)  # first: one call, no Python code between it and the except
         if isinstance(error, OSError) and not isinstance(error, WriteError):
             raise WriteError(path, error.errno, error.strerror or str(error)) from error
         raise
     _fsync_folder(path.parent)
+    remove_stale_temp_files(path)
     return path
 
 

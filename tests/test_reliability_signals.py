@@ -1,7 +1,7 @@
 """Signals and the CLI (issue 25): Ctrl-C or SIGTERM in the first seconds of a command is
 one line and exit 130, never a traceback (the console script handles both from its
 first instruction); a signal in the middle of an atomic write leaves no temporary file
-and the previous file intact.
+and the previous file intact; what a killed writer left is cleaned by the next write.
 
 Three subprocesses (about 3-5 s each, under load more), the rest in this process."""
 
@@ -118,6 +118,33 @@ def test_a_signal_mid_write_leaves_no_temporary_file(tmp_path, signum):
     assert (child.returncode, stderr) == (INTERRUPTED, "irb140 plan: terminated\n"), stderr
     assert sorted(p.name for p in plots.iterdir()) == [previous.name]
     assert previous.read_bytes() == b"the previous figure"
+
+
+def _dead_pid() -> int:
+    finished = subprocess.run(
+        [sys.executable, "-c", "import os; print(os.getpid())"],
+        capture_output=True,
+        text=True,
+        check=True,
+    )
+    return int(finished.stdout)
+
+
+def test_leftovers_of_killed_writers_are_removed_by_the_next_write(tmp_path):
+    path = tmp_path / "report.json"
+    name = f".report.json.{files._HOST}-{{pid}}.0123abcd.tmp"
+    dead = tmp_path / name.format(pid=_dead_pid())
+    alive = tmp_path / name.format(pid=os.getppid())  # a writer that still runs
+    other_host = tmp_path / f".report.json.elsewhere-{_dead_pid()}.0123abcd.tmp"
+    old_scheme = tmp_path / ".report.json.0123abcd.tmp"
+    other_file = tmp_path / dead.name.replace("report.json", "other.json")
+    for leftover in (dead, alive, other_host, old_scheme, other_file):
+        leftover.write_text("{")
+    files.write_json(path, {"new": True})
+    assert path.read_text() == '{\n  "new": true\n}'
+    assert not dead.exists()
+    assert alive.exists() and other_host.exists() and old_scheme.exists() and other_file.exists()
+    assert all(files.is_temp_file(p) for p in (alive, other_host, old_scheme, other_file))
 
 
 def test_a_signal_held_back_while_starting_is_one_line_in_the_command(capsys):
