@@ -55,6 +55,11 @@ __all__ = [
     "MAX_TIMESTEPS",
     "PERIODIC_EVAL_SEED",
     "RESUME_KEYS",
+    "HYPERPARAMETER_RANGES",
+    "NORMALIZE_RANGES",
+    "POLICY_RANGES",
+    "Range",
+    "hyperparameter_range",
     "linear_schedule_start",
 ]
 
@@ -115,11 +120,106 @@ _RESERVED_HYPERPARAMETERS = {
 }
 _POSITIVE_INTS = ("n_steps", "batch_size", "n_epochs", "buffer_size", "policy_delay")
 _NON_NEGATIVE_INTS = ("learning_starts",)
-_POSITIVE_NUMBERS = ("learning_rate", "clip_range", "max_grad_norm", "target_policy_noise")
 # rl-zoo3's convention: "lin_<x>" decays linearly from x at the start to 0 at the end.
 SCHEDULE_PREFIX = "lin_"
 _SCHEDULABLE = ("learning_rate", "clip_range")
-_UNIT_INTERVAL = ("gamma", "gae_lambda", "tau")  # (0, 1]
+
+
+@dataclass(frozen=True)
+class Range:
+    """The numbers a float setting may take: [low, high], or (low, high] if `open_low`."""
+
+    low: float
+    high: float
+    open_low: bool = False
+
+    def __contains__(self, value: Any) -> bool:
+        if not _is_number(value):
+            return False
+        above = value > self.low if self.open_low else value >= self.low
+        return above and value <= self.high
+
+    def __str__(self) -> str:
+        return f"{'(' if self.open_low else '['}{self.low:g}, {self.high:g}]"
+
+
+# Every float setting of a config (SB3's constructors, VecNormalize, the policies) and
+# its range. The bounds are where a value stops making sense, not where tuning goes,
+# so no tuned value is near them; beyond them SB3 trains on numbers that mean nothing
+# (vf_coef 1e30 drowns the policy loss) or fails mid-run (an integer 10**30 overflows
+# in torch: "OverflowError: int too big to convert"). The envs' actions are all in
+# [-1, 1]; VecNormalize keeps observations, rewards and so values at O(1).
+HYPERPARAMETER_RANGES: dict[str, Range] = {
+    # Adam moves each weight by about the learning rate per step whatever the gradient's
+    # scale; the MLPs' weights are O(0.1-1), so 1 rewrites them at every update.
+    "learning_rate": Range(0.0, 1.0, open_low=True),
+    # The discount and GAE's lambda are weights in (0, 1] (1: no discounting).
+    "gamma": Range(0.0, 1.0, open_low=True),
+    "gae_lambda": Range(0.0, 1.0, open_low=True),
+    # PPO clips the probability ratio to [1 - eps, 1 + eps]: eps >= 1 removes the bound
+    # below (a ratio is >= 0).
+    "clip_range": Range(0.0, 1.0, open_low=True),
+    # A change of the value prediction (O(1) under VecNormalize, <= 1 / (1 - gamma) =
+    # 1e3 at gamma 0.999 without) beyond 1e3 is never clipped.
+    "clip_range_vf": Range(0.0, 1e3, open_low=True),
+    # PPO's entropy bonus and value loss beside a policy loss of O(1) (normalised
+    # advantages): an entropy weight above 1 only spreads the policy out; the gradient
+    # is clipped as a whole, so a value weight above 10 leaves the policy < 10 % of it.
+    "ent_coef": Range(0.0, 1.0),
+    "vf_coef": Range(0.0, 10.0),
+    # The gradient's global L2 norm is clipped to this: an MLP with O(1) losses has
+    # norms of O(0.1-10), so 100 already clips nothing.
+    "max_grad_norm": Range(0.0, 100.0, open_low=True),
+    # PPO stops an update's epochs once the KL between old and new policy exceeds 1.5 x
+    # this [nats]; the clip range keeps it far below 10.
+    "target_kl": Range(0.0, 10.0, open_low=True),
+    # SAC / TD3: the target networks' Polyak weight.
+    "tau": Range(0.0, 1.0, open_low=True),
+    # TD3's target smoothing noise (std and clip) on actions in [-1, 1]: a std of 1
+    # covers the whole range, a clip of 2 (its width) clips nothing.
+    "target_policy_noise": Range(0.0, 1.0, open_low=True),
+    "target_noise_clip": Range(0.0, 2.0),
+    # SAC's target entropy [nats]: 'auto' is -dim(A) (-3 .. -9 here); a tanh-squashed
+    # action in [-1, 1]^9 has at most 9 ln 2 = 6.2 nats, and far below 0 the
+    # temperature only goes to 0: beyond +-100 the target is a typo.
+    "target_entropy": Range(-100.0, 100.0),
+    # SAC / TD3 (the project's): the std of Gaussian exploration noise on actions in
+    # [-1, 1]; at 2 nearly every action is clipped to a bound.
+    "action_noise_std": Range(0.0, 2.0),
+}
+_SAC_ENT_COEF = Range(0.0, 10.0)
+"""SAC's temperature (a fixed number, or the start of 'auto_<x>'): it weighs the log
+probability (O(1) per action dimension) against Q values of O(1 / (1 - gamma)) under
+VecNormalize; above 10 the policy ignores the reward."""
+_SAC_AUTO_START = Range(0.0, 10.0, open_low=True)  # SB3 asserts the start is > 0
+NORMALIZE_RANGES: dict[str, Range] = {
+    # Normalised observations and rewards (unit std) are clipped to +-clip: beyond 1e3
+    # std nothing is clipped.
+    "clip_obs": Range(0.0, 1e3, open_low=True),
+    "clip_reward": Range(0.0, 1e3, open_low=True),
+    # Added to the variance before dividing by its root (default 1e-8): from 1 on it
+    # swamps a unit variance and stops normalising.
+    "epsilon": Range(0.0, 1.0, open_low=True),
+    "gamma": Range(0.0, 1.0, open_low=True),
+}
+POLICY_RANGES: dict[str, Range] = {
+    # The Gaussian policy's initial log std: SB3's SAC clamps log std to [-20, 2]
+    # (stable_baselines3.sac.policies.LOG_STD_MIN / MAX): std 2e-9 is deterministic in
+    # float32, 7.4 covers the action range [-1, 1] many times over.
+    "log_std_init": Range(-20.0, 2.0),
+    # SAC clips the action's mean before the tanh to +-clip_mean (0: no clip);
+    # tanh(10) = 1 - 4e-9, so a mean beyond 10 is the bound itself.
+    "clip_mean": Range(0.0, 10.0),
+}
+
+
+def hyperparameter_range(algorithm: str, name: str) -> Range | None:
+    """The range of the float hyperparameter `name` of `algorithm`, None if not one."""
+    if name == "ent_coef" and algorithm == "SAC":
+        return _SAC_ENT_COEF
+    return HYPERPARAMETER_RANGES.get(name)
+
+
 _NET_ARCH_KEYS = {
     "PPO": ("pi", "vf"),
     "RecurrentPPO": ("pi", "vf"),
@@ -236,18 +336,12 @@ def linear_schedule_start(value: Any) -> float | None:
     return start if math.isfinite(start) and start > 0 else None
 
 
-def _auto(value: str, allow_start: bool) -> bool:
-    """SB3's automatic entropy settings: "auto", or (`allow_start`) "auto_<x>", x > 0 the
-    initial coefficient."""
-    if value == "auto":
-        return True
-    if not (allow_start and value.startswith("auto_")):
-        return False
+def _auto_start(text: str | None) -> float | None:
+    """The <x> of SAC's 'auto_<x>' as a number, None if it is not one."""
     try:
-        start = float(value.removeprefix("auto_"))
+        return float(text) if text is not None else None
     except ValueError:
-        return False
-    return math.isfinite(start) and start > 0
+        return None
 
 
 def _positive_int(
@@ -400,52 +494,25 @@ class TrainConfig:
         for name in _NON_NEGATIVE_INTS:
             if name in hyper:
                 _positive_int(source, f"hyperparameters.{name}", hyper[name], minimum=0)
-        for name in _POSITIVE_NUMBERS:
-            if name not in hyper:
-                continue
-            value = hyper[name]
-            if name in _SCHEDULABLE and isinstance(value, str):
-                if linear_schedule_start(value) is None:
-                    raise ValueError(
-                        f"{source}: hyperparameters.{name} must be a number > 0 or "
-                        f"'{SCHEDULE_PREFIX}<number > 0>' (linear decay to 0), got {value!r}"
-                    )
-            elif not (_is_number(value) and value > 0):
-                raise ValueError(
-                    f"{source}: hyperparameters.{name} must be a number > 0, got {value!r}"
-                )
-        for name in _UNIT_INTERVAL:
-            if name in hyper and not (_is_number(hyper[name]) and 0 < hyper[name] <= 1):
-                raise ValueError(
-                    f"{source}: hyperparameters.{name} must be a number in (0, 1], "
-                    f"got {hyper[name]!r}"
-                )
         _check_types(source, "hyperparameters", hyper, cls.__init__, skip=_SCHEDULABLE)
-        for name, what in (
-            ("ent_coef", "'auto' or 'auto_<number > 0>'"),
-            ("target_entropy", "'auto'"),
-        ):
-            value = hyper.get(name)
-            if isinstance(value, str) and not _auto(value, allow_start=name == "ent_coef"):
-                raise ValueError(
-                    f"{source}: hyperparameters.{name} must be a number or {what}, got {value!r}"
-                )
-        if "action_noise_std" in hyper and not (
-            _is_number(hyper["action_noise_std"]) and hyper["action_noise_std"] >= 0
-        ):
+        typed = _parameters(cls.__init__)
+        for name, value in hyper.items():
+            self._check_hyperparameter_range(source, name, value, typed)
+        value = hyper.get("target_entropy")
+        if isinstance(value, str) and value != "auto":
             raise ValueError(
-                f"{source}: hyperparameters.action_noise_std must be a number >= 0, "
-                f"got {hyper['action_noise_std']!r}"
+                f"{source}: hyperparameters.target_entropy must be a number in "
+                f"{HYPERPARAMETER_RANGES['target_entropy']} or 'auto', got {value!r}"
             )
 
         if self.normalize is not None:
             allowed = _parameters(VecNormalize.__init__) - {"venv", "training"}
             _check_keys(source, "normalize", self.normalize, allowed)
-            for name in ("clip_obs", "clip_reward", "epsilon"):
-                value = self.normalize.get(name, 1.0)
-                if not (_is_number(value) and value > 0):
+            for name, bounds in NORMALIZE_RANGES.items():
+                if name in self.normalize and self.normalize[name] not in bounds:
                     raise ValueError(
-                        f"{source}: normalize.{name} must be a number > 0, got {value!r}"
+                        f"{source}: normalize.{name} must be a number in {bounds}, "
+                        f"got {self.normalize[name]!r}"
                     )
             for name in ("norm_obs", "norm_reward"):
                 if not isinstance(self.normalize.get(name, True), bool):
@@ -453,13 +520,6 @@ class TrainConfig:
                         f"{source}: normalize.{name} must be true or false, "
                         f"got {self.normalize[name]!r}"
                     )
-            if "gamma" in self.normalize and not (
-                _is_number(self.normalize["gamma"]) and 0 < self.normalize["gamma"] <= 1
-            ):
-                raise ValueError(
-                    f"{source}: normalize.gamma must be a number in (0, 1], "
-                    f"got {self.normalize['gamma']!r}"
-                )
 
         if self.policy not in cls.policy_aliases:
             raise ValueError(
@@ -502,6 +562,40 @@ class TrainConfig:
             policy_cls.__init__,
             skip=("net_arch", "activation_fn", "optimizer_class"),
         )
+        for name, bounds in POLICY_RANGES.items():
+            if name in self.policy_kwargs and self.policy_kwargs[name] not in bounds:
+                raise ValueError(
+                    f"{source}: policy_kwargs.{name} must be a number in {bounds}, "
+                    f"got {self.policy_kwargs[name]!r}"
+                )
+
+    def _check_hyperparameter_range(
+        self, source: str, name: str, value: Any, typed: set[str]
+    ) -> None:
+        """A float hyperparameter in its range (`hyperparameter_range`), and the start of
+        a 'lin_<x>' schedule or of SAC's 'auto_<x>' temperature in it too. Text and null
+        for a parameter of the constructor (`typed`) are its type check's."""
+        bounds = hyperparameter_range(self.algorithm, name)
+        if bounds is None:
+            return
+        key = f"{source}: hyperparameters.{name}"
+        if name in _SCHEDULABLE and isinstance(value, str):
+            if linear_schedule_start(value) not in bounds:
+                raise ValueError(
+                    f"{key} must be a number in {bounds} or '{SCHEDULE_PREFIX}<x>' with x in "
+                    f"{bounds} (linear decay to 0), got {value!r}"
+                )
+        elif name == "ent_coef" and self.algorithm == "SAC" and isinstance(value, str):
+            start = _auto_start(value.removeprefix("auto_")) if value.startswith("auto_") else None
+            if value != "auto" and start not in _SAC_AUTO_START:
+                raise ValueError(
+                    f"{key} must be a number in {bounds}, 'auto' or 'auto_<x>' with x in "
+                    f"{_SAC_AUTO_START}, got {value!r}"
+                )
+        elif (isinstance(value, str) or value is None) and name in typed:
+            return  # 'auto', or null where allowed; else refused by the type check
+        elif value not in bounds:
+            raise ValueError(f"{key} must be a number in {bounds}, got {value!r}")
 
     def _validate_net_arch(self, source: str, net_arch: Any) -> None:
         def layers_ok(layers: Any) -> bool:

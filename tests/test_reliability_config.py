@@ -1,0 +1,125 @@
+"""Configs checked in full before any work (issue 25): every float setting of a training
+config within a range that makes sense (`vf_coef: 1e30` trained on numbers that mean
+nothing, an integer 10**30 ended in an OverflowError after the run folder was made)."""
+
+from __future__ import annotations
+
+import inspect
+import types
+import typing
+
+import pytest
+import yaml
+
+pytest.importorskip("stable_baselines3")
+
+from agents.config import (  # noqa: E402
+    ALGORITHMS,
+    HYPERPARAMETER_RANGES,
+    NORMALIZE_RANGES,
+    POLICY_RANGES,
+    TrainConfig,
+    algorithm_class,
+    hyperparameter_range,
+)
+from irb140_env.cli import main  # noqa: E402
+
+TINY = {
+    "algorithm": "PPO",
+    "env_kwargs": {"action_mode": "gains", "randomization": "none", "laps": 1},
+    "n_envs": 1,
+    "vec_env": "dummy",
+    "timesteps": 128,
+    "policy_kwargs": {"net_arch": [8]},
+    "hyperparameters": {"n_steps": 32, "batch_size": 32, "n_epochs": 1},
+    "eval": {"episodes": 1, "freq": 64},
+}
+
+
+def _floats(function) -> set[str]:
+    """The parameters of `function` annotated with float (alone or in a union)."""
+    found = set()
+    for name, parameter in inspect.signature(function).parameters.items():
+        annotation = parameter.annotation
+        union = typing.get_origin(annotation) in (typing.Union, types.UnionType)
+        members = typing.get_args(annotation) if union else (annotation,)
+        if float in members:
+            found.add(name)
+    return found
+
+
+@pytest.mark.parametrize("algorithm", ALGORITHMS)
+def test_every_float_setting_has_a_range(algorithm):
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    cls = algorithm_class(algorithm)
+    for name in _floats(cls.__init__):
+        assert hyperparameter_range(algorithm, name) is not None, (algorithm, name)
+    for policy in cls.policy_aliases.values():
+        assert _floats(policy.__init__) <= set(POLICY_RANGES), (algorithm, policy)
+    assert _floats(VecNormalize.__init__) <= set(NORMALIZE_RANGES)
+    # and the shipped configs' values lie well inside them (not at a bound)
+    assert (
+        0.5 in HYPERPARAMETER_RANGES["vf_coef"] and 3e-4 in HYPERPARAMETER_RANGES["learning_rate"]
+    )
+
+
+@pytest.mark.parametrize(
+    ("algorithm", "section", "key", "value", "allowed"),
+    [
+        ("PPO", "hyperparameters", "vf_coef", 1e30, "[0, 10]"),
+        ("PPO", "hyperparameters", "vf_coef", 10**30, "[0, 10]"),  # OverflowError in torch
+        ("PPO", "hyperparameters", "vf_coef", -1.0, "[0, 10]"),
+        ("PPO", "hyperparameters", "ent_coef", 1e30, "[0, 1]"),
+        ("PPO", "hyperparameters", "learning_rate", 2.0, "(0, 1]"),
+        ("PPO", "hyperparameters", "learning_rate", "lin_5", "(0, 1]"),
+        ("PPO", "hyperparameters", "clip_range", 10**30, "(0, 1]"),
+        ("PPO", "hyperparameters", "clip_range_vf", 1e30, "(0, 1000]"),
+        ("PPO", "hyperparameters", "max_grad_norm", 1e9, "(0, 100]"),
+        ("PPO", "hyperparameters", "target_kl", 1e30, "(0, 10]"),
+        ("RecurrentPPO", "hyperparameters", "gae_lambda", 1e30, "(0, 1]"),
+        ("SAC", "hyperparameters", "ent_coef", 1e30, "[0, 10]"),
+        (
+            "SAC",
+            "hyperparameters",
+            "ent_coef",
+            "auto_1e30",
+            "[0, 10], 'auto' or 'auto_<x>' with x in (0, 10]",
+        ),
+        ("SAC", "hyperparameters", "target_entropy", -1e30, "[-100, 100]"),
+        ("SAC", "hyperparameters", "action_noise_std", 1e30, "[0, 2]"),
+        ("SAC", "hyperparameters", "action_noise_std", "abc", "[0, 2]"),
+        ("TD3", "hyperparameters", "tau", 1e30, "(0, 1]"),
+        ("TD3", "hyperparameters", "target_policy_noise", 1e30, "(0, 1]"),
+        ("TD3", "hyperparameters", "target_noise_clip", 1e30, "[0, 2]"),
+        ("PPO", "policy_kwargs", "log_std_init", 10**30, "[-20, 2]"),
+        ("SAC", "policy_kwargs", "clip_mean", 1e30, "[0, 10]"),
+        ("PPO", "normalize", "clip_obs", 1e30, "(0, 1000]"),
+        ("PPO", "normalize", "clip_reward", 1e30, "(0, 1000]"),
+        ("PPO", "normalize", "epsilon", 10.0, "(0, 1]"),
+    ],
+)
+def test_extreme_finite_numbers_are_one_line_naming_key_value_and_range(
+    algorithm, section, key, value, allowed
+):
+    data = {**TINY, "algorithm": algorithm, "hyperparameters": {}}
+    data[section] = {**(data.get(section) or {}), key: value}
+    with pytest.raises(ValueError) as error:
+        TrainConfig.from_dict(data, source="c.yaml")
+    text = str(error.value)
+    assert "\n" not in text
+    assert text.startswith(f"c.yaml: {section}.{key} must be a number in {allowed}"), text
+    assert text.endswith(f"got {value!r}"), text
+
+
+def test_cli_refuses_vf_coef_1e30_before_any_folder(tmp_path, monkeypatch, capsys):
+    monkeypatch.chdir(tmp_path)
+    config = {**TINY, "hyperparameters": {**TINY["hyperparameters"], "vf_coef": 10**30}}
+    (tmp_path / "c.yaml").write_text(yaml.safe_dump(config))
+    assert main(["train", "--config", "c.yaml", "--out", "run", "--no-progress"]) == 2
+    err = capsys.readouterr().err
+    assert err == (
+        "irb140 train: error: c.yaml: hyperparameters.vf_coef must be a number in [0, 10], "
+        f"got {10**30}\n"
+    )
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["c.yaml"]
