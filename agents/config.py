@@ -461,6 +461,7 @@ class TrainConfig:
                 check_controller_options(str(base), self.env_kwargs["controller_options"])
             except ValueError as error:
                 raise ValueError(f"{source}: env_kwargs.controller_options: {error}") from None
+        self._validate_env_values(source, env_class)
         from irb140_env.envs.randomization import EVALUATION_ONLY_PRESETS, preset_names
 
         spec = self.env_kwargs.get("randomization")
@@ -470,6 +471,26 @@ class TrainConfig:
                 f"{source}: env_kwargs.randomization {spec!r} trains on the evaluation-only "
                 f"preset(s) {held_out}; train on others (the robots must stay unseen)"
             )
+
+    def _validate_env_values(self, source: str, env_class: type) -> None:
+        """The env's arguments checked as the env checks them when it is built, without
+        building it (no lap planned, no model loaded): its task's arguments
+        (`envs.arguments.check_arguments`, the version's own included), the rendering
+        ones and the randomisation preset or mixture. So a bad value (`laps: 0`, an
+        unknown preset) is refused when the config is read, and a sweep refuses every
+        configuration that has one before Ray starts."""
+        from irb140_env.envs.arguments import check_arguments
+        from irb140_env.envs.randomization import make_randomization
+        from irb140_env.envs.rendering import check_render_arguments
+
+        version = env_class.version_spec
+        try:
+            arguments = env_class.task_arguments(**self.env_constructor_kwargs())
+            check_render_arguments(arguments)
+            check_arguments(version, arguments)
+            make_randomization(arguments["randomization"], version.presets)
+        except ValueError as error:
+            raise ValueError(f"{source}: env_kwargs: {error}") from None
 
     def _validate_eval(self, source: str) -> None:
         _check_keys(source, "eval", self.eval, set(_DEFAULT_EVAL))

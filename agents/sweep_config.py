@@ -421,8 +421,10 @@ def _parse(data: Any, path: Path) -> SweepSpec:
         max_failures=max_failures,
         description=str(data.get("description", "")).strip(),
     )
-    # Every configuration must make a valid training config before any trial starts: of a
-    # search, every choice and both ends (and the middle) of every range, each key alone.
+    # Every configuration must make a valid training config before any trial starts, env
+    # values included (`TrainConfig` checks them as the env does): of a grid, every
+    # combination; of a search, every choice and both ends (and the middle) of every
+    # range, each key alone.
     if search is not None:
         configs = []
         for key, (kind, args) in parsed.items():
@@ -435,7 +437,16 @@ def _parse(data: Any, path: Path) -> SweepSpec:
                         f"config invalid ({error})"
                     ) from None
     else:
-        configs = [spec.train_config(variant.values) for variant in spec.variants()]
+        configs = []
+        for variant in spec.variants():
+            try:
+                configs.append(spec.train_config(variant.values))
+            except ValueError as error:
+                values = ", ".join(f"{key}={value!r}" for key, value in variant.values.items())
+                raise ValueError(
+                    f"grid configuration {variant.id} ({values}) makes the training config "
+                    f"invalid ({error})"
+                ) from None
     for config in configs:
         top = seeds[-1] + config.n_envs
         if config.n_envs > SEED_STRIDE or top > eval_seed:

@@ -1,6 +1,8 @@
 """Configs checked in full before any work (issue 25): every float setting of a training
 config within a range that makes sense (`vf_coef: 1e30` trained on numbers that mean
-nothing, an integer 10**30 ended in an OverflowError after the run folder was made)."""
+nothing, an integer 10**30 ended in an OverflowError after the run folder was made), and
+every env value of every configuration of a sweep checked as the env checks it, before
+Ray starts or any folder is made."""
 
 from __future__ import annotations
 
@@ -22,6 +24,7 @@ from agents.config import (  # noqa: E402
     algorithm_class,
     hyperparameter_range,
 )
+from agents.sweep_config import load_sweep  # noqa: E402
 from irb140_env.cli import main  # noqa: E402
 
 TINY = {
@@ -123,3 +126,69 @@ def test_cli_refuses_vf_coef_1e30_before_any_folder(tmp_path, monkeypatch, capsy
         f"got {10**30}\n"
     )
     assert sorted(p.name for p in tmp_path.iterdir()) == ["c.yaml"]
+
+
+@pytest.mark.parametrize(
+    ("env_kwargs", "message"),
+    [
+        ({"laps": 0}, "env_kwargs: laps must be an integer >= 1 and <= 10000, got 0"),
+        ({"randomization": "nosuch"}, "env_kwargs: unknown randomization 'nosuch'"),
+        ({"control_period_s": 1e30}, "env_kwargs: control_period_s must be a finite real"),
+    ],
+)
+def test_env_values_are_checked_as_the_env_checks_them(env_kwargs, message):
+    data = {**TINY, "env_kwargs": {**TINY["env_kwargs"], **env_kwargs}}
+    with pytest.raises(ValueError, match="^c.yaml: ") as error:
+        TrainConfig.from_dict(data, source="c.yaml")
+    assert message in str(error.value)
+
+
+def _sweep(tmp_path, body: str):
+    (tmp_path / "train.yaml").write_text(yaml.safe_dump(TINY))
+    (tmp_path / "sweep.yaml").write_text(
+        f"train_config: train.yaml\ntimesteps: 128\nmetric: path_error_rms_mm_mean\n{body}"
+    )
+    return tmp_path / "sweep.yaml"
+
+
+@pytest.mark.parametrize(
+    ("body", "message"),
+    [
+        (
+            "grid:\n  env_kwargs.laps: [1, 0]\n",
+            "grid configuration c1 (env_kwargs.laps=0) makes the training config invalid",
+        ),
+        (
+            "search:\n  space:\n    env_kwargs.randomization: {choice: [none, nosuch]}\n",
+            "search.space.env_kwargs.randomization: the choice value 'nosuch'",
+        ),
+        (
+            "search:\n  space:\n    env_kwargs.laps: {randint: [0, 3]}\n",
+            "search.space.env_kwargs.laps: the randint value 0",
+        ),
+        (
+            "grid:\n  hyperparameters.vf_coef: [0.5, 1.0e+30]\n",
+            "grid configuration c1 (hyperparameters.vf_coef=1e+30)",
+        ),
+    ],
+)
+def test_a_sweep_checks_every_env_value_before_ray_or_a_folder(tmp_path, body, message):
+    path = _sweep(tmp_path, body)
+    with pytest.raises(ValueError) as error:
+        load_sweep(path)
+    assert message in str(error.value) and "\n" not in str(error.value), str(error.value)
+
+
+def test_cli_sweep_refusal_is_one_line_and_leaves_no_folder(tmp_path, monkeypatch, capsys):
+    import agents.sweep
+
+    def forbidden(*args, **kwargs):
+        raise AssertionError("Ray was started")
+
+    monkeypatch.setattr(agents.sweep, "connect", forbidden)
+    monkeypatch.chdir(tmp_path)
+    _sweep(tmp_path, "grid:\n  env_kwargs.laps: [1, 0]\n")
+    assert main(["sweep", "--config", "sweep.yaml", "--out", "out", "--quiet"]) == 2
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 1 and "env_kwargs.laps=0" in err[0], err
+    assert not (tmp_path / "out").exists()
