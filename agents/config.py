@@ -516,7 +516,7 @@ class TrainConfig:
             if name in hyper:
                 _positive_int(source, f"hyperparameters.{name}", hyper[name], minimum=0)
         _check_types(source, "hyperparameters", hyper, cls.__init__, skip=_SCHEDULABLE)
-        typed = _parameters(cls.__init__)
+        typed = _parameters(cls.__init__) - set(_SCHEDULABLE)  # what _check_types saw
         for name, value in hyper.items():
             self._check_hyperparameter_range(source, name, value, typed)
         value = hyper.get("target_entropy")
@@ -595,7 +595,7 @@ class TrainConfig:
     ) -> None:
         """A float hyperparameter in its range (`hyperparameter_range`), and the start of
         a 'lin_<x>' schedule or of SAC's 'auto_<x>' temperature in it too. Text and null
-        for a parameter of the constructor (`typed`) are its type check's."""
+        for a parameter the type check saw (`typed`) are that check's."""
         bounds = hyperparameter_range(self.algorithm, name)
         if bounds is None:
             return

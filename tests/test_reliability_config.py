@@ -77,6 +77,7 @@ def test_every_float_setting_has_a_range(algorithm):
         ("PPO", "hyperparameters", "learning_rate", 2.0, "(0, 1]"),
         ("PPO", "hyperparameters", "learning_rate", "lin_5", "(0, 1]"),
         ("PPO", "hyperparameters", "clip_range", 10**30, "(0, 1]"),
+        ("PPO", "hyperparameters", "clip_range", None, "(0, 1]"),  # SB3: an AssertionError
         ("PPO", "hyperparameters", "clip_range_vf", 1e30, "(0, 1000]"),
         ("PPO", "hyperparameters", "max_grad_norm", 1e9, "(0, 100]"),
         ("PPO", "hyperparameters", "target_kl", 1e30, "(0, 10]"),
