@@ -58,30 +58,45 @@ class Startup:
     group. A watcher thread takes the signal (`sigtimedwait`), ends such helpers
     (SIGKILL: they only ever answer a question of the import) and exits. `end()` stops
     the watcher and unblocks the signals, delivering a pending one to the handlers
-    installed by then.
+    installed by then. Where `sigtimedwait` is missing (macOS, Windows), a handler
+    prints the line and exits instead (the helpers are not covered there).
     """
 
     def __init__(self, argv: list[str]) -> None:
         self._head = prefix(argv)
         self._stop = threading.Event()
-        signal.pthread_sigmask(signal.SIG_BLOCK, set(_SIGNALS))
-        self._watcher = threading.Thread(target=self._watch, name="irb140-startup", daemon=True)
-        self._watcher.start()
+        self._watcher: threading.Thread | None = None
+        if hasattr(signal, "sigtimedwait"):
+            signal.pthread_sigmask(signal.SIG_BLOCK, set(_SIGNALS))
+            self._watcher = threading.Thread(target=self._watch, name="irb140-startup", daemon=True)
+            self._watcher.start()
+        else:
+            for signum in _SIGNALS:
+                signal.signal(signum, self._handle)
+
+    def _exit(self, signum: int) -> None:
+        for child in _children():
+            with contextlib.suppress(OSError):
+                os.kill(child, signal.SIGKILL)
+        os.write(2, f"{self._head}: {_SIGNALS[signum]}\n".encode())
+        os._exit(INTERRUPTED)
+
+    def _handle(self, signum: int, frame: object) -> None:
+        self._exit(signum)
 
     def _watch(self) -> None:
         while not self._stop.is_set():
             info = signal.sigtimedwait(set(_SIGNALS), _POLL_S)
             if info is not None:
-                for child in _children():
-                    with contextlib.suppress(OSError):
-                        os.kill(child, signal.SIGKILL)
-                os.write(2, f"{self._head}: {_SIGNALS[info.si_signo]}\n".encode())
-                os._exit(INTERRUPTED)
+                self._exit(info.si_signo)
 
     def end(self) -> None:
-        """Back to Python's signal handling, in the main thread (once)."""
-        if not self._stop.is_set():
-            self._stop.set()
+        """Back to Python's signal handling, in the main thread (once); the caller has
+        installed the handlers it wants by then."""
+        if self._stop.is_set():
+            return
+        self._stop.set()
+        if self._watcher is not None:
             self._watcher.join()
             signal.pthread_sigmask(signal.SIG_UNBLOCK, set(_SIGNALS))
 

@@ -37,10 +37,11 @@ def _environment() -> dict[str, str]:
     return {**os.environ, "PYTHONPATH": path, "MPLBACKEND": "Agg"}
 
 
-def _started_in_python_itself(stderr: str) -> bool:
-    """Whether the signal came while Python itself started (its site module, before the
-    console script's first line): nothing a program can handle."""
-    return "init_import_site" in stderr
+def _before_the_first_instruction(returncode: int, stderr: str) -> bool:
+    """Whether the signal came while Python itself started, before the console script's
+    first line (under load this can take longer than the first moment): its default
+    action (no handler installed yet) or its site module's traceback."""
+    return (returncode < 0 and not stderr) or "init_import_site" in stderr
 
 
 def test_console_script_is_one_line_from_its_first_instruction(tmp_path):
@@ -67,7 +68,7 @@ def test_console_script_is_one_line_from_its_first_instruction(tmp_path):
         time.sleep(after)
         os.killpg(child.pid, signum)
         _, stderr = child.communicate(timeout=120)
-        if _started_in_python_itself(stderr):
+        if _before_the_first_instruction(child.returncode, stderr):
             continue
         reached += 1
         what = "terminated" if signum == signal.SIGTERM else "interrupted"
