@@ -5,7 +5,10 @@ subcommands through the entry-point group `irb140.commands` (`agents`: `train`,
 `evaluate`, `demo`), each an `add_parser(subparsers)` function.
 
 Bad arguments exit with code 2 and one line on stderr, as argparse does, without the
-usage block.
+usage block. Ctrl-C and SIGTERM exit 130 with one line, at any moment: the console
+script (`irb140_launcher`) handles them from its first instruction, while this module
+and the subcommands load; once the arguments are parsed they raise `Interrupted` inside
+the command, so that its clean-ups run (an atomic write removes its temporary file).
 """
 
 from __future__ import annotations
@@ -198,13 +201,16 @@ def main(
     signals from the process's first instruction, while the subcommands' modules load
     (torch, SB3, MuJoCo: seconds); it is ended once the arguments are parsed, and from
     then on the signals raise `Interrupted` inside the command, whose clean-ups run.
-    `console` (default: whether `startup` is given): the process ends after this call
-    (see `_CommandSignals`). Called from Python, a KeyboardInterrupt while the parser is
+    `console` (default: whether `startup` or no `argv` is given, as by a console script
+    or `python -m irb140_env.cli`): the process ends after this call (see
+    `_CommandSignals`). Called from Python, a KeyboardInterrupt while the parser is
     built is one line too."""
+    if console is None:
+        console = startup is not None or argv is None
     argv = sys.argv[1:] if argv is None else list(argv)
     command = next((word for word in argv if not word.startswith("-")), None)
     prefix = f"irb140 {command}" if command else "irb140"
-    signals = _CommandSignals(startup is not None if console is None else console)
+    signals = _CommandSignals(console)
     try:
         args = build_parser().parse_args(argv)
         prefix = f"irb140 {args.command}"
@@ -237,4 +243,4 @@ def _one_line(error: BaseException) -> str:
 
 
 if __name__ == "__main__":
-    sys.exit(main(console=True))
+    sys.exit(main())
