@@ -2,7 +2,8 @@
 
 Runs 212 bad command lines (info, plan, simulate, train, evaluate, demo, sweep) in a scratch
 folder, in this process (`irb140_env.cli.main`, fast) or one subprocess each
-(`--subprocess`, what a user sees, ~1 s a case). A case fails on a traceback (an
+(`--subprocess`: the console script as pip writes it for this checkout's
+`[project.scripts]`, what a user sees, ~1 s a case). A case fails on a traceback (an
 exception out of `main`, or "Traceback" on stderr), an exit code other than 2, anything
 but one line on stderr, or a run longer than `--timeout` seconds (bad input that started
 the work). Exits 1 listing the failures, 0 when there are none.
@@ -26,6 +27,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from irb140_env.files import write_text
+
+ROOT = Path(__file__).resolve().parents[1]
 
 # A small, valid training config: a case that wrongly starts training ends in seconds
 # (and exits 0, which the fuzz reports) instead of running for hours.
@@ -367,15 +370,33 @@ def run_in_process(argv: list[str], timeout_s: float) -> Outcome:
     return Outcome(argv, code, err.getvalue(), trace, time.perf_counter() - start)
 
 
+def console_command(root: Path = ROOT) -> list[str]:
+    """The `irb140` console script of the checkout `root`, as pip writes it from its
+    `[project.scripts]` entry, as a command line: `python -c SCRIPT` (append ARGV)."""
+    import tomllib
+
+    entry = tomllib.loads((root / "pyproject.toml").read_text())["project"]["scripts"]["irb140"]
+    module, function = entry.split(":")
+    script = f"import sys\nfrom {module} import {function}\nsys.exit({function}())\n"
+    return [sys.executable, "-c", script]
+
+
+def checkout_environment(root: Path = ROOT) -> dict[str, str]:
+    """This process's environment with the checkout `root` first on the module path."""
+    path = os.pathsep.join([str(root), os.environ.get("PYTHONPATH", "")])
+    return {**os.environ, "PYTHONPATH": path}
+
+
 def run_in_subprocess(argv: list[str], timeout_s: float) -> Outcome:
-    """`python -m irb140_env.cli ARGV`, as a user runs it."""
+    """`irb140 ARGV` through the console script, as a user runs it."""
     start = time.perf_counter()
     try:
         result = subprocess.run(
-            [sys.executable, "-m", "irb140_env.cli", *argv],
+            [*console_command(), *argv],
             capture_output=True,
             text=True,
             timeout=timeout_s,
+            env=checkout_environment(),
         )
     except subprocess.TimeoutExpired:
         trace = f"still running after {timeout_s:g} s (bad input started the work)"

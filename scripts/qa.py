@@ -1,7 +1,8 @@
 """QA of the `irb140` CLI under faults (issue 25, item 7): the cases that bad command
 lines (scripts/fuzz_cli.py) do not reach.
 
-Classes of cases, each a real `python -m irb140_env.cli ...` in a scratch folder:
+Classes of cases, each a real `irb140 ...` (the console script as pip writes it from
+this checkout's `[project.scripts]`) in a scratch folder:
 
 - disk-full: plan, evaluate --explain, evaluate, demo, train and train --resume with
   their previous outputs in place and a disk with 0 B .. 256 kB left. On a small tmpfs
@@ -9,12 +10,17 @@ Classes of cases, each a real `python -m irb140_env.cli ...` in a scratch folder
   (RLIMIT_FSIZE: writes beyond it fail with EFBIG, the same OSError path as ENOSPC);
   the report says which.
 - signals: SIGINT or SIGTERM at a random moment of a command, in its first second
-  included (seeded: the same moments each run).
+  included (seeded: the same moments each run); to the whole process group, as a
+  terminal's Ctrl-C, in the first 0.2-3 s while the CLI starts (exactly one line); and
+  in the middle of an atomic write (a previous file in place, the write held inside).
 - corrupted: a training run's agent.zip, model.zip, statistics, config.yaml,
   summary.json, evaluations.csv and checkpoints damaged, then evaluated or resumed; a
   sweep's sweep.json and Tune state damaged, then resumed.
 - config-types: values of the wrong type (strings, null, booleans, lists, NaN, huge or
-  negative numbers) in every key of a training config and of a sweep config.
+  negative numbers) in every key of a training config and of a sweep config; extreme
+  finite numbers (1e30, 10**30, -1e30) in every float setting, which must be refused;
+  sweeps over env values the env refuses (every configuration an accepted sweep holds
+  is built as an env).
 
 A case is clean when the command exits as documented (0, or 2 with one line, or 130 /
 143 after a signal) with no traceback, every file it found is intact (unchanged, or
@@ -53,6 +59,9 @@ from pathlib import Path
 from irb140_env.files import write_text
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "scripts"))
+from fuzz_cli import checkout_environment, console_command  # noqa: E402
+
 CLASSES = ("disk-full", "signals", "corrupted", "config-types")
 SEED = 25
 
@@ -96,16 +105,18 @@ def irb140(
     argv: list[str],
     cwd: Path,
     timeout_s: float = 300.0,
-    signal_after: tuple[int, float] | None = None,
+    signal_after: tuple[int, float | Path] | None = None,
     file_size_limit: int | None = None,
+    prelude: str = "",
+    group: bool = False,
 ) -> Ran:
-    """`python -m irb140_env.cli ARGV` in `cwd` (this checkout first on the path);
-    `signal_after` (signal, seconds) sends that signal; `file_size_limit` caps every file
-    the command writes (RLIMIT_FSIZE, SIGXFSZ ignored: writes past it fail with EFBIG)."""
-    env = {
-        **os.environ,
-        "PYTHONPATH": os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")]),
-    }
+    """`irb140 ARGV` (the console script) in `cwd`, this checkout first on the path;
+    `signal_after` (signal, seconds or a file) sends that signal after so many seconds
+    or once the file exists (to the whole process group if `group`, as a terminal's
+    Ctrl-C does); `file_size_limit` caps every file the command writes (RLIMIT_FSIZE,
+    SIGXFSZ ignored: writes past it fail with EFBIG); `prelude`: Python run first in
+    the same interpreter (an injected fault)."""
+    env = checkout_environment()
     env.setdefault("MPLBACKEND", "Agg")
 
     def limit() -> None:
@@ -113,22 +124,33 @@ def irb140(
             signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
             resource.setrlimit(resource.RLIMIT_FSIZE, (file_size_limit, file_size_limit))
 
+    command = console_command()
+    command[-1] = prelude + command[-1]
     start = time.monotonic()
     child = subprocess.Popen(
-        [sys.executable, "-m", "irb140_env.cli", *argv],
+        [*command, *argv],
         cwd=cwd,
         env=env,
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
         preexec_fn=limit if file_size_limit is not None else None,
+        start_new_session=group,
     )
     if signal_after is not None:
         sig, after = signal_after
-        with contextlib.suppress(subprocess.TimeoutExpired):
-            child.wait(timeout=after)
+        if isinstance(after, Path):
+            deadline = time.monotonic() + timeout_s
+            while not after.exists() and child.poll() is None and time.monotonic() < deadline:
+                time.sleep(0.02)
+        else:
+            with contextlib.suppress(subprocess.TimeoutExpired):
+                child.wait(timeout=after)
         if child.poll() is None:
-            child.send_signal(sig)
+            if group:
+                os.killpg(child.pid, sig)
+            else:
+                child.send_signal(sig)
     try:
         stdout, stderr = child.communicate(timeout=timeout_s)
         code = child.returncode
@@ -245,27 +267,9 @@ KNOWN: dict[str, tuple[str, ...]] = {
     # Failures the QA found in code outside its remit, reported (issue 25) and counted
     # apart: `--strict` fails on them too. Each: (why, strings that all appear on stderr).
     "interpreter start": (
-        "Ctrl-C while Python itself starts (its site module): before any line of the "
-        "project runs, nothing the project can handle",
+        "Ctrl-C while Python itself starts (its site module, or before it has its "
+        "handlers): before any line of the project runs, nothing the project can handle",
         ("init_import_site",),
-    ),
-    "package import": (
-        "Ctrl-C while `irb140_env/__init__.py` imports gymnasium / NumPy, before "
-        "irb140_env.cli installs its handler (issue 25 item 5: irb140_env/__init__.py)",
-        ("irb140_env/__init__.py", "KeyboardInterrupt"),
-    ),
-    "SIGTERM mid-write": (
-        "SIGTERM's default action ends a command (plan, simulate, evaluate: only train "
-        "handles it) inside a write, before `irb140_env.files.replace_atomically` removes "
-        "its temporary file: a `.<name>.<random>.tmp` stays (the destination is intact; "
-        "readers ignore it). A SIGTERM handler in irb140_env/cli.py would end it",
-        (),  # no stderr: recognised in signal_cases
-    ),
-    "plugin import": (
-        "Ctrl-C inside a C extension's initialisation while the subcommands load: Python "
-        "reports it as ImportError('initialization failed'), which irb140_env.cli's "
-        "KeyboardInterrupt handler does not catch (issue 25 item 5: irb140_env/cli.py)",
-        ("_plugin_commands", "initialization failed"),
     ),
 }
 
@@ -533,13 +537,6 @@ def signal_cases(scratch: Path, quick: bool) -> list[Verdict]:
             name = f"{signal.Signals(sig).name} at {after:.2f} s: {' '.join(argv[:3])}"
             allowed = {0, 130, 143, -signal.SIGTERM, -signal.SIGINT}
             verdict = judge("signals", name, ran, work, before, allowed)
-            if (
-                sig == signal.SIGTERM
-                and verdict.partial
-                and not (verdict.traceback or verdict.data_lost)
-                and all("temporary file left" in p for p in verdict.problems)
-            ):
-                verdict.known = "SIGTERM mid-write"
             lines = ran.stderr.strip().splitlines()
             if ran.code in (130, 143) and len(lines) > 2:
                 verdict.problems.append(f"{len(lines)} lines on stderr after {name}")
@@ -549,6 +546,102 @@ def signal_cases(scratch: Path, quick: bool) -> list[Verdict]:
                     verdict.data_lost = True
                     verdict.problems.append(problem)
             verdicts.append(verdict)
+    verdicts += _startup_cases(work, rng, quick)
+    verdicts += _mid_write_cases(work, quick)
+    return verdicts
+
+
+def _one_interruption_line(verdict: Verdict, ran: Ran, command: str) -> None:
+    """A signal the command saw: exit 130 and exactly `irb140 CMD: interrupted` (or
+    `terminated`) on stderr."""
+    expected = {f"{command}: interrupted", f"{command}: terminated"}
+    if ran.code == 130 and ran.stderr.strip() not in expected:
+        verdict.problems.append(f"stderr is not one line: {ran.stderr.strip()[-200:]!r}")
+
+
+def _startup_cases(work: Path, rng: random.Random, quick: bool) -> list[Verdict]:
+    """SIGINT / SIGTERM to the process group (a terminal's Ctrl-C reaches the helper
+    processes too) while the CLI starts: its imports take 1-4 s. Exactly one line."""
+    simulate = ["simulate", "--laps", "1000"]  # 40 s of work: never done before the signal
+    moments = [
+        (simulate, 0.2, signal.SIGINT),
+        (simulate, 0.6, signal.SIGTERM),
+        (simulate, 1.2, signal.SIGINT),
+        (simulate, 2.5, signal.SIGTERM),
+    ]
+    if not quick:
+        train = [
+            "train",
+            "--config",
+            "train.yaml",
+            "--out",
+            "fresh",
+            "--overwrite",
+            "--no-progress",
+        ]
+        evaluate = ["evaluate", "--explain", "orbital", *FAST_EVAL, "--json", "explain.json"]
+        for argv in (simulate, train, evaluate, simulate, train, evaluate):
+            moments.append(
+                (argv, rng.uniform(0.2, 3.0), rng.choice([signal.SIGINT, signal.SIGTERM]))
+            )
+    verdicts = []
+    for argv, after, sig in moments:
+        before = snapshot(work)
+        ran = irb140(argv, work, timeout_s=600, signal_after=(sig, after), group=True)
+        name = f"{signal.Signals(sig).name} to the group at {after:.2f} s: {' '.join(argv[:3])}"
+        verdict = judge("signals", name, ran, work, before, {130})
+        if ran.code in (-signal.SIGINT, -signal.SIGTERM) and not ran.stderr:
+            verdict.known = "interpreter start"  # killed before Python had its handlers
+        _one_interruption_line(verdict, ran, f"irb140 {argv[0]}")
+        verdicts.append(verdict)
+    return verdicts
+
+
+# Run before the console script: the first fsync (of an atomic write's temporary file,
+# whole but not yet renamed) marks the file MARKER and waits, so that the signal comes
+# in the middle of the write.
+_HOLD_THE_WRITE = """\
+import os as _os, time as _time
+_fsync = _os.fsync
+def _held(fd, _marker={marker!r}):
+    _fsync(fd)
+    open(_marker, "w").close()
+    _time.sleep(300)
+_os.fsync = _held
+"""
+
+
+def _mid_write_cases(work: Path, quick: bool) -> list[Verdict]:
+    """SIGTERM / SIGINT in the middle of an atomic write with the previous file in place:
+    no temporary file may stay and the previous file must be intact (exit 130, one line)."""
+    (work / "mid_plots").mkdir(exist_ok=True)
+    write_text(work / "mid_plots" / "fig3_joint_path.png", "the previous figure")
+    write_text(work / "mid.json", '{"previous": true}\n')
+    cases = [
+        (["plan", "--plot", "mid_plots"], "mid_plots/fig3_joint_path.png", signal.SIGTERM),
+        (["plan", "--plot", "mid_plots"], "mid_plots/fig3_joint_path.png", signal.SIGINT),
+    ]
+    if not quick:
+        explain = ["evaluate", "--explain", "orbital", *FAST_EVAL, "--json", "mid.json"]
+        cases.append((explain, "mid.json", signal.SIGTERM))
+    verdicts = []
+    for argv, previous, sig in cases:
+        marker = work.parent / "inside-the-write"
+        marker.unlink(missing_ok=True)
+        before = snapshot(work)
+        ran = irb140(
+            argv,
+            work,
+            timeout_s=600,
+            signal_after=(sig, marker),
+            prelude=_HOLD_THE_WRITE.format(marker=str(marker)),
+        )
+        name = f"{signal.Signals(sig).name} mid-write of {previous}: {' '.join(argv[:3])}"
+        verdict = judge("signals", name, ran, work, before, {130}, protected={previous})
+        if not marker.exists():
+            verdict.problems.append("the command wrote nothing: no write to interrupt")
+        _one_interruption_line(verdict, ran, f"irb140 {argv[0]}")
+        verdicts.append(verdict)
     return verdicts
 
 
@@ -805,8 +898,62 @@ def config_type_cases(scratch: Path, quick: bool, sweep: bool) -> list[Verdict]:
                 verdict.problems.append(f"a refused config left {out.name}/")
             shutil.rmtree(out, ignore_errors=True)
             verdicts.append(verdict)
+    verdicts += _extreme_value_cases(work, base, quick)
     if sweep:
         verdicts += _sweep_type_cases(work, rng, quick)
+    return verdicts
+
+
+EXTREME_VALUES = [1e30, 10**30, -1e30]
+"""Finite numbers no float setting can mean (10**30: an integer, which torch cannot
+convert)."""
+FLOAT_SETTINGS = [
+    *(
+        ("hyperparameters", key)
+        for key in (
+            "learning_rate",
+            "gamma",
+            "gae_lambda",
+            "ent_coef",
+            "vf_coef",
+            "clip_range",
+            "clip_range_vf",
+            "max_grad_norm",
+            "target_kl",
+        )
+    ),
+    ("policy_kwargs", "log_std_init"),
+    ("normalize", "clip_obs"),
+    ("normalize", "clip_reward"),
+    ("normalize", "epsilon"),
+]
+
+
+def _extreme_value_cases(work: Path, base: dict, quick: bool) -> list[Verdict]:
+    """Every float setting of the tiny PPO config at extreme finite values: refused in
+    one line naming the key, before any folder (training on them is a failure too)."""
+    verdicts = []
+    for n, (section, key) in enumerate(FLOAT_SETTINGS):
+        values = [EXTREME_VALUES[n % len(EXTREME_VALUES)]] if quick else EXTREME_VALUES
+        for value in values:
+            data = json.loads(json.dumps(base))
+            data.setdefault(section, {})[key] = value
+            path = work / f"x{n}.yaml"
+            write_text(path, _dump(data))
+            out = work / f"run_x{n}"
+            before = snapshot(work)
+            argv = ["train", "--config", path.name, "--out", out.name, "--timesteps", "64"]
+            ran = irb140_here([*argv, "--no-progress"], work, timeout_s=120)
+            name = f"train {section}.{key}: {value!r} (extreme)"
+            verdict = judge("config-types", name, ran, work, before, {2})
+            if ran.code == 0:
+                verdict.problems.append(f"accepted {section}.{key} = {value!r} and trained on it")
+            elif ran.code == 2 and f"{section}.{key}" not in ran.stderr:
+                verdict.problems.append(f"the refusal names no key: {ran.stderr.strip()[:160]!r}")
+            if out.exists():
+                verdict.problems.append(f"left {out.name}/")
+            shutil.rmtree(out, ignore_errors=True)
+            verdicts.append(verdict)
     return verdicts
 
 
@@ -862,6 +1009,13 @@ def _sweep_type_cases(work: Path, rng: random.Random, quick: bool) -> list[Verdi
         {"hyperparameters.learning_rate": {"choice": []}},
         {"env_kwargs.laps": {"randint": [0, 3]}},
         {"hyperparameters.n_steps": {"choice": [32, "abc"]}},
+        {"env_kwargs.randomization": {"choice": ["none", "nosuch"]}},
+        {"env_kwargs.control_period_s": {"uniform": [0.004, 1e30]}},
+    ]
+    env_grids = [  # a grid over env values the env refuses (the second of each)
+        {"env_kwargs.laps": [1, 0]},
+        {"env_kwargs.randomization": ["none", "nosuch"]},
+        {"env_kwargs.path_error_scale_mm": [5.0, -1.0]},
     ]
     verdicts = []
     cases = []
@@ -872,6 +1026,8 @@ def _sweep_type_cases(work: Path, rng: random.Random, quick: bool) -> list[Verdi
         cases.append((f"grid: {values!r}", ("grid", "hyperparameters.learning_rate"), values))
     for space in search_spaces:
         cases.append((f"search: {space!r}", None, space))
+    for grid in env_grids:
+        cases.append((f"grid: {grid!r}", ("grid",), grid))
     for name, target, value in cases:
         data = json.loads(json.dumps(base))
         if target is None:
@@ -903,31 +1059,43 @@ def _sweep_type_cases(work: Path, rng: random.Random, quick: bool) -> list[Verdi
 
 
 def _sweep_accepted_bad(spec) -> str | None:
-    """What an accepted sweep spec holds that no trial can use, else None."""
+    """What an accepted sweep spec holds that no trial can use, else None: a resource
+    that is not finite, or a configuration (every grid combination; every choice and
+    bound of a search, each key alone) whose training config is invalid or whose env
+    cannot be built (for configurations that set env values: the env is the judge)."""
     for key, value in spec.resources.items():
         if not math.isfinite(value):
             return f"resources.{key} = {value}"
     if spec.search is not None:
         for key, domain in spec.search["space"].items():
             ((kind, args),) = domain.items()
-            if kind == "choice":
-                for value in args:
-                    try:
-                        spec.train_config({key: value})
-                    except ValueError:
-                        return f"{key} choice {value!r} makes an invalid config"
-            else:
-                for value in args:
-                    try:
-                        spec.train_config({key: value})
-                    except ValueError:
-                        return f"{key} {kind} bound {value!r} makes an invalid config"
+            what = "choice" if kind == "choice" else f"{kind} bound"
+            for value in args:
+                problem = _unusable(spec, {key: value})
+                if problem:
+                    return f"{key} {what} {value!r} {problem}"
         return None
     for variant in spec.variants():
+        problem = _unusable(spec, variant.values)
+        if problem:
+            return f"grid configuration {variant.values} {problem}"
+    return None
+
+
+def _unusable(spec, values: dict) -> str | None:
+    """Why a trial with `values` would fail at its start, else None."""
+    try:
+        config = spec.train_config(values)
+    except ValueError:
+        return "makes an invalid config"
+    if any(str(key).startswith("env_kwargs.") for key in values):
+        import irb140_env
+
+        env_id = str(config.env_id).removeprefix("irb140_env:")
         try:
-            spec.train_config(variant.values)
-        except ValueError:
-            return f"grid configuration {variant.values} is invalid"
+            irb140_env.env_class(env_id)(**config.env_constructor_kwargs()).close()
+        except (ValueError, TypeError) as error:
+            return f"makes an env the env refuses ({type(error).__name__}: {error})"[:200]
     return None
 
 
