@@ -44,6 +44,10 @@ TINY = {
 }
 
 
+STARTUP_LINES = ("irb140 train: interrupted", "irb140 train: terminated")
+"""What the console script prints for SIGINT / SIGTERM while the CLI loads."""
+
+
 def _train(args, **kwargs):
     return subprocess.run(
         [str(IRB140), "train", *args, "--no-progress"],
@@ -115,20 +119,20 @@ def _trial(config: Path, out: Path, delay_s: float, signum: int, after_steps: in
     if process.returncode == 0:
         return "finished before the signal"
     lines = stderr.strip().splitlines()
-    # A signal before the interpreter reached `irb140 train` can only kill it there:
-    # then nothing may have been written.
-    if process.returncode == -signum or (process.returncode == 1 and "Traceback" in stderr):
+    # A signal in the interpreter's first ~30 ms, before the console script has installed
+    # its handling, can only kill it: then nothing may have been written.
+    if process.returncode == -signum:
         written = sorted(p.name for p in out.iterdir()) if out.is_dir() else []
         assert not written, (process.returncode, stderr, written)
         return "killed during start-up"
     assert process.returncode == 130, stderr
-    assert len(lines) == 1 and "interrupted" in lines[0], stderr
+    assert len(lines) == 1 and ("interrupted" in lines[0] or "terminated" in lines[0]), stderr
     try:
         checkpoint = find_checkpoint(out)
     except ValueError:
         # Before `irb140 train` had a run: while the CLI loaded (`irb140 train:
         # interrupted`) or while the run was being set up ("... nothing saved").
-        assert "nothing saved" in lines[0] or lines[0] == "irb140 train: interrupted", stderr
+        assert "nothing saved" in lines[0] or lines[0] in STARTUP_LINES, stderr
         assert not out.exists() or not any(out.iterdir())
         return "interrupted before the run existed"
     assert f"continue with --resume {out}" in lines[0]
