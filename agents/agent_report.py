@@ -617,7 +617,10 @@ def build_report(
     seeds = [int(s) for s in seeds]
     presets = list(baselines)
     first = runs[0]
+    from .provenance import provenance
+
     report: dict[str, Any] = {
+        "provenance": provenance(),
         "name": name,
         "env_id": first.env_id,
         "env_kwargs": copy.deepcopy(first.config.get("env_kwargs", {})),

@@ -90,7 +90,10 @@ def run_benchmark(
     agents = list(_agents(env_id) if agents is None else agents)
     penalty_mm = float(make_env({"laps": 1}, env_id=env_id).path_error_limit_mm)
     rule = score_rule_for(env_id)
+    from .provenance import provenance
+
     report: dict[str, Any] = {
+        "provenance": provenance(),
         "env_id": env_id,
         "episodes": int(episodes),
         "seeds": [int(seed), int(seed) + int(episodes) - 1],

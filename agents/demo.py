@@ -196,7 +196,10 @@ def run_demo(
     if len(evaluations) > 1:
         print()
         print(format_summary(evaluations))
+    from .provenance import provenance
+
     result = {
+        "provenance": provenance(),
         "env_id": env_id,
         "episodes": episodes,
         "seed": seed,

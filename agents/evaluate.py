@@ -299,7 +299,10 @@ def run_evaluation(
             entries[name]["improvement_vs_orbital"] = (
                 1.0 - entries[name]["path_error_rms_mm_mean"] / orbital
             )
+    from .provenance import provenance
+
     report = {
+        "provenance": provenance(),
         "env_id": env_id,
         "episodes": episodes,
         "randomization": randomization,

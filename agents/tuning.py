@@ -70,6 +70,7 @@ from irb140_env.envs.score import (
     episode_scores,
 )
 
+from .provenance import provenance
 from .tuned_store import (  # the tuned files, re-exported for the tuner's users
     TUNED_FILE_FORMAT,
     load_tuned,
@@ -626,6 +627,7 @@ def tune(
             "optuna": optuna.__version__,
             "cpu_count": os.cpu_count(),
         },
+        "provenance": provenance(),
     }
     return result
 

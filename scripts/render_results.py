@@ -12,8 +12,9 @@ the tuned baselines `agents/configs/baselines_v1.yaml`, the sweep configs
 Outputs: `docs/results/*.md`, `docs/reproduce.md`, `docs/figures/*.svg`, the marked
 sections of `docs/bar.md` (through `agents.bar_tables`) and the section of `README.md`
 between `<!-- begin headline -->` and `<!-- end headline -->`. Every number on them is read
-from an input; what an input does not record (the commit, often the machine) is said to be
-not recorded. `tests/test_docs.py` fails when a committed output differs from what this
+from an input; what an input does not record (the commit and machine, which the tools
+record in a report's `provenance` since `agents.provenance`, are missing from older files) is
+said to be not recorded. `tests/test_docs.py` fails when a committed output differs from what this
 renders (a figure: when the data it plots differ, since its bytes depend on the
 matplotlib version).
 """
@@ -143,6 +144,38 @@ def _machine(report: dict[str, Any]) -> str:
         return NOT_RECORDED
     note = f" ({machine['note']})" if machine.get("note") else ""
     return f"{machine['platform']}, {machine['cpu_count']} CPUs, Python {machine['python']}{note}"
+
+
+def _recorded(values: tuple[Any, ...], depth: int = 4) -> list[dict[str, Any]]:
+    """The `provenance` records (`agents.provenance`) in `values`, at most `depth` levels
+    down (a tuned file keeps one per entry)."""
+    found: list[dict[str, Any]] = []
+    for value in values:
+        if isinstance(value, dict):
+            if isinstance(value.get("provenance"), dict):
+                found.append(value["provenance"])
+            elif depth > 0:
+                found += _recorded(tuple(value.values()), depth - 1)
+    return found
+
+
+def _commit(*reports: Any) -> str:
+    """The commit(s) the reports record, `<sha>` (`+ uncommitted changes` where dirty)."""
+    commits = []
+    for record in _recorded(reports):
+        if record.get("commit"):
+            text = f"`{record['commit'][:12]}`" + (
+                " + uncommitted changes" if record.get("dirty") else ""
+            )
+        else:
+            text = f"none (irb140-env {record.get('package_version')} installed, not a clone)"
+        commits.append(text)
+    return ", ".join(dict.fromkeys(commits)) if commits else NOT_RECORDED
+
+
+def _recorded_machine(*reports: Any) -> str:
+    machines = [r["machine"] for r in _recorded(reports) if r.get("machine")]
+    return ", ".join(dict.fromkeys(machines)) if machines else NOT_RECORDED
 
 
 def _provenance(rows: list[tuple[str, str]]) -> list[str]:
@@ -387,8 +420,8 @@ def best_baselines_page(inputs: Inputs) -> str:
             ("env", f"`{b['env_id']}`"),
             ("robots", f"{_seeds(b)} per preset, {b['laps']} laps"),
             ("wall time", f"{walls} ({_minutes(_benchmark_wall(b))} in all)"),
-            ("commit", NOT_RECORDED),
-            ("machine", NOT_RECORDED),
+            ("commit", _commit(b)),
+            ("machine", _recorded_machine(b)),
         ]
     )
     body += [
@@ -508,7 +541,7 @@ def agents_page(inputs: Inputs) -> str:
                     ),
                     ("shipped seed", f"{median['seed']} (the median: {median['rule']})"),
                     ("machine", _machine(report)),
-                    ("commit", NOT_RECORDED),
+                    ("commit", _commit(report)),
                 ]
             ),
             format_table(report),
@@ -545,8 +578,8 @@ def baselines_v1_page(inputs: Inputs) -> str:
                         if "wall_time_s" in report
                         else NOT_RECORDED,
                     ),
-                    ("commit", NOT_RECORDED),
-                    ("machine", NOT_RECORDED),
+                    ("commit", _commit(report)),
+                    ("machine", _recorded_machine(report)),
                 ]
             ),
             "| policy | RMS path [mm] mean ± std | median | worst max [mm] | speed/plan "
@@ -612,8 +645,8 @@ def v0_page(inputs: Inputs) -> str:
             ("env", "`IRB140/CircleTracking-v0`"),
             ("robots", f"{_seeds(paper)} per preset, {paper['laps']} laps"),
             ("wall time", NOT_RECORDED),
-            ("commit", NOT_RECORDED),
-            ("machine", NOT_RECORDED),
+            ("commit", _commit(paper, wide)),
+            ("machine", _recorded_machine(paper, wide)),
         ]
     )
     body += [
@@ -690,8 +723,8 @@ def feasibility_page(inputs: Inputs) -> str:
                     ("file", f"`{inputs.sources[f'f{version}']}` (`scripts/feasibility.py`)"),
                     ("robots", f"draw seed {report['seed']}, per preset as in the table"),
                     ("wall time", NOT_RECORDED),
-                    ("commit", NOT_RECORDED),
-                    ("machine", NOT_RECORDED),
+                    ("commit", _commit(report)),
+                    ("machine", _recorded_machine(report)),
                 ]
             ),
             f"Rule: along {lap} at {report['speed_ratio']:g} x the plan's speed, the robot's "
@@ -753,7 +786,7 @@ def tuning_v2_page(inputs: Inputs) -> str:
             [
                 ("files", ", ".join(f"`{TUNING_V2 / (p + '.yaml')}`" for p in inputs.tuning_v2)),
                 ("robots", "training robots only (reset seeds 0 up), as each entry records"),
-                ("commit", NOT_RECORDED),
+                ("commit", _commit(*inputs.tuning_v2.values())),
                 ("machine", _cpu_counts(*inputs.tuning_v2.values())),
             ]
         ),
@@ -867,8 +900,9 @@ def reproduce_page(inputs: Inputs) -> str:
     body = [
         "Each shipped figure and table, the one command that regenerates its data (then "
         "`python scripts/render_results.py` renders the page), and the wall time its files "
-        "record. The files do not record the commit; where they record the machine it is "
-        "given.",
+        "record. Reports written since the tools record their provenance "
+        "(`agents.provenance`: commit, machine, time) give it on their pages; the older "
+        "shipped files do not record the commit.",
         "",
         "| figure / table | command | wall time (as recorded) |",
         "|---|---|---|",
