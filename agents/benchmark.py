@@ -219,16 +219,62 @@ def add_benchmark_parser(subparsers) -> None:
         help="every tuned baseline, the oracle and the shipped agents on every preset",
         description=__doc__.split("\n\n")[1].replace("\n", " "),
     )
-    parser.add_argument("--env-id", choices=list(irb140_env.ENV_IDS), default=None, metavar="ID")
-    parser.add_argument("--preset", action="append", default=None, metavar="PRESET")
     parser.add_argument(
-        "--episodes", type=integer(1, "an integer in [1, 1000]", 1000), default=50, metavar="N"
+        "--env-id",
+        choices=list(irb140_env.ENV_IDS),
+        default=None,
+        metavar="ID",
+        help="the env (default: the newest version whose tuned baselines ship)",
     )
-    parser.add_argument("--seed", type=integer(0, "an integer >= 0"), default=100_000)
-    parser.add_argument("--laps", type=integer(1, "an integer in [1, 10]", 10), default=3)
-    parser.add_argument("--tuned", default=None, metavar="FILE", help="tuned baselines file")
-    parser.add_argument("--agent", action="append", default=None, metavar="SPEC")
-    parser.add_argument("--json", type=output_file, default=None, metavar="FILE")
+    parser.add_argument(
+        "--preset",
+        action="append",
+        default=None,
+        metavar="PRESET",
+        help="a preset to run, repeatable (default: every preset of the version but none "
+        "and nominal)",
+    )
+    parser.add_argument(
+        "--episodes",
+        type=integer(1, "an integer in [1, 1000]", 1000),
+        default=50,
+        metavar="N",
+        help="evaluation robots per preset: reset seeds SEED to SEED+N-1 (default 50)",
+    )
+    parser.add_argument(
+        "--seed",
+        type=integer(0, "an integer >= 0"),
+        default=100_000,
+        help="the first evaluation robot's reset seed (default 100000, disjoint from every "
+        "training and tuning seed)",
+    )
+    parser.add_argument(
+        "--laps",
+        type=integer(1, "an integer in [1, 10]", 10),
+        default=3,
+        help="laps an episode (default 3)",
+    )
+    parser.add_argument(
+        "--tuned",
+        default=None,
+        metavar="FILE",
+        help="tuned baselines file (default: the version's shipped baselines_v<N>.yaml)",
+    )
+    parser.add_argument(
+        "--agent",
+        action="append",
+        default=None,
+        metavar="SPEC",
+        help="an agent to rank (pretrained:NAME, a run folder or a .zip), repeatable "
+        "(default: the version's shipped agents)",
+    )
+    parser.add_argument(
+        "--json",
+        type=output_file,
+        default=None,
+        metavar="FILE",
+        help="write the report (with its provenance) to FILE, atomically",
+    )
     parser.set_defaults(handler=_benchmark)
 
 
