@@ -4,7 +4,7 @@ with one line; whenever it got far enough to have a run, a complete checkpoint e
 rows) is complete across the interrupt.
 
 The default suite interrupts one run at a fixed moment (after two rounds of training
-episodes) and resumes it; `pytest -m slow` runs 20 trials at random moments, start-up
+episodes) and resumes it; `pytest -m slow` runs 8 trials at random moments, start-up
 included."""
 
 import csv
@@ -192,8 +192,10 @@ def test_interrupt_mid_run_then_resume_keeps_the_whole_history(tiny_config, tmp_
 
 
 @pytest.mark.slow
-def test_interrupt_then_resume_twenty_trials(tiny_config, tmp_path):
-    _run_trials(tiny_config, tmp_path, 20)
+def test_interrupt_then_resume_at_random_moments(tiny_config, tmp_path):
+    """8 trials (~40 s each on a loaded 2-core machine): SIGTERM in trials 3 and 7, the
+    start-up in trial 4, else SIGINT mid-run; the QA script adds its own random moments."""
+    _run_trials(tiny_config, tmp_path, 8)
 
 
 def test_a_second_signal_stops_at_once(tiny_config, tmp_path):
