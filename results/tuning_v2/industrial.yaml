@@ -1196,3 +1196,514 @@ presets:
         seconds_per_trial: 2.949
         optuna: 5.1.0
         cpu_count: 2
+    orbital-pid:
+      baseline: orbital-pid
+      preset: industrial
+      env_id: IRB140/CircleTracking-v2
+      base_controller: orbital-pid
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital-pid
+        kp:
+        - 416.14093960427954
+        - 661.6284056138097
+        - 66.26408447379197
+        kd:
+        - 22.357110403894765
+        - 77.88225643627347
+        - 8.687235306918582
+        speed_scale: 0.9944331468875907
+        controller_options:
+          ki:
+          - 49.81108894564196
+          - 0.7877937900662064
+          - 2.2626554385815933
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 416.14093960427954
+        - 661.6284056138097
+        - 66.26408447379197
+        kd:
+        - 22.357110403894765
+        - 77.88225643627347
+        - 8.687235306918582
+        ki:
+        - 49.81108894564196
+        - 0.7877937900662064
+        - 2.2626554385815933
+        speed_scale: 0.9944331468875907
+      effective_gains:
+        kp:
+        - 416.14094
+        - 661.628406
+        - 66.264084
+        kd:
+        - 22.35711
+        - 77.882256
+        - 8.687235
+      training:
+        objective_mm_mean: 85.469939
+        path_error_rms_mm_mean: 47.380769
+        path_speed_ratio_mean: 0.889464
+        termination_rate: 0.5625
+        start_objective_mm_mean: 95.599319
+        start_path_error_rms_mm_mean: 44.448085
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+          ki:
+          - 300.0
+          - 300.0
+          - 300.0
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm);
+          plus 10 mm for every 0.01 of RMS torque increment per control period (share
+          of tau_max) above 0.25, within the same cap'
+      interior:
+        required: false
+        margin: 0.149402
+        margins:
+          kp_1: 0.376477
+          kp_2: 0.423297
+          kp_3: 0.190949
+          kd_1: 0.354533
+          kd_2: 0.496939
+          kd_3: 0.246673
+          ki_1: 0.449554
+          ki_2: 0.149402
+          ki_3: 0.22577
+          speed_scale: 0.371124
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        patience: 50
+        trials_run: 119
+        space:
+          kp:
+            low: 10.0
+            high: 200000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 1.0
+            high: 6400.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 100000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 1278.4
+        seconds_per_trial: 10.743
+        optuna: 5.1.0
+        cpu_count: 2
+    orbital-computed-torque:
+      baseline: orbital-computed-torque
+      preset: industrial
+      env_id: IRB140/CircleTracking-v2
+      base_controller: orbital-computed-torque
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital-computed-torque
+        kp:
+        - 250.0
+        - 250.0
+        - 250.0
+        kd:
+        - 50.0
+        - 50.0
+        - 50.0
+        speed_scale: 1.0
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 250.0
+        - 250.0
+        - 250.0
+        kd:
+        - 50.0
+        - 50.0
+        - 50.0
+        speed_scale: 1.0
+      effective_gains:
+        kp:
+        - 250.0
+        - 250.0
+        - 250.0
+        kd:
+        - 50.0
+        - 50.0
+        - 50.0
+      training:
+        objective_mm_mean: 100.0
+        path_error_rms_mm_mean: 52.313266
+        path_speed_ratio_mean: 0.449586
+        termination_rate: 0.875
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 52.313266
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm);
+          plus 10 mm for every 0.01 of RMS torque increment per control period (share
+          of tau_max) above 0.25, within the same cap'
+      interior:
+        required: false
+        margin: 0.0
+        margins:
+          kp_1: 0.312098
+          kp_2: 0.312098
+          kp_3: 0.312098
+          kd_1: 0.46363
+          kd_2: 0.46363
+          kd_3: 0.46363
+          speed_scale: 0.0
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        patience: 50
+        trials_run: 150
+        space:
+          kp:
+            low: 25.0
+            high: 40000.0
+            unit: 1/s^2
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 2.5
+            high: 1600.0
+            unit: 1/s
+            scale: log
+            values: 3
+            target: env
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 678.3
+        seconds_per_trial: 4.522
+        optuna: 5.1.0
+        cpu_count: 2
+    orbital-adaptive:
+      baseline: orbital-adaptive
+      preset: industrial
+      env_id: IRB140/CircleTracking-v2
+      base_controller: orbital-adaptive
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital-adaptive
+        kp:
+        - 1333.5439826372285
+        - 1559.7565091957229
+        - 275.08444140594344
+        kd:
+        - 117.47412375024574
+        - 82.99485864910243
+        - 10.56971469806609
+        speed_scale: 0.9924655471108456
+        controller_options:
+          gamma: 0.4230584271203986
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 1333.5439826372285
+        - 1559.7565091957229
+        - 275.08444140594344
+        kd:
+        - 117.47412375024574
+        - 82.99485864910243
+        - 10.56971469806609
+        gamma: 0.4230584271203986
+        speed_scale: 0.9924655471108456
+      effective_gains:
+        kp:
+        - 1333.543983
+        - 1559.756509
+        - 275.084441
+        kd:
+        - 117.474124
+        - 82.994859
+        - 10.569715
+      training:
+        objective_mm_mean: 82.798552
+        path_error_rms_mm_mean: 24.59347
+        path_speed_ratio_mean: 0.942479
+        termination_rate: 0.25
+        start_objective_mm_mean: 93.141158
+        start_path_error_rms_mm_mean: 39.726929
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+          gamma: 0.01
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm);
+          plus 10 mm for every 0.01 of RMS torque increment per control period (share
+          of tau_max) above 0.25, within the same cap'
+      interior:
+        required: false
+        margin: 0.228933
+        margins:
+          kp_1: 0.494069
+          kp_2: 0.490109
+          kp_3: 0.334679
+          kd_1: 0.456163
+          kd_2: 0.495807
+          kd_3: 0.269053
+          gamma: 0.228933
+          speed_scale: 0.497703
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        patience: 50
+        trials_run: 86
+        space:
+          kp:
+            low: 10.0
+            high: 200000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 1.0
+            high: 6400.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          gamma:
+            low: 1.0e-05
+            high: 10.0
+            unit: '1'
+            scale: log
+            values: 1
+            target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 1175.8
+        seconds_per_trial: 13.672
+        optuna: 5.1.0
+        cpu_count: 2
+    best-fixed-gains:
+      baseline: best-fixed-gains
+      preset: industrial
+      env_id: IRB140/CircleTracking-v2
+      base_controller: orbital
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital
+        speed_scale: 0.9881987238314542
+      action:
+      - 0.41476533909441105
+      - -0.04578241529912863
+      - -0.7586839649481361
+      - 0.09590973228119237
+      - 0.20939177405304132
+      - 0.3384976040384884
+      values:
+        kp_exponent:
+        - 0.41476533909441105
+        - -0.04578241529912863
+        - -0.7586839649481361
+        kd_exponent:
+        - 0.09590973228119237
+        - 0.20939177405304132
+        - 0.3384976040384884
+        speed_scale: 0.9881987238314542
+      effective_gains:
+        kp:
+        - 5366.330407
+        - 3572.463309
+        - 1093.516089
+        kd:
+        - 14.9993
+        - 34.332096
+        - 5.01966
+      training:
+        objective_mm_mean: 87.669116
+        path_error_rms_mm_mean: 16.198841
+        path_speed_ratio_mean: 0.694411
+        termination_rate: 0.0
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 18.720153
+        start_values:
+          kp_exponent:
+          - 0.0
+          - 0.0
+          - 0.0
+          kd_exponent:
+          - 0.0
+          - 0.0
+          - 0.0
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm);
+          plus 10 mm for every 0.01 of RMS torque increment per control period (share
+          of tau_max) above 0.25, within the same cap'
+      interior:
+        required: true
+        margin: 0.120658
+        margins:
+          kp_exponent_1: 0.292617
+          kp_exponent_2: 0.477109
+          kp_exponent_3: 0.120658
+          kd_exponent_1: 0.452045
+          kd_exponent_2: 0.395304
+          kd_exponent_3: 0.330751
+          speed_scale: 0.213248
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        patience: 50
+        trials_run: 118
+        space:
+          kp_exponent:
+            low: -1.0
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 3
+            target: action
+          kd_exponent:
+            low: -1.0
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 3
+            target: action
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 475.2
+        seconds_per_trial: 4.027
+        optuna: 5.1.0
+        cpu_count: 2

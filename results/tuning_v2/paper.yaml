@@ -1450,3 +1450,260 @@ presets:
         seconds_per_trial: 4.251
         optuna: 5.1.0
         cpu_count: 2
+    orbital-pid:
+      baseline: orbital-pid
+      preset: paper
+      env_id: IRB140/CircleTracking-v2
+      base_controller: orbital-pid
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital-pid
+        kp:
+        - 1794.3017543523092
+        - 1709.0694662752364
+        - 28.48390240924733
+        kd:
+        - 69.82570139195167
+        - 34.53330339793045
+        - 14.338241675475013
+        speed_scale: 0.998462561855073
+        controller_options:
+          ki:
+          - 0.6801164421434074
+          - 66.58358039664105
+          - 0.4075739952560031
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 1794.3017543523092
+        - 1709.0694662752364
+        - 28.48390240924733
+        kd:
+        - 69.82570139195167
+        - 34.53330339793045
+        - 14.338241675475013
+        ki:
+        - 0.6801164421434074
+        - 66.58358039664105
+        - 0.4075739952560031
+        speed_scale: 0.998462561855073
+      effective_gains:
+        kp:
+        - 1794.301754
+        - 1709.069466
+        - 28.483902
+        kd:
+        - 69.825701
+        - 34.533303
+        - 14.338242
+      training:
+        objective_mm_mean: 5.057745
+        path_error_rms_mm_mean: 4.615631
+        path_speed_ratio_mean: 1.00473
+        termination_rate: 0.0
+        start_objective_mm_mean: 84.002805
+        start_path_error_rms_mm_mean: 23.491884
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+          ki:
+          - 300.0
+          - 300.0
+          - 300.0
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm);
+          plus 10 mm for every 0.01 of RMS torque increment per control period (share
+          of tau_max) above 0.25, within the same cap'
+      interior:
+        required: false
+        margin: 0.101701
+        margins:
+          kp_1: 0.475964
+          kp_2: 0.480878
+          kp_3: 0.105695
+          kd_1: 0.484479
+          kd_2: 0.404142
+          kd_3: 0.303847
+          ki_1: 0.138764
+          ki_2: 0.470561
+          ki_3: 0.101701
+          speed_scale: 0.102496
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        patience: 50
+        trials_run: 150
+        space:
+          kp:
+            low: 10.0
+            high: 200000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 1.0
+            high: 6400.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 100000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 452.6
+        seconds_per_trial: 3.017
+        optuna: 5.1.0
+        cpu_count: 2
+    best-fixed-gains:
+      baseline: best-fixed-gains
+      preset: paper
+      env_id: IRB140/CircleTracking-v2
+      base_controller: orbital
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital
+        speed_scale: 0.9978585070531321
+      action:
+      - -0.671480864865805
+      - -0.0854452725832775
+      - -0.9099910827043698
+      - 0.9690781631292764
+      - 0.06128523168068356
+      - 0.4069433114112053
+      values:
+        kp_exponent:
+        - -0.671480864865805
+        - -0.0854452725832775
+        - -0.9099910827043698
+        kd_exponent:
+        - 0.9690781631292764
+        - 0.06128523168068356
+        - 0.4069433114112053
+        speed_scale: 0.9978585070531321
+      effective_gains:
+        kp:
+        - 1190.397532
+        - 3381.336249
+        - 886.603053
+        kd:
+        - 50.323492
+        - 27.959622
+        - 5.519284
+      training:
+        objective_mm_mean: 8.520928
+        path_error_rms_mm_mean: 3.208301
+        path_speed_ratio_mean: 0.994696
+        termination_rate: 0.0
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 17.655976
+        start_values:
+          kp_exponent:
+          - 0.0
+          - 0.0
+          - 0.0
+          kd_exponent:
+          - 0.0
+          - 0.0
+          - 0.0
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm);
+          plus 10 mm for every 0.01 of RMS torque increment per control period (share
+          of tau_max) above 0.25, within the same cap'
+      interior:
+        required: true
+        margin: 0.015461
+        margins:
+          kp_exponent_1: 0.16426
+          kp_exponent_2: 0.457277
+          kp_exponent_3: 0.045004
+          kd_exponent_1: 0.015461
+          kd_exponent_2: 0.469357
+          kd_exponent_3: 0.296528
+          speed_scale: 0.142766
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        patience: 50
+        trials_run: 150
+        space:
+          kp_exponent:
+            low: -1.0
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 3
+            target: action
+          kd_exponent:
+            low: -1.0
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 3
+            target: action
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 933.5
+        seconds_per_trial: 6.224
+        optuna: 5.1.0
+        cpu_count: 2
