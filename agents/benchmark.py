@@ -39,14 +39,9 @@ REFERENCE = "orbital"
 
 
 def _agents(env_id: str) -> list[str]:
-    from .env_versions import env_version
-    from .resources import PRETRAINED, shipped_folder
+    from .policies import pretrained_agents
 
-    version = env_version(env_id)
-    suffix = f"-v{version}" if version > 0 else ""
-    folder = shipped_folder(PRETRAINED)
-    names = sorted(p.stem for p in folder.iterdir() if p.suffix == ".zip")
-    return [f"pretrained:{n}" for n in names if (n.endswith(suffix) if suffix else "-v" not in n)]
+    return sorted(pretrained_agents(env_id))
 
 
 def run_benchmark(

@@ -57,6 +57,8 @@ DEMO_POLICIES = (
     "pretrained:residual",
 )
 """The v0 demo's policies (its reference is orbital PD+)."""
+DEMO_POLICIES_BY_VERSION: dict[int, tuple[str, ...]] = {0: DEMO_POLICIES}
+"""A version's own demo line-up (else: orbital PD+ and the version's shipped agents)."""
 DEMO_PRESETS: dict[int, tuple[str, ...]] = {0: ("paper",), 1: ("paper", "industrial")}
 """The presets a version's demo runs by default."""
 DEMO_EPISODES = 8
@@ -66,17 +68,14 @@ took 67 s of CPU warm, 6 took 56 s)."""
 
 def demo_policies(env_id: str) -> tuple[list[str], list[str]]:
     """(policies the demo evaluates on `env_id`, shipped agents it lacks): on v0
-    `DEMO_POLICIES`; on v1 and later orbital PD+ and the version's shipped agents
-    (`agents.policies.PRETRAINED_V<N>`). The reference comes on top (`run_demo`)."""
+    `DEMO_POLICIES`; on later versions orbital PD+ and the version's shipped agents
+    (`agents.policies.PRETRAINED_BY_VERSION`). The reference comes on top (`run_demo`)."""
     from .env_versions import env_version
-    from .policies import PRETRAINED, PRETRAINED_V1
+    from .policies import PRETRAINED, PRETRAINED_BY_VERSION
 
     version = env_version(env_id)
-    if version == 0:
-        wanted = list(DEMO_POLICIES)
-    else:
-        agents = {1: PRETRAINED_V1}.get(version, ())
-        wanted = ["orbital", *(f"pretrained:{name}" for name in agents)]
+    agents = [f"pretrained:{name}" for name in PRETRAINED_BY_VERSION.get(version, ())]
+    wanted = list(DEMO_POLICIES_BY_VERSION.get(version, ("orbital", *agents)))
     missing = [
         s
         for s in wanted

@@ -218,8 +218,9 @@ def run_evaluation(
         ValueError: an unknown policy, preset or env id, or a bad model file (resolved
             before any episode).
     """
-    from .env_versions import env_version, score_rule_for
+    from .env_versions import score_rule_for
     from .evaluation import make_env
+    from .tuned_store import tuned_file_for
 
     if episodes < 1:
         raise ValueError(f"--episodes must be >= 1, got {episodes}")
@@ -228,13 +229,16 @@ def run_evaluation(
     one_torch_thread()
     candidates, skipped, rule = [], {}, None
     if reference == BEST_TUNED:
-        if env_version(env_id) >= 1:
+        # A version whose tuned baselines ship (v1 on) is measured against its best one;
+        # one without (v0, or a version still being tuned) against the paper's controller.
+        tuned = Path(tuned_file) if tuned_file is not None else tuned_file_for(env_id)
+        if tuned.is_file():
             candidates, skipped = reference_candidates(env_id, randomization, tuned_file)
             rule = f"the best tuned baseline of {randomization!r} by mean score"
         if not candidates:
             candidates = [ORBITAL]
             rule = "orbital PD+ at the paper's gains" + (
-                "" if env_version(env_id) == 0 else " (no tuned baseline builds)"
+                " (no tuned baseline builds)" if tuned.is_file() else ""
             )
     elif reference is not None:
         candidates, rule = [reference], "given"

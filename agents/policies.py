@@ -22,7 +22,9 @@ __all__ = [
     "PRETRAINED",
     "PRETRAINED_V0",
     "PRETRAINED_V1",
+    "PRETRAINED_BY_VERSION",
     "PRETRAINED_DIR",
+    "pretrained_agents",
     "SPEC_CHOICES",
     "resolve_policy",
 ]
@@ -33,7 +35,13 @@ PRETRAINED_V0 = ("gains", "residual")
 PRETRAINED_V1 = ("gains-v1", "residual-v1", "gains-residual-v1")
 """The shipped agents of `IRB140/CircleTracking-v1` (computed-torque or PID base, preset
 mixture, history); each with its model card `<name>.md` and evaluation `evaluation_<name>.json`."""
-PRETRAINED = {name: PRETRAINED_DIR / f"{name}.zip" for name in (*PRETRAINED_V0, *PRETRAINED_V1)}
+PRETRAINED_BY_VERSION: dict[int, tuple[str, ...]] = {0: PRETRAINED_V0, 1: PRETRAINED_V1}
+"""Each version's shipped agents (none for a version not listed)."""
+PRETRAINED = {
+    name: PRETRAINED_DIR / f"{name}.zip"
+    for names in PRETRAINED_BY_VERSION.values()
+    for name in names
+}
 SPEC_CHOICES = [
     *FIXED_BASELINES,
     *TUNED_BASELINES,
@@ -41,6 +49,15 @@ SPEC_CHOICES = [
     *(f"pretrained:{name}" for name in PRETRAINED),
     "PATH",
 ]
+
+
+def pretrained_agents(env_id: str) -> list[str]:
+    """The specs (`pretrained:<name>`) of `env_id`'s version's shipped agents whose files
+    are present, in `PRETRAINED_BY_VERSION`'s order."""
+    from .env_versions import env_version
+
+    names = PRETRAINED_BY_VERSION.get(env_version(env_id), ())
+    return [f"pretrained:{name}" for name in names if PRETRAINED[name].is_file()]
 
 
 def resolve_policy(
