@@ -156,10 +156,10 @@ class Progress:
         self.progress_rad[i] = _wrap(theta - theta0)
         self.lag_mm[i] = -self._radius_mm * self.progress_rad[i]
 
-    def update(self, q: np.ndarray, steps: np.ndarray, rows: np.ndarray) -> np.ndarray:
-        """After a step of the robots `rows` (bool (N,)) with links at q (N, 3) and
-        `steps` (N,) steps taken in their episodes: the lag (N,) [mm]."""
-        theta = self._positions(q)
+    def update(self, theta: np.ndarray, steps: np.ndarray, rows: np.ndarray) -> np.ndarray:
+        """After a step of the robots `rows` (bool (N,)) whose links are now at path
+        positions theta = Pr(q) (N,) [rad] (`path_state`'s first output), with `steps` (N,)
+        steps taken in their episodes: the lag (N,) [mm]."""
         live = np.flatnonzero(rows & np.isfinite(theta))  # a diverged state keeps its lag
         self.progress_rad[live] += _wrap(theta[live] - self.theta[live])
         self.theta[live] = theta[live]

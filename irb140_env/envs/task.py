@@ -217,9 +217,10 @@ class Episodes:
         limit = stepping & running & ~too_far & at_limit
         terminated = diverged | too_far | limit
         path_error_mm = np.where(not_finite, 1e3 * loop.config.max_path_error_m, path_error_mm)
+        path = path_state(task, loop.q)  # once a step: the lag and the info share it
         lag_mm = None
         if self.progress is not None:
-            lag_mm = self.progress.update(loop.q, self.steps, stepping)
+            lag_mm = self.progress.update(path[0], self.steps, stepping)
         terms = task.version.rewards(
             task,
             actions,
@@ -237,7 +238,7 @@ class Episodes:
             reasons[i] = f"diverged: {loop.stopped_reason[i]}"
         reasons[too_far] = "path_error"
         reasons[limit] = "joint_limit"
-        info = self.info(path_error_mm)
+        info = self.info(path_error_mm, path)
         info.update(terms)
         info["kp"], info["kd"] = kp, kd
         info["termination_reason"], info["_termination_reason"] = reasons, terminated.copy()
@@ -255,10 +256,13 @@ class Episodes:
             pushed = np.zeros(loop.n, dtype=bool)
         return self.history.observe(base, loop.last_torque_nm / loop.tau_max_nm, pushed)
 
-    def info(self, path_error_mm: np.ndarray) -> dict[str, Any]:
-        """The step's info, arrays over robots (the env docstrings list the keys)."""
+    def info(
+        self, path_error_mm: np.ndarray, path: tuple[np.ndarray, np.ndarray] | None = None
+    ) -> dict[str, Any]:
+        """The step's info, arrays over robots (the env docstrings list the keys); `path`:
+        `path_state` of the links now, where the caller has it."""
         task, loop = self.task, self.loop
-        theta, sync_error = path_state(task, loop.q)
+        theta, sync_error = path_state(task, loop.q) if path is None else path
         lag = {} if self.progress is None else {"lag_mm": self.progress.lag_mm.copy()}
         return {
             **lag,
