@@ -16,14 +16,39 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit
 
-__all__ = ["MeasurementConfig", "SensorBank", "DELAY_STEPS", "sample_one"]
+__all__ = ["MeasurementConfig", "SensorArrays", "SensorBank", "DELAY_STEPS", "sample_one"]
 
 DELAY_STEPS = (0, 1, 2)
 """The computational delays a loop models [control samples]."""
+
+
+class SensorArrays(NamedTuple):
+    """N robots' sensor state for a compiled sample (`sample_one`), updated in place.
+
+    Attributes:
+        sigma_rad: (N,) encoder noise σ [rad] (0: none).
+        noise_rad: (N, 1024, 3) the current block of noise samples [rad].
+        noise_at: (N,) int64, the next sample's index in the block.
+        quantized: (N,) bool, the encoders round to `step_rad`.
+        step_rad: (N, 3) the encoder resolution [rad].
+        filtered: (N,) bool, the velocity is the low-passed difference of positions.
+        alpha: (N,) the velocity filter's coefficient α = 1 − exp(−2π f_c T).
+        q_prev_rad: (N, 3) the previous measured position [rad].
+    """
+
+    sigma_rad: np.ndarray
+    noise_rad: np.ndarray
+    noise_at: np.ndarray
+    quantized: np.ndarray
+    step_rad: np.ndarray
+    filtered: np.ndarray
+    alpha: np.ndarray
+    q_prev_rad: np.ndarray
 
 
 @dataclass(frozen=True)
@@ -164,19 +189,18 @@ class SensorBank:
             self._noise_at[i] = 0
 
     @property
-    def kernel_arrays(self) -> tuple:
-        """The per-robot arrays of a compiled sample (`sample_one`): σ (N,), noise blocks
-        (N, 1024, 3), next block index (N,), quantized (N,), step (N, 3), filtered (N,),
-        α (N,), the previous q_m (N, 3); they are updated in place."""
-        return (
-            self._sigma,
-            self._noise,
-            self._noise_at,
-            self._quantized,
-            self._step_rad,
-            self._filtered,
-            self._alpha,
-            self._q_prev,
+    def kernel_arrays(self) -> SensorArrays:
+        """The per-robot arrays a compiled sample reads and updates in place
+        (`SensorArrays`; the same arrays for the bank's life)."""
+        return SensorArrays(
+            sigma_rad=self._sigma,
+            noise_rad=self._noise,
+            noise_at=self._noise_at,
+            quantized=self._quantized,
+            step_rad=self._step_rad,
+            filtered=self._filtered,
+            alpha=self._alpha,
+            q_prev_rad=self._q_prev,
         )
 
     def _draw_noise(self, rows: np.ndarray) -> np.ndarray:

@@ -20,15 +20,12 @@ what the path error and the checks use; on the rigid plant both are the links.
 from __future__ import annotations
 
 import math
-from enum import IntEnum
 
 import mujoco
 import numpy as np
-from numba import njit
 
-from ..control.saturation import clip_torque
 from ..planning.paths import Circle, ClosedPath
-from ..robot.kinematics import arm_geometry, flange_position, forward_kinematics
+from ..robot.kinematics import arm_geometry, forward_kinematics
 from ..robot.model import build_model
 from ..robot.model_layout import plant_indices
 from ..robot.model_update import apply_params, plant_state
@@ -36,23 +33,11 @@ from ..robot.params import RobotParams
 from ..robot.rnea import BODIES
 from .drive import DRIVES, drive_params
 from .loop_config import LoopConfig
-from .measurement import MeasurementConfig, SensorBank, sample_one
+from .measurement import MeasurementConfig, SensorBank
+from .period_kernels import JointIndex, RobotState, SettleChecks, Status, command, settle
 from .physics import Physics, usable_cores
 
 __all__ = ["Plants"]
-
-
-class Status(IntEnum):
-    """The outcome of a robot's period (`_command`'s and `_settle`'s), checked in this
-    order."""
-
-    RUNNING = 0
-    BAD_TORQUE = 1
-    NOT_FINITE = 2
-    BAD_ACCELERATION = 3
-    TOO_FAST = 4
-    TOO_FAR = 5
-
 
 # The per-period checks in Python compare with these ints: Python 3.11 looks an IntEnum
 # member up in ~1.5 µs, and numpy compares an array with one ~3 µs slower than with an int.
@@ -61,92 +46,6 @@ _RUNNING, _BAD_TORQUE, _NOT_FINITE = (
     int(Status.BAD_TORQUE),
     int(Status.NOT_FINITE),
 )
-
-
-@njit(cache=True, nogil=True)
-def _command(rows, tau, delay_steps, line, filled, tau_max, command, saturated, status):
-    """The drives' input of each robot of rows (over arrays of all N robots; other rows
-    untouched): tau (N, 3) [N m] becomes the delayed torque, command (N, 3) [N m] that
-    torque within the torque limits; a robot with a non-finite torque gets status
-    BAD_TORQUE (and no command), the others RUNNING."""
-    for r in range(rows.shape[0]):
-        i = rows[r]
-        finite = True
-        for j in range(3):
-            finite &= math.isfinite(tau[i, j])
-        if not finite:
-            status[i] = Status.BAD_TORQUE
-            continue
-        status[i] = Status.RUNNING
-        k = delay_steps[i]
-        if k > 0:  # a line of k torques, filled with the first one
-            if not filled[i]:
-                for m in range(k):
-                    line[i, m] = tau[i]
-                filled[i] = True
-            computed = tau[i].copy()
-            tau[i] = line[i, 0]
-            if k == 2:
-                line[i, 0] = line[i, 1]
-            line[i, k - 1] = computed
-        saturated[i] = clip_torque(tau[i], tau_max[i], command[i])
-
-
-@njit(cache=True, nogil=True)
-def _settle(
-    rows, bad_acceleration, link_q, drive_q, link_d, drive_d,
-    geometry, circle, period_s, max_speed, max_error,
-    sigma, noise, noise_at, quantized, step_rad, filtered, alpha, q_prev,
-    qpos, qvel, q, qd, time_s, flange, path_error, status, measured_q, measured_qd,
-):  # fmt: skip
-    """After the physics of a period, for each robot of rows (over arrays of all N
-    robots; other rows untouched): the link state, the clock, the divergence checks
-    (status gets RUNNING or why the robot stopped) and, for a running robot, a sensor
-    sample. A circle (cx, cy, cz, radius) [m] with radius <= 0 means "not a circle": the
-    path error is then left to the caller (path_error 0, no TOO_FAR)."""
-    for r in range(rows.shape[0]):
-        i = rows[r]
-        for j in range(3):
-            q[i, j], qd[i, j] = qpos[i, link_q[j]], qvel[i, link_d[j]]
-        time_s[i] += period_s
-        finite, speed = True, 0.0
-        for value in qpos[i]:
-            finite &= math.isfinite(value)
-        for value in qvel[i]:
-            finite &= math.isfinite(value)
-            speed = max(speed, abs(value))
-        error = math.nan
-        if finite:
-            x, y, z = flange_position(geometry, q[i, 0], q[i, 1], q[i, 2])
-            flange[i, 0], flange[i, 1], flange[i, 2] = x, y, z
-            error = 0.0
-            if circle[3] > 0.0:
-                rho = math.hypot(x - circle[0], y - circle[1])
-                error = math.hypot(rho - circle[3], z - circle[2])
-        path_error[i] = error
-        if not finite:
-            status[i] = Status.NOT_FINITE
-        elif bad_acceleration[i]:
-            status[i] = Status.BAD_ACCELERATION
-        elif speed > max_speed:
-            status[i] = Status.TOO_FAST
-        elif error > max_error:
-            status[i] = Status.TOO_FAR
-        else:
-            status[i] = Status.RUNNING
-            drive_position = np.empty(3)
-            drive_velocity = np.empty(3)
-            for j in range(3):
-                drive_position[j], drive_velocity[j] = qpos[i, drive_q[j]], qvel[i, drive_d[j]]
-            at = noise_at[i]
-            noisy = sigma[i] > 0.0
-            if noisy:
-                noise_at[i] = at + 1
-            sample_one(
-                drive_position, drive_velocity, noise[i, min(at, noise.shape[1] - 1)], noisy,
-                quantized[i], step_rad[i], filtered[i], alpha[i], period_s, q_prev[i],
-                measured_q[i], measured_qd[i],
-            )  # fmt: skip
 
 
 class Plants:
@@ -229,6 +128,26 @@ class Plants:
         self._geometry = arm_geometry(nominal)  # kinematic dimensions are facts: shared
         circle = path if isinstance(path, Circle) else None
         self._circle = np.array([*circle.center_m, circle.radius_m]) if circle else np.zeros(4)
+        # The compiled settle's arguments: the same arrays for the plants' life, so built
+        # once (they are updated in place).
+        self._joint_index = JointIndex(
+            *(np.asarray(a, dtype=np.int64) for a in (
+                index.link_qpos, index.link_dof, index.drive_qpos, index.drive_dof,
+            ))
+        )  # fmt: skip
+        error_limit = config.max_path_error_m if self._circle[3] > 0 else math.inf
+        self._checks = SettleChecks(
+            self._geometry,
+            self._circle,
+            float(self.period_s),
+            float(config.max_speed_rad_s),
+            float(error_limit),
+        )
+        self._sensor_arrays = self.sensor_bank.kernel_arrays
+        self._state = RobotState(
+            self.qpos, self.qvel, self.q, self.qd, self.time_s, self._flange,
+            self.path_error_m, self._status, self.measured_q, self.measured_qd,
+        )  # fmt: skip
         for i in range(n):
             self.set_plant(i, nominal, config.measurement, config.seed)
 
@@ -287,22 +206,18 @@ class Plants:
         checked and sampled (one compiled call). Stopped robots stay where they stopped
         until their `reset`."""
         rows = self._rows[running]
-        bank, physics, index, config = self.sensor_bank, self.physics, self.index, self.config
-        bank.refill(rows)
-        error_limit = config.max_path_error_m if self._circle[3] > 0 else math.inf
-        _command(
+        physics, config = self.physics, self.config
+        self.sensor_bank.refill(rows)
+        command(
             rows, tau, self.delay_steps, self._line, self._line_filled, self.tau_max_nm,
             self._command_nm, self.last_saturated, self._status,
         )  # fmt: skip
         stepped = rows[self._status[rows] != _BAD_TORQUE]
         physics.step(self._command_nm, stepped, self._drives, self._bodies)
         self.last_speed_saturated[stepped] = physics.clamped[stepped]
-        _settle(
-            stepped, physics.bad_acceleration, index.link_qpos, index.drive_qpos,
-            index.link_dof, index.drive_dof, self._geometry, self._circle, self.period_s,
-            config.max_speed_rad_s, error_limit, *bank.kernel_arrays, self.qpos, self.qvel,
-            self.q, self.qd, self.time_s, self._flange, self.path_error_m, self._status,
-            self.measured_q, self.measured_qd,
+        settle(
+            stepped, physics.bad_acceleration, self._joint_index, self._checks,
+            self._sensor_arrays, self._state,
         )  # fmt: skip
         self.last_torque_nm[stepped] = physics.applied_nm[stepped]
         if self._circle[3] <= 0:  # a path the kernel cannot measure: its error here
