@@ -329,3 +329,714 @@ presets:
         seconds_per_trial: 3.281
         optuna: 5.1.0
         cpu_count: 2
+    oracle:
+      baseline: oracle
+      preset: wide
+      env_id: IRB140/CircleTracking-v2
+      base_controller: spong
+      env_kwargs:
+        action_mode: gains
+        base_controller: spong
+        kp:
+        - 10145.721159155213
+        - 6435.186875865945
+        - 1497.1692837595697
+        kd:
+        - 1.3299914138541455
+        - 18.979100844722662
+        - 4.9322696633727015
+        speed_scale: 0.9972015572859013
+        controller_options:
+          oracle: true
+          ki:
+          - 1.0966289428830411
+          - 1132.5647993883708
+          - 9.533135565836703
+          smoothing_s: 0.00459803188248148
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 10145.721159155213
+        - 6435.186875865945
+        - 1497.1692837595697
+        kd:
+        - 1.3299914138541455
+        - 18.979100844722662
+        - 4.9322696633727015
+        ki:
+        - 1.0966289428830411
+        - 1132.5647993883708
+        - 9.533135565836703
+        smoothing_s: 0.00459803188248148
+        speed_scale: 0.9972015572859013
+      effective_gains:
+        kp:
+        - 10145.721159
+        - 6435.186876
+        - 1497.169284
+        kd:
+        - 1.329991
+        - 18.979101
+        - 4.93227
+      training:
+        objective_mm_mean: 0.790633
+        path_error_rms_mm_mean: 0.790633
+        path_speed_ratio_mean: 0.997117
+        termination_rate: 0.0
+        start_objective_mm_mean: 2.307416
+        start_path_error_rms_mm_mean: 2.307416
+        start_values:
+          kp:
+          - 1000.0
+          - 1000.0
+          - 1000.0
+          kd:
+          - 10.0
+          - 10.0
+          - 10.0
+          ki:
+          - 1.0
+          - 1.0
+          - 1.0
+          smoothing_s: 0.003
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm);
+          plus 10 mm for every 0.01 of RMS torque increment per control period (share
+          of tau_max) above 0.25, within the same cap'
+      interior:
+        required: false
+        margin: 0.156946
+        margins:
+          kp_1: 0.156946
+          kp_2: 0.222853
+          kp_3: 0.43395
+          kd_1: 0.215576
+          kd_2: 0.399615
+          kd_3: 0.405309
+          ki_1: 0.189892
+          ki_2: 0.259819
+          ki_3: 0.361364
+          smoothing_s: 0.490733
+          speed_scale: 0.186563
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          start values (speed_scale at its range's centre), sigma = 1/6
+        patience: 50
+        trials_run: 116
+        space:
+          kp:
+            low: 30.0
+            high: 30000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 0.3
+            high: 300.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 30000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+          smoothing_s:
+            low: 0.001
+            high: 0.02
+            unit: s
+            scale: log
+            values: 1
+            target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 556.2
+        seconds_per_trial: 4.795
+        optuna: 5.1.0
+        cpu_count: 2
+    pid:
+      baseline: pid
+      preset: wide
+      env_id: IRB140/CircleTracking-v2
+      base_controller: pid
+      env_kwargs:
+        action_mode: gains
+        base_controller: pid
+        kp:
+        - 2380.344854547136
+        - 9433.297153985739
+        - 1738.3618458010455
+        kd:
+        - 12.374683468625628
+        - 4.428713574143296
+        - 13.187669923683321
+        speed_scale: 0.9976046939688636
+        controller_options:
+          ki:
+          - 1669.166164622262
+          - 1141.2624060120531
+          - 451.79915125675615
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 2380.344854547136
+        - 9433.297153985739
+        - 1738.3618458010455
+        kd:
+        - 12.374683468625628
+        - 4.428713574143296
+        - 13.187669923683321
+        ki:
+        - 1669.166164622262
+        - 1141.2624060120531
+        - 451.79915125675615
+        speed_scale: 0.9976046939688636
+      effective_gains:
+        kp:
+        - 2380.344855
+        - 9433.297154
+        - 1738.361846
+        kd:
+        - 12.374683
+        - 4.428714
+        - 13.18767
+      training:
+        objective_mm_mean: 9.777352
+        path_error_rms_mm_mean: 9.777352
+        path_speed_ratio_mean: 0.997225
+        termination_rate: 0.0
+        start_objective_mm_mean: 60.783709
+        start_path_error_rms_mm_mean: 44.96769
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+          ki:
+          - 300.0
+          - 300.0
+          - 300.0
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm);
+          plus 10 mm for every 0.01 of RMS torque increment per control period (share
+          of tau_max) above 0.25, within the same cap'
+      interior:
+        required: false
+        margin: 0.159687
+        margins:
+          kp_1: 0.447425
+          kp_2: 0.308383
+          kp_3: 0.479162
+          kd_1: 0.287042
+          kd_2: 0.169797
+          kd_3: 0.294302
+          ki_1: 0.29625
+          ki_2: 0.323769
+          ki_3: 0.390842
+          speed_scale: 0.159687
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        patience: 50
+        trials_run: 150
+        space:
+          kp:
+            low: 10.0
+            high: 200000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 1.0
+            high: 6400.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 100000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 832.2
+        seconds_per_trial: 5.548
+        optuna: 5.1.0
+        cpu_count: 2
+    computed-torque:
+      baseline: computed-torque
+      preset: wide
+      env_id: IRB140/CircleTracking-v2
+      base_controller: computed-torque
+      env_kwargs:
+        action_mode: gains
+        base_controller: computed-torque
+        kp:
+        - 1149.8313036300951
+        - 1128.282406321078
+        - 497.064616367092
+        kd:
+        - 11.183241783292107
+        - 11.567481440823226
+        - 13.258978016884933
+        speed_scale: 0.9974874416811442
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 1149.8313036300951
+        - 1128.282406321078
+        - 497.064616367092
+        kd:
+        - 11.183241783292107
+        - 11.567481440823226
+        - 13.258978016884933
+        speed_scale: 0.9974874416811442
+      effective_gains:
+        kp:
+        - 1149.831304
+        - 1128.282406
+        - 497.064616
+        kd:
+        - 11.183242
+        - 11.567481
+        - 13.258978
+      training:
+        objective_mm_mean: 96.88035
+        path_error_rms_mm_mean: 34.556761
+        path_speed_ratio_mean: 0.992056
+        termination_rate: 0.0
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 46.760454
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm);
+          plus 10 mm for every 0.01 of RMS torque increment per control period (share
+          of tau_max) above 0.25, within the same cap'
+      interior:
+        required: false
+        margin: 0.167504
+        margins:
+          kp_1: 0.481076
+          kp_2: 0.48364
+          kp_3: 0.405251
+          kd_1: 0.231855
+          kd_2: 0.237083
+          kd_3: 0.258205
+          speed_scale: 0.167504
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        patience: 50
+        trials_run: 150
+        space:
+          kp:
+            low: 25.0
+            high: 40000.0
+            unit: 1/s^2
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 2.5
+            high: 1600.0
+            unit: 1/s
+            scale: log
+            values: 3
+            target: env
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 238.0
+        seconds_per_trial: 1.587
+        optuna: 5.1.0
+        cpu_count: 2
+    deflection:
+      baseline: deflection
+      preset: wide
+      env_id: IRB140/CircleTracking-v2
+      base_controller: deflection
+      env_kwargs:
+        action_mode: gains
+        base_controller: deflection
+        kp:
+        - 7011.883025989087
+        - 11132.977938704755
+        - 2135.6727951387866
+        kd:
+        - 9.850741603763852
+        - 7.4888465511486775
+        - 8.933987919583359
+        speed_scale: 0.9973998385390722
+        controller_options:
+          ki:
+          - 1400.3114787580032
+          - 244.59576634128547
+          - 0.17436769954146175
+          smoothing_s: 0.015486660954795534
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 7011.883025989087
+        - 11132.977938704755
+        - 2135.6727951387866
+        kd:
+        - 9.850741603763852
+        - 7.4888465511486775
+        - 8.933987919583359
+        ki:
+        - 1400.3114787580032
+        - 244.59576634128547
+        - 0.17436769954146175
+        smoothing_s: 0.015486660954795534
+        speed_scale: 0.9973998385390722
+      effective_gains:
+        kp:
+        - 7011.883026
+        - 11132.977939
+        - 2135.672795
+        kd:
+        - 9.850742
+        - 7.488847
+        - 8.933988
+      training:
+        objective_mm_mean: 6.501514
+        path_error_rms_mm_mean: 6.501514
+        path_speed_ratio_mean: 0.99686
+        termination_rate: 0.0
+        start_objective_mm_mean: 26.350717
+        start_path_error_rms_mm_mean: 26.350717
+        start_values:
+          kp:
+          - 1000.0
+          - 1000.0
+          - 1000.0
+          kd:
+          - 10.0
+          - 10.0
+          - 10.0
+          ki:
+          - 1.0
+          - 1.0
+          - 1.0
+          smoothing_s: 0.003
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm);
+          plus 10 mm for every 0.01 of RMS torque increment per control period (share
+          of tau_max) above 0.25, within the same cap'
+      interior:
+        required: false
+        margin: 0.044086
+        margins:
+          kp_1: 0.210429
+          kp_2: 0.143503
+          kp_3: 0.382529
+          kd_1: 0.494551
+          kd_2: 0.465765
+          kd_3: 0.491308
+          ki_1: 0.242992
+          ki_2: 0.381345
+          ki_3: 0.044086
+          smoothing_s: 0.085373
+          speed_scale: 0.173344
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          start values (speed_scale at its range's centre), sigma = 1/6
+        patience: 50
+        trials_run: 150
+        space:
+          kp:
+            low: 30.0
+            high: 30000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 0.3
+            high: 300.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 30000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+          smoothing_s:
+            low: 0.001
+            high: 0.02
+            unit: s
+            scale: log
+            values: 1
+            target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 702.9
+        seconds_per_trial: 4.686
+        optuna: 5.1.0
+        cpu_count: 2
+    adaptive:
+      baseline: adaptive
+      preset: wide
+      env_id: IRB140/CircleTracking-v2
+      base_controller: adaptive
+      env_kwargs:
+        action_mode: gains
+        base_controller: adaptive
+        kp:
+        - 2278.7554568463916
+        - 2238.516513794196
+        - 1701.8322755924817
+        kd:
+        - 41.653669522908714
+        - 35.4573099977863
+        - 20.096473274237855
+        speed_scale: 0.9927484838985651
+        controller_options:
+          gamma: 0.005124611966483523
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 2278.7554568463916
+        - 2238.516513794196
+        - 1701.8322755924817
+        kd:
+        - 41.653669522908714
+        - 35.4573099977863
+        - 20.096473274237855
+        gamma: 0.005124611966483523
+        speed_scale: 0.9927484838985651
+      effective_gains:
+        kp:
+        - 2278.755457
+        - 2238.516514
+        - 1701.832276
+        kd:
+        - 41.65367
+        - 35.45731
+        - 20.096473
+      training:
+        objective_mm_mean: 8.617094
+        path_error_rms_mm_mean: 8.118535
+        path_speed_ratio_mean: 0.99222
+        termination_rate: 0.0
+        start_objective_mm_mean: 47.61463
+        start_path_error_rms_mm_mean: 41.941207
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+          gamma: 0.01
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm);
+          plus 10 mm for every 0.01 of RMS torque increment per control period (share
+          of tau_max) above 0.25, within the same cap'
+      interior:
+        required: false
+        margin: 0.342369
+        margins:
+          kp_1: 0.45183
+          kp_2: 0.453628
+          kp_3: 0.481306
+          kd_1: 0.425532
+          kd_2: 0.407155
+          kd_3: 0.342369
+          gamma: 0.45161
+          speed_scale: 0.483434
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        patience: 50
+        trials_run: 122
+        space:
+          kp:
+            low: 10.0
+            high: 200000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 1.0
+            high: 6400.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          gamma:
+            low: 1.0e-05
+            high: 10.0
+            unit: '1'
+            scale: log
+            values: 1
+            target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 823.1
+        seconds_per_trial: 6.747
+        optuna: 5.1.0
+        cpu_count: 2
