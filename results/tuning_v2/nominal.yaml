@@ -1340,3 +1340,370 @@ presets:
         seconds_per_trial: 3.369
         optuna: 5.1.0
         cpu_count: 2
+    orbital-computed-torque:
+      baseline: orbital-computed-torque
+      preset: nominal
+      env_id: IRB140/CircleTracking-v2
+      base_controller: orbital-computed-torque
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital-computed-torque
+        kp:
+        - 250.0
+        - 250.0
+        - 250.0
+        kd:
+        - 50.0
+        - 50.0
+        - 50.0
+        speed_scale: 1.0
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 250.0
+        - 250.0
+        - 250.0
+        kd:
+        - 50.0
+        - 50.0
+        - 50.0
+        speed_scale: 1.0
+      effective_gains:
+        kp:
+        - 250.0
+        - 250.0
+        - 250.0
+        kd:
+        - 50.0
+        - 50.0
+        - 50.0
+      training:
+        objective_mm_mean: 100.0
+        path_error_rms_mm_mean: 48.447137
+        path_speed_ratio_mean: 0.262105
+        termination_rate: 0.75
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 48.447137
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm);
+          plus 10 mm for every 0.01 of RMS torque increment per control period (share
+          of tau_max) above 0.25, within the same cap'
+      interior:
+        required: false
+        margin: 0.0
+        margins:
+          kp_1: 0.312098
+          kp_2: 0.312098
+          kp_3: 0.312098
+          kd_1: 0.46363
+          kd_2: 0.46363
+          kd_3: 0.46363
+          speed_scale: 0.0
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        patience: 50
+        trials_run: 150
+        space:
+          kp:
+            low: 25.0
+            high: 40000.0
+            unit: 1/s^2
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 2.5
+            high: 1600.0
+            unit: 1/s
+            scale: log
+            values: 3
+            target: env
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 297.2
+        seconds_per_trial: 1.981
+        optuna: 5.1.0
+        cpu_count: 2
+    orbital-adaptive:
+      baseline: orbital-adaptive
+      preset: nominal
+      env_id: IRB140/CircleTracking-v2
+      base_controller: orbital-adaptive
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital-adaptive
+        kp:
+        - 250.0
+        - 250.0
+        - 250.0
+        kd:
+        - 50.0
+        - 50.0
+        - 50.0
+        speed_scale: 1.0
+        controller_options:
+          gamma: 0.01
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 250.0
+        - 250.0
+        - 250.0
+        kd:
+        - 50.0
+        - 50.0
+        - 50.0
+        gamma: 0.01
+        speed_scale: 1.0
+      effective_gains:
+        kp:
+        - 250.0
+        - 250.0
+        - 250.0
+        kd:
+        - 50.0
+        - 50.0
+        - 50.0
+      training:
+        objective_mm_mean: 82.185384
+        path_error_rms_mm_mean: 25.008458
+        path_speed_ratio_mean: 0.982917
+        termination_rate: 0.0
+        start_objective_mm_mean: 82.185384
+        start_path_error_rms_mm_mean: 25.008458
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+          gamma: 0.01
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm);
+          plus 10 mm for every 0.01 of RMS torque increment per control period (share
+          of tau_max) above 0.25, within the same cap'
+      interior:
+        required: false
+        margin: 0.0
+        margins:
+          kp_1: 0.325024
+          kp_2: 0.325024
+          kp_3: 0.325024
+          kd_1: 0.446371
+          kd_2: 0.446371
+          kd_3: 0.446371
+          gamma: 0.5
+          speed_scale: 0.0
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        patience: 50
+        trials_run: 51
+        space:
+          kp:
+            low: 10.0
+            high: 200000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 1.0
+            high: 6400.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          gamma:
+            low: 1.0e-05
+            high: 10.0
+            unit: '1'
+            scale: log
+            values: 1
+            target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 240.9
+        seconds_per_trial: 4.724
+        optuna: 5.1.0
+        cpu_count: 2
+    best-fixed-gains:
+      baseline: best-fixed-gains
+      preset: nominal
+      env_id: IRB140/CircleTracking-v2
+      base_controller: orbital
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital
+        speed_scale: 0.9912725763906525
+      action:
+      - -0.28761491873062484
+      - -0.18124052848993666
+      - -0.09216413449804806
+      - 0.634225091170971
+      - -0.07056658739110178
+      - 0.22180430929528439
+      values:
+        kp_exponent:
+        - -0.28761491873062484
+        - -0.18124052848993666
+        - -0.09216413449804806
+        kd_exponent:
+        - 0.634225091170971
+        - -0.07056658739110178
+        - 0.22180430929528439
+        speed_scale: 0.9912725763906525
+      effective_gains:
+        kp:
+        - 2026.760202
+        - 2960.832693
+        - 2754.927082
+        kd:
+        - 31.635092
+        - 23.28888
+        - 4.269903
+      training:
+        objective_mm_mean: 98.904483
+        path_error_rms_mm_mean: 4.328908
+        path_speed_ratio_mean: 0.969255
+        termination_rate: 0.0
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 14.941967
+        start_values:
+          kp_exponent:
+          - 0.0
+          - 0.0
+          - 0.0
+          kd_exponent:
+          - 0.0
+          - 0.0
+          - 0.0
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm);
+          plus 10 mm for every 0.01 of RMS torque increment per control period (share
+          of tau_max) above 0.25, within the same cap'
+      interior:
+        required: true
+        margin: 0.182887
+        margins:
+          kp_exponent_1: 0.356193
+          kp_exponent_2: 0.40938
+          kp_exponent_3: 0.453918
+          kd_exponent_1: 0.182887
+          kd_exponent_2: 0.464717
+          kd_exponent_3: 0.389098
+          speed_scale: 0.418172
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        patience: 50
+        trials_run: 54
+        space:
+          kp_exponent:
+            low: -1.0
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 3
+            target: action
+          kd_exponent:
+            low: -1.0
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 3
+            target: action
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 176.2
+        seconds_per_trial: 3.263
+        optuna: 5.1.0
+        cpu_count: 2

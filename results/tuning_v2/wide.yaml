@@ -1040,3 +1040,303 @@ presets:
         seconds_per_trial: 6.747
         optuna: 5.1.0
         cpu_count: 2
+    orbital-spong:
+      baseline: orbital-spong
+      preset: wide
+      env_id: IRB140/CircleTracking-v2
+      base_controller: orbital-spong
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital-spong
+        kp:
+        - 1359.0439774875824
+        - 2430.3491004345224
+        - 151.7423513647347
+        kd:
+        - 77.90459347583577
+        - 54.92420593881041
+        - 21.086017267210856
+        speed_scale: 0.9980150866436718
+        controller_options:
+          ki:
+          - 431.7038845297642
+          - 0.24058240559658614
+          - 5.624747853023563
+          smoothing_s: 0.007032236948285167
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 1359.0439774875824
+        - 2430.3491004345224
+        - 151.7423513647347
+        kd:
+        - 77.90459347583577
+        - 54.92420593881041
+        - 21.086017267210856
+        ki:
+        - 431.7038845297642
+        - 0.24058240559658614
+        - 5.624747853023563
+        smoothing_s: 0.007032236948285167
+        speed_scale: 0.9980150866436718
+      effective_gains:
+        kp:
+        - 1359.043977
+        - 2430.3491
+        - 151.742351
+        kd:
+        - 77.904593
+        - 54.924206
+        - 21.086017
+      training:
+        objective_mm_mean: 87.271623
+        path_error_rms_mm_mean: 22.08731
+        path_speed_ratio_mean: 0.946472
+        termination_rate: 0.0
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 33.295055
+        start_values:
+          kp:
+          - 1000.0
+          - 1000.0
+          - 1000.0
+          kd:
+          - 10.0
+          - 10.0
+          - 10.0
+          ki:
+          - 1.0
+          - 1.0
+          - 1.0
+          smoothing_s: 0.003
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm);
+          plus 10 mm for every 0.01 of RMS torque increment per control period (share
+          of tau_max) above 0.25, within the same cap'
+      interior:
+        required: false
+        margin: 0.06961
+        margins:
+          kp_1: 0.447963
+          kp_2: 0.363818
+          kp_3: 0.234662
+          kd_1: 0.195186
+          kd_2: 0.245786
+          kd_3: 0.384376
+          ki_1: 0.336296
+          ki_2: 0.06961
+          ki_3: 0.31953
+          smoothing_s: 0.348905
+          speed_scale: 0.132328
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; trial 1 and CMA-ES's initial mean = the
+          start values (speed_scale at its range's centre), sigma = 1/6
+        patience: 50
+        trials_run: 150
+        space:
+          kp:
+            low: 30.0
+            high: 30000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 0.3
+            high: 300.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 30000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+          smoothing_s:
+            low: 0.001
+            high: 0.02
+            unit: s
+            scale: log
+            values: 1
+            target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 375.1
+        seconds_per_trial: 2.501
+        optuna: 5.1.0
+        cpu_count: 2
+    orbital-pid:
+      baseline: orbital-pid
+      preset: wide
+      env_id: IRB140/CircleTracking-v2
+      base_controller: orbital-pid
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital-pid
+        kp:
+        - 23.411076533160465
+        - 909.8079828792361
+        - 117.66570490317494
+        kd:
+        - 12.169589099093718
+        - 53.597664784954304
+        - 7.878185968554477
+        speed_scale: 0.9930756879060704
+        controller_options:
+          ki:
+          - 10.33629634953664
+          - 29.69062782405615
+          - 7.375139700998834
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 23.411076533160465
+        - 909.8079828792361
+        - 117.66570490317494
+        kd:
+        - 12.169589099093718
+        - 53.597664784954304
+        - 7.878185968554477
+        ki:
+        - 10.33629634953664
+        - 29.69062782405615
+        - 7.375139700998834
+        speed_scale: 0.9930756879060704
+      effective_gains:
+        kp:
+        - 23.411077
+        - 909.807983
+        - 117.665705
+        kd:
+        - 12.169589
+        - 53.597665
+        - 7.878186
+      training:
+        objective_mm_mean: 82.784269
+        path_error_rms_mm_mean: 45.38699
+        path_speed_ratio_mean: 0.900155
+        termination_rate: 0.5
+        start_objective_mm_mean: 96.890781
+        start_path_error_rms_mm_mean: 46.735577
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+          ki:
+          - 300.0
+          - 300.0
+          - 300.0
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm);
+          plus 10 mm for every 0.01 of RMS torque increment per control period (share
+          of tau_max) above 0.25, within the same cap'
+      interior:
+        required: false
+        margin: 0.085891
+        margins:
+          kp_1: 0.085891
+          kp_2: 0.455461
+          kp_3: 0.248929
+          kd_1: 0.285135
+          kd_2: 0.4543
+          kd_3: 0.235519
+          ki_1: 0.335727
+          ki_2: 0.412103
+          ki_3: 0.311295
+          speed_scale: 0.461621
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        patience: 50
+        trials_run: 150
+        space:
+          kp:
+            low: 10.0
+            high: 200000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 1.0
+            high: 6400.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          ki:
+            low: 0.1
+            high: 100000.0
+            unit: N m/(rad s)
+            scale: log
+            values: 3
+            target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 377.2
+        seconds_per_trial: 2.515
+        optuna: 5.1.0
+        cpu_count: 2
