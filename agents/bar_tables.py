@@ -20,10 +20,20 @@ from __future__ import annotations
 
 import re
 import sys
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-__all__ = ["budgets_table", "results_table", "feasibility_table", "render", "inputs", "main"]
+__all__ = [
+    "POLICY_CELLS",
+    "policy_table",
+    "budgets_table",
+    "results_table",
+    "feasibility_table",
+    "render",
+    "inputs",
+    "main",
+]
 
 _MARKERS = "<!-- begin {name} -->\n(.*?)<!-- end {name} -->"
 
@@ -49,6 +59,32 @@ def budgets_table(tuned: dict[str, Any]) -> str:
     return "\n".join(rows) + "\n"
 
 
+POLICY_CELLS: dict[str, Callable[[dict[str, Any]], str]] = {
+    "policy": lambda r: f"`{r['policy']}`",
+    "policy (kind)": lambda r: f"`{r['policy']}`{KIND_MARK.get(r['kind'], '')}",
+    "kind": lambda r: r["kind"],
+    "score": lambda r: f"{r['score_mm_mean']:.3f}",
+    "ratio": lambda r: f"{r['ratio_to_best_baseline']:.3f}",
+    "gap": lambda r: "-" if r.get("gap_closed") is None else f"{r['gap_closed']:.2f}",
+    "termination": lambda r: f"{r['termination_rate']:.2f}",
+    "speed": lambda r: f"{r['path_speed_ratio_mean']:.3f}",
+    "rms": lambda r: f"{r['path_error_rms_mm_mean']:.3f}",
+    "torque increment": lambda r: f"{r['torque_increment_mean']:.3f}",
+    "chattering": lambda r: f"{r['chattering_rate']:.2f}",
+}
+"""The cells of a benchmark policy row (an entry of `report["presets"][p]["policies"]`)."""
+KIND_MARK = {"agent": " (agent)", "oracle": " (oracle)"}
+
+
+def policy_table(policies: list[dict[str, Any]], columns: list[tuple[str, str]]) -> list[str]:
+    """Markdown lines: a table of `policies` by ascending score, one column per
+    (header, `POLICY_CELLS` key) of `columns`."""
+    lines = ["| " + " | ".join(header for header, _ in columns) + " |", "|" + "---|" * len(columns)]
+    for row in sorted(policies, key=lambda r: r["score_mm_mean"]):
+        lines.append("| " + " | ".join(POLICY_CELLS[key](row) for _, key in columns) + " |")
+    return lines
+
+
 def results_table(benchmark: dict[str, Any]) -> str:
     """Markdown: per preset, every policy of an `irb140 benchmark` report by score."""
     lines = [
@@ -67,19 +103,21 @@ def results_table(benchmark: dict[str, Any]) -> str:
                 else f", oracle {entry['oracle_score_mm']:.3f} mm"
             ),
             "",
-            "| policy | kind | score [mm] | / best baseline | gap closed | term. | "
-            "speed/plan | Δτ/τmax | chattering |",
-            "|---|---|---|---|---|---|---|---|---|",
+            *policy_table(
+                entry["policies"],
+                [
+                    ("policy", "policy"),
+                    ("kind", "kind"),
+                    ("score [mm]", "score"),
+                    ("/ best baseline", "ratio"),
+                    ("gap closed", "gap"),
+                    ("term.", "termination"),
+                    ("speed/plan", "speed"),
+                    ("Δτ/τmax", "torque increment"),
+                    ("chattering", "chattering"),
+                ],
+            ),
         ]
-        for row in sorted(entry["policies"], key=lambda r: r["score_mm_mean"]):
-            gap = row.get("gap_closed")
-            lines.append(
-                f"| `{row['policy']}` | {row['kind']} | {row['score_mm_mean']:.3f} | "
-                f"{row['ratio_to_best_baseline']:.3f} | "
-                f"{'-' if gap is None else f'{gap:.2f}'} | {row['termination_rate']:.2f} | "
-                f"{row['path_speed_ratio_mean']:.3f} | {row['torque_increment_mean']:.3f} | "
-                f"{row['chattering_rate']:.2f} |"
-            )
         lines.append("")
     return "\n".join(lines)
 
