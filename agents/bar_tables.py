@@ -27,6 +27,7 @@ from typing import Any
 __all__ = [
     "POLICY_CELLS",
     "policy_table",
+    "evaluation_table",
     "budgets_table",
     "results_table",
     "feasibility_table",
@@ -82,6 +83,26 @@ def policy_table(policies: list[dict[str, Any]], columns: list[tuple[str, str]])
     lines = ["| " + " | ".join(header for header, _ in columns) + " |", "|" + "---|" * len(columns)]
     for row in sorted(policies, key=lambda r: r["score_mm_mean"]):
         lines.append("| " + " | ".join(POLICY_CELLS[key](row) for _, key in columns) + " |")
+    return lines
+
+
+def evaluation_table(policies: list[dict[str, Any]]) -> list[str]:
+    """Markdown lines: the policies of an `irb140 evaluate` report (its order), with their
+    path error, speed against the plan, saturation and termination."""
+    lines = [
+        "| policy | RMS path [mm] mean ± std | median | worst max [mm] | speed/plan "
+        "| τ sat. | q̇ sat. | term. |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for e in policies:
+        name = e["policy"] + (f" (tuned on `{e['tuned_on']}`)" if e.get("note") else "")
+        lines.append(
+            f"| {name} | {e['path_error_rms_mm_mean']:.3f} ± {e['path_error_rms_mm_std']:.3f} "
+            f"| {e['path_error_rms_mm_median']:.3f} | {e['path_error_max_mm_worst']:.2f} "
+            f"| {e['path_speed_ratio_mean']:.3f} | {e['torque_saturation_mean']:.1%} "
+            f"| {e.get('speed_saturation_mean', float('nan')):.1%} "
+            f"| {e['termination_rate']:.0%} |"
+        )
     return lines
 
 

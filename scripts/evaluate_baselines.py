@@ -29,6 +29,7 @@ import sys
 import time
 from pathlib import Path
 
+from agents.bar_tables import evaluation_table
 from agents.baselines import FIXED_BASELINES, TUNED_BASELINES
 from irb140_env.files import write_text
 
@@ -103,18 +104,8 @@ def markdown(reports: dict[str, dict]) -> str:
             f"`{preset}` ({report['env_id']}, {report['episodes']} robots, seeds "
             f"{report['seeds'][0]}…{report['seeds'][1]}, {report['laps']} laps):",
             "",
-            "| policy | RMS path [mm] mean ± std | median | worst max [mm] | speed/plan "
-            "| τ sat. | q̇ sat. | term. |",
-            "|---|---|---|---|---|---|---|---|",
+            *evaluation_table(report["policies"]),
         ]
-        for e in report["policies"]:
-            name = e["policy"] + (f" (tuned on `{e['tuned_on']}`)" if e.get("note") else "")
-            lines.append(
-                f"| {name} | {e['path_error_rms_mm_mean']:.3f} ± {e['path_error_rms_mm_std']:.3f} "
-                f"| {e['path_error_rms_mm_median']:.3f} | {e['path_error_max_mm_worst']:.2f} "
-                f"| {e['path_speed_ratio_mean']:.3f} | {e['torque_saturation_mean']:.1%} "
-                f"| {e['speed_saturation_mean']:.1%} | {e['termination_rate']:.0%} |"
-            )
         if report["paired"]:
             lines += [
                 "",

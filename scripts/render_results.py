@@ -565,6 +565,8 @@ def agents_page(inputs: Inputs) -> str:
 
 def baselines_v1_page(inputs: Inputs) -> str:
     """docs/results/baselines-v1.md: the v1 evaluation of every rigid-model baseline."""
+    from agents.bar_tables import evaluation_table
+
     body: list[str] = []
     for preset, report in inputs.baselines.items():
         body += [
@@ -585,19 +587,8 @@ def baselines_v1_page(inputs: Inputs) -> str:
                     ("machine", _recorded_machine(report)),
                 ]
             ),
-            "| policy | RMS path [mm] mean ± std | median | worst max [mm] | speed/plan "
-            "| τ sat. | q̇ sat. | term. |",
-            "|---|---|---|---|---|---|---|---|",
+            *evaluation_table(report["policies"]),
         ]
-        for e in report["policies"]:
-            name = e["policy"] + (f" (tuned on `{e['tuned_on']}`)" if e.get("note") else "")
-            body.append(
-                f"| {name} | {e['path_error_rms_mm_mean']:.3f} ± {e['path_error_rms_mm_std']:.3f} "
-                f"| {e['path_error_rms_mm_median']:.3f} | {e['path_error_max_mm_worst']:.2f} "
-                f"| {e['path_speed_ratio_mean']:.3f} | {e['torque_saturation_mean']:.1%} "
-                f"| {e.get('speed_saturation_mean', float('nan')):.1%} "
-                f"| {e['termination_rate']:.0%} |"
-            )
         if report.get("paired"):
             body += [
                 "",
