@@ -4,7 +4,7 @@ lines (scripts/fuzz_cli.py) do not reach.
 Classes of cases, each a real `irb140 ...` (the console script as pip writes it from
 this checkout's `[project.scripts]`) in a scratch folder:
 
-- disk-full: plan, evaluate --explain, evaluate, demo, train and train --resume with
+- disk-full: plan, evaluate --explain, evaluate, demo, train, train --resume and sweep with
   their previous outputs in place and a disk with 0 B .. 256 kB left. On a small tmpfs
   when this machine lets us mount one (root), else a per-file size limit
   (RLIMIT_FSIZE: writes beyond it fail with EFBIG, the same OSError path as ENOSPC);
@@ -271,6 +271,12 @@ KNOWN: dict[str, tuple[str, ...]] = {
         "handlers): before any line of the project runs, nothing the project can handle",
         ("init_import_site",),
     ),
+    "sweep on a full disk inside Tune": (
+        "open (issue 25): a trial that hits a full disk in Ray Tune's storage sync; Ray logs "
+        "the trial's traceback, Tune leaves truncated state files under tune/ and the "
+        "sweep's one line ('Ran out of input') names no file; the previous report is kept",
+        ("No space left on device", "irb140 sweep: error: Ran out of input"),
+    ),
 }
 
 
@@ -416,6 +422,7 @@ def disk_full_cases(scratch: Path, quick: bool, tmpfs: bool = True) -> list[Verd
     try:
         work = disk.path
         write_text(work / "train.yaml", TRAIN_CONFIG)
+        write_text(work / "sweep.yaml", SWEEP_CONFIG.format(train=work / "train.yaml"))
         # The previous outputs, made on a disk with room (the run folder trains for real).
         ran = irb140(["train", "--config", "train.yaml", "--out", "run", "--no-progress"], work)
         if ran.code != 0:
@@ -424,6 +431,7 @@ def disk_full_cases(scratch: Path, quick: bool, tmpfs: bool = True) -> list[Verd
             "explain.json": '{"previous": true}\n',
             "report.json": '{"previous": true}\n',
             "demo/report.json": '{"previous": true}\n',
+            "sweep.json": '{"previous": true}\n',
         }
         for rel, text in previous.items():
             (work / rel).parent.mkdir(parents=True, exist_ok=True)
@@ -457,6 +465,16 @@ def disk_full_cases(scratch: Path, quick: bool, tmpfs: bool = True) -> list[Verd
             "demo --out": ["demo", "--episodes", "1", "--out", "demo", "--no-progress"],
             "train new run": ["train", "--config", "train.yaml", "--out", "run2", "--no-progress"],
             "train --resume": ["train", "--resume", "run", "--timesteps", "192", "--no-progress"],
+            "sweep --json": [
+                "sweep",
+                "--config",
+                "sweep.yaml",
+                "--out",
+                "sweep_run",
+                "--json",
+                "sweep.json",
+                "--quiet",
+            ],
         }
         if quick:
             commands = {
@@ -497,6 +515,7 @@ def disk_full_cases(scratch: Path, quick: bool, tmpfs: bool = True) -> list[Verd
                 verdicts.append(verdict)
                 # A resumed run that succeeded moves on: keep the folder as it is now.
                 shutil.rmtree(work / "run2", ignore_errors=True)
+                shutil.rmtree(work / "sweep_run", ignore_errors=True)
     finally:
         disk.close()
     return verdicts
