@@ -1340,3 +1340,370 @@ presets:
         seconds_per_trial: 2.515
         optuna: 5.1.0
         cpu_count: 2
+    orbital-computed-torque:
+      baseline: orbital-computed-torque
+      preset: wide
+      env_id: IRB140/CircleTracking-v2
+      base_controller: orbital-computed-torque
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital-computed-torque
+        kp:
+        - 250.0
+        - 250.0
+        - 250.0
+        kd:
+        - 50.0
+        - 50.0
+        - 50.0
+        speed_scale: 1.0
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 250.0
+        - 250.0
+        - 250.0
+        kd:
+        - 50.0
+        - 50.0
+        - 50.0
+        speed_scale: 1.0
+      effective_gains:
+        kp:
+        - 250.0
+        - 250.0
+        - 250.0
+        kd:
+        - 50.0
+        - 50.0
+        - 50.0
+      training:
+        objective_mm_mean: 100.0
+        path_error_rms_mm_mean: 52.844062
+        path_speed_ratio_mean: 0.302691
+        termination_rate: 0.8125
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 52.844062
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm);
+          plus 10 mm for every 0.01 of RMS torque increment per control period (share
+          of tau_max) above 0.25, within the same cap'
+      interior:
+        required: false
+        margin: 0.0
+        margins:
+          kp_1: 0.312098
+          kp_2: 0.312098
+          kp_3: 0.312098
+          kd_1: 0.46363
+          kd_2: 0.46363
+          kd_3: 0.46363
+          speed_scale: 0.0
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        patience: 50
+        trials_run: 150
+        space:
+          kp:
+            low: 25.0
+            high: 40000.0
+            unit: 1/s^2
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 2.5
+            high: 1600.0
+            unit: 1/s
+            scale: log
+            values: 3
+            target: env
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 211.4
+        seconds_per_trial: 1.41
+        optuna: 5.1.0
+        cpu_count: 2
+    orbital-adaptive:
+      baseline: orbital-adaptive
+      preset: wide
+      env_id: IRB140/CircleTracking-v2
+      base_controller: orbital-adaptive
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital-adaptive
+        kp:
+        - 250.0
+        - 250.0
+        - 250.0
+        kd:
+        - 50.0
+        - 50.0
+        - 50.0
+        speed_scale: 1.0
+        controller_options:
+          gamma: 0.01
+      action:
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      - 0.0
+      values:
+        kp:
+        - 250.0
+        - 250.0
+        - 250.0
+        kd:
+        - 50.0
+        - 50.0
+        - 50.0
+        gamma: 0.01
+        speed_scale: 1.0
+      effective_gains:
+        kp:
+        - 250.0
+        - 250.0
+        - 250.0
+        kd:
+        - 50.0
+        - 50.0
+        - 50.0
+      training:
+        objective_mm_mean: 88.766087
+        path_error_rms_mm_mean: 40.401676
+        path_speed_ratio_mean: 0.941428
+        termination_rate: 0.1875
+        start_objective_mm_mean: 88.766087
+        start_path_error_rms_mm_mean: 40.401676
+        start_values:
+          kp:
+          - 250.0
+          - 250.0
+          - 250.0
+          kd:
+          - 50.0
+          - 50.0
+          - 50.0
+          gamma: 0.01
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm);
+          plus 10 mm for every 0.01 of RMS torque increment per control period (share
+          of tau_max) above 0.25, within the same cap'
+      interior:
+        required: false
+        margin: 0.0
+        margins:
+          kp_1: 0.325024
+          kp_2: 0.325024
+          kp_3: 0.325024
+          kd_1: 0.446371
+          kd_2: 0.446371
+          kd_3: 0.446371
+          gamma: 0.5
+          speed_scale: 0.0
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        patience: 50
+        trials_run: 51
+        space:
+          kp:
+            low: 10.0
+            high: 200000.0
+            unit: N m/rad
+            scale: log
+            values: 3
+            target: env
+          kd:
+            low: 1.0
+            high: 6400.0
+            unit: N m s/rad
+            scale: log
+            values: 3
+            target: env
+          gamma:
+            low: 1.0e-05
+            high: 10.0
+            unit: '1'
+            scale: log
+            values: 1
+            target: option
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 116.5
+        seconds_per_trial: 2.284
+        optuna: 5.1.0
+        cpu_count: 2
+    best-fixed-gains:
+      baseline: best-fixed-gains
+      preset: wide
+      env_id: IRB140/CircleTracking-v2
+      base_controller: orbital
+      env_kwargs:
+        action_mode: gains
+        base_controller: orbital
+        speed_scale: 0.9977721800244442
+      action:
+      - 0.8343035703001958
+      - 0.11388365982398985
+      - -0.8481447276281056
+      - 0.4478549388750652
+      - 0.11910440319347537
+      - -0.6628262999144086
+      values:
+        kp_exponent:
+        - 0.8343035703001958
+        - 0.11388365982398985
+        - -0.8481447276281056
+        kd_exponent:
+        - 0.4478549388750652
+        - 0.11910440319347537
+        - -0.6628262999144086
+        speed_scale: 0.9977721800244442
+      effective_gains:
+        kp:
+        - 9599.853198
+        - 4457.551132
+        - 965.971806
+        kd:
+        - 24.43223
+        - 30.292974
+        - 1.252614
+      training:
+        objective_mm_mean: 93.865257
+        path_error_rms_mm_mean: 12.641259
+        path_speed_ratio_mean: 0.389686
+        termination_rate: 0.0
+        start_objective_mm_mean: 100.0
+        start_path_error_rms_mm_mean: 19.154071
+        start_values:
+          kp_exponent:
+          - 0.0
+          - 0.0
+          - 0.0
+          kd_exponent:
+          - 0.0
+          - 0.0
+          - 0.0
+          speed_scale: 1.0
+        seeds:
+        - 0
+        - 15
+        robots: 16
+        laps: 3
+        init: orbit
+        penalty_mm: 100.0
+        min_speed_ratio: 0.99
+        objective: 'mean over robots of the episode score [mm]: the RMS path error,
+          plus 100 mm for every 1 % of speed/plan (progress against the plan''s own
+          progress over the same time) below 0.99, capped at 100 mm; a terminated
+          episode scores 100 mm (the env''s termination bound path_error_limit_mm);
+          plus 10 mm for every 0.01 of RMS torque increment per control period (share
+          of tau_max) above 0.25, within the same cap'
+      interior:
+        required: true
+        margin: 0.075928
+        margins:
+          kp_exponent_1: 0.082848
+          kp_exponent_2: 0.443058
+          kp_exponent_3: 0.075928
+          kd_exponent_1: 0.276073
+          kd_exponent_2: 0.440448
+          kd_exponent_3: 0.168587
+          speed_scale: 0.148521
+        at_bound: []
+        ok: true
+      search:
+        sampler: optuna.samplers.CmaEsSampler
+        sampler_seed: 0
+        trials: 150
+        start: trial 0 = the start values; CMA-ES from the box centre, sigma = 1/6
+        patience: 50
+        trials_run: 150
+        space:
+          kp_exponent:
+            low: -1.0
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 3
+            target: action
+          kd_exponent:
+            low: -1.0
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 3
+            target: action
+          speed_scale:
+            low: 0.985
+            high: 1.0
+            unit: '1'
+            scale: linear
+            values: 1
+            target: env
+        batched: true
+        wall_time_s: 231.7
+        seconds_per_trial: 1.545
+        optuna: 5.1.0
+        cpu_count: 2
