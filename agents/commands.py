@@ -222,8 +222,8 @@ def add_evaluate_parser(subparsers) -> None:
         f"({agents}), or a path to a trained agent (training folder, rl-zoo3 run folder "
         "logs/<algo>/<env>_<n>, agent.zip bundle or SB3 model zip). Each is ranked by the "
         "benchmark's score against a reference evaluated on the same robots (/ref): on v1 "
-        "the preset's best tuned baseline (every tuned baseline but the oracle runs to find "
-        "it), on v0 orbital PD+. --explain SPEC instead "
+        "and later the preset's best tuned baseline (every tuned baseline but the oracle runs "
+        "to find it), on v0 orbital PD+. --explain SPEC instead "
         "reports how a gain-scheduling policy's gains vary along the lap, between the robots "
         "and with the robots' parameters.",
     )
@@ -297,7 +297,7 @@ def add_evaluate_parser(subparsers) -> None:
         "--reference",
         default=None,
         metavar="SPEC",
-        help="compare with this policy instead (default: the best tuned baseline on v1, "
+        help="compare with this policy instead (default: the best tuned baseline on v1 and later, "
         "orbital PD+ on v0; a given SPEC skips evaluating the other tuned baselines)",
     )
     parser.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -397,8 +397,8 @@ def _explain(args: argparse.Namespace) -> int:
 
 # ------------------------------------------------------------------------------ demo
 def add_demo_parser(subparsers) -> None:
-    from .demo import DEMO_EPISODES, DEMO_PRESETS, demo_env_ids
-    from .env_versions import PRESETS_BY_VERSION, latest_env_id
+    from .demo import DEMO_EPISODES, DEMO_PRESETS, default_demo_env_id, demo_env_ids
+    from .env_versions import PRESETS_BY_VERSION
 
     presets = "; ".join(f"v{v}: {', '.join(names)}" for v, names in PRESETS_BY_VERSION.items())
     defaults = "; ".join(f"v{v}: {', '.join(names)}" for v, names in DEMO_PRESETS.items())
@@ -409,8 +409,9 @@ def add_demo_parser(subparsers) -> None:
         description="Plan the time-optimal lap (and the paper's Bezier and the eq. (10) bound), "
         "then, on each preset's unseen robots, evaluate orbital PD+ at the paper's gains and "
         "the shipped agents of the env's version against the preset's best tuned baseline "
-        "(v1; on v0: PD+, orbital PD+, computed torque, best-fixed-gains and the v0 agents, "
-        "against orbital PD+); print one table a preset and write the figures and report.json.",
+        "(v1 and later; on v0: PD+, orbital PD+, computed torque, best-fixed-gains and the v0 "
+        "agents, against orbital PD+); print one table a preset and write the figures and "
+        "report.json.",
     )
     parser.add_argument(
         "--out",
@@ -423,7 +424,8 @@ def add_demo_parser(subparsers) -> None:
         "--env-id",
         default=None,
         metavar="ID",
-        help=f"the version to run: {', '.join(demo_env_ids())} (default {latest_env_id()})",
+        help=f"the version to run: {', '.join(demo_env_ids())} (default "
+        f"{default_demo_env_id()}: the newest whose tuned baselines and agents both ship)",
     )
     parser.add_argument(
         "--episodes",

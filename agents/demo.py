@@ -38,6 +38,7 @@ __all__ = [
     "run_demo",
     "demo_policies",
     "demo_presets",
+    "default_demo_env_id",
     "demo_env_id",
     "demo_env_ids",
     "plot_preset",
@@ -59,7 +60,11 @@ DEMO_POLICIES = (
 """The v0 demo's policies (its reference is orbital PD+)."""
 DEMO_POLICIES_BY_VERSION: dict[int, tuple[str, ...]] = {0: DEMO_POLICIES}
 """A version's own demo line-up (else: orbital PD+ and the version's shipped agents)."""
-DEMO_PRESETS: dict[int, tuple[str, ...]] = {0: ("paper",), 1: ("paper", "industrial")}
+DEMO_PRESETS: dict[int, tuple[str, ...]] = {
+    0: ("paper",),
+    1: ("paper", "industrial"),
+    2: ("paper", "industrial"),
+}
 """The presets a version's demo runs by default."""
 DEMO_EPISODES = 8
 """Robots per policy and preset by default (the CPU time grows ~2.8 s a robot: 10 robots
@@ -93,16 +98,31 @@ def demo_env_ids() -> list[str]:
     return [i for i in irb140_env.ENV_IDS if re.fullmatch(rf"{re.escape(FAMILY)}-v\d+", i)]
 
 
+def default_demo_env_id() -> str:
+    """The demo's default version: the newest one whose tuned baselines and shipped
+    agents are both present (the demo is agents against the bar); else the tools' default
+    (`agents.env_versions.latest_env_id`). A version whose bar ships before its agents
+    (v2 until its agents are trained) is reached with `--env-id`."""
+    from .env_versions import env_version, latest_env_id
+    from .policies import pretrained_agents
+
+    newest = latest_env_id()
+    for candidate in sorted(demo_env_ids(), key=env_version, reverse=True):
+        if env_version(candidate) <= env_version(newest) and pretrained_agents(candidate):
+            return candidate
+    return newest
+
+
 def demo_env_id(env_id: str | None = None) -> str:
-    """`env_id` (default: the latest version's) if it is one of `demo_env_ids()`.
+    """`env_id` (default: `default_demo_env_id()`) if it is one of `demo_env_ids()`.
 
     Raises:
         ValueError: any other id, naming it and the choices.
     """
-    from .env_versions import bare_id, latest_env_id
+    from .env_versions import bare_id
 
     if env_id is None:
-        return latest_env_id()
+        return default_demo_env_id()
     if bare_id(env_id) not in demo_env_ids():
         raise ValueError(
             f"--env-id {env_id!r}: the demo runs every policy of one version; choose from "

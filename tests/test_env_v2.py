@@ -7,7 +7,9 @@ import numpy as np
 import pytest
 
 import irb140_env
+from agents.demo import default_demo_env_id
 from agents.env_versions import latest_env_id, newest_env_id, score_rule_for
+from agents.policies import pretrained_agents
 from irb140_env.envs import PRESETS_V1, PRESETS_V2, CircleTrackingEnvV1, CircleTrackingEnvV2
 from irb140_env.envs.circle_tracking_v2 import KD_V2, KP_V2, OPTIONS_V2, RANDOMIZATION_V2
 from irb140_env.envs.randomization import RandomizationMixture
@@ -63,11 +65,14 @@ def test_the_score_charges_chatter_in_v2_only():
 
 
 def test_the_tools_default_to_the_newest_version_with_its_bar():
-    # v2 is registered, and irb140_env.make defaults to it; the tools' default stays
-    # the newest version whose tuned baselines ship (configs/baselines_v<N>.yaml)
+    # v2 is registered, irb140_env.make defaults to it, and its tuned baselines ship
+    # (configs/baselines_v2.yaml), so the tools default to it; the demo (agents against
+    # the bar) stays on the newest version whose agents ship too
     assert newest_env_id() == V2 == irb140_env.LATEST_ENV_ID
     assert irb140_env.make().unwrapped.version == 2
-    assert latest_env_id() == "IRB140/CircleTracking-v1"
+    assert latest_env_id() == V2
+    expected_demo = V2 if pretrained_agents(V2) else "IRB140/CircleTracking-v1"
+    assert default_demo_env_id() == expected_demo
 
 
 def test_the_default_base_controller_tracks_the_nominal_robot():
