@@ -9,9 +9,9 @@
   every policy's score on the evaluation robots, its ratio to the best baseline, the share
   of the baseline-to-oracle gap it closes, terminations, speed/plan and chatter.
 
-`render(page, tuned, benchmark)` replaces the text between each pair of markers
-``<!-- begin NAME -->`` / ``<!-- end NAME -->`` of the page (NAME: budgets, results,
-feasibility);
+`render(page, tuned, benchmark, feasibility, suffix=...)` replaces the text between each
+pair of markers ``<!-- begin NAME -->`` / ``<!-- end NAME -->`` of the page (NAME: budgets,
+results, feasibility, each followed by `suffix`: "" for v1's sections, "-v2" for v2's);
 `python -m agents.bar_tables` rewrites `docs/bar.md` in place (atomically), and a test
 fails when the committed page differs from what this renders.
 """
@@ -169,13 +169,15 @@ def render(
     tuned: dict[str, Any],
     benchmark: dict[str, Any] | None,
     feasibility: dict[str, Any] | None = None,
+    suffix: str = "",
 ) -> str:
-    """`page` with its marked sections re-rendered (see the module docstring)."""
-    sections = {"budgets": budgets_table(tuned)}
+    """`page` with the marked sections of one version re-rendered (see the module
+    docstring): NAME + `suffix` for NAME in budgets, results, feasibility."""
+    sections = {f"budgets{suffix}": budgets_table(tuned)}
     if benchmark is not None:
-        sections["results"] = results_table(benchmark)
+        sections[f"results{suffix}"] = results_table(benchmark)
     if feasibility is not None:
-        sections["feasibility"] = feasibility_table(feasibility)
+        sections[f"feasibility{suffix}"] = feasibility_table(feasibility)
     for name, text in sections.items():
         pattern = re.compile(_MARKERS.format(name=name), re.S)
         if not pattern.search(page):
@@ -204,14 +206,21 @@ def inputs(env_id: str = "IRB140/CircleTracking-v1") -> tuple[dict, dict | None,
     return load_tuned(tuned_file_for(env_id)), reports[0], reports[1]
 
 
+BAR_SECTIONS = {"IRB140/CircleTracking-v1": "", "IRB140/CircleTracking-v2": "-v2"}
+"""The versions whose sections `docs/bar.md` holds, with their markers' suffix."""
+
+
 def main(argv: list[str] | None = None) -> int:
     """Rewrite the page (default docs/bar.md) from the shipped files."""
     from irb140_env.files import write_text
 
     args = sys.argv[1:] if argv is None else argv
     page = Path(args[0] if args else "docs/bar.md")
-    tuned, benchmark, feasibility = inputs()
-    write_text(page, render(page.read_text(), tuned, benchmark, feasibility))
+    text = page.read_text()
+    for env_id, suffix in BAR_SECTIONS.items():
+        tuned, benchmark, feasibility = inputs(env_id)
+        text = render(text, tuned, benchmark, feasibility, suffix=suffix)
+    write_text(page, text)
     print(f"wrote {page}")
     return 0
 
