@@ -15,7 +15,12 @@ own folder, reporting each periodic evaluation to Tune.
   or damaged (checked before Tune reads it: Tune itself would silently restart every
   trial) is rebuilt from the trial folders for a grid, and refused for a search, whose
   Optuna state cannot be rebuilt; a damaged trial checkpoint falls back to the newest
-  complete one (`agents.train.find_checkpoint`).
+  complete one (`agents.train.find_checkpoint`);
+- a full disk (ENOSPC, a quota, a file size limit) anywhere in the sweep (a trial's own
+  writes, Tune's state and its copies to the storage folder) ends in one line naming the
+  sweep folder (`SweepDiskFull`), Ray's records of it kept off stderr; Tune's state, when
+  the failure cut any of it short, is set aside as `tune.damaged-N` so that `--resume`
+  rebuilds a grid from its trial folders rather than tripping on it.
 
 Output folder::
 
@@ -30,6 +35,7 @@ from __future__ import annotations
 
 import contextlib
 import csv
+import errno
 import io
 import json
 import logging
@@ -50,7 +56,15 @@ from irb140_env.files import write_json
 from .config import TrainConfig
 from .sweep_config import SweepSpec, apply_overrides, variant_id
 
-__all__ = ["run_sweep", "run_trial", "TrialRecord", "SweepRun", "SweepContext", "connect"]
+__all__ = [
+    "run_sweep",
+    "run_trial",
+    "TrialRecord",
+    "SweepRun",
+    "SweepContext",
+    "SweepDiskFull",
+    "connect",
+]
 
 EXPERIMENT = "tune"
 _TRIAL_INDEX = "__trial_index__"  # ray.tune.search.repeater.TRIAL_INDEX
@@ -570,6 +584,141 @@ def _set_aside(experiment: Path) -> Path | None:
     return aside
 
 
+_DISK_FULL = (errno.ENOSPC, errno.EDQUOT, errno.EFBIG)  # no room: the disk, a quota, a size limit
+
+
+class SweepDiskFull(OSError):
+    """A sweep that ran out of room in its folder `out`; `str()` is one line naming it:
+    ``cannot write into the sweep folder OUT: REASON (STATE)``, STATE what became of
+    Tune's state (intact, or cut short and set aside as `aside`). `errno` / `strerror`
+    are the underlying error's."""
+
+    def __init__(
+        self,
+        out: str | Path,
+        errno: int | None,
+        strerror: str,
+        state: str,
+        aside: str | Path | None = None,
+    ) -> None:
+        super().__init__(errno, strerror)
+        self.out = Path(out)
+        self.state = state
+        self.aside = None if aside is None else Path(aside)
+
+    def __str__(self) -> str:
+        return f"cannot write into the sweep folder {self.out}: {self.strerror} ({self.state})"
+
+    def __reduce__(self):  # picklable despite the signature
+        return (type(self), (self.out, self.errno, self.strerror, self.state, self.aside))
+
+
+def _disk_full(error: BaseException | None) -> OSError | None:
+    """The OSError of a full disk (`_DISK_FULL`) in `error` or its chain (causes,
+    contexts, a Ray task error's `cause`), else None; an error whose text alone says so
+    (a cause Ray could not send back whole) counts too."""
+    seen: set[int] = set()
+    stack = [error]
+    texts = []
+    while stack:
+        found = stack.pop()
+        if found is None or id(found) in seen:
+            continue
+        seen.add(id(found))
+        if isinstance(found, OSError) and found.errno in _DISK_FULL:
+            return found
+        texts.append(str(found))
+        stack += [found.__cause__, found.__context__, getattr(found, "cause", None)]
+    return _disk_full_text(" ".join(texts))
+
+
+def _disk_full_text(text: str) -> OSError | None:
+    for code in _DISK_FULL:
+        if os.strerror(code) in text:
+            return OSError(code, os.strerror(code))
+    return None
+
+
+class _DiskFullLogs(logging.Filter):
+    """On the handlers of Ray's logger while Tune runs: Ray's records of a full disk (a
+    trial's traceback, Tune's failed state sync) and every record after the first are
+    kept off stderr (the sweep ends in one line about it); `error` is that first OSError."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self.error: OSError | None = None
+
+    def filter(self, record: logging.LogRecord) -> bool:
+        if self.error is None:
+            cause = record.exc_info[1] if record.exc_info else None
+            self.error = _disk_full(cause) or _disk_full_text(record.getMessage())
+        return self.error is None
+
+
+@contextlib.contextmanager
+def _disk_full_logs():
+    """`_DiskFullLogs` on the handlers of the `ray` logger (where Ray's and Tune's records
+    end: `ray.init(configure_logging=True)`), for the duration."""
+    logs = _DiskFullLogs()
+    handlers = list(logging.getLogger("ray").handlers)
+    for handler in handlers:
+        handler.addFilter(logs)
+    try:
+        yield logs
+    finally:
+        for handler in handlers:
+            handler.removeFilter(logs)
+
+
+def _trial_files_problem(experiment: Path) -> str | None:
+    """A per-trial file of Tune's that Tune or `_records` reads back (params.json, every
+    row of result.json, error.pkl) and that is not whole, else None."""
+    import ray.cloudpickle as cloudpickle
+
+    if not experiment.is_dir():
+        return None
+    for folder in sorted(p for p in experiment.iterdir() if p.is_dir()):
+        for name in ("params.json", "result.json", "error.pkl"):
+            path = folder / name
+            if not path.is_file():
+                continue
+            try:
+                data = path.read_bytes()
+                if name == "error.pkl":
+                    cloudpickle.loads(data)
+                elif name == "params.json":
+                    json.loads(data)
+                else:
+                    for line in data.decode().splitlines():
+                        if line.strip():
+                            json.loads(line)
+            except Exception as error:
+                return f"{path} is damaged ({type(error).__name__})"
+    return None
+
+
+def _out_of_room(
+    spec: SweepSpec, out: Path, experiment: Path, error: OSError, always: bool = True
+) -> SweepDiskFull | None:
+    """The `SweepDiskFull` of a sweep whose disk filled (`error`), Tune's state set aside
+    as `tune.damaged-N` when the failure cut any of it short. `always` False: None when
+    the state is whole (a failure that Tune recovered from, by a retry)."""
+    problem = None
+    if experiment.exists():
+        problem = _tune_state_problem(experiment) or _trial_files_problem(experiment)
+    if problem is None:
+        if not always:
+            return None
+        state = "Tune's state is whole"
+        aside = None
+    else:
+        aside = _set_aside(experiment)
+        state = f"Tune's state, cut short, is set aside as {aside}: {problem}"
+        if spec.search is not None:
+            state += "; a search cannot continue without it"
+    return SweepDiskFull(out, error.errno, error.strerror or str(error), state, aside)
+
+
 def run_sweep(
     spec: SweepSpec,
     out: str | Path,
@@ -596,7 +745,11 @@ def run_sweep(
         ValueError: `out` holds another sweep (without `resume`), nothing to resume, a
             damaged sweep.json, a search whose Tune state is damaged, a sweep YAML that
             differs from the one `out` was started with, an unreachable address, a Ray
-            that does not start, or a trial larger than every node.
+            that does not start, a trial larger than every node, or Tune's results that
+            cannot be read back.
+        SweepDiskFull: the disk filled (ENOSPC, a quota, a file size limit) in a trial
+            that failed for it, or in Tune's own writes, or cut Tune's state short (then
+            set aside as `tune.damaged-N`); Ray's records of it are kept off stderr.
     """
     out = Path(out).resolve()
     experiment = out / EXPERIMENT
@@ -665,9 +818,32 @@ def run_sweep(
             )
         # Tune prints its experiment banner even at verbose 0.
         quiet = verbose == 0
-        with contextlib.redirect_stdout(io.StringIO()) if quiet else contextlib.nullcontext():
-            tuner.fit()
-        return SweepRun(spec=spec, out=out, trials=_records(experiment, spec, out))
+        with (
+            contextlib.redirect_stdout(io.StringIO()) if quiet else contextlib.nullcontext(),
+            _disk_full_logs() as logs,
+        ):
+            try:
+                results = tuner.fit()
+            except Exception as error:  # Tune's own writes, or reading back what it cut
+                full = _disk_full(error) or logs.error
+                if full is None:
+                    raise
+                raise _out_of_room(spec, out, experiment, full) from None
+        for error in results.errors:  # a trial that failed (after its retries) for it
+            if (full := _disk_full(error)) is not None:
+                raise _out_of_room(spec, out, experiment, full)
+        if logs.error is not None:  # Tune's state sync: recovered unless it is cut short
+            failure = _out_of_room(spec, out, experiment, logs.error, always=False)
+            if failure is not None:
+                raise failure
+        try:
+            trials = _records(experiment, spec, out)
+        except Exception as error:
+            raise ValueError(
+                f"cannot read the sweep's results back from {experiment}: "
+                f"{' '.join(str(error).split())[:200] or type(error).__name__}"
+            ) from None
+        return SweepRun(spec=spec, out=out, trials=trials)
     finally:
         if started:
             import ray

@@ -3,7 +3,8 @@
 Importing this module imports neither Ray, torch nor Stable-Baselines3: the handler does.
 Bad input exits with code 2 and one line (a `ValueError` caught by `irb140_env.cli`); an
 interrupted sweep exits with 130 and the command that continues it; a sweep with failed
-trials exits with 1.
+trials exits with 1; a full disk exits with 2 and one line naming the sweep folder, what
+became of Tune's state and how to continue once there is room.
 """
 
 from __future__ import annotations
@@ -75,7 +76,7 @@ def _sweep(args: argparse.Namespace) -> int:
         spec = spec.with_timesteps(args.timesteps)
     out = Path(args.out) if args.out else Path("runs") / "sweeps" / spec.name
 
-    from .sweep import run_sweep
+    from .sweep import SweepDiskFull, run_sweep
     from .sweep_results import format_table, plot_learning_curves, summarize, write_json
 
     try:
@@ -85,6 +86,14 @@ def _sweep(args: argparse.Namespace) -> int:
     except KeyboardInterrupt:  # before or after Tune's own Ctrl-C handling
         print(f"irb140 sweep: interrupted; continue with: {_resume_command(args)}", file=sys.stderr)
         return 130
+    except SweepDiskFull as error:  # one line (exit 2), as `irb140 train` on a full disk
+        if error.aside is not None and spec.search is not None:
+            then = "start it afresh with another --out"
+        else:
+            then = f"continue with: {_resume_command(args)}"
+        trials = error.out / "trials"
+        kept = f"; the trained trials stay in {trials}" if trials.is_dir() else ""
+        raise ValueError(f"{error}{kept}; once there is room, {then}") from None
     report = summarize(run)
     write_json(report, run.out / "results.json")
     figure = plot_learning_curves(run, run.out / "learning_curves.png")
