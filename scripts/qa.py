@@ -8,7 +8,8 @@ this checkout's `[project.scripts]`) in a scratch folder:
   their previous outputs in place and a disk with 0 B .. 256 kB left. On a small tmpfs
   when this machine lets us mount one (root), else a per-file size limit
   (RLIMIT_FSIZE: writes beyond it fail with EFBIG, the same OSError path as ENOSPC);
-  the report says which.
+  the report says which. A sweep's Tune state is judged by Tune's readers: what stays in
+  tune/ must be whole (a state cut short is set aside as tune.damaged-N).
 - signals: SIGINT or SIGTERM at a random moment of a command, in its first second
   included (seeded: the same moments each run); to the whole process group, as a
   terminal's Ctrl-C, in the first 0.2-3 s while the CLI starts (exactly one line); and
@@ -271,12 +272,6 @@ KNOWN: dict[str, tuple[str, ...]] = {
         "handlers): before any line of the project runs, nothing the project can handle",
         ("init_import_site",),
     ),
-    "sweep on a full disk inside Tune": (
-        "open (issue 25): a trial that hits a full disk in Ray Tune's storage sync; Ray logs "
-        "the trial's traceback, Tune leaves truncated state files under tune/ and the "
-        "sweep's one line ('Ran out of input') names no file; the previous report is kept",
-        ("No space left on device", "irb140 sweep: error: Ran out of input"),
-    ),
 }
 
 
@@ -485,9 +480,14 @@ def disk_full_cases(scratch: Path, quick: bool, tmpfs: bool = True) -> list[Verd
         # checkpoints), but must leave it resumable with whole files (checked below).
         protected = set(previous)
         skip = lambda p: p == disk.filler  # noqa: E731
+        # Tune's own files are judged by Tune's readers (_sweep_state_left), not by their
+        # suffix (basic-variant-state-*.json is a pickle); a damaged state set aside
+        # (tune.damaged-N) is kept as it was found, by design.
+        skip_tune = lambda p: skip(p) or _tune_file(p)  # noqa: E731
         for name, argv in commands.items():
             for leave in leaves:
-                before = snapshot(work, skip)
+                case_skip = skip_tune if name == "sweep --json" else skip
+                before = snapshot(work, case_skip)
                 limit = disk.fill(leave)
                 ran = irb140(argv, work, timeout_s=600, file_size_limit=limit)
                 disk.empty()
@@ -499,7 +499,7 @@ def disk_full_cases(scratch: Path, quick: bool, tmpfs: bool = True) -> list[Verd
                     before,
                     {0, 1, 2},
                     protected,
-                    skip,
+                    case_skip,
                 )
                 if ran.code == 2 and "cannot write" not in ran.stderr:  # files.WriteError
                     verdict.problems.append(
@@ -511,6 +511,11 @@ def disk_full_cases(scratch: Path, quick: bool, tmpfs: bool = True) -> list[Verd
                     problem = _resumable(work / "run")
                     if problem:
                         verdict.data_lost = True
+                        verdict.problems.append(problem)
+                if name == "sweep --json":
+                    problem = _sweep_state_left(work / "sweep_run")
+                    if problem:
+                        verdict.partial = True
                         verdict.problems.append(problem)
                 verdicts.append(verdict)
                 # A resumed run that succeeded moves on: keep the folder as it is now.
@@ -678,6 +683,19 @@ def _resumable(run: Path) -> str | None:
     if not rows:
         return f"{run.name}/evaluations.csv lost its rows"
     return None
+
+
+def _sweep_state_left(sweep: Path) -> str | None:
+    """Why the Tune state that a sweep left in `sweep`/tune would trip its `--resume` or
+    its results (a file Tune reads back cut short, not set aside), else None."""
+    tune = sweep / "tune"
+    if not tune.exists():
+        return None
+    sys.path.insert(0, str(ROOT))
+    from agents.sweep import _trial_files_problem, _tune_state_problem
+
+    problem = _tune_state_problem(tune) or _trial_files_problem(tune)
+    return None if problem is None else f"Tune's state left cut short: {problem}"
 
 
 # --- corrupted artefacts -------------------------------------------------------------------
