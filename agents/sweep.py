@@ -613,10 +613,10 @@ class SweepDiskFull(OSError):
         return (type(self), (self.out, self.errno, self.strerror, self.state, self.aside))
 
 
-def _disk_full(error: BaseException | None) -> OSError | None:
+def _disk_full(error: BaseException | str | None) -> OSError | None:
     """The OSError of a full disk (`_DISK_FULL`) in `error` or its chain (causes,
     contexts, a Ray task error's `cause`), else None; an error whose text alone says so
-    (a cause Ray could not send back whole) counts too."""
+    (a cause Ray could not send back whole, a trial's traceback as text) counts too."""
     seen: set[int] = set()
     stack = [error]
     texts = []
@@ -627,8 +627,9 @@ def _disk_full(error: BaseException | None) -> OSError | None:
         seen.add(id(found))
         if isinstance(found, OSError) and found.errno in _DISK_FULL:
             return found
-        texts.append(str(found))
-        stack += [found.__cause__, found.__context__, getattr(found, "cause", None)]
+        texts.append(str(found))  # ResultGrid.errors may hold a trial's traceback as text
+        for link in ("__cause__", "__context__", "cause"):
+            stack.append(getattr(found, link, None))
     return _disk_full_text(" ".join(texts))
 
 

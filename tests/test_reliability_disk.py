@@ -98,6 +98,8 @@ def test_a_full_disk_is_found_in_the_cause_chain(kind):
     except RuntimeError as wrapped:
         found = sweep._disk_full(wrapped)
     assert found is not None and found.errno == errno.ENOSPC
+    text = sweep._disk_full(f"Traceback ...\nOSError: [Errno 28] {FULL}")  # error.txt's
+    assert text is not None and text.errno == errno.ENOSPC
     assert sweep._disk_full(EOFError("Ran out of input")) is None
     assert sweep._disk_full(OSError(errno.EACCES, "Permission denied")) is None
 
