@@ -114,13 +114,23 @@ def test_every_results_page_says_what_produced_it(outputs):
             assert row in text, (path, row)
 
 
-def test_the_in_progress_tuning_says_so(outputs):
-    assert "In progress" in outputs["docs/results/tuning-v2.md"]
+def test_the_shipped_v2_baselines_are_the_tuning_runs_the_page_shows():
+    """Every entry of v2's tuning runs (results/tuning_v2, the page's rows) is the one the
+    tools read (configs/baselines_v2.yaml), and the tools read no other."""
+    from agents.tuned_store import load_tuned
+
+    shipped = load_tuned(ROOT / "agents" / "configs" / "baselines_v2.yaml")["presets"]
+    runs = {}
+    for path in sorted((ROOT / "results" / "tuning_v2").glob("*.yaml")):
+        for preset, entries in load_tuned(path)["presets"].items():
+            runs.setdefault(preset, {}).update(entries)
+    assert runs == shipped
+    assert sum(len(entries) for entries in runs.values()) == 48  # 12 baselines x 4 presets
 
 
 def test_figures_carry_the_data_they_plot(outputs):
     inputs = render.load_inputs(ROOT)
-    _, data = render.benchmark_figure(inputs.benchmark)
+    _, data = render.benchmark_figure(inputs.benchmarks[1])
     assert render.figure_data(outputs["docs/figures/benchmark_v1.svg"]) == data
     committed = (ROOT / "docs" / "figures" / "benchmark_v1.svg").read_text()
     assert render.figure_data(committed) == data
