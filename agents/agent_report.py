@@ -7,7 +7,10 @@ their configs equal but for `seed`) has its final agent (`model.zip` with its
 `vecnormalize.pkl`) evaluated on the robots `reset(seed=seed + i)`, i < episodes, of each
 preset (`agents.evaluation.evaluate_policy`, one batch per run and preset), and compared
 with the best tuned analytic baseline of that preset on the same robots, read from the
-baseline evaluation `evaluation_v<N>_<preset>.json` (`scripts/evaluate_baselines.py`).
+baseline evaluation `evaluation_v<N>_<preset>.json` (`scripts/evaluate_baselines.py`) or
+from a benchmark report (`irb140 benchmark --json`, e.g. `benchmark_v2.json`: the very
+table the results pages show). Where the baselines' report holds the `oracle`, each
+agent's share of the best-baseline-to-oracle gap it closes is reported too.
 
 Score of an episode: the benchmark's one score (`irb140_env.envs.score`, `SCORE_RULE`),
 the same the baseline tuner minimises: its RMS path error [mm], plus the env's
@@ -31,6 +34,9 @@ Statistics per preset (lower is better):
   the baseline's with a 95 % paired BCa CI over the robots of the seed-averaged per-robot
   scores (the uncertainty from the robot sample); the win rate and paired difference of
   those seed-averaged scores;
+- the gap closed, where the oracle was run: (best baseline − agent) / (best baseline −
+  oracle) of the mean scores, per seed and for the seed-averaged scores (0 at the best
+  baseline, 1 at the oracle);
 - the bar (`BAR_RATIO`, `BAR_SPEED`): ratio <= 0.75 (point estimate), termination rate
   <= the baseline's, mean speed/plan >= 0.99; whether the ratio's CI upper bound is below
   0.75 too is reported beside it.
@@ -63,6 +69,7 @@ from typing import Any
 
 import numpy as np
 
+from agents.benchmark import ORACLE
 from irb140_env.envs.score import MIN_SPEED_RATIO, SCORE_V1, ScoreRule, episode_scores
 from irb140_env.envs.score import SCORE_RULE as BENCHMARK_SCORE_RULE
 
@@ -241,11 +248,14 @@ def check_evaluation_seeds(runs: Sequence[TrainingRun], seeds: Sequence[int]) ->
 
 
 # ------------------------------------------------------------------------- baselines
-def baseline_file(folder: str | Path, env_id: str, preset: str) -> Path:
-    """`folder/evaluation_v<N>_<preset>.json` (what scripts/evaluate_baselines.py writes)."""
+def baseline_file(source: str | Path, env_id: str, preset: str) -> Path:
+    """`source` itself where it is a file (a benchmark report, every preset in one), else
+    `source/evaluation_v<N>_<preset>.json` (what scripts/evaluate_baselines.py writes)."""
     from .env_versions import env_version
 
-    return Path(folder) / f"evaluation_v{env_version(env_id)}_{preset}.json"
+    if Path(source).is_file():
+        return Path(source)
+    return Path(source) / f"evaluation_v{env_version(env_id)}_{preset}.json"
 
 
 def load_baseline_report(
@@ -258,9 +268,19 @@ def load_baseline_report(
         ValueError: a missing or unreadable file, or one of other robots, preset, env or
             episode length.
     """
-    from .env_versions import bare_id
-
     path = Path(path)
+    if path.is_file() and path.name.startswith("benchmark"):
+        from .benchmark import preset_evaluation
+
+        try:
+            report = preset_evaluation(json.loads(path.read_text()), preset)
+        except (json.JSONDecodeError, UnicodeDecodeError):
+            raise ValueError(
+                f"{path}: not a benchmark report (irb140 benchmark --json's)"
+            ) from None
+        except ValueError as error:
+            raise ValueError(f"{path}: {error}") from None
+        return _checked_baseline_report(report, path, env_id, preset, seeds, laps)
     if not path.is_file():
         raise ValueError(
             f"{path}: no baseline evaluation of preset {preset!r} "
@@ -268,10 +288,21 @@ def load_baseline_report(
         )
     try:
         report = json.loads(path.read_text())
+    except (json.JSONDecodeError, UnicodeDecodeError):
+        raise ValueError(f"{path}: not a baseline evaluation (evaluate_baselines.py's)") from None
+    return _checked_baseline_report(report, path, env_id, preset, seeds, laps)
+
+
+def _checked_baseline_report(
+    report: Any, path: Path, env_id: str, preset: str, seeds: Sequence[int], laps: int
+) -> dict[str, Any]:
+    from .env_versions import bare_id
+
+    try:
         theirs = [int(report["seed"]) + i for i in range(int(report["episodes"]))]
         listed = [int(s) for s in report["seeds"]]
         policies = list(report["policies"])
-    except (json.JSONDecodeError, KeyError, TypeError, ValueError):
+    except (KeyError, TypeError, ValueError):
         raise ValueError(f"{path}: not a baseline evaluation (evaluate_baselines.py's)") from None
     seeds = [int(s) for s in seeds]
     if theirs != seeds or listed != [theirs[0], theirs[-1]]:
@@ -328,8 +359,12 @@ def best_baseline(report: dict[str, Any], penalty_mm: float) -> dict[str, Any]:
     rule = score_rule_for(report["env_id"]) if "env_id" in report else SCORE_V1
     candidates: dict[str, np.ndarray] = {}
     entries = {}
+    oracle = None
     for entry in report["policies"]:
         name = entry.get("policy")
+        if name == ORACLE:  # the lower bound, not a baseline
+            oracle = report_scores(entry, penalty_mm, rule)
+            continue
         if name not in TUNED_BASELINES:
             continue
         try:
@@ -354,6 +389,7 @@ def best_baseline(report: dict[str, Any], penalty_mm: float) -> dict[str, Any]:
         "path_speed_ratio_mean": entry.get("path_speed_ratio_mean"),
         "scores_mm": [float(v) for v in candidates[name]],
         "candidates_score_mean_mm": {n: float(s.mean()) for n, s in candidates.items()},
+        "oracle_score_mean_mm": None if oracle is None else float(oracle.mean()),
     }
 
 
@@ -428,7 +464,17 @@ def ratio_interval(
     }
 
 
-def _seed_entry(seed: int, summary: dict[str, Any], scores: np.ndarray, b: np.ndarray) -> dict:
+def gap_closed(score_mm: float, baseline_mm: float, oracle_mm: float | None) -> float | None:
+    """(baseline − score) / (baseline − oracle) of mean scores: 0 at the best baseline, 1
+    at the oracle; None without an oracle or a gap."""
+    if oracle_mm is None or baseline_mm <= oracle_mm:
+        return None
+    return (baseline_mm - score_mm) / (baseline_mm - oracle_mm)
+
+
+def _seed_entry(
+    seed: int, summary: dict[str, Any], scores: np.ndarray, b: np.ndarray, oracle_mm: float | None
+) -> dict:
     from .evaluate import paired_comparison
 
     ratio = ratio_interval(scores, b)
@@ -442,6 +488,7 @@ def _seed_entry(seed: int, summary: dict[str, Any], scores: np.ndarray, b: np.nd
         "score_iqm_mm": _iqm(scores[None, :]),
         "ratio": ratio["ratio"],
         "ratio_ci95": [ratio["ci_low"], ratio["ci_high"]],
+        "gap_closed": gap_closed(float(scores.mean()), float(b.mean()), oracle_mm),
         "win_rate": paired["win_rate"],
         "mean_difference_mm": paired["mean_difference_mm"],
         "mean_difference_ci95_mm": [paired["ci_low_mm"], paired["ci_high_mm"]],
@@ -473,8 +520,9 @@ def compare_preset(
     scores = np.array([report_scores(s, penalty_mm, rule) for s in agent])  # (seeds, robots)
     if scores.shape[1] != b.size:
         raise ValueError(f"{scores.shape[1]} agent episodes but {b.size} baseline episodes")
+    oracle_mm = baseline.get("oracle_score_mean_mm")
     per_seed = [
-        _seed_entry(int(seed), summary, row, b)
+        _seed_entry(int(seed), summary, row, b, oracle_mm)
         for seed, summary, row in zip(seeds, agent, scores, strict=True)
     ]
     reps = BOOTSTRAP_REPS if iqm_reps is None else int(iqm_reps)
@@ -507,6 +555,7 @@ def compare_preset(
             "ratio": ratio["ratio"],
             "ratio_ci95": [ratio["ci_low"], ratio["ci_high"]],
             "ratio_method": ratio["method"] + ", seed-averaged per-robot scores",
+            "gap_closed": gap_closed(float(averaged.mean()), float(b.mean()), oracle_mm),
             "win_rate": paired["win_rate"],
             "mean_difference_mm": paired["mean_difference_mm"],
             "mean_difference_ci95_mm": [paired["ci_low_mm"], paired["ci_high_mm"]],
@@ -617,6 +666,7 @@ def build_report(
     seeds = [int(s) for s in seeds]
     presets = list(baselines)
     first = runs[0]
+    from .env_versions import score_rule_for
     from .provenance import provenance
 
     report: dict[str, Any] = {
@@ -636,7 +686,7 @@ def build_report(
             "baseline_files": {k: _display_path(v) for k, v in (baseline_paths or {}).items()},
         },
         "penalty_mm": penalty_mm,
-        "score_rule": SCORE_RULE.format(penalty_mm=penalty_mm),
+        "score_rule": "score of an episode = " + score_rule_for(first.env_id).statement(penalty_mm),
         "best_baseline_rule": BEST_BASELINE_RULE.format(names=", ".join(TUNED_BASELINES)),
         "bar_rule": f"ratio <= {BAR_RATIO}, termination rate <= the best baseline's, "
         f"mean speed/plan >= {BAR_SPEED}",
@@ -684,6 +734,11 @@ def _ci(pair: Sequence[float], fmt: str = "{:.3f}") -> str:
     return f"[{fmt.format(pair[0])}, {fmt.format(pair[1])}]"
 
 
+def _number(value: float | None, fmt: str = "{:.3f}") -> str:
+    """`value` formatted, "-" where it was not measured (no oracle in the baselines)."""
+    return "-" if value is None else fmt.format(value)
+
+
 def _bar_text(entry: dict[str, Any]) -> str:
     return "yes" if entry["bar"]["holds"] else "no"
 
@@ -700,9 +755,9 @@ def format_table(report: dict[str, Any]) -> str:
         f"{report['score_rule']}; {report['best_baseline_rule']}; bar: {report['bar_rule']}.",
         "",
         "| preset | best baseline (tuned on) | baseline score [mm] | agent score [mm] "
-        "| agent IQM [mm] (95 % CI) | ratio (95 % CI) | wins | term. agent / baseline "
-        "| speed/plan | bar |",
-        "|---|---|---|---|---|---|---|---|---|---|",
+        "| agent IQM [mm] (95 % CI) | ratio (95 % CI) | oracle [mm] | gap closed | wins "
+        "| term. agent / baseline | speed/plan | bar |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|",
     ]
     for preset, entry in report["presets"].items():
         base, agent = entry["best_baseline"], entry["agent"]
@@ -710,15 +765,16 @@ def format_table(report: dict[str, Any]) -> str:
             f"| {preset} | {base['policy']} ({base['tuned_on']}) | {base['score_mean_mm']:.3f} "
             f"| {agent['score_mean_mm']:.3f} | {agent['score_iqm_mm']:.3f} "
             f"{_ci(agent['score_iqm_ci95_mm'])} | {agent['ratio']:.3f} "
-            f"{_ci(agent['ratio_ci95'])} | {agent['win_rate']:.0%} "
+            f"{_ci(agent['ratio_ci95'])} | {_number(base.get('oracle_score_mean_mm'))} "
+            f"| {_number(agent.get('gap_closed'), '{:.2f}')} | {agent['win_rate']:.0%} "
             f"| {agent['termination_rate']:.2f} / {base['termination_rate']:.2f} "
             f"| {agent['path_speed_ratio_mean']:.3f} | {_bar_text(entry)} |"
         )
     lines += [
         "",
         "| preset | seed | mean RMS [mm] | term. | speed/plan | score [mm] | ratio (95 % CI) "
-        "| wins |",
-        "|---|---|---|---|---|---|---|---|",
+        "| gap closed | wins |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for preset, entry in report["presets"].items():
         for row in entry["per_seed"]:
@@ -726,7 +782,7 @@ def format_table(report: dict[str, Any]) -> str:
                 f"| {preset} | {row['seed']} | {row['path_error_rms_mm_mean']:.3f} "
                 f"| {row['termination_rate']:.2f} | {row['path_speed_ratio_mean']:.3f} "
                 f"| {row['score_mean_mm']:.3f} | {row['ratio']:.3f} {_ci(row['ratio_ci95'])} "
-                f"| {row['win_rate']:.0%} |"
+                f"| {_number(row.get('gap_closed'), '{:.2f}')} | {row['win_rate']:.0%} |"
             )
     median = report["median_run"]
     lines += [
@@ -986,7 +1042,8 @@ def _parser() -> argparse.ArgumentParser:
         "--baselines",
         type=Path,
         default=shipped,
-        help="folder of evaluation_v<N>_<preset>.json (default: the shipped one)",
+        help="folder of evaluation_v<N>_<preset>.json (default: the shipped one), or a "
+        "benchmark report (irb140 benchmark --json, e.g. agents/pretrained/benchmark_v2.json)",
     )
     parser.add_argument(
         "--out", type=Path, default=shipped, help="where --bundle-median writes its files"

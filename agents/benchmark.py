@@ -31,7 +31,14 @@ from irb140_env.envs.score import (
     episode_scores,
 )
 
-__all__ = ["ORACLE", "REFERENCE", "run_benchmark", "format_benchmark", "add_benchmark_parser"]
+__all__ = [
+    "ORACLE",
+    "REFERENCE",
+    "run_benchmark",
+    "format_benchmark",
+    "preset_evaluation",
+    "add_benchmark_parser",
+]
 
 ORACLE = "oracle"
 REFERENCE = "orbital"
@@ -171,6 +178,39 @@ def _rank(
         "policies": rows,
         "skipped": skipped,
     }
+
+
+def preset_evaluation(benchmark: dict[str, Any], preset: str) -> dict[str, Any]:
+    """One preset of a benchmark report in the shape of an evaluation report
+    (`irb140 evaluate --json`, `scripts/evaluate_baselines.py`): {"env_id",
+    "randomization", "seed", "episodes", "seeds", "laps", "policies": [entry, ...]}, each
+    entry with its per-episode lists; so that the agent report compares agents with the
+    very robots and baselines of the benchmark's table.
+
+    Raises:
+        ValueError: `preset` is not in the report, or the report is malformed.
+    """
+    try:
+        entry = benchmark["presets"][preset]
+        first, last = (int(s) for s in benchmark["seeds"])
+        policies = [dict(row) for row in entry["policies"]]
+        return {
+            "env_id": benchmark["env_id"],
+            "randomization": preset,
+            "seed": first,
+            "episodes": int(benchmark["episodes"]),
+            "seeds": [first, last],
+            "laps": int(benchmark["laps"]),
+            "policies": policies,
+            "source": "benchmark",
+        }
+    except KeyError as missing:
+        presets = list(benchmark.get("presets", {})) if isinstance(benchmark, dict) else []
+        if missing.args and missing.args[0] == preset:
+            raise ValueError(f"the benchmark report has no preset {preset!r} ({presets})") from None
+        raise ValueError(f"not a benchmark report (no {missing})") from None
+    except (TypeError, ValueError):
+        raise ValueError("not a benchmark report (irb140 benchmark --json's)") from None
 
 
 def format_benchmark(report: dict[str, Any]) -> str:

@@ -396,3 +396,74 @@ def test_wall_time_and_seed_ranges_from_the_runs_own_records(tmp_path):
     assert resumed.wall_time()[0] == 60.0 and "last session only" in resumed.wall_time()[1]
     first = _continuation_seed(5, 4096)
     assert resumed.seed_ranges()[-1] == ("resumed training", first, first + 3)
+
+
+def _evaluation(preset: str, policies: dict, seed: int = EVAL_SEED, laps: int = 1) -> dict:
+    """An evaluation report of hand-written per-robot RMS errors (no termination)."""
+    return {
+        "env_id": "IRB140/CircleTracking-v1",
+        "episodes": ROBOTS,
+        "randomization": preset,
+        "seed": seed,
+        "seeds": [seed, seed + ROBOTS - 1],
+        "laps": laps,
+        "policies": [
+            {
+                "policy": name,
+                "path_error_rms_mm_per_episode": rms,
+                "terminated_per_episode": [False] * ROBOTS,
+                "path_speed_ratio_per_episode": [1.0] * ROBOTS,
+                "path_speed_ratio_mean": 1.0,
+            }
+            for name, rms in policies.items()
+        ],
+    }
+
+
+def test_the_oracle_is_the_floor_not_a_baseline_and_the_gap_closed_is_measured():
+    # the oracle scores lowest but is no baseline: the best is spong (4 mm), the oracle
+    # 1 mm; an agent at 2 mm on every robot closes (4 - 2) / (4 - 1) = 2/3 of the gap
+    report = _evaluation("paper", {"oracle": [1.0] * 3, "spong": [4.0] * 3, "pid": [9.0] * 3})
+    best = agent_report.best_baseline(report, PENALTY_MM)
+    assert best["policy"] == "spong" and "oracle" not in best["candidates_score_mean_mm"]
+    assert best["oracle_score_mean_mm"] == pytest.approx(1.0)
+    preset = compare_preset([synthetic(np.full(3, 2.0))], [0], best, PENALTY_MM, 200)
+    assert preset["agent"]["gap_closed"] == pytest.approx(2 / 3)
+    assert preset["per_seed"][0]["gap_closed"] == pytest.approx(2 / 3)
+    # without an oracle in the report there is no gap to close
+    no_oracle = agent_report.best_baseline(_evaluation("paper", {"pid": [9.0] * 3}), PENALTY_MM)
+    assert (
+        compare_preset([synthetic(np.full(3, 2.0))], [0], no_oracle, PENALTY_MM, 200)["agent"][
+            "gap_closed"
+        ]
+        is None
+    )
+
+
+def test_a_benchmark_report_serves_as_the_baselines(tmp_path):
+    """The agent report reads the benchmark's own table (`irb140 benchmark --json`): per
+    preset the same robots, best baseline and oracle as an evaluation file of them."""
+    presets = {
+        "paper": {"oracle": [1.0, 1.0, 1.0], "spong": [4.0, 5.0, 6.0], "pid": [7.0] * 3},
+        "wide": {"oracle": [2.0] * 3, "adaptive": [8.0] * 3, "spong": [9.0] * 3},
+    }
+    benchmark = {
+        "env_id": "IRB140/CircleTracking-v1",
+        "episodes": ROBOTS,
+        "seeds": [EVAL_SEED, EVAL_SEED + ROBOTS - 1],
+        "laps": 1,
+        "presets": {p: {"policies": _evaluation(p, v)["policies"]} for p, v in presets.items()},
+    }
+    path = tmp_path / "benchmark_v1.json"
+    path.write_text(json.dumps(benchmark))
+    seeds = list(range(EVAL_SEED, EVAL_SEED + ROBOTS))
+    env_id = "IRB140/CircleTracking-v1"
+    for preset, best_name, oracle in (("paper", "spong", 1.0), ("wide", "adaptive", 2.0)):
+        assert agent_report.baseline_file(path, env_id, preset) == path
+        report = agent_report.load_baseline_report(path, env_id, preset, seeds, 1)
+        best = agent_report.best_baseline(report, PENALTY_MM)
+        assert (best["policy"], best["oracle_score_mean_mm"]) == (best_name, oracle)
+    with pytest.raises(ValueError, match="no preset 'industrial'"):
+        agent_report.load_baseline_report(path, env_id, "industrial", seeds, 1)
+    with pytest.raises(ValueError, match="seeds"):
+        agent_report.load_baseline_report(path, env_id, "paper", [s + 1 for s in seeds], 1)
