@@ -47,6 +47,9 @@ PRETRAINED = Path("agents/pretrained")
 CONFIGS = Path("agents/configs")
 TUNING_V2 = Path("results/tuning_v2")
 AGENTS_V1 = ("gains-v1", "residual-v1", "gains-residual-v1")
+AGENTS_BY_VERSION = {1: AGENTS_V1, 2: ("gains-residual-v2",)}
+"""Each version's agents whose report (`evaluation_<name>.json`) the pages render, where
+the file ships (v1's always do)."""
 PRESETS_V1 = ("nominal", "paper", "wide", "industrial", "held-out")
 BAR_VERSIONS = (1, 2)
 """The versions whose bar ships: `benchmark_v<N>.json` and `baselines_v<N>.yaml` each."""
@@ -64,7 +67,7 @@ class Inputs:
 
     benchmarks: dict[int, dict[str, Any]]
     baselines: dict[str, dict[str, Any]]
-    agents: dict[str, dict[str, Any]]
+    agents: dict[int, dict[str, dict[str, Any]]]
     v0: dict[str, dict[str, Any]]
     feasibility: dict[int, dict[str, Any]]
     tuned: dict[int, dict[str, Any]]
@@ -95,9 +98,14 @@ def load_inputs(root: Path = ROOT) -> Inputs:
         if (root / PRETRAINED / f"evaluation_v1_{preset}.json").is_file()
     }
     agents = {
-        name: _json(root, PRETRAINED / f"evaluation_{name}.json", sources, name)
-        for name in AGENTS_V1
+        version: {
+            name: _json(root, PRETRAINED / f"evaluation_{name}.json", sources, name)
+            for name in names
+            if version == 1 or (root / PRETRAINED / f"evaluation_{name}.json").is_file()
+        }
+        for version, names in AGENTS_BY_VERSION.items()
     }
+    agents = {version: reports for version, reports in agents.items() if reports}
     v0 = {
         preset: _json(root, PRETRAINED / f"evaluation_{preset}.json", sources, f"v0-{preset}")
         for preset in ("paper", "wide")
@@ -347,9 +355,9 @@ def benchmark_figure(benchmark: dict[str, Any]) -> tuple[str, Any]:
     return _svg(draw, data, f"benchmark_v{benchmark['env_id'].rsplit('-v', 1)[1]}"), data
 
 
-def agents_figure(agents: dict[str, dict[str, Any]]) -> tuple[str, Any]:
-    """SVG: each shipped v1 agent's score ratio to the best baseline per preset with its
-    95 % CI (the agent reports), the bar at 0.75, and the data it plots."""
+def agents_figure(agents: dict[str, dict[str, Any]], version: int = 1) -> tuple[str, Any]:
+    """SVG: each shipped agent's (of one version) score ratio to the best baseline per
+    preset with its 95 % CI (the agent reports), the bar at 0.75, and the data it plots."""
     names = list(agents)
     presets = list(next(iter(agents.values()))["presets"])
     data: dict[str, Any] = {"presets": presets, "ratio": {}, "ci95": {}}
@@ -371,11 +379,11 @@ def agents_figure(agents: dict[str, dict[str, Any]]) -> tuple[str, Any]:
         ax.axhline(0.75, color="black", lw=0.8, ls="--", label="bar: 0.75")
         ax.set_xticks(range(len(presets)), presets)
         ax.set_ylabel("agent score / best baseline")
-        ax.set_title("Shipped v1 agents against the best tuned baseline (95 % CI)")
+        ax.set_title(f"Shipped v{version} agents against the best tuned baseline (95 % CI)")
         ax.legend(fontsize=8, loc="upper left")
         ax.grid(axis="y", alpha=0.3)
 
-    return _svg(draw, data, "agents_v1_ratio"), data
+    return _svg(draw, data, f"agents_v{version}_ratio"), data
 
 
 def figure_data(svg: str) -> Any:
@@ -539,12 +547,31 @@ def best_baselines_page(inputs: Inputs, version: int) -> str:
     )
 
 
-def agents_page(inputs: Inputs) -> str:
-    """docs/results/agents.md: each shipped v1 agent against the best baseline."""
+def _agents_file(version: int) -> str:
+    """The agents page of a version (v1's keeps its first name)."""
+    return "agents.md" if version == 1 else f"agents-v{version}.md"
+
+
+AGENTS_INTRO = {
+    1: "Each shipped agent over its three training seeds, on the baselines' evaluation "
+    "robots, against the best of the rigid-model baselines of "
+    "[the v1 evaluation](baselines-v1.md) (the reports predate the flexible-joint "
+    "baselines; against those, see [Best baseline per preset](best-baselines.md)). ",
+    2: "Each shipped agent over its training seeds, on the evaluation robots of v2's "
+    "benchmark, against the best tuned baseline of each preset of that very table "
+    "(`benchmark_v2.json`, [Best baseline per preset, v2](best-baselines-v2.md)), with "
+    "the share of the baseline-to-oracle gap it closes. ",
+}
+
+
+def agents_page(inputs: Inputs, version: int = 1) -> str:
+    """docs/results/agents[-v<N>].md: each shipped agent of `version` against the best
+    baseline."""
     from agents.agent_report import format_table
 
-    body = ["![Agents against the best baseline](../figures/agents_v1_ratio.svg)", ""]
-    for name, report in inputs.agents.items():
+    figure = f"../figures/agents_v{version}_ratio.svg"
+    body = [f"![Agents against the best baseline]({figure})", ""]
+    for name, report in inputs.agents[version].items():
         ev, runs = report["evaluation"], report["runs"]
         walls = ", ".join(f"seed {r['seed']} {_minutes(r['wall_time_s'])}" for r in runs)
         eval_walls = [
@@ -591,13 +618,10 @@ def agents_page(inputs: Inputs) -> str:
             "",
         ]
     return _page(
-        "Agents against the best baseline (v1)",
+        f"Agents against the best baseline (v{version})",
         [
-            "Each shipped agent over its three training seeds, on the baselines' evaluation "
-            "robots, against the best of the rigid-model baselines of "
-            "[the v1 evaluation](baselines-v1.md) (the reports predate the flexible-joint "
-            "baselines; against those, see [Best baseline per preset](best-baselines.md)). "
-            "Rendered with `agents.agent_report.format_table`, the model cards' own table."
+            AGENTS_INTRO[version]
+            + "Rendered with `agents.agent_report.format_table`, the model cards' own table."
         ],
         body,
     )
@@ -882,23 +906,9 @@ def reproduce_page(inputs: Inputs) -> str:
             baseline_walls + "; machine " + NOT_RECORDED,
         ),
     ]
-    for name, report in inputs.agents.items():
-        config = f"agents/configs/{_agent_config(report)}"
-        seeds = " ".join(str(r["seed"]) for r in report["runs"])
-        train = sum(r["wall_time_s"] for r in report["runs"])
-        rows.append(
-            (
-                f"[`{name}`](results/agents.md) and the [agents figure]"
-                "(figures/agents_v1_ratio.svg)",
-                f"`for s in {seeds}; do irb140 train --config {config} --seed $s "
-                f"--out runs/{name}_s$s; done` then `python scripts/agent_report.py --name "
-                f"{name} --runs "
-                + " ".join(f"runs/{name}_s{r['seed']}" for r in report["runs"])
-                + " --bundle-median`",
-                f"training {_minutes(train)} for the {len(report['runs'])} seeds "
-                f"(`summary.json`); machine: {_machine(report)}",
-            )
-        )
+    for version, reports in sorted(inputs.agents.items()):
+        for name, report in reports.items():
+            rows.append(_agent_reproduction(inputs, version, name, report))
     rows += [
         (
             "[v0 evaluation](results/v0.md)",
@@ -956,14 +966,46 @@ def _best_baselines_file(version: int) -> str:
     return "best-baselines.md" if version == 1 else f"best-baselines-v{version}.md"
 
 
-def _agent_config(report: dict[str, Any]) -> str:
-    """The shipped training config of an agent report, by its action mode."""
-    mode = report["env_kwargs"]["action_mode"]
-    return {
-        "gains": "ppo_gains_v1.yaml",
-        "residual": "ppo_residual_v1.yaml",
-        "gains+residual": "ppo_gains_residual_v1.yaml",
-    }[mode]
+def _agent_config(report: dict[str, Any], version: int = 1) -> str:
+    """The shipped training config of an agent report, by its action mode and version
+    (`ppo_<mode>_v<N>.yaml`)."""
+    mode = report["env_kwargs"]["action_mode"].replace("+", "_")
+    return f"ppo_{mode}_v{version}.yaml"
+
+
+def _agent_reproduction(
+    inputs: Inputs, version: int, name: str, report: dict[str, Any]
+) -> tuple[str, str, str]:
+    """The reproduce page's row of one shipped agent: its seeds trained by the sweep that
+    runs its config (where one ships) or one `irb140 train` a seed, then the report."""
+    config = _agent_config(report, version)
+    runs = report["runs"]
+    train = sum(r["wall_time_s"] for r in runs)
+    sweep = next(
+        (n for n, spec in inputs.sweeps.items() if spec.get("train_config") == config), None
+    )
+    folders = " ".join(r["folder"] for r in runs)
+    if sweep is not None:
+        command = f"`irb140 sweep --config agents/configs/{sweep}.yaml` then "
+    else:
+        seeds = " ".join(str(r["seed"]) for r in runs)
+        command = (
+            f"`for s in {seeds}; do irb140 train --config agents/configs/{config} --seed $s "
+            f"--out runs/{name}_s$s; done` then "
+        )
+        folders = " ".join(f"runs/{name}_s{r['seed']}" for r in runs)
+    baselines = report["evaluation"].get("baseline_files") or {}
+    benchmark = next((f for f in baselines.values() if Path(f).name.startswith("benchmark")), None)
+    command += f"`python scripts/agent_report.py --name {name} --runs {folders}" + (
+        f" --baselines {benchmark}" if benchmark else ""
+    )
+    return (
+        f"[`{name}`](results/{_agents_file(version)}) and the [agents figure]"
+        f"(figures/agents_v{version}_ratio.svg)",
+        command + " --bundle-median`",
+        f"training {_minutes(train)} for the {len(runs)} seeds "
+        f"(`summary.json`); machine: {_machine(report)}",
+    )
 
 
 # ----------------------------------------------------------------------------- all
@@ -978,7 +1020,6 @@ def render_all(inputs: Inputs) -> dict[str, str]:
     """Every output, relative path -> text."""
     from agents.bar_tables import render as render_bar
 
-    agents_svg, _ = agents_figure(inputs.agents)
     bar = inputs.bar
     for version in BAR_VERSIONS:
         bar = render_bar(
@@ -994,7 +1035,7 @@ def render_all(inputs: Inputs) -> dict[str, str]:
             f"docs/results/{_best_baselines_file(v)}": best_baselines_page(inputs, v)
             for v in BAR_VERSIONS
         },
-        "docs/results/agents.md": agents_page(inputs),
+        **{f"docs/results/{_agents_file(v)}": agents_page(inputs, v) for v in inputs.agents},
         "docs/results/baselines-v1.md": baselines_v1_page(inputs),
         "docs/results/v0.md": v0_page(inputs),
         "docs/results/feasibility.md": feasibility_page(inputs),
@@ -1005,7 +1046,10 @@ def render_all(inputs: Inputs) -> dict[str, str]:
             f"docs/figures/benchmark_v{v}.svg": benchmark_figure(inputs.benchmarks[v])[0]
             for v in BAR_VERSIONS
         },
-        "docs/figures/agents_v1_ratio.svg": agents_svg,
+        **{
+            f"docs/figures/agents_v{v}_ratio.svg": agents_figure(inputs.agents[v], v)[0]
+            for v in inputs.agents
+        },
         "docs/bar.md": bar,
         "README.md": _replace_marked(inputs.readme, "headline", readme_headline(inputs.benchmarks)),
     }
