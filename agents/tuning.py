@@ -128,6 +128,10 @@ class Parameter:
         per_joint: three values (one a joint) where the env takes them; else one.
         log: searched on a log scale.
         start: the value at the start point (trial 0).
+        off: the value at which the parameter's mechanism is (nearly) off, where it has
+            one: a warm start from the baseline it extends puts it there, so that trial 1
+            is that baseline (e.g. `spong-adaptive`'s adaptation rate at its range's
+            bottom is `spong`); None: the warm start puts it at `start`.
     """
 
     name: str
@@ -138,6 +142,7 @@ class Parameter:
     per_joint: bool = True
     log: bool = True
     start: float = 1.0
+    off: float | None = None
 
     def size(self, per_joint_env: bool) -> int:
         """Values of this parameter: 3 per joint, 1 when the env takes one value for all
@@ -281,7 +286,7 @@ for _name in ("deflection", "orbital-deflection", "spong", "orbital-spong"):
     SEARCH_SPACES[_name] = SearchSpace(_name, _name, _FLEXIBLE, search_from_start=True)
 ADAPTATION_RATE_KEY = "adaptation_rate"
 _ADAPTATION_RATE = Parameter(
-    ADAPTATION_RATE_KEY, 0.01, 30.0, "1/s", "option", per_joint=False, start=1.0
+    ADAPTATION_RATE_KEY, 0.01, 30.0, "1/s", "option", per_joint=False, start=1.0, off=0.01
 )
 for _name in ("spong-adaptive", "orbital-spong-adaptive"):
     SEARCH_SPACES[_name] = SearchSpace(
@@ -436,12 +441,15 @@ def _warm_start(
     values: dict[str, Any] | None = None,
 ) -> dict[str, float] | None:
     """Optuna params at `values` (tuned values: of `space.warm_from`, or the baseline's own
-    earlier tuning; every parameter they hold, the others at their start), else at
+    earlier tuning; every parameter they hold, the others at their `off` value where they
+    have one, else at their start), else at
     `gains` ({"kp", "kd"} in PD+'s units) for a space that searches PD+'s "env" `kp`,
     `kd`, else at the start for a space that searches from it; None otherwise."""
     if values is not None:
         params = space.start(per_joint_env)
         for p, j, name in space.trial_names(per_joint_env):
+            if p.name not in values and p.off is not None:
+                params[name] = float(p.off)  # what the warm start's source lacks: off
             if p.name in values:
                 value = np.atleast_1d(np.asarray(values[p.name], dtype=float))
                 params[name] = float(np.clip(value[min(j, value.size - 1)], p.low, p.high))

@@ -90,32 +90,6 @@ def measure(
         )
 
 
-def _tuned_constant_gains(path: Path, preset: str) -> dict | None:
-    """The preset's tuned best-fixed-gains as PD+ gains, if `path` has them (the warm
-    start of pid and adaptive; tune best-fixed-gains first)."""
-    if not path.exists():
-        return None
-    from agents.tuning import load_tuned
-
-    entry = load_tuned(path).get("presets", {}).get(preset, {}).get("best-fixed-gains")
-    return None if entry is None else entry.get("effective_gains")
-
-
-def _tuned_values(paths: list[Path], preset: str, baseline: str | None) -> dict | None:
-    """The preset's tuned values of `baseline` from the first of `paths` that has them
-    (the warm start of a baseline that extends it, e.g. spong-adaptive from spong)."""
-    if baseline is None:
-        return None
-    from agents.tuning import load_tuned
-
-    for path in paths:
-        if path.exists():
-            entry = load_tuned(path).get("presets", {}).get(preset, {}).get(baseline)
-            if entry is not None:
-                return entry.get("values")
-    return None
-
-
 def main(argv: list[str] | None = None) -> int:
     from agents.env_versions import latest_env_id, tuning_presets_for
     from agents.tuning import (
@@ -123,9 +97,9 @@ def main(argv: list[str] | None = None) -> int:
         BoundaryOptimum,
         check_interior,
         store_result,
-        tune,
         tuned_file_for,
     )
+    from agents.tuning_table import TuningJob, TuningSettings, run_table, stored_entry
 
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--env-id", default=None, help="default: the latest version")
@@ -167,7 +141,24 @@ def main(argv: list[str] | None = None) -> int:
         help="warm-start each baseline from its own earlier tuning in --warm-file (a "
         "re-tuning that can only match or improve on it)",
     )
+    parser.add_argument(
+        "--jobs",
+        type=int,
+        default=1,
+        metavar="N",
+        help="tunings side by side as Ray tasks of one CPU each, at most N at once (default "
+        "1: one after another in this process); a job starts once the tunings its warm "
+        "start reads are done (agents.tuning_table)",
+    )
+    parser.add_argument(
+        "--address",
+        default=None,
+        metavar="ADDR",
+        help="run the tasks on the Ray cluster at HOST:PORT or auto (as irb140 sweep)",
+    )
     args = parser.parse_args(argv)
+    if args.jobs < 1:
+        parser.error(f"--jobs {args.jobs}: must be >= 1")
     env_id = args.env_id or latest_env_id()
     presets = args.preset or list(tuning_presets_for(env_id))
     baselines, skipped = _supported(env_id, args.baseline or list(SEARCH_SPACES))
@@ -177,56 +168,72 @@ def main(argv: list[str] | None = None) -> int:
         measure(env_id, baselines, args.robots, args.laps, presets[0])
         return 0
     out = Path(args.out) if args.out else tuned_file_for(env_id)
-    failures = []
-    started = time.perf_counter()
+    jobs = []
     for preset in presets:
         for name in baselines:
-            if args.skip_done and _tuned_values([out], preset, name) is not None:
+            if args.skip_done and stored_entry([out], preset, name) is not None:
                 print(f"{name} on {preset}: in {out} already (--skip-done)")
                 continue
-            warm_source = SEARCH_SPACES[name].warm_from
-            warm_values = _tuned_values([out, *map(Path, args.warm_file)], preset, warm_source)
-            if args.warm_self:
-                own = _tuned_values(list(map(Path, args.warm_file)), preset, name)
-                if own is not None:
-                    warm_values, warm_source = own, f"{name} (earlier tuning)"
-            result = tune(
-                name,
-                preset,
-                env_id,
-                args.trials,
-                robots=args.robots,
-                first_seed=args.first_seed,
-                laps=args.laps,
-                sampler_seed=args.sampler_seed,
-                env_kwargs=args.env_kwargs,
-                batch=not args.no_batch,
-                log=None if args.quiet else print,
-                warm_start_gains=_tuned_constant_gains(out, preset),
-                patience=args.patience,
-                warm_start_values=warm_values,
-                warm_start_source=warm_source,
-            )
-            training, interior = result["training"], result["interior"]
-            print(
-                f"{name} on {preset}: objective {training['objective_mm_mean']:.4f} mm "
-                f"(start {training['start_objective_mm_mean']:.4f} mm), RMS "
-                f"{training['path_error_rms_mm_mean']:.4f} mm at speed/plan "
-                f"{training['path_speed_ratio_mean']:.3f}, values "
-                f"{json.dumps(result['values'])}, margin {interior['margin']:.3f}, "
-                f"{result['search']['wall_time_s']:.0f} s"
-            )
-            try:
-                check_interior(result)
-            except BoundaryOptimum as error:
-                print(f"NOT WRITTEN: {error}", file=sys.stderr)
-                failures.append(str(error))
-                continue
-            store_result(out, result)
-            print(f"wrote {name} on {preset} into {out}")
+            jobs.append(TuningJob(preset, name))
+    settings = TuningSettings(
+        env_id=env_id,
+        trials=args.trials,
+        patience=args.patience,
+        robots=args.robots,
+        first_seed=args.first_seed,
+        laps=args.laps,
+        sampler_seed=args.sampler_seed,
+        env_kwargs=args.env_kwargs,
+        batch=not args.no_batch,
+    )
+    boundary: list[str] = []
+
+    def on_result(job: TuningJob, result: dict) -> bool:
+        training, interior = result["training"], result["interior"]
+        print(
+            f"{job}: objective {training['objective_mm_mean']:.4f} mm "
+            f"(start {training['start_objective_mm_mean']:.4f} mm), RMS "
+            f"{training['path_error_rms_mm_mean']:.4f} mm at speed/plan "
+            f"{training['path_speed_ratio_mean']:.3f}, values "
+            f"{json.dumps(result['values'])}, margin {interior['margin']:.3f}, "
+            f"{result['search']['wall_time_s']:.0f} s",
+            flush=True,
+        )
+        try:
+            check_interior(result)
+        except BoundaryOptimum as error:
+            print(f"NOT WRITTEN: {error}", file=sys.stderr)
+            boundary.append(str(error))
+            return False
+        store_result(out, result)
+        print(f"wrote {job} into {out}", flush=True)
+        return True
+
+    started = time.perf_counter()
+    try:
+        failures = run_table(
+            jobs,
+            settings,
+            out,
+            on_result=on_result,
+            warm_files=[Path(f) for f in args.warm_file],
+            warm_self=args.warm_self,
+            parallel=args.jobs,
+            address=args.address,
+            log=None if args.quiet and args.jobs == 1 and args.address is None else print,
+        )
+    except ValueError as error:
+        print(f"tune_baselines.py: error: {error}", file=sys.stderr)
+        return 2
     print(f"total {time.perf_counter() - started:.0f} s")
-    if failures:
-        print(f"{len(failures)} optimum(s) at a bound, not written", file=sys.stderr)
+    failed = [f"{job}: {why}" for job, why in failures.items() if why != "not stored"]
+    for line in failed:
+        print(f"FAILED {line}", file=sys.stderr)
+    if boundary or failed:
+        print(
+            f"{len(boundary)} optimum(s) at a bound, not written; {len(failed)} job(s) failed",
+            file=sys.stderr,
+        )
         return 1
     return 0
 

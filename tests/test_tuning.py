@@ -274,9 +274,43 @@ def test_spong_adaptive_starts_where_tuned_spong_ended():
     params = _warm_start(space, True, None, spong)
     assert [params[f"kp_{j}"] for j in (1, 2, 3)] == spong["kp"]
     assert params["smoothing_s"] == 0.004
-    assert params["adaptation_rate"] == 1.0  # not spong's: at its own start
+    # spong has no adaptation: it starts off (its range's bottom), so trial 1 is spong
+    assert params["adaptation_rate"] == space.parameters[-1].off == space.parameters[-1].low
     # Without spong's values the flexible spaces search from their own start.
     assert _warm_start(space, True, None)["kp_1"] == 1000.0
+
+
+def test_spong_adaptive_at_its_off_rate_is_spong():
+    """The warm start's premise: at the adaptation rate's `off` value (0.01 /s) the
+    estimates barely move over an episode, so spong-adaptive tracks as spong does: on this
+    wide robot adaptation at rate 1 lowers one lap's RMS error by 17 % (5.68 -> 4.73 mm),
+    at the off rate by under 1 % (measured 0.8 %); 2 % tells the two apart."""
+    from agents.evaluation import make_env, run_episode
+    from agents.tuning import ADAPTATION_RATE_KEY
+
+    rate = next(
+        p for p in SEARCH_SPACES["spong-adaptive"].parameters if p.name == ADAPTATION_RATE_KEY
+    )
+    common = {"action_mode": "gains", "kp": 3000.0, "kd": 10.0, "laps": 1}
+    rms = {}
+    for name, options in (
+        ("spong", {"ki": 1.0}),
+        ("spong-adaptive", {"ki": 1.0, ADAPTATION_RATE_KEY: rate.off}),
+    ):
+        env = make_env(
+            {
+                **common,
+                "base_controller": name,
+                "controller_options": options,
+                "randomization": "wide",
+            },
+            cache=False,
+            env_id="IRB140/CircleTracking-v2",
+        )
+        policy = make_baseline("orbital", "IRB140/CircleTracking-v2")
+        rms[name] = run_episode(env, policy, seed=3).path_error_rms_mm
+        env.close()
+    assert rms["spong-adaptive"] == pytest.approx(rms["spong"], rel=0.02)
 
 
 def test_the_speed_rule_measures_a_slowed_reference_against_the_plan():
