@@ -60,6 +60,7 @@ __all__ = [
     "POLICY_RANGES",
     "Range",
     "hyperparameter_range",
+    "INT_RANGES",
     "linear_schedule_start",
 ]
 
@@ -118,8 +119,18 @@ _RESERVED_HYPERPARAMETERS = {
     "replay_buffer_class",
     "rollout_buffer_class",
 }
-_POSITIVE_INTS = ("n_steps", "batch_size", "n_epochs", "buffer_size", "policy_delay")
-_NON_NEGATIVE_INTS = ("learning_starts",)
+# Every integer hyperparameter with its bounds: where a value stops making sense (a
+# rollout of 10**8 steps a robot, 10**5 epochs over one), not where tuning goes; beyond
+# them SB3 fails mid-run or allocates what no machine has (10**30 overflows in torch).
+INT_RANGES: dict[str, tuple[int, int]] = {
+    "n_steps": (1, 10**7),
+    "batch_size": (1, 10**7),
+    "n_epochs": (1, 10**4),
+    "buffer_size": (1, 10**9),
+    "policy_delay": (1, 10**4),
+    "learning_starts": (0, 10**10),
+    "gradient_steps": (-1, 10**4),  # SB3: -1 = as many as the env steps of the rollout
+}
 # rl-zoo3's convention: "lin_<x>" decays linearly from x at the start to 0 at the end.
 SCHEDULE_PREFIX = "lin_"
 _SCHEDULABLE = ("learning_rate", "clip_range")
@@ -242,11 +253,13 @@ def _is_int(value: Any) -> bool:
 
 
 def _is_number(value: Any) -> bool:
-    return (
-        isinstance(value, (int, float))
-        and not isinstance(value, bool)
-        and math.isfinite(float(value))
-    )
+    """A finite int or float (not a bool); an int of any size (float() of 10**400
+    overflows, so ints are not converted)."""
+    if isinstance(value, bool):
+        return False
+    if isinstance(value, int):
+        return True
+    return isinstance(value, float) and math.isfinite(value)
 
 
 def _accepts(annotation: Any, value: Any) -> bool | None:
@@ -509,12 +522,9 @@ class TrainConfig:
             allowed.add("action_noise_std")
         hyper = self.hyperparameters
         _check_keys(source, "hyperparameters", hyper, allowed)
-        for name in _POSITIVE_INTS:
+        for name, (low, high) in INT_RANGES.items():
             if name in hyper:
-                _positive_int(source, f"hyperparameters.{name}", hyper[name])
-        for name in _NON_NEGATIVE_INTS:
-            if name in hyper:
-                _positive_int(source, f"hyperparameters.{name}", hyper[name], minimum=0)
+                _positive_int(source, f"hyperparameters.{name}", hyper[name], low, high)
         _check_types(source, "hyperparameters", hyper, cls.__init__, skip=_SCHEDULABLE)
         typed = _parameters(cls.__init__) - set(_SCHEDULABLE)  # what _check_types saw
         for name, value in hyper.items():
@@ -581,13 +591,43 @@ class TrainConfig:
             "policy_kwargs",
             self.policy_kwargs,
             policy_cls.__init__,
-            skip=("net_arch", "activation_fn", "optimizer_class"),
+            skip=("net_arch", "activation_fn", "optimizer_class", "optimizer_kwargs"),
         )
+        if "optimizer_kwargs" in self.policy_kwargs:
+            self._validate_optimizer_kwargs(source)
         for name, bounds in POLICY_RANGES.items():
             if name in self.policy_kwargs and self.policy_kwargs[name] not in bounds:
                 raise ValueError(
                     f"{source}: policy_kwargs.{name} must be a number in {bounds}, "
                     f"got {self.policy_kwargs[name]!r}"
+                )
+
+    def _validate_optimizer_kwargs(self, source: str) -> None:
+        """`policy_kwargs.optimizer_kwargs`: a mapping of the optimizer's own settings
+        (its constructor's arguments but `params` and `lr`, which SB3 sets), each a
+        finite number, true/false, or a list of finite numbers (Adam's betas)."""
+        import torch
+
+        given = self.policy_kwargs["optimizer_kwargs"]
+        where = f"{source}: policy_kwargs.optimizer_kwargs"
+        if given is None:
+            return
+        if not isinstance(given, dict):
+            raise ValueError(f"{where} must be a mapping, got {given!r}")
+        name = self.policy_kwargs.get("optimizer_class", "Adam")
+        optimizer = getattr(torch.optim, name)
+        _check_keys(
+            source,
+            "policy_kwargs.optimizer_kwargs",
+            given,
+            _parameters(optimizer.__init__) - {"self", "params", "lr"},
+        )
+        for key, value in given.items():
+            values = value if isinstance(value, list) else [value]
+            if not values or not all(isinstance(v, bool) or _is_number(v) for v in values):
+                raise ValueError(
+                    f"{where}.{key} must be a finite number, true/false or a list of "
+                    f"numbers, got {value!r}"
                 )
 
     def _check_hyperparameter_range(

@@ -54,7 +54,10 @@ def test_the_allowed_keys_follow_each_algorithm():
 @pytest.mark.parametrize(
     "data, fragment",
     [
-        ({"hyperparameters": {"n_steps": 0}}, "hyperparameters.n_steps must be a positive"),
+        (
+            {"hyperparameters": {"n_steps": 0}},
+            "hyperparameters.n_steps must be an integer in [1, 10000000]",
+        ),
         ({"hyperparameters": {"n_steps": -64}}, "got -64"),
         ({"hyperparameters": {"batch_size": 1.5}}, "batch_size"),
         ({"hyperparameters": {"learning_rate": 0}}, "learning_rate must be a number in (0, 1]"),

@@ -116,6 +116,53 @@ def test_extreme_finite_numbers_are_one_line_naming_key_value_and_range(
     assert text.endswith(f"got {value!r}"), text
 
 
+@pytest.mark.parametrize(
+    "algorithm, key, value, allowed",
+    [
+        ("PPO", "n_steps", 10**30, "[1, 10000000]"),
+        ("PPO", "batch_size", 10**8, "[1, 10000000]"),
+        ("PPO", "n_epochs", 10**5, "[1, 10000]"),
+        ("SAC", "buffer_size", 10**12, "[1, 1000000000]"),
+        ("SAC", "learning_starts", 10**30, "[0, 10000000000]"),
+        ("SAC", "gradient_steps", -2, "[-1, 10000]"),
+        ("TD3", "policy_delay", 0, "[1, 10000]"),
+    ],
+)
+def test_every_integer_hyperparameter_has_bounds(algorithm, key, value, allowed):
+    """An integer far beyond sense (10**30 steps a rollout overflowed in torch after the
+    run folder was made) is one line naming it and its bounds, at construction."""
+    data = {**TINY, "algorithm": algorithm, "hyperparameters": {key: value}}
+    with pytest.raises(ValueError) as error:
+        TrainConfig.from_dict(data, source="c.yaml")
+    text = str(error.value)
+    assert "\n" not in text and len(text) < 300
+    assert text == f"c.yaml: hyperparameters.{key} must be an integer in {allowed}, got {value!r}"
+
+
+@pytest.mark.parametrize(
+    "optimizer_kwargs, message",
+    [
+        ({"eps": "tiny"}, "policy_kwargs.optimizer_kwargs.eps must be a finite number"),
+        ({"eps": float("nan")}, "policy_kwargs.optimizer_kwargs.eps must be a finite number"),
+        ({"momentum": 0.9}, "policy_kwargs.optimizer_kwargs: unknown key(s) ['momentum']"),
+        ({"lr": 0.1}, "policy_kwargs.optimizer_kwargs: unknown key(s) ['lr']"),
+        ([1, 2], "policy_kwargs.optimizer_kwargs must be a mapping"),
+    ],
+)
+def test_optimizer_settings_are_the_optimizers_own(optimizer_kwargs, message):
+    """SB3 hands `optimizer_kwargs` to the torch optimizer when the model is built: a key
+    Adam does not take, or a text, failed there, after the run folder was made."""
+    data = {**TINY, "policy_kwargs": {"net_arch": [8], "optimizer_kwargs": optimizer_kwargs}}
+    with pytest.raises(ValueError, match=None) as error:
+        TrainConfig.from_dict(data, source="c.yaml")
+    assert "\n" not in str(error.value) and message in str(error.value), str(error.value)
+    fine = {"eps": 1e-5, "betas": [0.9, 0.99], "amsgrad": True}
+    config = TrainConfig.from_dict(
+        {**TINY, "policy_kwargs": {"net_arch": [8], "optimizer_kwargs": fine}}, source="c.yaml"
+    )
+    assert config.policy_kwargs["optimizer_kwargs"] == fine
+
+
 def test_cli_refuses_vf_coef_1e30_before_any_folder(tmp_path, monkeypatch, capsys):
     monkeypatch.chdir(tmp_path)
     config = {**TINY, "hyperparameters": {**TINY["hyperparameters"], "vf_coef": 10**30}}

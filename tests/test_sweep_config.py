@@ -49,13 +49,23 @@ def test_shipped_sweeps_load():
     assert gains.train_config({}).hyperparameters == shipped["hyperparameters"]
 
 
+def test_the_v2_agent_sweep_trains_its_config_unchanged_over_five_seeds():
+    sweep = load_sweep("sweep_seeds_gains_residual_v2")
+    shipped = yaml.safe_load((CONFIGS / "ppo_gains_residual_v2.yaml").read_text())
+    assert sweep.n_configurations() == 1 and len(sweep.seeds) == 5
+    assert sweep.seeds[0] == shipped["seed"] and sweep.timesteps == shipped["timesteps"]
+    config = sweep.train_config({})
+    assert config.env_id == "IRB140/CircleTracking-v2"
+    assert config.env_kwargs == shipped["env_kwargs"]
+
+
 def test_shipped_sweeps_by_name_and_apart_from_the_training_configs():
     from agents.resources import shipped_configs, shipped_sweeps
 
-    assert shipped_sweeps() == ["sweep_seeds_gains", "sweep_smoke"]
+    assert shipped_sweeps() == ["sweep_seeds_gains", "sweep_seeds_gains_residual_v2", "sweep_smoke"]
     assert not set(shipped_sweeps()) & set(shipped_configs())
     assert load_sweep("sweep_smoke").to_dict() == load_sweep(CONFIGS / "sweep_smoke.yaml").to_dict()
-    with pytest.raises(ValueError, match="sweep_seeds_gains, sweep_smoke"):
+    with pytest.raises(ValueError, match="sweep_seeds_gains, sweep_seeds_gains_residual_v2"):
         load_sweep("sweep_smok")
 
 
