@@ -52,7 +52,7 @@ def main() -> int:
         command = [
             sys.executable,
             "-m",
-            "irb140_env.cli",
+            "irb140_launcher",
             "sweep",
             "--config",
             args.config,
@@ -64,7 +64,7 @@ def main() -> int:
             str(out.parent / "results.json"),
             "--quiet",
         ]
-        print("$", " ".join(command[2:]).replace("irb140_env.cli", "irb140"))
+        print("$", " ".join(command[2:]).replace("irb140_launcher", "irb140"))
         started = time.perf_counter()
         result = subprocess.run(command, capture_output=True, text=True)
         wall = time.perf_counter() - started
