@@ -1,5 +1,6 @@
-"""`irb140 demo`: v1 by default (a table a preset against its best tuned baseline, the
-shipped v1 agents, orbital PD+), v0 still reachable, figures that name the env id and
+"""`irb140 demo`: by default the newest version whose bar and agents both ship (a table a
+preset against its best tuned baseline, that version's shipped agents, orbital PD+), v0
+still reachable, figures that name the env id and
 preset with a legend that covers no axes, bad input and a missing extra in one line."""
 
 import json
@@ -9,16 +10,17 @@ import sys
 import pytest
 
 from agents.baselines import TUNED_BASELINES
-from agents.demo import DEMO_POLICIES, demo_env_ids, preset_figure
-from agents.policies import PRETRAINED_V1
+from agents.demo import DEMO_POLICIES, default_demo_env_id, demo_env_ids, preset_figure
+from agents.policies import pretrained_agents
 from irb140_env.cli import main
 from tests.cli_helpers import run_cli
 
 V1 = "IRB140/CircleTracking-v1"
+DEFAULT = default_demo_env_id()  # v1 until v2's agents ship
 
 
 @pytest.fixture(scope="module")
-def v1_demo(tmp_path_factory):
+def default_demo(tmp_path_factory):
     """`irb140 demo --episodes 1` with the defaults: (stdout, report, folder)."""
     folder = tmp_path_factory.mktemp("demo")
     capture = pytest.MonkeyPatch()
@@ -34,24 +36,25 @@ def v1_demo(tmp_path_factory):
     return out.getvalue(), json.loads((folder / "report.json").read_text()), folder
 
 
-def test_demo_runs_v1_on_paper_and_industrial_by_default(v1_demo):
-    out, report, folder = v1_demo
-    assert report["env_id"] == V1
+def test_demo_runs_its_version_on_paper_and_industrial_by_default(default_demo):
+    out, report, folder = default_demo
+    assert report["env_id"] == DEFAULT and DEFAULT in (V1, "IRB140/CircleTracking-v2")
     assert list(report["presets"]) == ["paper", "industrial"]
     assert report["planners"]["topp"]["period_s"] < report["planners"]["bezier"]["period_s"]
-    agents = [f"pretrained:{name}" for name in PRETRAINED_V1]
+    agents = pretrained_agents(DEFAULT)
+    assert agents  # the default version is one whose agents ship
     for preset, evaluation in report["presets"].items():
-        assert evaluation["env_id"] == V1 and evaluation["randomization"] == preset
+        assert evaluation["env_id"] == DEFAULT and evaluation["randomization"] == preset
         assert [e["policy"] for e in evaluation["policies"]] == ["orbital", *agents]
         assert f"randomization={preset!r}" in out
         assert (folder / f"evaluation_{preset}.png").is_file()
-    for name in ("orbital", *PRETRAINED_V1):
+    for name in ("orbital", *(a.split(":")[1] for a in agents)):
         assert name in out
     assert len(list(folder.glob("fig*.png"))) >= 3
 
 
-def test_each_preset_is_compared_with_its_best_tuned_baseline(v1_demo):
-    out, report, _ = v1_demo
+def test_each_preset_is_compared_with_its_best_tuned_baseline(default_demo):
+    out, report, _ = default_demo
     for preset, evaluation in report["presets"].items():
         reference = evaluation["reference"]
         candidates = reference["candidates"]
@@ -67,13 +70,13 @@ def test_each_preset_is_compared_with_its_best_tuned_baseline(v1_demo):
     assert "Score / the preset's reference" in out  # the summary over the presets
 
 
-def test_figure_titles_name_env_and_preset_and_the_legend_covers_no_axes(v1_demo):
-    _, report, _ = v1_demo
+def test_figure_titles_name_env_and_preset_and_the_legend_covers_no_axes(default_demo):
+    _, report, _ = default_demo
     evaluation = report["presets"]["industrial"]
     fig = preset_figure(evaluation, {}, None)  # traces are optional
     fig.canvas.draw()
     title = fig.get_suptitle()
-    assert V1 in title and "'industrial'" in title
+    assert DEFAULT in title and "'industrial'" in title
     renderer = fig.canvas.get_renderer()
     (legend,) = fig.legends
     box = legend.get_window_extent(renderer)
@@ -114,7 +117,7 @@ def no_demo(monkeypatch):
 @pytest.mark.parametrize(
     ("argv", "words"),
     [
-        (["--randomization", "foo"], "unknown randomization 'foo' for IRB140/CircleTracking-v1"),
+        (["--randomization", "foo"], f"unknown randomization 'foo' for {DEFAULT}"),
         (
             ["--env-id", "IRB140/CircleTracking-v0", "--randomization", "industrial"],
             "unknown randomization 'industrial' for IRB140/CircleTracking-v0; choose from "
@@ -138,7 +141,7 @@ def test_every_preset_of_the_version_is_accepted(monkeypatch, capsys):
     presets = ["nominal", "paper", "wide", "industrial", "held-out"]
     argv = ["demo", *(x for p in presets for x in ("--randomization", p))]
     assert main(argv) == 0
-    assert seen["args"][2] == presets and seen["kw"]["env_id"] == V1
+    assert seen["args"][2] == presets and seen["kw"]["env_id"] == DEFAULT
 
 
 def test_a_missing_extra_is_one_line_naming_it(tmp_path):
