@@ -1,5 +1,5 @@
-"""The shipped benchmark's numbers reproduce: a sample of `agents/pretrained/benchmark_v1.json`
-(the table the README's headline renders), re-run, gives every per-robot figure it records,
+"""The shipped benchmarks' numbers reproduce: a sample of `agents/pretrained/benchmark_v<N>.json`
+(the tables the README's headline renders), re-run, gives every per-robot figure it records,
 to the digits it records them with: baselines on the first two evaluation robots, a shipped
 agent on a whole preset. A change that moves
 the physics, a controller, a tuned baseline or an agent's inputs fails here until the
@@ -14,7 +14,10 @@ pytest.importorskip("stable_baselines3")
 from agents.evaluate import run_evaluation  # noqa: E402
 from agents.resources import PRETRAINED, shipped_file  # noqa: E402
 
-BENCHMARK = json.loads(shipped_file(PRETRAINED, "benchmark_v1.json").read_text())
+BENCHMARKS = {
+    version: json.loads(shipped_file(PRETRAINED, f"benchmark_v{version}.json").read_text())
+    for version in (1, 2)
+}
 PER_ROBOT = (
     "path_error_rms_mm_per_episode",
     "terminated_per_episode",
@@ -23,35 +26,41 @@ PER_ROBOT = (
 )
 
 
-def _reproduce(preset: str, policies: list[str], robots: int) -> None:
+def _reproduce(version: int, preset: str, policies: list[str], robots: int) -> None:
+    benchmark = BENCHMARKS[version]
     evaluation, _ = run_evaluation(
         policies,
         robots,
         preset,
-        BENCHMARK["seeds"][0],
-        laps=BENCHMARK["laps"],
+        benchmark["seeds"][0],
+        laps=benchmark["laps"],
         traces=0,
         progress=False,
-        env_id=BENCHMARK["env_id"],
+        env_id=benchmark["env_id"],
         reference=None,
     )
-    shipped = {e["policy"]: e for e in BENCHMARK["presets"][preset]["policies"]}
+    shipped = {e["policy"]: e for e in benchmark["presets"][preset]["policies"]}
     for entry in evaluation["policies"]:
         for key in PER_ROBOT:
             assert entry[key] == shipped[entry["policy"]][key][:robots], (entry["policy"], key)
 
 
 @pytest.mark.parametrize(
-    "preset, baselines",
-    [("paper", ["spong-adaptive", "pid"]), ("industrial", ["oracle", "deflection"])],
+    "version, preset, baselines",
+    [
+        (1, "paper", ["spong-adaptive", "pid"]),
+        (1, "industrial", ["oracle", "deflection"]),
+        (2, "wide", ["spong-adaptive", "adaptive"]),
+        (2, "held-out", ["oracle", "spong"]),
+    ],
 )
-def test_the_baselines_reproduce_on_the_first_two_robots(preset, baselines):
+def test_the_baselines_reproduce_on_the_first_two_robots(version, preset, baselines):
     """An analytic controller's robot is independent of the others in its batch."""
-    _reproduce(preset, baselines, robots=2)
+    _reproduce(version, preset, baselines, robots=2)
 
 
 def test_a_shipped_agent_reproduces_on_the_whole_preset():
     """An agent's float32 network gives the last bits of its actions by the batch's size
     (the matrix products block differently): 2 robots of 50 differ by ~1e-5 mm, so an
     agent reproduces on the batch it was evaluated in, the preset's 50 robots."""
-    _reproduce("industrial", ["pretrained:gains-v1"], robots=BENCHMARK["episodes"])
+    _reproduce(1, "industrial", ["pretrained:gains-v1"], robots=BENCHMARKS[1]["episodes"])
