@@ -1,7 +1,7 @@
 """The `irb140` command line: one subcommand per job.
 
 `info`, `plan` and `simulate` are this package's; other installed packages contribute
-subcommands through the entry-point group `irb140.commands` (`agents`: `train`,
+subcommands through the entry-point group `irb140.commands` (`irb140_agents`: `train`,
 `evaluate`, `demo`), each an `add_parser(subparsers)` function.
 
 Bad arguments exit with code 2 and one line on stderr, as argparse does, without the
@@ -120,7 +120,7 @@ def _add_simulate(subparsers) -> None:
 
 ENTRY_POINT_GROUP = "irb140.commands"
 
-# irb140_env's own subcommands; other packages (agents: train, evaluate, demo, ...) add
+# irb140_env's own subcommands; other packages (irb140_agents: train, evaluate, demo, ...) add
 # theirs through the entry-point group ENTRY_POINT_GROUP, so that this layer never
 # imports them.
 _COMMANDS: list[Callable] = [_add_info, _add_plan, _add_simulate]

@@ -20,7 +20,7 @@ successful write of the same destination removes those whose writer is gone (the
 Not through here: the logs that grow while a training runs, written by the libraries
 (SB3's `*.monitor.csv`, TensorBoard's event files), which are appended, not replaced.
 
-Only the standard library here: this is the bottom of the layering (`agents` and the
+Only the standard library here: this is the bottom of the layering (`irb140_agents` and the
 scripts use it too; it imports neither).
 """
 

@@ -17,8 +17,8 @@ from typing import Any
 
 import numpy as np
 
-from agents.evaluation import evaluate_policy
-from agents.policies import resolve_policy
+from irb140_agents.evaluation import evaluate_policy
+from irb140_agents.policies import resolve_policy
 from irb140_env.envs.episode import HISTORY_FRAME_SIZE
 
 

@@ -39,10 +39,10 @@ def choose(
     """Every candidate's validation scores and their ranking (the report's JSON)."""
     import numpy as np
 
-    from agents.baselines import make_baseline
-    from agents.env_versions import score_rule_for
-    from agents.evaluation import evaluate_policy
-    from agents.provenance import provenance
+    from irb140_agents.baselines import make_baseline
+    from irb140_agents.env_versions import score_rule_for
+    from irb140_agents.evaluation import evaluate_policy
+    from irb140_agents.provenance import provenance
     from irb140_env.envs.score import episode_scores
 
     rule = score_rule_for(env_id)

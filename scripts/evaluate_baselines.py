@@ -1,5 +1,5 @@
 """Every baseline on the evaluation robots of each preset of one env version: the JSON
-reports `agents/pretrained/evaluation_v<N>_<preset>.json`, a markdown table for the
+reports `irb140_agents/pretrained/evaluation_v<N>_<preset>.json`, a markdown table for the
 README, and the paired comparison of the tuned controllers against the tuned constant
 gains.
 
@@ -29,8 +29,8 @@ import sys
 import time
 from pathlib import Path
 
-from agents.bar_tables import evaluation_table
-from agents.baselines import FIXED_BASELINES, TUNED_BASELINES
+from irb140_agents.bar_tables import evaluation_table
+from irb140_agents.baselines import FIXED_BASELINES, TUNED_BASELINES
 from irb140_env.files import write_text
 
 BASELINE_ORDER = FIXED_BASELINES + TUNED_BASELINES
@@ -39,7 +39,7 @@ REFERENCE = "best-fixed-gains"
 
 
 def _check_disjoint(tuned_file: Path | None, env_id: str, seeds: list[int]) -> None:
-    from agents.tuning import load_tuned, tuned_file_for
+    from irb140_agents.tuning import load_tuned, tuned_file_for
 
     path = tuned_file or tuned_file_for(env_id)
     if not path.is_file():
@@ -56,7 +56,7 @@ def _check_disjoint(tuned_file: Path | None, env_id: str, seeds: list[int]) -> N
 
 def _usable(names, env_id, preset, tuned_file) -> tuple[list[str], dict[str, str]]:
     """The baselines that resolve and whose env builds, and why the others do not."""
-    from agents.evaluate import usable_policies
+    from irb140_agents.evaluate import usable_policies
 
     return usable_policies(names, env_id, preset, tuned_file)
 
@@ -73,8 +73,8 @@ def _penalized(entry: dict, penalty_mm: float) -> list[float]:
 def evaluate_preset(
     env_id: str, preset: str, episodes: int, seed: int, laps: int, tuned_file: Path | None
 ) -> dict:
-    from agents.evaluate import paired_comparison, run_evaluation
-    from agents.evaluation import make_env
+    from irb140_agents.evaluate import paired_comparison, run_evaluation
+    from irb140_agents.evaluation import make_env
 
     names, skipped = _usable(BASELINE_ORDER, env_id, preset, tuned_file)
     started = time.perf_counter()
@@ -128,9 +128,9 @@ def markdown(reports: dict[str, dict]) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from agents.env_versions import check_preset, env_version, latest_env_id, presets_for
-    from agents.evaluate import write_json
-    from agents.resources import PRETRAINED, shipped_folder
+    from irb140_agents.env_versions import check_preset, env_version, latest_env_id, presets_for
+    from irb140_agents.evaluate import write_json
+    from irb140_agents.resources import PRETRAINED, shipped_folder
 
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--env-id", default=None, help="default: the latest version")
@@ -139,7 +139,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=100_000)
     parser.add_argument("--laps", type=int, default=3)
     parser.add_argument("--tuned", type=Path, default=None, help="default: the shipped file")
-    parser.add_argument("--out", type=Path, default=None, help="default: agents/pretrained")
+    parser.add_argument("--out", type=Path, default=None, help="default: irb140_agents/pretrained")
     parser.add_argument("--markdown", type=Path, default=None, help="also write the tables here")
     args = parser.parse_args(argv)
     env_id = args.env_id or latest_env_id()

@@ -4,7 +4,7 @@ along the lap, within a share of τ_max and of the drives' speed limits.
 
 --version 1 (default): CircleTracking-v1's presets and lap (`planning.PLAN_V1`) under
 `RULE_V1` (the slowest lap the score allows, 0.99 of the plan; 90 % of τ_max; the full
-speed clamp) -> agents/pretrained/feasibility_v1.json.
+speed clamp) -> irb140_agents/pretrained/feasibility_v1.json.
 --version 2: the next version's presets (`PRESETS_V2`) and lap (`planning.PLAN_V2`,
 planned for the rated 6 kg payload with a 3 % drive speed margin) under `RULE_V2` (the
 plan's full speed; 90 % of τ_max; 99 % of the clamp) -> feasibility_v2.json.

@@ -165,8 +165,8 @@ class Watched:
 
 
 def run_presets(setting: Setting, robots: int, laps: int, policies: dict, result: Result) -> None:
-    from agents.evaluation import make_batch_env, run_batch
-    from agents.tuning import EVALUATION_SEED_START, episode_score
+    from irb140_agents.evaluation import make_batch_env, run_batch
+    from irb140_agents.tuning import EVALUATION_SEED_START, episode_score
 
     seeds = list(range(EVALUATION_SEED_START, EVALUATION_SEED_START + robots))
     for preset in PRESETS:
@@ -193,7 +193,7 @@ def run_presets(setting: Setting, robots: int, laps: int, policies: dict, result
 
 
 def load_policies() -> dict[tuple[str, str], Any]:
-    from agents.policies import resolve_policy
+    from irb140_agents.policies import resolve_policy
 
     trained = {}
     out = {}

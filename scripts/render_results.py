@@ -4,16 +4,16 @@
     python scripts/render_results.py --check   # exit 1 naming every stale output
 
 Inputs (read, never written): the evaluation reports and model-card data under
-`agents/pretrained/` (`benchmark_v<N>.json`, `evaluation_v1_<preset>.json`,
+`irb140_agents/pretrained/` (`benchmark_v<N>.json`, `evaluation_v1_<preset>.json`,
 `evaluation_<agent>.json`, `evaluation_{paper,wide}.json` (v0), `feasibility_v<N>.json`),
-the tuned baselines `agents/configs/baselines_v<N>.yaml`, the sweep configs
-`agents/configs/sweep_*.yaml` and v2's tuning runs `results/tuning_v2/*.yaml`.
+the tuned baselines `irb140_agents/configs/baselines_v<N>.yaml`, the sweep configs
+`irb140_agents/configs/sweep_*.yaml` and v2's tuning runs `results/tuning_v2/*.yaml`.
 
 Outputs: `docs/results/*.md`, `docs/reproduce.md`, `docs/figures/*.svg`, the marked
-sections of `docs/bar.md` (through `agents.bar_tables`) and the section of `README.md`
+sections of `docs/bar.md` (through `irb140_agents.bar_tables`) and the section of `README.md`
 between `<!-- begin headline -->` and `<!-- end headline -->`. Every number on them is read
 from an input; what an input does not record (the commit and machine, which the tools
-record in a report's `provenance` since `agents.provenance`, are missing from older files) is
+record in a report's `provenance` since `irb140_agents.provenance`, are missing from older files) is
 said to be not recorded. `tests/test_docs.py` fails when a committed output differs from what this
 renders (a figure: when the data it plots differ, since its bytes depend on the
 matplotlib version).
@@ -43,8 +43,8 @@ __all__ = [
     "main",
 ]
 
-PRETRAINED = Path("agents/pretrained")
-CONFIGS = Path("agents/configs")
+PRETRAINED = Path("irb140_agents/pretrained")
+CONFIGS = Path("irb140_agents/configs")
 TUNING_V2 = Path("results/tuning_v2")
 AGENTS_V1 = ("gains-v1", "residual-v1", "gains-residual-v1")
 PRESETS_V1 = ("nominal", "paper", "wide", "industrial", "held-out")
@@ -151,7 +151,7 @@ def _machine(report: dict[str, Any]) -> str:
 
 
 def _recorded(values: tuple[Any, ...], depth: int = 4) -> list[dict[str, Any]]:
-    """The `provenance` records (`agents.provenance`) in `values`, at most `depth` levels
+    """The `provenance` records (`irb140_agents.provenance`) in `values`, at most `depth` levels
     down (a tuned file keeps one per entry)."""
     found: list[dict[str, Any]] = []
     for value in values:
@@ -269,7 +269,7 @@ def readme_headline(benchmarks: dict[int, dict[str, Any]]) -> str:
             f"Score on `{benchmark['env_id']}` ({benchmark['episodes']} unseen robots per "
             f"preset, reset seeds {low}-{high}, {benchmark['laps']} laps; lower is better: "
             "the RMS path error in mm, a lost robot 100 mm, 100 mm per 1 % behind the plan's "
-            f"speed{charge}), from `agents/pretrained/benchmark_v{version}.json`:\n\n"
+            f"speed{charge}), from `irb140_agents/pretrained/benchmark_v{version}.json`:\n\n"
             + headline_table(benchmark)
             + f"\n![Score per preset on v{version}](docs/figures/benchmark_v{version}.svg)\n"
         )
@@ -445,7 +445,7 @@ def index_page(inputs: Inputs) -> str:
 def best_baselines_page(inputs: Inputs, version: int) -> str:
     """docs/results/best-baselines[-v<N>].md: per preset the best baseline and the
     ranking of version `version`'s benchmark."""
-    from agents.bar_tables import policy_table
+    from irb140_agents.bar_tables import policy_table
 
     b, tuned = inputs.benchmarks[version], inputs.tuned[version]
     walls = ", ".join(f"{p} {e['wall_time_s']:.0f} s" for p, e in b["presets"].items())
@@ -541,7 +541,7 @@ def best_baselines_page(inputs: Inputs, version: int) -> str:
 
 def agents_page(inputs: Inputs) -> str:
     """docs/results/agents.md: each shipped v1 agent against the best baseline."""
-    from agents.agent_report import format_table
+    from irb140_agents.agent_report import format_table
 
     body = ["![Agents against the best baseline](../figures/agents_v1_ratio.svg)", ""]
     for name, report in inputs.agents.items():
@@ -597,7 +597,7 @@ def agents_page(inputs: Inputs) -> str:
             "robots, against the best of the rigid-model baselines of "
             "[the v1 evaluation](baselines-v1.md) (the reports predate the flexible-joint "
             "baselines; against those, see [Best baseline per preset](best-baselines.md)). "
-            "Rendered with `agents.agent_report.format_table`, the model cards' own table."
+            "Rendered with `irb140_agents.agent_report.format_table`, the model cards' own table."
         ],
         body,
     )
@@ -605,7 +605,7 @@ def agents_page(inputs: Inputs) -> str:
 
 def baselines_v1_page(inputs: Inputs) -> str:
     """docs/results/baselines-v1.md: the v1 evaluation of every rigid-model baseline."""
-    from agents.bar_tables import evaluation_table
+    from irb140_agents.bar_tables import evaluation_table
 
     body: list[str] = []
     for preset, report in inputs.baselines.items():
@@ -813,7 +813,7 @@ def tuning_v2_page(inputs: Inputs) -> str:
     body = [
         "Training figures only (the training robots): the benchmark's figures on the "
         "evaluation robots are on [Best baseline per preset, v2](best-baselines-v2.md). "
-        "The entries are merged into `agents/configs/baselines_v2.yaml`, the file the "
+        "The entries are merged into `irb140_agents/configs/baselines_v2.yaml`, the file the "
         "tools read.",
         "",
         *_provenance(
@@ -869,7 +869,7 @@ def reproduce_page(inputs: Inputs) -> str:
             f"[headline figure](figures/benchmark_v{version}.svg), [best baseline per preset]"
             f"(results/{_best_baselines_file(version)}), the results tables of [the bar](bar.md)",
             f"`irb140 benchmark --env-id {b['env_id']} --json "
-            f"agents/pretrained/benchmark_v{version}.json`",
+            f"irb140_agents/pretrained/benchmark_v{version}.json`",
             f"{_minutes(_benchmark_wall(b))} (the presets' `wall_time_s`); machine: "
             + _recorded_machine(b),
         )
@@ -883,7 +883,7 @@ def reproduce_page(inputs: Inputs) -> str:
         ),
     ]
     for name, report in inputs.agents.items():
-        config = f"agents/configs/{_agent_config(report)}"
+        config = f"irb140_agents/configs/{_agent_config(report)}"
         seeds = " ".join(str(r["seed"]) for r in report["runs"])
         train = sum(r["wall_time_s"] for r in report["runs"])
         rows.append(
@@ -905,19 +905,19 @@ def reproduce_page(inputs: Inputs) -> str:
             "`irb140 evaluate --env-id IRB140/CircleTracking-v0 --policy orbital --policy "
             "pdplus --policy computed-torque --policy best-fixed-gains --policy "
             "pretrained:gains --policy pretrained:residual --episodes 50 --seed 100000 "
-            "--randomization paper --json agents/pretrained/evaluation_paper.json` "
+            "--randomization paper --json irb140_agents/pretrained/evaluation_paper.json` "
             "(and `wide`)",
             NOT_RECORDED,
         ),
         (
             "[feasible robots](results/feasibility.md)",
-            "`python scripts/feasibility.py --json agents/pretrained/feasibility_v1.json`; "
+            "`python scripts/feasibility.py --json irb140_agents/pretrained/feasibility_v1.json`; "
             "`python scripts/feasibility.py --version 2 --json "
-            "agents/pretrained/feasibility_v2.json`",
+            "irb140_agents/pretrained/feasibility_v2.json`",
             NOT_RECORDED,
         ),
         (
-            "the tuned baselines (`agents/configs/baselines_v1.yaml`), the budgets table of "
+            "the tuned baselines (`irb140_agents/configs/baselines_v1.yaml`), the budgets table of "
             "[the bar](bar.md)",
             "`python scripts/tune_baselines.py --env-id IRB140/CircleTracking-v1 --preset P "
             "--baseline B --trials 150 --patience 50 --robots 16 --laps 3` per preset and "
@@ -926,9 +926,9 @@ def reproduce_page(inputs: Inputs) -> str:
             f"machine: {_cpu_counts(tuned)}",
         ),
         (
-            "[v2 tuning](results/tuning-v2.md), `agents/configs/baselines_v2.yaml`",
+            "[v2 tuning](results/tuning-v2.md), `irb140_agents/configs/baselines_v2.yaml`",
             "the loop of `results/tuning_v2/README.md`, then its entries merged into "
-            "`agents/configs/baselines_v2.yaml` (`agents.tuned_store.store_result`)",
+            "`irb140_agents/configs/baselines_v2.yaml` (`irb140_agents.tuned_store.store_result`)",
             "each entry's `wall_time_s` on the page",
         ),
         (
@@ -941,7 +941,7 @@ def reproduce_page(inputs: Inputs) -> str:
         "Each shipped figure and table, the one command that regenerates its data (then "
         "`python scripts/render_results.py` renders the page), and the wall time its files "
         "record. Reports written since the tools record their provenance "
-        "(`agents.provenance`: commit, machine, time) give it on their pages; the older "
+        "(`irb140_agents.provenance`: commit, machine, time) give it on their pages; the older "
         "shipped files do not record the commit.",
         "",
         "| figure / table | command | wall time (as recorded) |",
@@ -976,7 +976,7 @@ def _replace_marked(page: str, name: str, text: str) -> str:
 
 def render_all(inputs: Inputs) -> dict[str, str]:
     """Every output, relative path -> text."""
-    from agents.bar_tables import render as render_bar
+    from irb140_agents.bar_tables import render as render_bar
 
     agents_svg, _ = agents_figure(inputs.agents)
     bar = inputs.bar

@@ -1,12 +1,12 @@
 """Tune the analytic baselines of one env version on each preset's training robots
-(Optuna CMA-ES, `agents.tuning`) and write the tuned file the baseline names read.
+(Optuna CMA-ES, `irb140_agents.tuning`) and write the tuned file the baseline names read.
 
-For every preset (default: the version's tuning presets, `agents.env_versions`) and
-baseline (default: every one in `agents.tuning.SEARCH_SPACES` whose base controller the
+For every preset (default: the version's tuning presets, `irb140_agents.env_versions`) and
+baseline (default: every one in `irb140_agents.tuning.SEARCH_SPACES` whose base controller the
 env has), `--trials` candidates, each `--robots` training robots (reset seeds
 `--first-seed` ... + robots - 1, below the evaluation seeds >= 100000) of `--laps` laps,
 run as one batch. Each result is merged into `--out` as soon as it is done (default:
-the shipped `agents/configs/baselines_v<N>.yaml`; several processes, e.g. one a preset,
+the shipped `irb140_agents/configs/baselines_v<N>.yaml`; several processes, e.g. one a preset,
 may write the same file). `best-fixed-gains` must end strictly inside the action range:
 at a bound it is not written and the script exits 1 naming it.
 
@@ -34,8 +34,8 @@ import numpy as np
 
 def _supported(env_id: str, baselines: list[str]) -> tuple[list[str], dict[str, str]]:
     """The baselines whose base controller `env_id` has, and why the others are not."""
-    from agents.evaluation import make_env
-    from agents.tuning import SEARCH_SPACES
+    from irb140_agents.evaluation import make_env
+    from irb140_agents.tuning import SEARCH_SPACES
 
     kept, skipped = [], {}
     for name in baselines:
@@ -53,10 +53,10 @@ def _supported(env_id: str, baselines: list[str]) -> tuple[list[str], dict[str, 
 def measure(
     env_id: str, baselines: list[str], robots: int, laps: int, preset: str, repeats: int = 3
 ) -> None:
-    from agents.baselines import ConstantPolicy
-    from agents.env_versions import per_joint_gains
-    from agents.evaluation import RobotRunner
-    from agents.tuning import SEARCH_SPACES, training_seeds
+    from irb140_agents.baselines import ConstantPolicy
+    from irb140_agents.env_versions import per_joint_gains
+    from irb140_agents.evaluation import RobotRunner
+    from irb140_agents.tuning import SEARCH_SPACES, training_seeds
 
     seeds = training_seeds(robots)
     per_joint = per_joint_gains(env_id)
@@ -95,7 +95,7 @@ def _tuned_constant_gains(path: Path, preset: str) -> dict | None:
     start of pid and adaptive; tune best-fixed-gains first)."""
     if not path.exists():
         return None
-    from agents.tuning import load_tuned
+    from irb140_agents.tuning import load_tuned
 
     entry = load_tuned(path).get("presets", {}).get(preset, {}).get("best-fixed-gains")
     return None if entry is None else entry.get("effective_gains")
@@ -106,7 +106,7 @@ def _tuned_values(paths: list[Path], preset: str, baseline: str | None) -> dict 
     (the warm start of a baseline that extends it, e.g. spong-adaptive from spong)."""
     if baseline is None:
         return None
-    from agents.tuning import load_tuned
+    from irb140_agents.tuning import load_tuned
 
     for path in paths:
         if path.exists():
@@ -117,8 +117,8 @@ def _tuned_values(paths: list[Path], preset: str, baseline: str | None) -> dict 
 
 
 def main(argv: list[str] | None = None) -> int:
-    from agents.env_versions import latest_env_id, tuning_presets_for
-    from agents.tuning import (
+    from irb140_agents.env_versions import latest_env_id, tuning_presets_for
+    from irb140_agents.tuning import (
         SEARCH_SPACES,
         BoundaryOptimum,
         check_interior,
@@ -143,7 +143,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--laps", type=int, default=3)
     parser.add_argument("--sampler-seed", type=int, default=0)
     parser.add_argument("--env-kwargs", type=json.loads, default={}, help="fixed env kwargs (JSON)")
-    parser.add_argument("--out", default=None, help="default: agents/configs/baselines_v<N>.yaml")
+    parser.add_argument(
+        "--out", default=None, help="default: irb140_agents/configs/baselines_v<N>.yaml"
+    )
     parser.add_argument("--no-batch", action="store_true", help="one episode after the other")
     parser.add_argument("--measure", action="store_true", help="time one candidate and exit")
     parser.add_argument("--quiet", action="store_true", help="no line per trial")

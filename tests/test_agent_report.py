@@ -1,4 +1,4 @@
-"""`scripts/agent_report.py` (`agents.agent_report`): three tiny training runs of the v1
+"""`scripts/agent_report.py` (`irb140_agents.agent_report`): three tiny training runs of the v1
 gains config evaluated on 3 robots x 1 lap of two presets against small hand-written
 baseline files whose best baseline and mean score are known; the statistics on
 synthetic numbers; the refusals."""
@@ -15,16 +15,16 @@ from scipy import stats
 
 pytest.importorskip("stable_baselines3")
 
-from agents import agent_report  # noqa: E402
-from agents.agent_report import (  # noqa: E402
+from irb140_agents import agent_report  # noqa: E402
+from irb140_agents.agent_report import (  # noqa: E402
     compare_preset,
     main,
     median_run,
     ratio_interval,
     report_scores,
 )
-from agents.config import TrainConfig, load_config  # noqa: E402
-from agents.resources import CONFIGS, shipped_file  # noqa: E402
+from irb140_agents.config import TrainConfig, load_config  # noqa: E402
+from irb140_agents.resources import CONFIGS, shipped_file  # noqa: E402
 
 SEEDS = (0, 1, 2)
 EVAL_SEED = 100_000
@@ -98,7 +98,7 @@ def write_baselines(folder: Path, seed: int = EVAL_SEED, laps: int = 1) -> Path:
 
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory) -> list[Path]:
-    from agents.train import train
+    from irb140_agents.train import train
 
     root = tmp_path_factory.mktemp("runs")
     config = TrainConfig.from_dict(tiny_config())
@@ -198,8 +198,8 @@ def test_ratio_is_the_agents_mean_score_over_the_baselines(bundled):
 
 
 def test_the_final_agent_is_evaluated_on_the_given_robots(runs, bundled):
-    from agents.evaluation import evaluate_policy
-    from agents.policies import resolve_policy
+    from irb140_agents.evaluation import evaluate_policy
+    from irb140_agents.policies import resolve_policy
 
     report, _, _ = bundled
     policy = resolve_policy(str(runs[1]))
@@ -211,7 +211,7 @@ def test_the_final_agent_is_evaluated_on_the_given_robots(runs, bundled):
 
 
 def test_median_seed_is_bundled_with_report_and_card(runs, bundled):
-    from agents.policies import resolve_policy
+    from irb140_agents.policies import resolve_policy
 
     report, out, stdout = bundled
     overall = {
@@ -374,8 +374,8 @@ def test_refuses_bad_folders_and_names(runs, tmp_path, capsys):
 def test_wall_time_and_seed_ranges_from_the_runs_own_records(tmp_path):
     import os
 
-    from agents.agent_report import TrainingRun
-    from agents.train import _continuation_seed
+    from irb140_agents.agent_report import TrainingRun
+    from irb140_agents.train import _continuation_seed
 
     config = {"seed": 5, "n_envs": 4, "env_id": "IRB140/CircleTracking-v1"}
     config["eval"] = {"seed": 10_000, "episodes": 12}

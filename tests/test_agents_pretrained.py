@@ -1,4 +1,4 @@
-"""The shipped agents (agents/pretrained/*.zip) load, fit their envs and beat orbital PD+
+"""The shipped agents (irb140_agents/pretrained/*.zip) load, fit their envs and beat orbital PD+
 on unseen robots. The 50-robot acceptance run is `slow`; a 4-robot check runs always."""
 
 import zipfile
@@ -8,8 +8,8 @@ import pytest
 
 pytest.importorskip("stable_baselines3")
 
-from agents.evaluate import run_evaluation  # noqa: E402
-from agents.policies import PRETRAINED, PRETRAINED_V0, PRETRAINED_V1, resolve_policy  # noqa: E402
+from irb140_agents.evaluate import run_evaluation  # noqa: E402
+from irb140_agents.policies import PRETRAINED, PRETRAINED_V0, PRETRAINED_V1, resolve_policy  # noqa: E402
 
 SHIPPED = [f"pretrained:{name}" for name in PRETRAINED_V0 if PRETRAINED[name].is_file()]
 SHIPPED_V1 = [f"pretrained:{name}" for name in PRETRAINED_V1 if PRETRAINED[name].is_file()]
@@ -60,8 +60,8 @@ def test_shipped_v1_agents_beat_their_base_on_a_few_unseen_robots():
     `paper` robots those bases track at 6.4-6.9 mm and every shipped v1 agent at
     0.9-2.1 mm on the 50 evaluation robots (model cards): a ratio below 0.35, so 4 other
     robots (seeds no training or tuning used) leave a wide margin at 0.8."""
-    from agents.baselines import ConstantPolicy
-    from agents.evaluation import evaluate_policy
+    from irb140_agents.baselines import ConstantPolicy
+    from irb140_agents.evaluation import evaluate_policy
 
     seeds = range(200_000, 200_004)
     for spec in SHIPPED_V1:
@@ -108,7 +108,7 @@ def test_acceptance_50_unseen_robots(randomization):
 def test_load_pretrained_gives_the_agent_and_its_evaluated_env(name):
     import json
 
-    from agents import load_pretrained
+    from irb140_agents import load_pretrained
 
     model, env = load_pretrained(name)
     evaluation = json.loads((PRETRAINED[name].parent / f"evaluation_{name}.json").read_text())
@@ -125,7 +125,7 @@ def test_load_pretrained_gives_the_agent_and_its_evaluated_env(name):
 
 
 def test_load_pretrained_overrides_env_arguments_and_refuses_bad_ones():
-    from agents import load_pretrained
+    from irb140_agents import load_pretrained
 
     _, env = load_pretrained("pretrained:gains-v1", randomization="industrial", laps=1)
     assert env.unwrapped.randomization_name == "industrial"

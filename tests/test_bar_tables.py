@@ -6,7 +6,7 @@ from __future__ import annotations
 import copy
 from pathlib import Path
 
-from agents.bar_tables import inputs, render
+from irb140_agents.bar_tables import inputs, render
 
 PAGE = Path(__file__).resolve().parents[1] / "docs" / "bar.md"
 
@@ -14,7 +14,8 @@ PAGE = Path(__file__).resolve().parents[1] / "docs" / "bar.md"
 def test_the_committed_page_is_what_the_shipped_files_render():
     tuned, benchmark, feasibility = inputs()
     page = PAGE.read_text()
-    assert render(page, tuned, benchmark, feasibility) == page, "run: python -m agents.bar_tables"
+    rerender = "run: python -m irb140_agents.bar_tables"
+    assert render(page, tuned, benchmark, feasibility) == page, rerender
 
 
 def test_a_changed_tuning_changes_the_page():
@@ -29,7 +30,7 @@ def test_a_changed_tuning_changes_the_page():
 
 def test_a_changed_benchmark_changes_the_page():
     tuned, benchmark, feasibility = inputs()
-    assert benchmark is not None, "agents/pretrained/benchmark_v1.json is shipped"
+    assert benchmark is not None, "irb140_agents/pretrained/benchmark_v1.json is shipped"
     changed = copy.deepcopy(benchmark)
     entry = next(iter(changed["presets"].values()))
     entry["policies"][0]["score_mm_mean"] += 1.0

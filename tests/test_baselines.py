@@ -1,4 +1,4 @@
-"""The baseline names of `irb140 evaluate` and `agents`: fixed ones on every version,
+"""The baseline names of `irb140 evaluate` and `irb140_agents`: fixed ones on every version,
 tuned ones from the version's tuned file (with a fallback preset), v0's kept meaning,
 and the CLI's env id, preset and tuned-file handling."""
 
@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 import yaml
 
-from agents.baselines import HIGH_GAIN_KD, HIGH_GAIN_KP, is_baseline, make_baseline
-from agents.evaluation import make_env
+from irb140_agents.baselines import HIGH_GAIN_KD, HIGH_GAIN_KP, is_baseline, make_baseline
+from irb140_agents.evaluation import make_env
 from irb140_env.cli import main
 
 V0 = "IRB140/CircleTracking-v0"

@@ -7,7 +7,7 @@ import json
 
 import pytest
 
-from agents.benchmark import _rank, format_benchmark, run_benchmark
+from irb140_agents.benchmark import _rank, format_benchmark, run_benchmark
 from irb140_env.cli import main
 from irb140_env.envs.score import SCORE_V1
 

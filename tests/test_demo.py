@@ -8,9 +8,9 @@ import sys
 
 import pytest
 
-from agents.baselines import TUNED_BASELINES
-from agents.demo import DEMO_POLICIES, demo_env_ids, preset_figure
-from agents.policies import PRETRAINED_V1
+from irb140_agents.baselines import TUNED_BASELINES
+from irb140_agents.demo import DEMO_POLICIES, demo_env_ids, preset_figure
+from irb140_agents.policies import PRETRAINED_V1
 from irb140_env.cli import main
 from tests.cli_helpers import run_cli
 
@@ -103,12 +103,12 @@ def test_demo_env_ids_are_one_a_version():
 
 @pytest.fixture
 def no_demo(monkeypatch):
-    import agents.demo
+    import irb140_agents.demo
 
     def forbidden(*args, **kwargs):
         raise AssertionError("the work started")
 
-    monkeypatch.setattr(agents.demo, "run_demo", forbidden)
+    monkeypatch.setattr(irb140_agents.demo, "run_demo", forbidden)
 
 
 @pytest.mark.parametrize(
@@ -131,10 +131,10 @@ def test_bad_env_id_or_preset_is_one_line_before_any_work(argv, words, capsys, n
 
 
 def test_every_preset_of_the_version_is_accepted(monkeypatch, capsys):
-    import agents.demo
+    import irb140_agents.demo
 
     seen = {}
-    monkeypatch.setattr(agents.demo, "run_demo", lambda *a, **k: seen.update(args=a, kw=k))
+    monkeypatch.setattr(irb140_agents.demo, "run_demo", lambda *a, **k: seen.update(args=a, kw=k))
     presets = ["nominal", "paper", "wide", "industrial", "held-out"]
     argv = ["demo", *(x for p in presets for x in ("--randomization", p))]
     assert main(argv) == 0

@@ -117,9 +117,9 @@ def test_every_results_page_says_what_produced_it(outputs):
 def test_the_shipped_v2_baselines_are_the_tuning_runs_the_page_shows():
     """Every entry of v2's tuning runs (results/tuning_v2, the page's rows) is the one the
     tools read (configs/baselines_v2.yaml), and the tools read no other."""
-    from agents.tuned_store import load_tuned
+    from irb140_agents.tuned_store import load_tuned
 
-    shipped = load_tuned(ROOT / "agents" / "configs" / "baselines_v2.yaml")["presets"]
+    shipped = load_tuned(ROOT / "irb140_agents" / "configs" / "baselines_v2.yaml")["presets"]
     runs = {}
     for path in sorted((ROOT / "results" / "tuning_v2").glob("*.yaml")):
         for preset, entries in load_tuned(path)["presets"].items():
@@ -137,7 +137,7 @@ def test_figures_carry_the_data_they_plot(outputs):
 
 
 def _copy_inputs(tmp_path: Path) -> Path:
-    for folder in ("agents/pretrained", "agents/configs", "results/tuning_v2"):
+    for folder in ("irb140_agents/pretrained", "irb140_agents/configs", "results/tuning_v2"):
         shutil.copytree(ROOT / folder, tmp_path / folder, ignore=shutil.ignore_patterns("*.zip"))
     (tmp_path / "docs").mkdir()
     shutil.copy(ROOT / "docs" / "bar.md", tmp_path / "docs" / "bar.md")
@@ -149,7 +149,7 @@ def test_a_changed_json_changes_the_pages(tmp_path, outputs):
     import json
 
     root = _copy_inputs(tmp_path)
-    path = root / "agents" / "pretrained" / "benchmark_v1.json"
+    path = root / "irb140_agents" / "pretrained" / "benchmark_v1.json"
     report = json.loads(path.read_text())
     report["presets"]["paper"]["best_baseline_score_mm"] = 12.345678
     path.write_text(json.dumps(report))

@@ -130,9 +130,9 @@ def test_no_import_cycle_in_irb140_env():
 
 
 def test_no_import_cycle_in_agents():
-    import agents
+    import irb140_agents
 
-    graph = _module_graph(Path(agents.__file__).resolve().parent, "agents")
+    graph = _module_graph(Path(irb140_agents.__file__).resolve().parent, "irb140_agents")
     assert len(graph) > 20 and "tuned_store" in graph["baselines"]
     assert _cycles(graph) == []
 

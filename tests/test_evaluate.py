@@ -79,7 +79,7 @@ def test_evaluate_json_and_plots(tmp_path, capsys):
 
 
 def test_v0_keeps_orbital_as_the_reference_evaluated_when_not_asked():
-    from agents.evaluate import run_evaluation
+    from irb140_agents.evaluate import run_evaluation
 
     report, per_policy = run_evaluation(
         ["pdplus"], episodes=1, laps=1, progress=False, env_id="IRB140/CircleTracking-v0"
@@ -100,8 +100,8 @@ def test_v1_reference_is_the_best_tuned_baseline_by_score_on_the_same_robots():
     """Every tuned baseline of the preset but the oracle runs on the evaluated robots;
     the one of lowest mean benchmark score is the reference, shown, and every /ref is a
     ratio of mean scores (`irb140_env.envs.score.episode_scores`)."""
-    from agents.baselines import TUNED_BASELINES
-    from agents.evaluate import reference_candidates, run_evaluation
+    from irb140_agents.baselines import TUNED_BASELINES
+    from irb140_agents.evaluate import reference_candidates, run_evaluation
     from irb140_env.envs.score import episode_scores
 
     env_id = "IRB140/CircleTracking-v1"
@@ -137,7 +137,7 @@ def test_v1_reference_is_the_best_tuned_baseline_by_score_on_the_same_robots():
 
 
 def test_a_given_reference_is_the_only_extra_run():
-    from agents.evaluate import run_evaluation
+    from irb140_agents.evaluate import run_evaluation
 
     report, _ = run_evaluation(
         ["pdplus"], episodes=1, laps=1, progress=False, reference="orbital", traces=0
@@ -148,7 +148,7 @@ def test_a_given_reference_is_the_only_extra_run():
 
 
 def test_the_table_fits_100_columns_with_short_names():
-    from agents.evaluate import format_table, short_name
+    from irb140_agents.evaluate import format_table, short_name
 
     assert short_name("pretrained:gains-v1") == "gains-v1"
     assert short_name("/tmp/runs/ppo_gains_v1") == "ppo_gains_v1"
@@ -227,8 +227,8 @@ def test_bad_counts_exit_2(capsys):
 def residual_agent(tmp_path_factory):
     """An untrained PPO residual agent saved as a training folder (no learning needed)."""
     pytest.importorskip("stable_baselines3")
-    from agents.config import TrainConfig
-    from agents.factory import build_model, make_vec_env
+    from irb140_agents.config import TrainConfig
+    from irb140_agents.factory import build_model, make_vec_env
 
     folder = tmp_path_factory.mktemp("agent")
     config = TrainConfig.from_dict(
@@ -295,7 +295,7 @@ def test_corrupted_zip_exits_2(residual_agent, tmp_path, capsys):
 
 
 def test_help_lists_every_shipped_agent_of_every_version(capsys):
-    from agents.resources import PRETRAINED, shipped_folder
+    from irb140_agents.resources import PRETRAINED, shipped_folder
 
     with pytest.raises(SystemExit) as exit_info:
         main(["evaluate", "--help"])

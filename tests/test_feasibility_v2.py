@@ -27,7 +27,7 @@ from irb140_env.planning import PLAN_V1, PLAN_V2
 from irb140_env.robot.params import RobotParams
 
 NOMINAL = RobotParams.nominal()
-PRETRAINED = Path(__file__).resolve().parents[1] / "agents" / "pretrained"
+PRETRAINED = Path(__file__).resolve().parents[1] / "irb140_agents" / "pretrained"
 TRAINING = [name for name in PRESETS_V2 if name not in EVALUATION_ONLY_PRESETS]
 RATED_PAYLOAD_KG = 6.0  # ABB's product specification (docs/facts.md)
 

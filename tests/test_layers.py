@@ -1,4 +1,4 @@
-"""Layers and API: irb140_env imports neither agents, torch nor Stable-Baselines3 (read
+"""Layers and API: irb140_env imports neither irb140_agents, torch nor Stable-Baselines3 (read
 from the source, every module); its layers import only the ones below them (robot →
 planning → control → sim → envs, then experiments and commands); `__all__` in every
 package; the `irb140` command is assembled from irb140_env's own subcommands and the
@@ -15,7 +15,7 @@ import irb140_env
 from irb140_env import cli
 
 PACKAGE = Path(irb140_env.__file__).resolve().parent
-FORBIDDEN = ("agents", "torch", "stable_baselines3", "sb3_contrib", "rl_zoo3")
+FORBIDDEN = ("irb140_agents", "torch", "stable_baselines3", "sb3_contrib", "rl_zoo3")
 
 
 def imported_modules(path: Path) -> set[str]:
@@ -42,13 +42,13 @@ def test_imports_parser_sees_every_kind_of_import(tmp_path):
     sample.write_text(
         "import torch.nn as nn\nfrom . import x\n"
         "def f():\n    from stable_baselines3 import PPO\n"
-        "    import importlib; importlib.import_module('agents.train')\n"
+        "    import importlib; importlib.import_module('irb140_agents.train')\n"
     )
     assert imported_modules(sample) == {
         "torch.nn",
         "stable_baselines3",
         "importlib",
-        "agents.train",
+        "irb140_agents.train",
     }
 
 
@@ -130,7 +130,7 @@ def test_sim_reexports_the_control_factories():
 
 
 def _packages() -> list[str]:
-    roots = [PACKAGE, PACKAGE.parent / "agents"]
+    roots = [PACKAGE, PACKAGE.parent / "irb140_agents"]
     return sorted(
         ".".join(init.parent.relative_to(root.parent).parts)
         for root in roots
@@ -148,7 +148,7 @@ def test_every_package_declares_all(name):
 
 
 def test_packages_found():
-    assert {"irb140_env", "irb140_env.envs", "irb140_env.sim", "agents"} <= set(_packages())
+    assert {"irb140_env", "irb140_env.envs", "irb140_env.sim", "irb140_agents"} <= set(_packages())
 
 
 def _subcommands(parser) -> list[str]:
@@ -175,7 +175,7 @@ def _add_hello(subparsers) -> None:
 
 
 def test_a_new_entry_point_is_one_more_subcommand(monkeypatch):
-    """What an `agents` sweep subcommand needs: one line in pyproject's
+    """What an `irb140_agents` sweep subcommand needs: one line in pyproject's
     [project.entry-points."irb140.commands"]."""
     import importlib.metadata
 

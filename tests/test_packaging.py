@@ -11,42 +11,42 @@ from pathlib import Path
 import pytest
 
 import irb140_env
-from agents.baselines import BEST_FIXED_GAINS_FILE, load_best_fixed_gains
-from agents.config import load_config
-from agents.policies import PRETRAINED
-from agents.resources import config_path, shipped_configs
-from agents.zoo import ZOO_FILES
+from irb140_agents.baselines import BEST_FIXED_GAINS_FILE, load_best_fixed_gains
+from irb140_agents.config import load_config
+from irb140_agents.policies import PRETRAINED
+from irb140_agents.resources import config_path, shipped_configs
+from irb140_agents.zoo import ZOO_FILES
 
 ROOT = Path(__file__).resolve().parent.parent
 SHIPPED_DATA = {
-    "agents/pretrained/gains.zip",
-    "agents/pretrained/residual.zip",
-    "agents/pretrained/gains-v1.zip",
-    "agents/pretrained/gains-v1.md",
-    "agents/pretrained/evaluation_gains-v1.json",
-    "agents/pretrained/residual-v1.zip",
-    "agents/pretrained/residual-v1.md",
-    "agents/pretrained/gains-residual-v1.zip",
-    "agents/pretrained/gains-residual-v1.md",
-    "agents/pretrained/evaluation_v1_paper.json",
-    "agents/pretrained/evaluation_paper.json",
-    "agents/pretrained/evaluation_wide.json",
-    "agents/configs/best_fixed_gains.yaml",
-    "agents/configs/ppo_gains.yaml",
-    "agents/configs/ppo_gains_n8.yaml",
-    "agents/configs/ppo_gains_wide.yaml",
-    "agents/configs/ppo_residual.yaml",
-    "agents/configs/ppo_gains_v1.yaml",
-    "agents/configs/ppo_residual_v1.yaml",
-    "agents/configs/ppo_gains_residual_v1.yaml",
-    "agents/configs/zoo_ppo.yml",
-    "agents/configs/zoo_sac.yml",
-    "agents/configs/zoo_td3.yml",
+    "irb140_agents/pretrained/gains.zip",
+    "irb140_agents/pretrained/residual.zip",
+    "irb140_agents/pretrained/gains-v1.zip",
+    "irb140_agents/pretrained/gains-v1.md",
+    "irb140_agents/pretrained/evaluation_gains-v1.json",
+    "irb140_agents/pretrained/residual-v1.zip",
+    "irb140_agents/pretrained/residual-v1.md",
+    "irb140_agents/pretrained/gains-residual-v1.zip",
+    "irb140_agents/pretrained/gains-residual-v1.md",
+    "irb140_agents/pretrained/evaluation_v1_paper.json",
+    "irb140_agents/pretrained/evaluation_paper.json",
+    "irb140_agents/pretrained/evaluation_wide.json",
+    "irb140_agents/configs/best_fixed_gains.yaml",
+    "irb140_agents/configs/ppo_gains.yaml",
+    "irb140_agents/configs/ppo_gains_n8.yaml",
+    "irb140_agents/configs/ppo_gains_wide.yaml",
+    "irb140_agents/configs/ppo_residual.yaml",
+    "irb140_agents/configs/ppo_gains_v1.yaml",
+    "irb140_agents/configs/ppo_residual_v1.yaml",
+    "irb140_agents/configs/ppo_gains_residual_v1.yaml",
+    "irb140_agents/configs/zoo_ppo.yml",
+    "irb140_agents/configs/zoo_sac.yml",
+    "irb140_agents/configs/zoo_td3.yml",
 }
 
 
 def test_code_finds_its_files_inside_the_package():
-    package = Path(irb140_env.__file__).resolve().parent.parent / "agents"
+    package = Path(irb140_env.__file__).resolve().parent.parent / "irb140_agents"
     for path in (*PRETRAINED.values(), BEST_FIXED_GAINS_FILE, *ZOO_FILES.values()):
         assert path.is_file(), path
         assert path.resolve().is_relative_to(package.resolve()), path
@@ -66,7 +66,7 @@ def test_shipped_config_names_and_repository_paths_name_the_same_file():
     for name in shipped_configs():
         by_name = load_config(name)
         assert load_config(f"{name}.yaml") == by_name
-        if (ROOT / "configs").is_dir():  # a clone: configs -> agents/configs
+        if (ROOT / "configs").is_dir():  # a clone: configs -> irb140_agents/configs
             assert load_config(f"{ROOT}/configs/{name}.yaml") == by_name
     with pytest.raises(
         ValueError, match="ppo_gains, ppo_gains_n8, ppo_gains_residual_v1, ppo_gains_v1"
@@ -80,7 +80,7 @@ def test_repository_configs_is_a_link_to_the_package_data():
     link = ROOT / "configs"
     if not link.exists():
         pytest.skip("not a clone")
-    assert link.is_symlink() and link.resolve() == (ROOT / "agents" / "configs").resolve()
+    assert link.is_symlink() and link.resolve() == (ROOT / "irb140_agents" / "configs").resolve()
 
 
 def test_one_version_source():
@@ -125,11 +125,11 @@ def test_wheel_holds_the_pretrained_agents_configs_and_entry_points(tmp_path):
             f"irb140_env-{irb140_env.__version__}.dist-info/entry_points.txt"
         ).decode()
     assert SHIPPED_DATA <= names, SHIPPED_DATA - names
-    assert {"agents/zoo.py", "agents/resources.py", "irb140_env/making.py"} <= names
+    assert {"irb140_agents/zoo.py", "irb140_agents/resources.py", "irb140_env/making.py"} <= names
     assert not any(n.startswith(("configs/", "tests/", "scripts/")) for n in names)
     assert "[irb140.commands]" in entry_points
     for command in ("train", "evaluate", "demo"):
-        assert f"{command} = agents.commands:add_{command}_parser" in entry_points
+        assert f"{command} = irb140_agents.commands:add_{command}_parser" in entry_points
     assert "irb140 = irb140_launcher:main" in entry_points
     assert "irb140_launcher.py" in names  # the console script's module
 
@@ -171,7 +171,7 @@ def _third_party_imports(package: str) -> dict[str, set[str]]:
     import ast
 
     found: dict[str, set[str]] = {}
-    own = {"irb140_env", "agents"}
+    own = {"irb140_env", "irb140_agents"}
     for path in (ROOT / package).rglob("*.py"):
         for node in ast.walk(ast.parse(path.read_text())):
             if isinstance(node, ast.Import):
@@ -219,14 +219,14 @@ def test_the_env_alone_needs_only_the_base_requirements():
 
 
 def test_every_optional_import_names_the_extra_that_installs_it():
-    """Every module of agents/ beyond the base requirements is in `EXTRAS` (the one-line
+    """Every module of irb140_agents/ beyond the base requirements is in `EXTRAS` (the one-line
     error names it), and the named extra installs its distribution."""
     from packaging.utils import canonicalize_name
 
-    from agents.resources import EXTRAS
+    from irb140_agents.resources import EXTRAS
 
     extras = _project()["optional-dependencies"]
-    imports = _third_party_imports("agents")
+    imports = _third_party_imports("irb140_agents")
     optional = {module for module in imports if module not in BASE_MODULES}
     assert optional - set(EXTRAS) == set(), {m: imports[m] for m in optional - set(EXTRAS)}
     for module, extra in EXTRAS.items():
@@ -271,7 +271,7 @@ print(len(irb140_env.ENV_IDS), steps)
 def test_the_extras_include_each_other_as_pyproject_says():
     from packaging.requirements import Requirement
 
-    from agents.resources import EXTRA_INCLUDES, extra_modules
+    from irb140_agents.resources import EXTRA_INCLUDES, extra_modules
 
     project = _project()
     for extra, lines in project["optional-dependencies"].items():
@@ -288,7 +288,7 @@ def test_the_extras_include_each_other_as_pyproject_says():
 def test_a_missing_module_of_an_extra_is_one_line_naming_the_command(monkeypatch):
     import importlib.util
 
-    from agents.resources import missing_extra, require_extra
+    from irb140_agents.resources import missing_extra, require_extra
 
     real = importlib.util.find_spec
     monkeypatch.setattr(
@@ -307,12 +307,12 @@ def test_a_missing_module_of_an_extra_is_one_line_naming_the_command(monkeypatch
 
 def test_load_pretrained_and_the_zoo_launcher_name_their_missing_extra(monkeypatch, capsys):
     """The two entry points outside the CLI: without torch (`pip install irb140-env`)
-    `load_pretrained` raises one line naming the demo extra, `python -m agents.zoo` exits 2
+    `load_pretrained` raises one line naming the demo extra, `python -m irb140_agents.zoo` exits 2
     naming the zoo extra; neither reaches the import that would fail."""
     import importlib.util
 
-    from agents import load_pretrained
-    from agents.zoo import main as zoo_main
+    from irb140_agents import load_pretrained
+    from irb140_agents.zoo import main as zoo_main
 
     real = importlib.util.find_spec
     missing = {"torch", "rl_zoo3"}

@@ -1,4 +1,4 @@
-"""Every report the tools write records where it came from (`agents.provenance`), and the
+"""Every report the tools write records where it came from (`irb140_agents.provenance`), and the
 results pages say it: the commit of a clone (None from an installed copy), the machine."""
 
 import importlib.util
@@ -8,7 +8,7 @@ import sys
 from datetime import datetime
 from pathlib import Path
 
-from agents.provenance import provenance
+from irb140_agents.provenance import provenance
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -22,9 +22,9 @@ def test_a_clone_records_its_commit_machine_and_time():
 
 
 def test_a_copy_outside_a_git_work_tree_records_no_commit(tmp_path):
-    package = tmp_path / "installed" / "agents"
+    package = tmp_path / "installed" / "irb140_agents"
     package.mkdir(parents=True)
-    shutil.copy(ROOT / "agents" / "provenance.py", package / "provenance.py")
+    shutil.copy(ROOT / "irb140_agents" / "provenance.py", package / "provenance.py")
     spec = importlib.util.spec_from_file_location("copied_provenance", package / "provenance.py")
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
@@ -34,7 +34,7 @@ def test_a_copy_outside_a_git_work_tree_records_no_commit(tmp_path):
 
 
 def test_an_evaluation_report_carries_it_and_its_page_says_it():
-    from agents.evaluate import run_evaluation
+    from irb140_agents.evaluate import run_evaluation
 
     report, _ = run_evaluation(
         ["orbital"], 1, "paper", 100_000, laps=1, traces=0, progress=False, reference=None

@@ -20,8 +20,8 @@ pytest.importorskip("stable_baselines3")
 
 from test_sweep import tiny_sweep  # noqa: E402
 
-from agents import sweep  # noqa: E402
-from agents.sweep_config import load_sweep  # noqa: E402
+from irb140_agents import sweep  # noqa: E402
+from irb140_agents.sweep_config import load_sweep  # noqa: E402
 from irb140_env.cli import main  # noqa: E402
 from irb140_env.files import WriteError  # noqa: E402
 

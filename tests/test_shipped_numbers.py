@@ -1,7 +1,7 @@
-"""The shipped benchmark's numbers reproduce: a sample of `agents/pretrained/benchmark_v1.json`
-(the table the README's headline renders), re-run, gives every per-robot figure it records,
-to the digits it records them with: baselines on the first two evaluation robots, a shipped
-agent on a whole preset. A change that moves
+"""The shipped benchmark's numbers reproduce: a sample of
+`irb140_agents/pretrained/benchmark_v1.json` (the table the README's headline renders), re-run,
+gives every per-robot figure it records, to the digits it records them with: baselines on
+the first two evaluation robots, a shipped agent on a whole preset. A change that moves
 the physics, a controller, a tuned baseline or an agent's inputs fails here until the
 shipped files are regenerated (`irb140 benchmark`, then `scripts/render_results.py`)."""
 
@@ -11,8 +11,8 @@ import pytest
 
 pytest.importorskip("stable_baselines3")
 
-from agents.evaluate import run_evaluation  # noqa: E402
-from agents.resources import PRETRAINED, shipped_file  # noqa: E402
+from irb140_agents.evaluate import run_evaluation  # noqa: E402
+from irb140_agents.resources import PRETRAINED, shipped_file  # noqa: E402
 
 BENCHMARK = json.loads(shipped_file(PRETRAINED, "benchmark_v1.json").read_text())
 PER_ROBOT = (

@@ -12,10 +12,10 @@ import yaml
 
 pytest.importorskip("rliable")
 
-from agents.resources import shipped_folder  # noqa: E402
-from agents.sweep import SweepRun, TrialRecord  # noqa: E402
-from agents.sweep_config import SEED_STRIDE, apply_overrides, load_sweep  # noqa: E402
-from agents.sweep_results import (  # noqa: E402
+from irb140_agents.resources import shipped_folder  # noqa: E402
+from irb140_agents.sweep import SweepRun, TrialRecord  # noqa: E402
+from irb140_agents.sweep_config import SEED_STRIDE, apply_overrides, load_sweep  # noqa: E402
+from irb140_agents.sweep_results import (  # noqa: E402
     format_table,
     interval_estimate,
     iqm_per_point,
@@ -50,7 +50,7 @@ def test_shipped_sweeps_load():
 
 
 def test_shipped_sweeps_by_name_and_apart_from_the_training_configs():
-    from agents.resources import shipped_configs, shipped_sweeps
+    from irb140_agents.resources import shipped_configs, shipped_sweeps
 
     assert shipped_sweeps() == ["sweep_seeds_gains", "sweep_smoke"]
     assert not set(shipped_sweeps()) & set(shipped_configs())

@@ -15,10 +15,10 @@ import yaml
 
 pytest.importorskip("stable_baselines3")
 
-from agents.config import TrainConfig  # noqa: E402
-from agents.evaluate import run_evaluation  # noqa: E402
-from agents.telemetry import TASK_TAGS  # noqa: E402
-from agents.train import EVAL_COLUMNS, find_checkpoint, learning_curve_figure, train  # noqa: E402
+from irb140_agents.config import TrainConfig  # noqa: E402
+from irb140_agents.evaluate import run_evaluation  # noqa: E402
+from irb140_agents.telemetry import TASK_TAGS  # noqa: E402
+from irb140_agents.train import EVAL_COLUMNS, find_checkpoint, learning_curve_figure, train  # noqa: E402
 from irb140_env.cli import main  # noqa: E402
 
 PPO_STEPS = 4096  # 8 rollouts of 2 envs x 256 steps
@@ -243,7 +243,7 @@ def test_a_half_written_checkpoint_is_never_picked(trained, tmp_path):
 
 
 def test_an_interrupted_checkpoint_write_leaves_no_checkpoint(tmp_path):
-    from agents.train import _save_checkpoint
+    from irb140_agents.train import _save_checkpoint
 
     class Model:
         num_timesteps = 512
@@ -330,7 +330,7 @@ def test_training_envs_draw_their_robots_from_streams_seed_to_seed_plus_n(vec_en
     seed + i at construction, and learning starts on that stream's next robot."""
     import gymnasium as gym
 
-    from agents.factory import make_vec_env
+    from irb140_agents.factory import make_vec_env
 
     config = TrainConfig.from_dict(
         {"algorithm": "PPO", "n_envs": 2, "vec_env": vec_env, "seed": 7, "env_kwargs": {"laps": 1}}
@@ -433,7 +433,7 @@ def test_v1_training_logs_lag_reward_terms_and_speed_clamp_share(tmp_path, vec_e
     share of steps at the drives' speed clamp, from the batched env as from single envs."""
     from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
-    from agents.telemetry import OPTIONAL_TAGS
+    from irb140_agents.telemetry import OPTIONAL_TAGS
 
     data = {
         **config_dict("PPO"),

@@ -42,7 +42,7 @@ API_PACKAGES: tuple[str, ...] = (
     "irb140_env.sim",
     "irb140_env.experiments",
     "irb140_env.envs",
-    "agents",
+    "irb140_agents",
 )
 """The packages whose `__all__` the API reference documents, in this order."""
 
@@ -225,7 +225,7 @@ def cli_page() -> str:
         "# The `irb140` command",
         "",
         f"{parser.description} Every subcommand answers `--help`. `info`, `plan` and "
-        f"`simulate` are the package's own; the others are registered by the `agents` "
+        f"`simulate` are the package's own; the others are registered by the `irb140_agents` "
         f"package under the entry-point group `{ENTRY_POINT_GROUP}` (pyproject.toml) and "
         "need its extras ([Install and run](install.md)).",
         "",

@@ -19,7 +19,7 @@ from .single import CircleTrackingBase, constructor_arguments
 __all__ = ["CircleTrackingEnvV2", "V2", "KP_V2", "KD_V2", "OPTIONS_V2", "RANDOMIZATION_V2"]
 
 # The benchmark's base controller: spong-adaptive with the values tuned for it on the v1
-# `industrial` training robots (agents/configs/baselines_v1.yaml, 16 robots x 3 laps,
+# `industrial` training robots (irb140_agents/configs/baselines_v1.yaml, 16 robots x 3 laps,
 # CMA-ES), rounded to 6 significant digits. Fixed for v2: a later tuning on v2 is a
 # baseline of its own, not a change of these defaults.
 DEFAULT_BASE_CONTROLLER = "spong-adaptive"
@@ -74,7 +74,7 @@ class CircleTrackingEnvV2(CircleTrackingBase):
     - velocities come from the encoders as a drive computes them: the backward
       difference of the quantised angle, low-passed at 100 Hz (v1: the exact rotor speed);
     - every preset's robots can drive the lap (>= 95 % of the draws within 90 % of the
-      torque limits and 99 % of the speed clamp, `agents/pretrained/feasibility_v2.json`),
+      torque limits and 99 % of the speed clamp, `irb140_agents/pretrained/feasibility_v2.json`),
       and `held-out` stays inside the arm's rated payload.
 
     With no arguments the env is the benchmark's configuration: the base controller is

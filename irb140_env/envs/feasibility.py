@@ -96,7 +96,7 @@ class FeasibilityRule:
 
 RULE_V1 = FeasibilityRule()
 """CircleTracking-v1's rule: the slowest unpenalised lap (0.99), 90 % of τ_max, the full
-speed clamp (`agents/pretrained/feasibility_v1.json`)."""
+speed clamp (`irb140_agents/pretrained/feasibility_v1.json`)."""
 RULE_V2 = FeasibilityRule(speed_ratio=1.0, motor_speed_share=0.99)
 """The next version's rule: the plan's own speed, 90 % of τ_max, 99 % of the clamp."""
 

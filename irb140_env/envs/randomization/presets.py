@@ -36,7 +36,7 @@ encoders (17 bits per motor turn through 100:1).
 Presets of the benchmark's next version (`PRESETS_V2`; wired by the v2 env): the v1
 training ranges, every robot feasible on the v2 lap (`planning.PLAN_V2`, planned for the
 rated 6 kg payload with a drive speed margin) for >= 95 % of its draws under
-`feasibility.RULE_V2` (`agents/pretrained/feasibility_v2.json`), and the v2 sensors:
+`feasibility.RULE_V2` (`irb140_agents/pretrained/feasibility_v2.json`), and the v2 sensors:
 velocity from the quantised encoders as a drive computes it, a backward difference
 through a first-order low-pass at `VELOCITY_FILTER_HZ_V2` = 100 Hz (why: that
 constant's docstring), besides v1's delay and noise.

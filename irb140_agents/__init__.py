@@ -1,0 +1,22 @@
+"""Learning baselines for the IRB 140 circle-tracking env: analytic baselines as policies,
+a Stable-Baselines3 factory driven by YAML configs, training, evaluation and the demo.
+
+`load_pretrained(name) -> (model, env)` runs a shipped agent (`irb140_agents.loading`).
+
+Importing `irb140_agents` imports neither torch nor Stable-Baselines3; `irb140_agents.factory`,
+`irb140_agents.train`, trained policies and `load_pretrained` do.
+"""
+
+from .baselines import BASELINES, ConstantPolicy, make_baseline
+from .config import ALGORITHMS, TrainConfig, load_config
+from .loading import load_pretrained
+
+__all__ = [
+    "BASELINES",
+    "ConstantPolicy",
+    "make_baseline",
+    "ALGORITHMS",
+    "TrainConfig",
+    "load_config",
+    "load_pretrained",
+]
