@@ -1,4 +1,4 @@
-"""agents.tuning_table: the table of tunings waits for the results a warm start reads,
+"""irb140_agents.tuning_table: the table of tunings waits for the results a warm start reads,
 and gives the same tuned entries one after another in this process as side by side as
 Ray tasks (the sweep engine's connection)."""
 
@@ -6,8 +6,14 @@ from __future__ import annotations
 
 import pytest
 
-from agents.tuned_store import load_tuned
-from agents.tuning_table import TuningJob, TuningSettings, dependencies, run_table, warm_start
+from irb140_agents.tuned_store import load_tuned
+from irb140_agents.tuning_table import (
+    TuningJob,
+    TuningSettings,
+    dependencies,
+    run_table,
+    warm_start,
+)
 
 V2 = "IRB140/CircleTracking-v2"
 TABLE = ["best-fixed-gains", "pid", "spong", "spong-adaptive", "oracle"]
@@ -32,7 +38,7 @@ def _run(out, parallel: int) -> dict:
     stored = []
 
     def on_result(job, result):
-        from agents.tuned_store import store_result
+        from irb140_agents.tuned_store import store_result
 
         store_result(out, result)
         stored.append(str(job))
