@@ -188,6 +188,18 @@ def test_generated_pages_come_from_the_code():
         assert f"## `irb140 {command}`" in cli
 
 
+def test_a_generated_page_of_an_earlier_build_is_removed(tmp_path):
+    """A page the generator no longer writes (the API page of a renamed package) would be
+    an orphan document, an error under -W: generating removes it."""
+    docs = _module("irb140_docs", ROOT / "docs" / "_ext" / "irb140_docs.py")
+    stale = tmp_path / "api" / "agents.md"
+    stale.parent.mkdir(parents=True)
+    stale.write_text("# agents\n")
+    written = docs.generate(tmp_path)
+    assert not stale.exists()
+    assert sorted(tmp_path.rglob("*.md")) == sorted(written)
+
+
 def test_every_site_page_is_in_the_navigation():
     index = (ROOT / "docs" / "index.md").read_text()
     pages = [

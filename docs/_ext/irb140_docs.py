@@ -359,6 +359,11 @@ def generate(out: Path) -> list[Path]:
         pages[out / "api" / f"{package}.md"] = api_page(package, seen)
     for path, text in pages.items():
         _write(path, text)
+    # a page of an earlier build that this one does not write (a renamed package's) would
+    # be an orphan document, which -W makes an error
+    for stale in out.rglob("*.md"):
+        if stale not in pages:
+            stale.unlink()
     return list(pages)
 
 
