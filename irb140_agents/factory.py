@@ -180,6 +180,32 @@ def linear_schedules(config: TrainConfig, timesteps: int | None = None) -> dict[
     return schedules
 
 
+SCHEDULE_KEYS = ("learning_rate", "lr_schedule", "clip_range")
+"""The model attributes SB3 saves as pickles of their schedule objects."""
+
+
+def schedule_placeholders(keys: tuple[str, ...] = SCHEDULE_KEYS) -> dict[str, Any]:
+    """SB3 `load(custom_objects=...)` for a model's schedules: constants that stand in
+    for the pickled schedules (`RunLinearSchedule`, which names the module that defined
+    it, so a model saved under an earlier package name could not be unpickled). A loaded
+    model acts without them; a resumed one gets its config's schedules back
+    (`set_linear_schedules`). `lr_schedule` is rebuilt from `learning_rate` on load."""
+    from stable_baselines3.common.utils import FloatSchedule
+
+    values = {"learning_rate": 0.0, "lr_schedule": FloatSchedule(0.0), "clip_range": 0.0}
+    return {key: values[key] for key in keys}
+
+
+def resume_placeholders(config: TrainConfig) -> dict[str, Any]:
+    """`schedule_placeholders` for the schedules that `set_linear_schedules` sets again on
+    a resumed model (the config's `lin_<x>` ones), and for nothing else."""
+    scheduled = linear_schedules(config)
+    keys = [k for k in scheduled if k in SCHEDULE_KEYS]
+    if "learning_rate" in keys:
+        keys.append("lr_schedule")
+    return schedule_placeholders(tuple(keys))
+
+
 def set_linear_schedules(model, config: TrainConfig) -> None:
     """Give a loaded model (a resumed checkpoint) the config's `lin_<x>` schedules over
     the config's total timesteps: the resumed run continues the same line, to 0 at its
@@ -355,7 +381,9 @@ def load_trained(
         config.env_kwargs.update(expect_env_kwargs)
     cls = algorithm_class(config.algorithm)
     try:
-        model = cls.load(io.BytesIO(members["model.zip"]), device="cpu")
+        model = cls.load(
+            io.BytesIO(members["model.zip"]), device="cpu", custom_objects=schedule_placeholders()
+        )
     except Exception as error:  # SB3 raises many kinds on a damaged archive
         raise ValueError(
             f"{path}: cannot load the {config.algorithm} model ({error.__class__.__name__}: "

@@ -21,6 +21,7 @@ import numpy as np
 
 from irb140_env.envs.score import SCORE_V1, ScoreRule
 
+from .benchmark import ORACLE
 from .report_inputs import BEST_BASELINE_RULE, TrainingRun, best_baseline, report_scores
 from .report_stats import BAR_RATIO, BAR_SPEED, _iqm, gap_closed, ratio_interval
 from .report_tables import _jsonable, model_card
@@ -244,7 +245,9 @@ def build_report(
         },
         "penalty_mm": penalty_mm,
         "score_rule": "score of an episode = " + score_rule_for(first.env_id).statement(penalty_mm),
-        "best_baseline_rule": BEST_BASELINE_RULE.format(names=", ".join(TUNED_BASELINES)),
+        "best_baseline_rule": BEST_BASELINE_RULE.format(
+            names=", ".join(b for b in TUNED_BASELINES if b != ORACLE)
+        ),
         "bar_rule": f"ratio <= {BAR_RATIO}, termination rate <= the best baseline's, "
         f"mean speed/plan >= {BAR_SPEED}",
         "presets": {},

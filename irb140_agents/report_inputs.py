@@ -35,7 +35,8 @@ SCORE_RULE = "score of an episode = " + BENCHMARK_SCORE_RULE.replace(
 )
 BEST_BASELINE_RULE = (
     "best baseline of a preset = the tuned baseline ({names}) with the lowest mean score "
-    "on the preset's evaluation robots"
+    "on the preset's evaluation robots (the oracle, which knows each robot, is the floor, "
+    "not a baseline)"
 )
 
 

@@ -219,7 +219,13 @@ def _train(
     import yaml
     from stable_baselines3.common.vec_env import VecNormalize
 
-    from .factory import algorithm_class, build_model, make_vec_env, set_linear_schedules
+    from .factory import (
+        algorithm_class,
+        build_model,
+        make_vec_env,
+        resume_placeholders,
+        set_linear_schedules,
+    )
 
     created = _make_folder(out)
     staging = out / f".monitor.{secrets.token_hex(4)}.tmp"
@@ -241,7 +247,11 @@ def _train(
                 venv_norm.training = True
             try:
                 model = algorithm_class(config.algorithm).load(
-                    checkpoint.model, env=venv, device="cpu", tensorboard_log=tensorboard
+                    checkpoint.model,
+                    env=venv,
+                    device="cpu",
+                    tensorboard_log=tensorboard,
+                    custom_objects=resume_placeholders(config),
                 )
             except Exception as error:
                 first = str(error).splitlines()[0] if str(error) else ""

@@ -421,7 +421,10 @@ def index_page(inputs: Inputs) -> str:
         "| [Best baseline per preset, v1](best-baselines.md) | every tuned baseline, the "
         "oracle and the agents on v1's evaluation robots, the tuning budgets | "
         "`benchmark_v1.json`, `baselines_v1.yaml` |",
-        "| [Agents against the best baseline](agents.md) | the three shipped v1 agents over "
+        "| [Agents against the best baseline, v2](agents-v2.md) | the shipped v2 agent over "
+        "its 5 training seeds against v2's benchmark baselines, ratios with 95 % CIs, the "
+        "gap to the oracle | `evaluation_gains-residual-v2.json` |",
+        "| [Agents against the best baseline, v1](agents.md) | the three shipped v1 agents over "
         "their training seeds, ratios with 95 % CIs | `evaluation_<agent>.json` |",
         "| [v1 evaluation of the rigid-model baselines](baselines-v1.md) | per preset every "
         "baseline's RMS error, saturation, terminations, paired comparisons | "

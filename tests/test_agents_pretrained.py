@@ -134,3 +134,66 @@ def test_load_pretrained_overrides_env_arguments_and_refuses_bad_ones():
         load_pretrained("gains-v2")
     with pytest.raises(ValueError, match="observes with shape \\(94,\\) but env_kwargs"):
         load_pretrained("gains-v1", history_steps=0)
+
+
+def test_shipped_v2_agent_over_the_v2_bar():
+    """The v2 agent: gains and residual over spong-adaptive with its tuned v2 values (the
+    validation robots' choice), its card and evaluation against benchmark_v2.json."""
+    import json
+
+    from irb140_agents import load_pretrained
+    from irb140_agents.policies import PRETRAINED_V2
+
+    assert PRETRAINED_V2 == ("gains-residual-v2",)
+    policy = resolve_policy("pretrained:gains-residual-v2")
+    assert policy.config.env_id == "IRB140/CircleTracking-v2"
+    assert policy.env_kwargs["action_mode"] == "gains+residual"
+    assert policy.env_kwargs["base_controller"] == "spong-adaptive"
+    evaluation = json.loads(
+        (PRETRAINED["gains-residual-v2"].parent / "evaluation_gains-residual-v2.json").read_text()
+    )
+    assert set(evaluation["evaluation"]["baseline_files"].values()) == {
+        "irb140_agents/pretrained/benchmark_v2.json"
+    }
+    assert len(evaluation["runs"]) >= 5
+    model, env = load_pretrained("gains-residual-v2")
+    assert env.spec.max_episode_steps == 678  # 3 laps of v2's 0.9030 s at 4 ms
+    obs, _ = env.reset(seed=100_000)
+    action, _ = model.predict(obs)
+    _, _, terminated, _, info = env.step(action)
+    assert not terminated and info["path_error_mm"] < 10.0
+    env.close()
+
+
+def test_a_model_whose_schedule_module_is_gone_still_loads(tmp_path, monkeypatch):
+    """SB3 pickles a model's schedule objects, which name the module that defined them:
+    a model saved while the package had another name (the v2 agent's runs, trained as
+    `agents`) failed to load with ModuleNotFoundError. The loaders stand constants in
+    for them (`factory.schedule_placeholders`); a resumed run gets its config's back."""
+    import sys
+    import types
+
+    from stable_baselines3 import PPO
+
+    from irb140_agents.factory import schedule_placeholders
+
+    module = types.ModuleType("vanished_schedules")
+    exec("def rate(progress):\n    return 3e-4 * progress\n", module.__dict__)
+    monkeypatch.setitem(sys.modules, "vanished_schedules", module)
+    env = gym_env()
+    model = PPO("MlpPolicy", env, learning_rate=module.rate, n_steps=16, batch_size=16)
+    model.save(tmp_path / "model.zip")
+    monkeypatch.delitem(sys.modules, "vanished_schedules")
+    with pytest.raises(ModuleNotFoundError):
+        PPO.load(tmp_path / "model.zip", device="cpu")
+    loaded = PPO.load(tmp_path / "model.zip", device="cpu", custom_objects=schedule_placeholders())
+    obs, _ = env.reset(seed=0)
+    np.testing.assert_array_equal(
+        loaded.predict(obs, deterministic=True)[0], model.predict(obs, deterministic=True)[0]
+    )
+
+
+def gym_env():
+    import gymnasium as gym
+
+    return gym.make("Pendulum-v1")

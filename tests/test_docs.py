@@ -73,9 +73,11 @@ def test_readme_cites_no_design_document_outside_the_project():
     assert "../shared" not in README.read_text()
 
 
-def test_readme_v1_example_runs():
+def test_readme_env_example_runs_the_tools_default_version():
+    from irb140_agents.env_versions import latest_env_id
+
     block = next(b for b in _bash_blocks(README.read_text(), "python") if "gym.make" in b)
-    assert "IRB140/CircleTracking-v1" in block
+    assert latest_env_id() in block
     namespace: dict = {}
     exec(compile(block, "README.md", "exec"), namespace)
     assert namespace["done"] and len(namespace["errors"]) > 0

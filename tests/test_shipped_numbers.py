@@ -65,3 +65,7 @@ def test_a_shipped_agent_reproduces_on_the_whole_preset():
     (the matrix products block differently): 2 robots of 50 differ by ~1e-5 mm, so an
     agent reproduces on the batch it was evaluated in, the preset's 50 robots."""
     _reproduce(1, "industrial", ["pretrained:gains-v1"], robots=BENCHMARKS[1]["episodes"])
+
+
+def test_the_shipped_v2_agent_reproduces_on_the_whole_preset():
+    _reproduce(2, "paper", ["pretrained:gains-residual-v2"], robots=BENCHMARKS[2]["episodes"])
