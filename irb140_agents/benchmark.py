@@ -28,7 +28,6 @@ from irb140_env.argtypes import integer, output_file
 from irb140_env.envs.score import (
     CHATTER_LIMIT,
     ScoreRule,
-    episode_scores,
 )
 
 __all__ = [
@@ -137,17 +136,11 @@ def _rank(
     rule: ScoreRule,
 ) -> dict[str, Any]:
     from .baselines import TUNED_BASELINES
+    from .evaluation import summary_scores
 
     rows = []
     for spec, entry in zip(specs, entries, strict=True):
-        scores = episode_scores(
-            entry["path_error_rms_mm_per_episode"],
-            entry["terminated_per_episode"],
-            entry["path_speed_ratio_per_episode"],
-            penalty_mm=penalty_mm,
-            torque_increments=entry.get("torque_increment_per_episode"),
-            rule=rule,
-        )
+        scores = summary_scores(entry, penalty_mm, rule)
         rows.append(
             {
                 "policy": spec,

@@ -8,9 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from irb140_env.envs.score import episode_scores
-
-from .evaluation import EpisodeMetrics, evaluate_policy
+from .evaluation import EpisodeMetrics, evaluate_policy, summary_scores
 from .policies import resolve_policy
 
 __all__ = [
@@ -274,14 +272,7 @@ def run_evaluation(
             for key in ("tuned_on", "note"):
                 if getattr(policy, key, None) is not None:
                     summary[key] = getattr(policy, key)
-            scores = episode_scores(
-                summary["path_error_rms_mm_per_episode"],
-                summary["terminated_per_episode"],
-                summary["path_speed_ratio_per_episode"],
-                penalty_mm=penalty_mm,
-                torque_increments=summary["torque_increment_per_episode"],
-                rule=score_rule,
-            )
+            scores = summary_scores(summary, penalty_mm, score_rule)
             summary["score_mm_mean"] = float(scores.mean())
             summary["scores_mm"] = [round(float(s), 6) for s in scores]
             entries[name] = summary

@@ -25,7 +25,13 @@ from typing import Any, Protocol
 
 import numpy as np
 
-from irb140_env.envs.score import CHATTER_LIMIT, speed_ratio
+from irb140_env.envs.score import (
+    CHATTER_LIMIT,
+    SCORE_V1,
+    ScoreRule,
+    episode_scores,
+    speed_ratio,
+)
 from irb140_env.robot.kinematics import forward_kinematics
 
 __all__ = [
@@ -387,6 +393,27 @@ def summarize(name: str, episodes: Sequence[EpisodeMetrics]) -> dict[str, Any]:
             {e.termination_reason for e in episodes if e.termination_reason}
         ),
     }
+
+
+def summary_scores(
+    summary: dict[str, Any], penalty_mm: float, rule: ScoreRule = SCORE_V1
+) -> np.ndarray:
+    """(episodes,) scores [mm] of one policy's summary (`summarize`'s, or a JSON report's
+    entry): the benchmark's score (`irb140_env.envs.score`, by `rule`, the env version's)
+    from its per-episode RMS path error, termination flags and, where recorded, speed
+    ratios and torque increments.
+
+    Raises:
+        ValueError: lists of different lengths.
+    """
+    return episode_scores(
+        summary["path_error_rms_mm_per_episode"],
+        summary["terminated_per_episode"],
+        summary.get("path_speed_ratio_per_episode"),
+        penalty_mm=penalty_mm,
+        torque_increments=summary.get("torque_increment_per_episode"),
+        rule=rule,
+    )
 
 
 def evaluate_policy(

@@ -14,9 +14,10 @@ from typing import Any
 import numpy as np
 
 from irb140_agents.benchmark import ORACLE
-from irb140_env.envs.score import MIN_SPEED_RATIO, SCORE_V1, ScoreRule, episode_scores
+from irb140_env.envs.score import MIN_SPEED_RATIO, SCORE_V1
 from irb140_env.envs.score import SCORE_RULE as BENCHMARK_SCORE_RULE
 
+from .evaluation import summary_scores
 from .report_stats import _iqm
 
 __all__ = [
@@ -251,24 +252,9 @@ def _checked_baseline_report(
     return report
 
 
-def report_scores(
-    entry: dict[str, Any], penalty_mm: float, rule: ScoreRule = SCORE_V1
-) -> np.ndarray:
-    """(episodes,) scores [mm] of one policy's evaluation summary (`evaluate_policy`'s,
-    or a JSON report's entry): the benchmark's score from its per-episode RMS path error,
-    termination flags and, where recorded, speed ratios.
-
-    Raises:
-        ValueError: lists of different lengths.
-    """
-    return episode_scores(
-        entry["path_error_rms_mm_per_episode"],
-        entry["terminated_per_episode"],
-        entry.get("path_speed_ratio_per_episode"),
-        penalty_mm=penalty_mm,
-        torque_increments=entry.get("torque_increment_per_episode"),
-        rule=rule,
-    )
+report_scores = summary_scores
+"""(episodes,) scores [mm] of one policy's evaluation summary:
+`irb140_agents.evaluation.summary_scores` (the agent report's name for it)."""
 
 
 def best_baseline(report: dict[str, Any], penalty_mm: float) -> dict[str, Any]:

@@ -41,9 +41,8 @@ def choose(
 
     from irb140_agents.baselines import make_baseline
     from irb140_agents.env_versions import score_rule_for
-    from irb140_agents.evaluation import evaluate_policy
+    from irb140_agents.evaluation import evaluate_policy, summary_scores
     from irb140_agents.provenance import provenance
-    from irb140_env.envs.score import episode_scores
 
     rule = score_rule_for(env_id)
     seeds = list(range(seed, seed + episodes))
@@ -56,14 +55,7 @@ def choose(
             scores, terminations = {}, {}
             for preset in mixture:
                 summary, _ = evaluate_policy(policy, seeds, preset, laps=laps, env_id=env_id)
-                per_robot = episode_scores(
-                    summary["path_error_rms_mm_per_episode"],
-                    summary["terminated_per_episode"],
-                    summary["path_speed_ratio_per_episode"],
-                    penalty_mm=100.0,
-                    torque_increments=summary["torque_increment_per_episode"],
-                    rule=rule,
-                )
+                per_robot = summary_scores(summary, 100.0, rule)
                 scores[preset] = float(per_robot.mean())
                 terminations[preset] = summary["termination_rate"]
             weighted = float(np.dot(weights, list(scores.values())) / weights.sum())
