@@ -30,6 +30,7 @@ __all__ = [
     "evaluation_table",
     "budgets_table",
     "results_table",
+    "feasibility_rows",
     "feasibility_table",
     "render",
     "inputs",
@@ -143,25 +144,42 @@ def results_table(benchmark: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def feasibility_table(feasibility: dict[str, Any]) -> str:
-    """Markdown: per preset the share of feasible draws (`scripts/feasibility.py`'s JSON)."""
+def feasibility_rows(
+    feasibility: dict[str, Any], robots: bool = False, code_names: bool = False
+) -> list[str]:
+    """Markdown rows: per preset of `scripts/feasibility.py`'s JSON the share of feasible
+    draws, the shares short of torque and of speed and the worst ratios per joint;
+    `robots`: with the draws' count, `code_names`: preset names as code."""
+    head = "| preset | robots | " if robots else "| preset | "
     rows = [
-        f"{feasibility['presets'][next(iter(feasibility['presets']))]['robots']} draws per "
-        f"preset (seed {feasibility['seed']}), lap at {feasibility['speed_ratio']:g} x the "
-        f"plan, feed-forward within {feasibility['torque_margin']:g} x τ_max:",
-        "",
-        "| preset | feasible | torque short | speed short | worst torque / τ_max per joint | "
+        head + "feasible | torque short | speed short | worst torque / τ_max per joint | "
         "worst motor speed / limit |",
-        "|---|---|---|---|---|---|",
+        "|---|---|---|---|---|---|" + ("---|" if robots else ""),
     ]
     for name, row in feasibility["presets"].items():
         torque = ", ".join(f"{v:.2f}" for v in row["torque_ratio_max"])
         speed = ", ".join(f"{v:.3f}" for v in row["speed_ratio_max"])
-        rows.append(
-            f"| {name} | {row['feasible_share']:.2f} | {row['torque_infeasible_share']:.2f} | "
-            f"{row['speed_infeasible_share']:.2f} | {torque} | {speed} |"
-        )
-    return "\n".join(rows) + "\n"
+        cells = [f"`{name}`" if code_names else name]
+        cells += [str(row["robots"])] if robots else []
+        cells += [
+            f"{row['feasible_share']:.2f}",
+            f"{row['torque_infeasible_share']:.2f}",
+            f"{row['speed_infeasible_share']:.2f}",
+            torque,
+            speed,
+        ]
+        rows.append("| " + " | ".join(cells) + " |")
+    return rows
+
+
+def feasibility_table(feasibility: dict[str, Any]) -> str:
+    """Markdown: per preset the share of feasible draws (`scripts/feasibility.py`'s JSON)."""
+    intro = (
+        f"{feasibility['presets'][next(iter(feasibility['presets']))]['robots']} draws per "
+        f"preset (seed {feasibility['seed']}), lap at {feasibility['speed_ratio']:g} x the "
+        f"plan, feed-forward within {feasibility['torque_margin']:g} x τ_max:"
+    )
+    return "\n".join([intro, "", *feasibility_rows(feasibility)]) + "\n"
 
 
 def render(

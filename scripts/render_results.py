@@ -748,25 +748,10 @@ def v0_page(inputs: Inputs) -> str:
     )
 
 
-def _feasibility_rows(report: dict[str, Any]) -> list[str]:
-    rows = [
-        "| preset | robots | feasible | torque short | speed short | worst torque / τ_max "
-        "per joint | worst motor speed / limit |",
-        "|---|---|---|---|---|---|---|",
-    ]
-    for name, row in report["presets"].items():
-        torque = ", ".join(f"{v:.2f}" for v in row["torque_ratio_max"])
-        speed = ", ".join(f"{v:.3f}" for v in row["speed_ratio_max"])
-        rows.append(
-            f"| `{name}` | {row['robots']} | {row['feasible_share']:.2f} | "
-            f"{row['torque_infeasible_share']:.2f} | {row['speed_infeasible_share']:.2f} | "
-            f"{torque} | {speed} |"
-        )
-    return rows
-
-
 def feasibility_page(inputs: Inputs) -> str:
     """docs/results/feasibility.md: the share of feasible robots, v1 and v2."""
+    from irb140_agents.bar_tables import feasibility_rows
+
     body: list[str] = []
     for version, report in inputs.feasibility.items():
         plan = report.get("plan")
@@ -793,7 +778,7 @@ def feasibility_page(inputs: Inputs) -> str:
             + (f" and motor speeds within {motor:g} x the limits" if motor else "")
             + ".",
             "",
-            *_feasibility_rows(report),
+            *feasibility_rows(report, robots=True, code_names=True),
             "",
         ]
     return _page(
