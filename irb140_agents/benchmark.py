@@ -76,10 +76,9 @@ def run_benchmark(
         check_preset,
         env_version,
         latest_env_id,
-        score_rule_for,
     )
     from .evaluate import run_evaluation, usable_policies
-    from .evaluation import make_env
+    from .evaluation import env_score
 
     env_id = env_id or latest_env_id()
     version = env_version(env_id)
@@ -89,8 +88,8 @@ def run_benchmark(
     for preset in presets:
         check_preset(env_id, preset)
     agents = list(_agents(env_id) if agents is None else agents)
-    penalty_mm = float(make_env({"laps": 1}, env_id=env_id).path_error_limit_mm)
-    rule = score_rule_for(env_id)
+    score = env_score(env_id=env_id)
+    penalty_mm, rule = score.penalty_mm, score.rule
     from .provenance import provenance
 
     report: dict[str, Any] = {

@@ -4,7 +4,8 @@
 - `AtomicCheckpoint`: checkpoints at a rollout's start, each written atomically with
   its VecNormalize statistics;
 - `PeriodicEvaluation`: the deterministic policy on fixed unseen robots every
-  `eval.freq` env steps (evaluations.csv, `eval/*`, the best model);
+  `eval.freq` env steps (evaluations.csv with the benchmark's score, `eval/*`, the
+  best model by that score);
 - `TorchThreads`: torch's threads, one while the envs step, more in the update;
 - `StopOnSignal`: stops training at the env step after a SIGINT / SIGTERM.
 
@@ -23,10 +24,14 @@ from stable_baselines3.common.vec_env import VecNormalize
 
 from .checkpoints import _save_checkpoint
 from .config import TrainConfig
+from .evaluation import EnvScore, env_score
 from .interrupts import _EvalAborted, _SignalGuard
 from .run_folder import EVAL_COLUMNS, _save_pair, _write_evaluations
 
 __all__ = ["AtomicCheckpoint", "PeriodicEvaluation", "TorchThreads", "StopOnSignal"]
+
+BEST_BY = "score_mm_mean"
+"""The evaluation column that picks best_model.zip: the benchmark's one score."""
 
 
 class AtomicCheckpoint(CheckpointCallback):
@@ -66,8 +71,10 @@ class AtomicCheckpoint(CheckpointCallback):
 class PeriodicEvaluation(BaseCallback):
     """Every `eval.freq` env steps: the deterministic policy on the fixed robots
     `reset(seed=eval.seed + i)` that training never sees; a row in evaluations.csv,
-    `eval/*` in TensorBoard, `on_evaluation(row)`; keeps the best model (lowest mean
-    RMS path error) as best_model.zip with best_vecnormalize.pkl.
+    `eval/*` in TensorBoard, `on_evaluation(row)`. A row holds the benchmark's mean
+    score (`score_mm_mean`: the env version's rule, termination cost the env's
+    `path_error_limit_mm`) beside the summary's metrics; the best model (lowest mean
+    score) is kept as best_model.zip with best_vecnormalize.pkl.
 
     Args:
         config: the run's config (its `eval` section: episodes, seed, laps, freq).
@@ -99,7 +106,10 @@ class PeriodicEvaluation(BaseCallback):
         self.freq = int(config.eval["freq"])
         self.start_time = time.perf_counter()
         self.rows = rows
-        self.best = min((r["path_error_rms_mm_mean"] for r in rows), default=np.inf)
+        # best_model.zip is the best by the benchmark's score; rows of a resumed run
+        # written before the score column (NaN) never count as best.
+        self.best = min((r[BEST_BY] for r in rows if np.isfinite(r[BEST_BY])), default=np.inf)
+        self._score: EnvScore | None = None  # the training env's, built at the first row
         self.evaluated_at: int | None = None  # env steps of this session's latest row
         self.next_at = self.freq
 
@@ -130,10 +140,13 @@ class PeriodicEvaluation(BaseCallback):
             )
         except _EvalAborted:
             return None
+        if self._score is None:
+            self._score = env_score(policy.env_kwargs, self.config.env_id)
         row = {
             "timesteps": float(steps),
             "wall_time_s": time.perf_counter() - self.start_time,
-            **{k: float(summary[k]) for k in EVAL_COLUMNS[2:]},
+            "score_mm_mean": float(self._score.of(summary).mean()),
+            **{k: float(summary[k]) for k in EVAL_COLUMNS[3:]},
         }
         self.rows.append(row)
         self.evaluated_at = steps
@@ -141,8 +154,8 @@ class PeriodicEvaluation(BaseCallback):
         for key in EVAL_COLUMNS[2:]:
             self.logger.record(f"eval/{key}", row[key])
         self.logger.dump(steps)  # at its own step, not the next dump's
-        if row["path_error_rms_mm_mean"] < self.best:
-            self.best = row["path_error_rms_mm_mean"]
+        if row[BEST_BY] < self.best:
+            self.best = row[BEST_BY]
             _save_pair(
                 self.model,
                 self.venv_norm,

@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from .evaluation import EpisodeMetrics, evaluate_policy, summary_scores
+from .evaluation import EpisodeMetrics, evaluate_policy
 from .policies import resolve_policy
 
 __all__ = [
@@ -216,8 +216,7 @@ def run_evaluation(
         ValueError: an unknown policy, preset or env id, or a bad model file (resolved
             before any episode).
     """
-    from .env_versions import score_rule_for
-    from .evaluation import make_env
+    from .evaluation import env_score
     from .tuned_store import tuned_file_for
 
     if episodes < 1:
@@ -246,8 +245,7 @@ def run_evaluation(
         policies += more
     names = [*specs, *extra]
     seeds = [seed + i for i in range(episodes)]
-    penalty_mm = float(make_env({"laps": 1}, env_id=env_id).path_error_limit_mm)
-    score_rule = score_rule_for(env_id)
+    score = env_score(env_id=env_id)
     bar = None
     if progress:
         from tqdm import tqdm
@@ -272,7 +270,7 @@ def run_evaluation(
             for key in ("tuned_on", "note"):
                 if getattr(policy, key, None) is not None:
                     summary[key] = getattr(policy, key)
-            scores = summary_scores(summary, penalty_mm, score_rule)
+            scores = score.of(summary)
             summary["score_mm_mean"] = float(scores.mean())
             summary["scores_mm"] = [round(float(s), 6) for s in scores]
             entries[name] = summary
@@ -304,8 +302,8 @@ def run_evaluation(
         "seed": seed,
         "seeds": [seeds[0], seeds[-1]],
         "laps": laps,
-        "penalty_mm": penalty_mm,
-        "score_rule": score_rule.statement(penalty_mm),
+        "penalty_mm": score.penalty_mm,
+        "score_rule": score.statement(),
         "reference": None
         if best is None
         else {

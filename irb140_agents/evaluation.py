@@ -46,6 +46,8 @@ __all__ = [
     "make_env",
     "make_batch_env",
     "policy_env_id",
+    "EnvScore",
+    "env_score",
 ]
 
 
@@ -393,6 +395,33 @@ def summarize(name: str, episodes: Sequence[EpisodeMetrics]) -> dict[str, Any]:
             {e.termination_reason for e in episodes if e.termination_reason}
         ),
     }
+
+
+@dataclass(frozen=True)
+class EnvScore:
+    """How an env scores its episodes: `penalty_mm` [mm], the score of a terminated
+    episode (the env's `path_error_limit_mm`), and `rule`, its version's `ScoreRule`."""
+
+    penalty_mm: float
+    rule: ScoreRule
+
+    def of(self, summary: dict[str, Any]) -> np.ndarray:
+        """(episodes,) scores [mm] of a policy's summary (`summary_scores`)."""
+        return summary_scores(summary, self.penalty_mm, self.rule)
+
+    def statement(self) -> str:
+        return self.rule.statement(self.penalty_mm)
+
+
+def env_score(env_kwargs: dict[str, Any] | None = None, env_id: str | None = None) -> EnvScore:
+    """The score of `env_id` (default: the latest version) built with `env_kwargs`: the
+    termination cost from the built env, the rule from its version
+    (`irb140_agents.env_versions.score_rule_for`)."""
+    from .env_versions import score_rule_for
+
+    env_id = policy_env_id(None, env_id)
+    env = make_env({**(env_kwargs or {}), "laps": 1}, env_id=env_id)
+    return EnvScore(float(env.path_error_limit_mm), score_rule_for(env_id))
 
 
 def summary_scores(

@@ -38,6 +38,7 @@ __all__ = [
 EVAL_COLUMNS = (
     "timesteps",
     "wall_time_s",
+    "score_mm_mean",
     "path_error_rms_mm_mean",
     "path_error_max_mm_worst",
     "sync_error_rms_mean",
@@ -125,7 +126,9 @@ def _monitor_episodes(folder: Path) -> tuple[np.ndarray, np.ndarray]:
 
 def learning_curve_figure(out: Path, title: str):
     """The learning-curve figure: training reward per step and the periodic
-    evaluation's mean RMS path error against env steps; a panel without data says so."""
+    evaluation's mean score (the benchmark's one score, `irb140_agents.evaluation.env_score`;
+    the mean RMS path error for a run whose evaluations predate it) against env steps; a
+    panel without data says so."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -143,16 +146,15 @@ def learning_curve_figure(out: Path, title: str):
     ax1.set(xlabel="env steps", ylabel="episode reward / step", title="training episodes")
     rows = _read_evaluations(out / "evaluations.csv")
     if rows:
-        x = [r["timesteps"] for r in rows]
-        ax2.plot(x, [r["path_error_rms_mm_mean"] for r in rows], "o-")
+        scored = all(math.isfinite(r["score_mm_mean"]) for r in rows)
+        column = "score_mm_mean" if scored else "path_error_rms_mm_mean"
+        ax2.plot([r["timesteps"] for r in rows], [r[column] for r in rows], "o-")
         ax2.set_yscale("log")
+        ylabel = "mean score [mm]" if scored else "mean RMS path error [mm]"
     else:
         ax2.text(0.5, 0.5, "no evaluation yet", ha="center", transform=ax2.transAxes)
-    ax2.set(
-        xlabel="env steps",
-        ylabel="mean RMS path error [mm]",
-        title="periodic evaluation (unseen robots)",
-    )
+        ylabel = "mean score [mm]"
+    ax2.set(xlabel="env steps", ylabel=ylabel, title="periodic evaluation (unseen robots)")
     fig.suptitle(title)
     fig.tight_layout()
     return fig

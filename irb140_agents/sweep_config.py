@@ -26,7 +26,7 @@ metric::
     #     hyperparameters.gamma: {choice: [0.98, 0.99]}
     scheduler:                            # optional early stopping
       asha: {grace_period: 200000, reduction_factor: 3}     # env steps
-    metric: path_error_rms_mm_mean        # from the periodic evaluation; lower is better
+    metric: score_mm_mean                 # from the periodic evaluation; lower is better
     resources: {cpu: 1, gpu: 0}           # of one trial
     max_failures: 2                       # retries of a failed trial
 
@@ -64,12 +64,16 @@ __all__ = [
 ]
 
 METRICS = (
+    "score_mm_mean",
     "path_error_rms_mm_mean",
     "path_error_max_mm_worst",
     "termination_rate",
     "torque_saturation_mean",
 )
-"""Periodic-evaluation columns a sweep can rank by; every one is lower-is-better."""
+"""Periodic-evaluation columns a sweep can rank by; every one is lower-is-better. The
+default, `score_mm_mean`, is the benchmark's one score (the env version's rule:
+`irb140_agents.evaluation.env_score`), the one the tuner, `evaluate`, `benchmark` and
+the agent report rank by."""
 
 DISTRIBUTIONS = ("uniform", "loguniform", "randint", "choice")
 SEED_STRIDE = 100
@@ -112,7 +116,7 @@ class SweepSpec:
     base: dict[str, Any]
     timesteps: int
     seeds: list[int]
-    metric: str = "path_error_rms_mm_mean"
+    metric: str = "score_mm_mean"
     grid: dict[str, list[Any]] = field(default_factory=dict)
     search: dict[str, Any] | None = None
     asha: dict[str, Any] | None = None
@@ -344,7 +348,7 @@ def _parse(data: Any, path: Path) -> SweepSpec:
     seeds = [first_seed + SEED_STRIDE * i for i in range(n_seeds)]
     eval_seed = int(base_config.eval["seed"])
 
-    metric = data.get("metric", "path_error_rms_mm_mean")
+    metric = data.get("metric", METRICS[0])
     if metric not in METRICS:
         raise ValueError(f"unknown metric {metric!r}; allowed (lower is better): {list(METRICS)}")
 

@@ -393,7 +393,7 @@ def _learn_and_finish(
         "wall_time_s": round(wall, 1),
         "steps_per_s": round(max(remaining, 0) / max(wall, 1e-9), 1),
         "final_eval": final,
-        "best_eval_path_error_rms_mm": float(periodic.best),
+        "best_eval_score_mm": float(periodic.best),
         "eval_seeds": [
             int(config.eval["seed"]),
             int(config.eval["seed"]) + int(config.eval["episodes"]) - 1,

@@ -106,7 +106,7 @@ def test_smoke_sweep_end_to_end(tmp_path):
             assert (folder / name).is_file(), (folder, name)
         summary = json.loads((folder / "summary.json").read_text())
         assert summary["timesteps"] >= 3072 and summary["seed"] == trial["seed"]
-        assert trial["metric"] == pytest.approx(summary["final_eval"]["path_error_rms_mm_mean"])
+        assert trial["metric"] == pytest.approx(summary["final_eval"]["score_mm_mean"])
     assert (out / "learning_curves.png").stat().st_size > 10_000
     assert json.loads((out / "results.json").read_text())["rows"] == report["rows"]
 

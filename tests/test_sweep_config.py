@@ -14,7 +14,7 @@ pytest.importorskip("rliable")
 
 from irb140_agents.resources import shipped_folder  # noqa: E402
 from irb140_agents.sweep import SweepRun, TrialRecord  # noqa: E402
-from irb140_agents.sweep_config import SEED_STRIDE, apply_overrides, load_sweep  # noqa: E402
+from irb140_agents.sweep_config import METRICS, SEED_STRIDE, apply_overrides, load_sweep  # noqa: E402
 from irb140_agents.sweep_results import (  # noqa: E402
     format_table,
     interval_estimate,
@@ -67,6 +67,17 @@ def test_shipped_sweeps_by_name_and_apart_from_the_training_configs():
     assert load_sweep("sweep_smoke").to_dict() == load_sweep(CONFIGS / "sweep_smoke.yaml").to_dict()
     with pytest.raises(ValueError, match="sweep_seeds_gains, sweep_seeds_gains_residual_v2"):
         load_sweep("sweep_smok")
+
+
+def test_sweeps_rank_by_the_benchmarks_one_score_by_default(tmp_path):
+    """The periodic evaluation's `score_mm_mean` (the score the tuner, evaluate, benchmark
+    and the agent report rank by) is the default metric, and every shipped sweep uses it."""
+    from irb140_agents.resources import shipped_sweeps
+    from irb140_agents.run_folder import EVAL_COLUMNS
+
+    assert load_sweep(write_sweep(tmp_path)).metric == "score_mm_mean" == METRICS[0]
+    assert set(METRICS) <= set(EVAL_COLUMNS)
+    assert {load_sweep(name).metric for name in shipped_sweeps()} == {"score_mm_mean"}
 
 
 def test_overrides_set_nested_paths_and_keep_the_base():

@@ -102,6 +102,27 @@ def test_train_writes_every_promised_output(trained, algorithm):
         )
 
 
+def test_the_periodic_evaluation_scores_as_irb140_evaluate_does(trained):
+    """The column sweeps rank by (`score_mm_mean`) is the benchmark's one score: the
+    final row equals `irb140 evaluate`'s score of the same model on the same robots
+    (the run's preset, reset seeds eval.seed..), to the CSV's float precision."""
+    out = trained["PPO"]
+    final = json.loads((out / "summary.json").read_text())["final_eval"]
+    report, _ = run_evaluation(
+        [str(out / "model.zip")], episodes=1, randomization="paper", seed=10_000, laps=1,
+        traces=0, progress=False, reference=None,
+    )  # fmt: skip
+    (entry,) = report["policies"]
+    assert final["score_mm_mean"] == pytest.approx(entry["score_mm_mean"], rel=1e-9)
+    assert final["path_error_rms_mm_mean"] == pytest.approx(
+        entry["path_error_rms_mm_mean"], rel=1e-9
+    )
+    # Charges only add to the RMS error (the score is computed from the summary's
+    # per-episode errors, rounded to 1e-6 mm).
+    rows = list(csv.DictReader((out / "evaluations.csv").open()))
+    assert all(float(r["score_mm_mean"]) >= float(r["path_error_rms_mm_mean"]) - 1e-6 for r in rows)
+
+
 def test_trained_agents_evaluate_on_the_same_robots(trained):
     specs = [str(trained["PPO"] / "agent.zip"), str(trained["SAC"]), "orbital"]
     report, per_policy = run_evaluation(specs, episodes=2, laps=1, progress=False)

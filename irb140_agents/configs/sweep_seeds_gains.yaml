@@ -5,6 +5,6 @@ description: >-
   both cores of a 2-core machine; on a cluster, trials run side by side across nodes.
 train_config: ppo_gains_n8.yaml
 seeds: 5
-metric: path_error_rms_mm_mean
+metric: score_mm_mean
 resources: {cpu: 2}
 max_failures: 2

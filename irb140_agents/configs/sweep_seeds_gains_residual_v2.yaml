@@ -6,6 +6,6 @@ description: >-
   trials run side by side across nodes.
 train_config: ppo_gains_residual_v2.yaml
 seeds: 5
-metric: path_error_rms_mm_mean
+metric: score_mm_mean
 resources: {cpu: 1}
 max_failures: 2

@@ -16,6 +16,6 @@ timesteps: 3072               # 6 PPO rollouts of 2 x 256 steps
 seeds: 2
 grid:
   hyperparameters.learning_rate: [0.0003, 0.001]
-metric: path_error_rms_mm_mean
+metric: score_mm_mean
 resources: {cpu: 1}
 max_failures: 1
