@@ -11,3 +11,21 @@ import os
 
 os.environ["OMP_NUM_THREADS"] = "1"
 os.environ.setdefault("MKL_NUM_THREADS", "1")
+
+import pytest  # noqa: E402
+
+# The suites run on pytest-xdist's workers (pyproject's addopts: `-n auto --dist
+# loadgroup`). A worker takes a whole file, so a module's fixtures (a trained run, a
+# built env) are built once; the files that start Ray share one group, so that no two
+# Ray sessions run at once (a `ray.init()` without an address joins a cluster that
+# `ray start` made, such as the two-node test's).
+RAY_FILES = frozenset(
+    {"test_sweep.py", "test_sweep_faults.py", "test_reliability_disk.py", "test_tuning_table.py"}
+)
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        if item.get_closest_marker("xdist_group") is None:
+            name = item.path.name
+            item.add_marker(pytest.mark.xdist_group("ray" if name in RAY_FILES else name))
