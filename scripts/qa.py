@@ -31,7 +31,7 @@ the counts (tried / clean / tracebacks / data lost / partial / other) per class 
 exits 1 on any traceback, lost data or partial file, except the KNOWN failures (named
 in the report, counted in its last column; `--strict` fails on them too).
 
-Run: python scripts/qa.py [--only CLASS ...] [--quick] [--no-sweep] [--strict] [-v]
+Run: python scripts/qa.py [--only CLASS ...] [--quick] [--jobs N] [--no-sweep] [--strict] [-v]
 """
 
 from __future__ import annotations
@@ -64,6 +64,7 @@ sys.path.insert(0, str(ROOT / "scripts"))
 from fuzz_cli import checkout_environment, console_command  # noqa: E402
 
 CLASSES = ("disk-full", "signals", "corrupted", "config-types")
+COST_ORDER = ("corrupted", "disk-full", "signals", "config-types")  # costliest first
 SEED = 25
 
 # A tiny training run: 128 env steps, checkpoints every 32, two evaluations.
@@ -1139,6 +1140,37 @@ def _unusable(spec, values: dict) -> str | None:
 # --- the report ---------------------------------------------------------------------------
 
 
+def run_class(klass: str, scratch: Path, args: argparse.Namespace) -> tuple[list[Verdict], float]:
+    """The cases of one class in its own folder of `scratch`: (verdicts, wall time [s])."""
+    t0 = time.monotonic()
+    if klass == "disk-full":
+        found = disk_full_cases(scratch, args.quick, args.tmpfs)
+    elif klass == "signals":
+        found = signal_cases(scratch, args.quick)
+    elif klass == "corrupted":
+        found = corrupted_cases(scratch, args.quick, args.sweep)
+    else:
+        found = config_type_cases(scratch, args.quick, args.sweep)
+    return found, time.monotonic() - t0
+
+
+def _print_class(klass: str, found: list[Verdict], seconds: float, verbose: bool) -> None:
+    for v in found:
+        if verbose or not v.clean:
+            mark = "ok   " if v.clean else "KNOWN" if v.known else "FAIL "
+            last = (v.stderr.strip().splitlines() or [""])[-1][:120]
+            print(
+                f"{mark} {v.seconds:5.1f} s  [{v.klass}] {v.name}  (exit {v.code}) {last}",
+                flush=True,
+            )
+            for problem in v.problems:
+                print(f"            {problem[:300]}", flush=True)
+            if v.traceback and not v.known:  # the context, for a log of a CI run
+                for line in v.stderr.strip().splitlines()[-12:]:
+                    print(f"            | {line[:200]}", flush=True)
+    print(f"  {klass}: {len(found)} cases in {seconds:.0f} s", flush=True)
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--only", nargs="+", choices=CLASSES, help="these classes")
@@ -1157,38 +1189,43 @@ def main() -> int:
         help="a full disk on a small tmpfs where root may mount one (default), else "
         "(--no-tmpfs) a per-file size limit",
     )
+    parser.add_argument(
+        "--jobs",
+        type=int,
+        default=1,
+        help="classes run side by side in this many processes (default 1; each class's "
+        "cases stay in order, in a folder of their own)",
+    )
     parser.add_argument("-v", "--verbose", action="store_true", help="print every case")
     args = parser.parse_args()
+    if args.jobs < 1:
+        parser.error(f"--jobs must be >= 1, got {args.jobs}")
     classes = args.only or list(CLASSES)
     start = time.monotonic()
     verdicts: list[Verdict] = []
     with tempfile.TemporaryDirectory(prefix="irb140_qa_") as folder:
         scratch = Path(folder)
-        for klass in classes:
-            t0 = time.monotonic()
-            if klass == "disk-full":
-                found = disk_full_cases(scratch, args.quick, args.tmpfs)
-            elif klass == "signals":
-                found = signal_cases(scratch, args.quick)
-            elif klass == "corrupted":
-                found = corrupted_cases(scratch, args.quick, args.sweep)
-            else:
-                found = config_type_cases(scratch, args.quick, args.sweep)
-            for v in found:
-                if args.verbose or not v.clean:
-                    mark = "ok   " if v.clean else "KNOWN" if v.known else "FAIL "
-                    last = (v.stderr.strip().splitlines() or [""])[-1][:120]
-                    print(
-                        f"{mark} {v.seconds:5.1f} s  [{v.klass}] {v.name}  (exit {v.code}) {last}",
-                        flush=True,
-                    )
-                    for problem in v.problems:
-                        print(f"            {problem[:300]}", flush=True)
-                    if v.traceback and not v.known:  # the context, for a log of a CI run
-                        for line in v.stderr.strip().splitlines()[-12:]:
-                            print(f"            | {line[:200]}", flush=True)
-            print(f"  {klass}: {len(found)} cases in {time.monotonic() - t0:.0f} s", flush=True)
-            verdicts += found
+        if args.jobs == 1 or len(classes) == 1:
+            for klass in classes:
+                found, seconds = run_class(klass, scratch, args)
+                _print_class(klass, found, seconds, args.verbose)
+                verdicts += found
+        else:
+            # Forked workers (the script starts no thread before), the costliest class
+            # first (CLASSES is in that order) so that the pool ends together.
+            import multiprocessing
+            from concurrent.futures import ProcessPoolExecutor
+
+            context = multiprocessing.get_context("fork")
+            with ProcessPoolExecutor(min(args.jobs, len(classes)), mp_context=context) as pool:
+                futures = {
+                    klass: pool.submit(run_class, klass, scratch, args)
+                    for klass in sorted(classes, key=COST_ORDER.index)
+                }
+                for klass in classes:
+                    found, seconds = futures[klass].result()
+                    _print_class(klass, found, seconds, args.verbose)
+                    verdicts += found
     print(
         f"\n{'class':<14} {'tried':>6} {'clean':>6} {'tracebacks':>11} {'data lost':>10} "
         f"{'partial':>8} {'other':>6} {'(known)':>8}"

@@ -29,3 +29,6 @@ def pytest_collection_modifyitems(config, items):
         if item.get_closest_marker("xdist_group") is None:
             name = item.path.name
             item.add_marker(pytest.mark.xdist_group("ray" if name in RAY_FILES else name))
+    # The Ray group is the longest: first, so that it does not run alone at the end
+    # (xdist hands out groups in the order of their first test).
+    items.sort(key=lambda item: item.path.name not in RAY_FILES)

@@ -51,7 +51,9 @@ def test_evaluate_json_and_plots(tmp_path, capsys):
     assert main(argv) == 0
     out = capsys.readouterr().out
     assert "best-fixed-gains" in out and "RMS" in out
-    assert max(len(line) for line in out.splitlines()) <= 100
+    # the table fits 100 columns; the "wrote PATH" lines are as long as the paths
+    table = [line for line in out.splitlines() if not line.startswith("wrote ")]
+    assert max(len(line) for line in table) <= 100
     report = json.loads(report_file.read_text())
     assert {"episodes", "randomization", "seed", "policies", "reference"} <= set(report)
     assert report["episodes"] == 2 and report["seed"] == 123456
