@@ -12,23 +12,17 @@ import os
 os.environ["OMP_NUM_THREADS"] = "1"
 os.environ.setdefault("MKL_NUM_THREADS", "1")
 
-import pytest  # noqa: E402
 
 # The suites run on pytest-xdist's workers (pyproject's addopts: `-n auto --dist
-# loadgroup`). A worker takes a whole file, so a module's fixtures (a trained run, a
-# built env) are built once; the files that start Ray share one group, so that no two
-# Ray sessions run at once (a `ray.init()` without an address joins a cluster that
-# `ray start` made, such as the two-node test's).
+# loadfile`): a worker takes a whole file, so a module's fixtures (a trained run, a built
+# env) are built once. The files that start Ray go first: they are the longest, and would
+# otherwise run alone at the end (xdist hands out files in the order of their first test).
+# Two of them may run at once, each with its own embedded Ray (`sweep.connect` never joins
+# another instance on the machine).
 RAY_FILES = frozenset(
     {"test_sweep.py", "test_sweep_faults.py", "test_reliability_disk.py", "test_tuning_table.py"}
 )
 
 
 def pytest_collection_modifyitems(config, items):
-    for item in items:
-        if item.get_closest_marker("xdist_group") is None:
-            name = item.path.name
-            item.add_marker(pytest.mark.xdist_group("ray" if name in RAY_FILES else name))
-    # The Ray group is the longest: first, so that it does not run alone at the end
-    # (xdist hands out groups in the order of their first test).
     items.sort(key=lambda item: item.path.name not in RAY_FILES)
