@@ -692,7 +692,7 @@ def _sweep_state_left(sweep: Path) -> str | None:
     if not tune.exists():
         return None
     sys.path.insert(0, str(ROOT))
-    from irb140_agents.sweep import _trial_files_problem, _tune_state_problem
+    from irb140_agents.sweep_state import _trial_files_problem, _tune_state_problem
 
     problem = _tune_state_problem(tune) or _trial_files_problem(tune)
     return None if problem is None else f"Tune's state left cut short: {problem}"

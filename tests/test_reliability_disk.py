@@ -20,7 +20,7 @@ pytest.importorskip("stable_baselines3")
 
 from test_sweep import tiny_sweep  # noqa: E402
 
-from irb140_agents import sweep  # noqa: E402
+from irb140_agents import sweep, sweep_disk, sweep_state  # noqa: E402
 from irb140_agents.sweep_config import load_sweep  # noqa: E402
 from irb140_env.cli import main  # noqa: E402
 from irb140_env.files import WriteError  # noqa: E402
@@ -74,8 +74,8 @@ def test_a_trial_on_a_full_disk_is_one_line_naming_the_sweep_folder(
     assert previous.read_text() == '{"previous": true}\n'
     assert json.loads((out / "sweep.json").read_text())["name"] == load_sweep(config).name
     if (out / "tune").exists():
-        assert sweep._tune_state_problem(out / "tune") is None
-        assert sweep._trial_files_problem(out / "tune") is None
+        assert sweep_state._tune_state_problem(out / "tune") is None
+        assert sweep_state._trial_files_problem(out / "tune") is None
     else:
         assert "set aside" in err and (out / "tune.damaged-1").is_dir()
     assert not (out / "results.json").exists()
@@ -96,12 +96,12 @@ def test_a_full_disk_is_found_in_the_cause_chain(kind):
         except Exception as error:
             raise RuntimeError("Tune: trial failed") from RayTaskErrorLike(error)
     except RuntimeError as wrapped:
-        found = sweep._disk_full(wrapped)
+        found = sweep_disk._disk_full(wrapped)
     assert found is not None and found.errno == errno.ENOSPC
-    text = sweep._disk_full(f"Traceback ...\nOSError: [Errno 28] {FULL}")  # error.txt's
+    text = sweep_disk._disk_full(f"Traceback ...\nOSError: [Errno 28] {FULL}")  # error.txt's
     assert text is not None and text.errno == errno.ENOSPC
-    assert sweep._disk_full(EOFError("Ran out of input")) is None
-    assert sweep._disk_full(OSError(errno.EACCES, "Permission denied")) is None
+    assert sweep_disk._disk_full(EOFError("Ran out of input")) is None
+    assert sweep_disk._disk_full(OSError(errno.EACCES, "Permission denied")) is None
 
 
 def test_rays_records_of_a_full_disk_are_kept_off_stderr(capsys):
@@ -112,7 +112,7 @@ def test_rays_records_of_a_full_disk_are_kept_off_stderr(capsys):
     ray_logger = logging.getLogger("ray")
     ray_logger.addHandler(handler)
     try:
-        with sweep._disk_full_logs() as logs:
+        with sweep_disk._disk_full_logs() as logs:
             logger.error("before")
             try:
                 raise OSError(errno.ENOSPC, FULL)
@@ -139,7 +139,7 @@ def test_a_state_cut_short_is_set_aside_and_a_whole_one_kept(tmp_path):
     (experiment / "c0_seed0_aaaaa_00000").mkdir(parents=True)
     (experiment / "tuner.pkl").write_bytes(b"")
     error = OSError(errno.ENOSPC, FULL)
-    failure = sweep._out_of_room(spec, out, experiment, error)
+    failure = sweep_disk._out_of_room(spec, out, experiment, error)
     assert isinstance(failure, sweep.SweepDiskFull) and failure.errno == errno.ENOSPC
     assert failure.aside == out / "tune.damaged-1" and failure.aside.is_dir()
     assert not experiment.exists() and (failure.aside / "tuner.pkl").is_file()
@@ -152,9 +152,9 @@ def test_a_state_cut_short_is_set_aside_and_a_whole_one_kept(tmp_path):
     trial.mkdir(parents=True)
     (trial / "params.json").write_text("{}")
     (trial / "result.json").write_text('{"timesteps": 768}\n{"timest')
-    assert "result.json is damaged" in sweep._trial_files_problem(experiment)
+    assert "result.json is damaged" in sweep_state._trial_files_problem(experiment)
     (trial / "result.json").write_text('{"timesteps": 768}\n')
     (trial / "error.pkl").write_bytes(b"")
-    assert "error.pkl is damaged" in sweep._trial_files_problem(experiment)
+    assert "error.pkl is damaged" in sweep_state._trial_files_problem(experiment)
     (trial / "error.pkl").unlink()
-    assert sweep._trial_files_problem(experiment) is None
+    assert sweep_state._trial_files_problem(experiment) is None

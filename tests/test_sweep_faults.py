@@ -20,7 +20,7 @@ pytest.importorskip("stable_baselines3")
 
 from test_sweep import _stamp, search_sweep, tiny_sweep  # noqa: E402
 
-from irb140_agents import sweep  # noqa: E402
+from irb140_agents import sweep_trial  # noqa: E402
 from irb140_agents.sweep import connect, run_sweep, run_trial  # noqa: E402
 from irb140_agents.sweep_config import load_sweep  # noqa: E402
 from irb140_env.cli import main  # noqa: E402
@@ -112,7 +112,7 @@ import ray._private.services as services
 def fail(*args, **kwargs):
     raise RuntimeError("node info not available")
 services.get_node = fail
-from irb140_agents.sweep import _child_pids
+from irb140_agents.sweep_ray import _child_pids
 from irb140_env.cli import main
 rc = main(["sweep", "--config", "sweep_smoke", "--out", {str(tmp_path / "s")!r}, "--quiet"])
 print("LEFT", sorted(_child_pids()))
@@ -350,12 +350,12 @@ def test_the_folder_of_another_config_is_not_taken_over(tmp_path):
     (old / "config.yaml").write_text(yaml.safe_dump(other))
     config = TrainConfig.from_dict(spec.base)
     new = trials / "c0_seed0_bbbbb_00000"
-    assert not sweep._adopt_folder(new, "c0", 0, config)
+    assert not sweep_trial._adopt_folder(new, "c0", 0, config)
     assert old.is_dir() and not new.exists()
     (old / "config.yaml").write_text(yaml.safe_dump(config.to_dict()))
-    assert sweep._adopt_folder(new, "c0", 0, config)
+    assert sweep_trial._adopt_folder(new, "c0", 0, config)
     assert new.is_dir() and not old.exists()
-    assert not sweep._adopt_folder(trials / "c0_seed100_ccccc_00000", "c0", 100, config)
+    assert not sweep_trial._adopt_folder(trials / "c0_seed100_ccccc_00000", "c0", 100, config)
 
 
 @pytest.mark.slow  # a one-trial sweep in a fresh interpreter (~40 s)
@@ -365,7 +365,7 @@ def test_no_ray_process_outlives_a_sweep_command(tmp_path):
     out = tmp_path / "s"
     script = f"""
 import sys
-from irb140_agents.sweep import _child_pids
+from irb140_agents.sweep_ray import _child_pids
 from irb140_env.cli import main
 rc = main(["sweep", "--config", {str(tiny_sweep(tmp_path, seeds=1))!r}, "--out", {str(out)!r},
            "--quiet", "--timesteps", "256"])
