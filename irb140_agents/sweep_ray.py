@@ -43,6 +43,11 @@ def connect(address: str | None = None) -> bool:
     at `address`; quiet, no dashboard, no usage stats. Returns whether this call started
     the connection (and so should `ray.shutdown()` it).
 
+    The embedded Ray is always a new instance (`ray.init(address="local")`): a bare
+    `ray.init()` would join the cluster that `ray start` last made on this machine, or
+    the one `RAY_ADDRESS` names, and then die with it. To use such a cluster, pass its
+    address (`auto` included).
+
     A start that fails (Ray's own "node timed out during startup" on an overloaded
     machine included) leaves no Ray process behind: what it started is stopped.
 
@@ -64,7 +69,7 @@ def connect(address: str | None = None) -> bool:
     before = _child_pids()
     try:
         if address is None:
-            ray.init(include_dashboard=False, **kwargs)
+            ray.init(address="local", include_dashboard=False, **kwargs)
         else:
             ray.init(address=address, **kwargs)
     except Exception as error:  # Ray raises a bare Exception on a startup timeout

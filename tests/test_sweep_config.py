@@ -71,7 +71,9 @@ def test_shipped_sweeps_by_name_and_apart_from_the_training_configs():
     ]
     assert not set(shipped_sweeps()) & set(shipped_configs())
     assert load_sweep("sweep_smoke").to_dict() == load_sweep(CONFIGS / "sweep_smoke.yaml").to_dict()
-    with pytest.raises(ValueError, match="sweep_seeds_gains, sweep_seeds_gains_residual_v2, sweep_seeds_gains_v2"):
+    with pytest.raises(
+        ValueError, match="sweep_seeds_gains, sweep_seeds_gains_residual_v2, sweep_seeds_gains_v2"
+    ):
         load_sweep("sweep_smok")
 
 
