@@ -68,9 +68,11 @@ def test_shipped_config_names_and_repository_paths_name_the_same_file():
         "ppo_gains_residual_v1",
         "ppo_gains_residual_v2",
         "ppo_gains_v1",
+        "ppo_gains_v2",
         "ppo_gains_wide",
         "ppo_residual",
         "ppo_residual_v1",
+        "ppo_residual_v2",
     ]
     for name in shipped_configs():
         by_name = load_config(name)
