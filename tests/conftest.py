@@ -13,9 +13,25 @@ os.environ["OMP_NUM_THREADS"] = "1"
 os.environ.setdefault("MKL_NUM_THREADS", "1")
 
 
-# The suites run on pytest-xdist's workers (pyproject's addopts: `-n auto`), each test
-# handed to the next idle worker: measured on 2 cores, 1.6x faster than the whole suite in
-# one process, and 2.1x faster than a file a worker (`--dist loadfile`), whose longest
-# files ran alone at the end; a module's fixtures (a trained run, a built env) are then
-# built once per worker that runs its tests. Several tests may start Ray at once, each
-# its own embedded instance (`sweep_ray.connect` never joins another on the machine).
+# The suites run on pytest-xdist's workers (pyproject's addopts: `-n auto --dist
+# worksteal`): each worker starts on its share of the tests and takes over tests queued
+# for another when it runs out. The files whose tests take longest (seconds to a minute
+# each: Ray sweeps, trainings, rl-zoo3) are handed out first, in their own order, so that
+# the suite does not end on one of them running alone. Several tests may start Ray at
+# once, each its own embedded instance (`sweep_ray.connect` never joins another).
+LONG_FILES = (
+    "test_sweep.py",
+    "test_sweep_faults.py",
+    "test_train_interrupt.py",
+    "test_zoo.py",
+    "test_demo.py",
+    "test_agent_report.py",
+    "test_train.py",
+    "test_reliability_disk.py",
+    "test_adaptive.py",
+)
+
+
+def pytest_collection_modifyitems(config, items):
+    rank = {name: i for i, name in enumerate(LONG_FILES)}
+    items.sort(key=lambda item: rank.get(item.path.name, len(LONG_FILES)))
