@@ -35,3 +35,34 @@ LONG_FILES = (
 def pytest_collection_modifyitems(config, items):
     rank = {name: i for i, name in enumerate(LONG_FILES)}
     items.sort(key=lambda item: rank.get(item.path.name, len(LONG_FILES)))
+
+
+def _compile_once() -> None:
+    """A few steps of the rigid (v0) and flexible (v2) plants, single and batched: Numba
+    compiles the kernels into its cache (36 s from cold on 2 cores) before the workers
+    start, instead of in every worker and Ray trial at once on a fresh clone."""
+    import gymnasium as gym
+    import numpy as np
+
+    import irb140_env
+
+    for env_id in ("IRB140/CircleTracking-v0", "IRB140/CircleTracking-v2"):
+        env = gym.make(env_id)
+        env.reset(seed=0)
+        for _ in range(3):
+            env.step(np.zeros(env.action_space.shape, np.float32))
+        env.close()
+        batch = irb140_env.make_vec_env(env_id, 2, "vector_entry_point", {})
+        batch.reset(seed=0)
+        for _ in range(3):
+            batch.step(np.zeros(batch.action_space.shape, np.float32))
+        batch.close()
+
+
+def pytest_configure(config):
+    distributed = config.getoption("dist", "no") != "no"
+    if distributed and not hasattr(config, "workerinput"):  # xdist's controller
+        try:
+            _compile_once()
+        except Exception:  # the tests themselves will show what is broken
+            pass
