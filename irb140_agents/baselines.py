@@ -187,13 +187,9 @@ def make_baseline(
         return ConstantPolicy(name, np.zeros(6), {"base_controller": name, **gains}, env_id)
     if name == "high-gain":
         return _high_gain(env_id, version, per_joint_gains(env_id))
-    if tuned_file is None and version == 0 and name == "computed-torque":
-        return ConstantPolicy(name, np.zeros(6), {"base_controller": name, **gains}, env_id)
-    if tuned_file is None and version == 0 and name == "best-fixed-gains":
-        data = load_best_fixed_gains()
-        env_kwargs = {"base_controller": "orbital", **data.get("env_kwargs", {})}
-        tuned_on = data.get("randomization")
-        return ConstantPolicy(name, np.asarray(data["action"]), env_kwargs, env_id, tuned_on)
+    untuned = UNTUNED_BY_VERSION.get(version, {}).get(name)
+    if tuned_file is None and untuned is not None:
+        return untuned(name, env_id)
 
     from .tuned_store import load_tuned, tuned_entry, tuned_file_for
 
@@ -215,6 +211,29 @@ def make_baseline(
     return ConstantPolicy(
         name, np.asarray(entry["action"]), dict(entry["env_kwargs"]), env_id, tuned_on, note
     )
+
+
+def _paper_gains(name: str, env_id: str) -> ConstantPolicy:
+    """`name` as the base controller at the paper's gains, zero action."""
+    from irb140_env.control import PAPER_KD, PAPER_KP
+
+    env_kwargs = {"base_controller": name, "action_mode": "gains", "kp": PAPER_KP, "kd": PAPER_KD}
+    return ConstantPolicy(name, np.zeros(6), env_kwargs, env_id)
+
+
+def _grid_searched(name: str, env_id: str) -> ConstantPolicy:
+    """The grid-search result of `configs/best_fixed_gains.yaml` on orbital PD+."""
+    data = load_best_fixed_gains()
+    env_kwargs = {"base_controller": "orbital", **data.get("env_kwargs", {})}
+    tuned_on = data.get("randomization")
+    return ConstantPolicy(name, np.asarray(data["action"]), env_kwargs, env_id, tuned_on)
+
+
+UNTUNED_BY_VERSION = {0: {"computed-torque": _paper_gains, "best-fixed-gains": _grid_searched}}
+"""Tuned names that a version defines without its tuned file (v0 keeps the meaning they
+had: computed torque at the paper's gains, the grid search's fixed gains), by version
+and name: a builder (name, env_id) -> ConstantPolicy. An explicit `tuned_file` reads the
+file instead."""
 
 
 def _high_gain(env_id: str, version: int, per_joint: bool) -> ConstantPolicy:
