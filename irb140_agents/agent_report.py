@@ -60,6 +60,7 @@ from typing import Any
 
 from .report_build import build_report, compare_preset, evaluate_runs, median_run, write_outputs
 from .report_inputs import (
+    BEST_BASELINE_RULE,
     SCORE_RULE,
     TrainingRun,
     baseline_file,
@@ -69,8 +70,8 @@ from .report_inputs import (
     load_runs,
     report_scores,
 )
-from .report_stats import BAR_RATIO, BAR_SPEED, ratio_interval
-from .report_tables import format_table, model_card
+from .report_stats import BAR_RATIO, BAR_SPEED, CONFIDENCE, RESAMPLES, gap_closed, ratio_interval
+from .report_tables import MIN_SEEDS, format_table, known_limits, model_card
 
 # The command line is here; the report is built by concept (and re-exported here, where
 # users import it): its inputs (`report_inputs`), statistics (`report_stats`), tables and
@@ -78,8 +79,14 @@ from .report_tables import format_table, model_card
 
 __all__ = [
     "SCORE_RULE",
+    "BEST_BASELINE_RULE",
     "BAR_RATIO",
     "BAR_SPEED",
+    "CONFIDENCE",
+    "RESAMPLES",
+    "MIN_SEEDS",
+    "gap_closed",
+    "known_limits",
     "DEFAULT_PRESETS",
     "TrainingRun",
     "load_runs",

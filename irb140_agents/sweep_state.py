@@ -103,8 +103,8 @@ def _set_aside(experiment: Path) -> Path | None:
 
 
 def _trial_files_problem(experiment: Path) -> str | None:
-    """A per-trial file of Tune's that Tune or `_records` reads back (params.json, every
-    row of result.json, error.pkl) and that is not whole, else None."""
+    """A per-trial file of Tune's that Tune or `sweep_records._records` reads back
+    (params.json, every row of result.json, error.pkl) and that is not whole, else None."""
     import ray.cloudpickle as cloudpickle
 
     if not experiment.is_dir():
