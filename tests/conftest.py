@@ -14,21 +14,20 @@ os.environ.setdefault("MKL_NUM_THREADS", "1")
 
 
 # The suites run on pytest-xdist's workers (pyproject's addopts: `-n auto --dist
-# worksteal`): each worker starts on its share of the tests and takes over tests queued
-# for another when it runs out. The files whose tests take longest (seconds to a minute
-# each: Ray sweeps, trainings, rl-zoo3) are handed out first, in their own order, so that
-# the suite does not end on one of them running alone. Several tests may start Ray at
+# loadgroup`, no test marked: every test is its own unit, handed to the next idle
+# worker one at a time). The files whose tests take longest (Ray sweeps, trainings,
+# rl-zoo3: seconds to a minute each) are handed out first, so that the suite does not
+# end on one of them running alone. Measured on a fresh clone, 2 cores, the default
+# suite: 577 s in one process, 370 s so; `--dist worksteal` or `load` (chunks of tests a
+# worker) and `loadfile` (a file a worker) 765-787 s. Several tests may start Ray at
 # once, each its own embedded instance (`sweep_ray.connect` never joins another).
 LONG_FILES = (
     "test_sweep.py",
     "test_sweep_faults.py",
+    "test_reliability_disk.py",
+    "test_tuning_table.py",
     "test_train_interrupt.py",
     "test_zoo.py",
-    "test_demo.py",
-    "test_agent_report.py",
-    "test_train.py",
-    "test_reliability_disk.py",
-    "test_adaptive.py",
 )
 
 
