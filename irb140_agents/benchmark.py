@@ -22,13 +22,15 @@ from __future__ import annotations
 import argparse
 import time
 from collections.abc import Callable, Sequence
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from irb140_env.argtypes import integer, output_file
 from irb140_env.envs.score import (
     CHATTER_LIMIT,
-    ScoreRule,
 )
+
+if TYPE_CHECKING:
+    from .evaluation import EnvScore
 
 __all__ = [
     "ORACLE",
@@ -89,7 +91,6 @@ def run_benchmark(
         check_preset(env_id, preset)
     agents = list(_agents(env_id) if agents is None else agents)
     score = env_score(env_id=env_id)
-    penalty_mm, rule = score.penalty_mm, score.rule
     from .provenance import provenance
 
     report: dict[str, Any] = {
@@ -98,8 +99,8 @@ def run_benchmark(
         "episodes": int(episodes),
         "seeds": [int(seed), int(seed) + int(episodes) - 1],
         "laps": int(laps),
-        "penalty_mm": penalty_mm,
-        "score_rule": rule.statement(penalty_mm),
+        "penalty_mm": score.penalty_mm,
+        "score_rule": score.statement(),
         "chatter_limit": CHATTER_LIMIT,
         "presets": {},
     }
@@ -120,7 +121,7 @@ def run_benchmark(
             tuned_file=tuned_file,
             reference=None,  # the ranking below is the benchmark's own
         )
-        report["presets"][preset] = _rank(evaluation["policies"], specs, penalty_mm, skipped, rule)
+        report["presets"][preset] = _rank(evaluation["policies"], specs, score, skipped)
         report["presets"][preset]["wall_time_s"] = round(time.perf_counter() - started, 1)
         if log is not None:
             log(f"{preset}: {len(specs)} policies in {time.perf_counter() - started:.0f} s")
@@ -130,16 +131,14 @@ def run_benchmark(
 def _rank(
     entries: list[dict[str, Any]],
     specs: list[str],
-    penalty_mm: float,
+    score: EnvScore,
     skipped: dict[str, str],
-    rule: ScoreRule,
 ) -> dict[str, Any]:
     from .baselines import TUNED_BASELINES
-    from .evaluation import summary_scores
 
     rows = []
     for spec, entry in zip(specs, entries, strict=True):
-        scores = summary_scores(entry, penalty_mm, rule)
+        scores = score.of(entry)
         rows.append(
             {
                 "policy": spec,

@@ -8,6 +8,7 @@ import json
 import pytest
 
 from irb140_agents.benchmark import _rank, format_benchmark, run_benchmark
+from irb140_agents.evaluation import EnvScore
 from irb140_env.cli import main
 from irb140_env.envs.score import SCORE_V1
 
@@ -34,7 +35,7 @@ def test_the_best_baseline_excludes_the_oracle_and_the_gap_is_measured_to_it():
         _entry([1.0, 1.0]),
         _entry([2.0, 2.0]),
     ]
-    ranked = _rank(entries, specs, 100.0, {}, SCORE_V1)
+    ranked = _rank(entries, specs, EnvScore(100.0, SCORE_V1), {})
     assert ranked["best_baseline"] == "pid"  # spong's speed shortfall costs 50 mm
     assert ranked["oracle_score_mm"] == pytest.approx(1.0)
     rows = {r["policy"]: r for r in ranked["policies"]}
