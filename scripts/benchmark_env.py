@@ -1,4 +1,4 @@
-"""Env steps per second of IRB140/CircleTracking-v0 (rigid plant) and -v1 (flexible
+"""Env steps per second of IRB140/CircleTracking-v0 (rigid plant), -v1 and -v2 (flexible
 plant, drive speed clamp), single and batched, against Gymnasium's Reacher-v5 and
 against the physics of the same plant, all in this run.
 
@@ -46,9 +46,11 @@ from irb140_env.sim.batch import BatchedLoop
 VERSIONS = {
     "v0": ("IRB140/CircleTracking-v0", "rigid"),
     "v1": ("IRB140/CircleTracking-v1", "flexible"),
+    "v2": ("IRB140/CircleTracking-v2", "flexible"),
 }
 SIZES = (1, 8, 64, 256)
 CEILING_SIZES = (64, 256)
+PHYSICS_SIZES = (1, 64, 256)
 
 
 def single_rate(env: gym.Env, steps: int, seed: int = 0) -> float:
@@ -132,7 +134,7 @@ def physics_rate(env_id: str, n: int, robot_steps: int, nthread: int | None) -> 
             loop.physics.set_state(i, start_qpos[i], start_qvel[i])
         start = time.perf_counter()
         for _ in range(min(10, steps - block)):
-            loop.physics.step(command, rows, loop._drive, loop._dyn)
+            loop.physics.step(command, rows, loop._drives, loop._bodies)
         elapsed += time.perf_counter() - start
     loop.close()
     return steps * n / elapsed
@@ -235,6 +237,18 @@ def render_benchmark(frames: int) -> None:
     print(f"target: >= 0.2x Reacher-v5's frames/s: {verdict} ({ours / reacher:.2f}x)")
 
 
+def _reference(label: str) -> str:
+    """The entry `label` is compared with: a single env with our physics of one plant, a
+    batched env or our physics of N plants with the rollout ceiling of N plants."""
+    version = label.split()[0]
+    if label.endswith("single env") and version in VERSIONS:
+        return f"{version} our physics of 1 plants"
+    size = label.split()[-2] if label.endswith("plants") else label.split()[-1]
+    if "batched env" in label or "our physics" in label:
+        return f"{version} ceiling: mujoco.rollout of {size} plants"
+    return ""
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=20000, help="robot-steps per entry")
@@ -257,6 +271,7 @@ def main() -> None:
             entries[f"{version} ceiling: mujoco.rollout of {n} plants"] = lambda e=env_id, n=n: (
                 ceiling_rate(e, n, steps, threads)
             )
+        for n in PHYSICS_SIZES:
             entries[f"{version} our physics of {n} plants"] = lambda e=env_id, n=n: physics_rate(
                 e, n, steps, threads
             )
@@ -273,23 +288,24 @@ def main() -> None:
             rates[label] = max(rates[label], measure())
     reacher = rates["Reacher-v5 single env"]
     print(f"{cores} cores; robot-steps/s, best of {args.rounds} interleaved rounds")
-    print(f"{'entry':<48} {'steps/s':>9} {'vs Reacher-v5':>14} {'vs ceiling':>11}")
+    print(f"{'entry':<48} {'steps/s':>9} {'vs Reacher-v5':>14} {'vs own physics':>15}")
     for label, rate in rates.items():
-        versus = ""
-        version = label.split()[0]
-        if version in VERSIONS and ("env" in label or "our physics" in label):
-            size = 256 if label.endswith("256") or label.endswith("256 plants") else 64
-            versus = f"{rate / rates[f'{version} ceiling: mujoco.rollout of {size} plants']:10.2f}x"
-        print(f"{label:<48} {rate:9.0f} {rate / reacher:13.2f}x {versus:>11}")
-    print("targets (issue 12): batched N = 64 >= 0.7x its ceiling and >= 1.0x Reacher-v5;")
-    print("single env >= 0.5x Reacher-v5")
+        reference = _reference(label)
+        versus = f"{rate / rates[reference]:14.2f}x" if reference in rates else ""
+        print(f"{label:<48} {rate:9.0f} {rate / reacher:13.2f}x {versus:>15}")
+    print("'own physics': the single env against our physics of 1 plant, a batched env or")
+    print("our physics of N plants against the rollout ceiling of N plants")
+    print("targets: single env >= 0.8x our physics of 1 plant; batched N = 64 >= 0.9x its ceiling")
     for version in VERSIONS:
         batched = rates[f"{version} batched env, N = 64"]
         ceiling = rates[f"{version} ceiling: mujoco.rollout of 64 plants"]
         single = rates[f"{version} single env"]
+        physics = rates[f"{version} our physics of 1 plants"]
+        raw = rates[f"{version} raw mj_step(nstep=4), {VERSIONS[version][1]} plant"]
         print(
-            f"  {version}: batched N = 64 {batched / ceiling:.2f}x ceiling, "
-            f"{batched / reacher:.2f}x Reacher-v5; single {single / reacher:.2f}x Reacher-v5"
+            f"  {version}: single {single / physics:.2f}x its physics ({single / raw:.2f}x raw "
+            f"mj_step), {single / reacher:.2f}x Reacher-v5; batched N = 64 "
+            f"{batched / ceiling:.2f}x ceiling, {batched / reacher:.2f}x Reacher-v5"
         )
     if not args.no_render:
         render_benchmark(args.frames)

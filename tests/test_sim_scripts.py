@@ -54,3 +54,29 @@ def test_benchmark_reports_real_time_factors():
     assert result.returncode == 0, result.stdout + result.stderr
     assert "real-time factor" in result.stdout
     assert "flexible" in result.stdout
+
+
+@pytest.mark.slow
+def test_env_benchmark_prints_each_versions_ratios_to_its_own_physics():
+    """scripts/benchmark_env.py runs every entry (v0, v1, v2: raw physics, rollout
+    ceiling, our physics, single and batched envs) and prints the ratios the env's speed
+    targets are stated in; the ratios' values are the machine's, not a test's."""
+    result = subprocess.run(
+        [
+            sys.executable,
+            str(ROOT / "scripts" / "benchmark_env.py"),
+            "--steps",
+            "200",
+            "--rounds",
+            "1",
+            "--no-render",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert result.returncode == 0, result.stdout + result.stderr
+    for version in ("v0", "v1", "v2"):
+        assert f"  {version}: single " in result.stdout
+        assert f"{version} our physics of 1 plants" in result.stdout
+    assert "x its physics" in result.stdout and "x ceiling" in result.stdout
