@@ -8,18 +8,20 @@
 
    | version | policies | reference (/ref) |
    |---|---|---|
-   | v1 | orbital PD+ at the paper's gains, the shipped v1 agents | the best tuned baseline |
+   | v1, v2 | orbital PD+ at the paper's gains, the version's agents | the best tuned baseline |
    | v0 | PD+, orbital PD+, computed torque, best-fixed-gains, the v0 agents | orbital PD+ |
 
-   The best tuned baseline is found as `irb140 evaluate` finds it
-   (`irb140_agents.evaluate.run_evaluation`): every tuned baseline but the oracle runs on the
-   same robots and the one of lowest mean score is the reference.
+   The best tuned baseline of a preset is the one the version's shipped benchmark
+   (`irb140_agents/pretrained/benchmark_v<N>.json`, `irb140 benchmark` on the 50
+   evaluation robots 100000-100049 a preset) ranks first; the demo's robots are the
+   first of those. A version without that file falls back on `irb140 evaluate`'s way
+   (`irb140_agents.evaluate.run_evaluation`): every tuned baseline but the oracle runs on
+   the demo's robots and the one of lowest mean score is the reference.
 3. Prints one table per preset (each policy's score and its ratio to the reference) and
    a summary of the ratios, and writes report.json and one figure per preset,
    `evaluation_<preset>.png`, whose title names the env id and the preset.
 
-Default size (8 robots, 3 laps, 2 presets on v1: 15 policies a preset): 61-67 s of CPU
-warm, measured on the 2-core machine under other jobs' load (README, the demo).
+Default size: 8 robots, 3 laps, 2 presets on v1 and v2, 3-5 policies a preset.
 """
 
 from __future__ import annotations
@@ -41,6 +43,7 @@ __all__ = [
     "default_demo_env_id",
     "demo_env_id",
     "demo_env_ids",
+    "shipped_best_baselines",
     "plot_preset",
     "preset_figure",
     "format_summary",
@@ -87,6 +90,21 @@ def demo_policies(env_id: str) -> tuple[list[str], list[str]]:
         if s.startswith("pretrained:") and not PRETRAINED[s.split(":")[1]].is_file()
     ]
     return [s for s in wanted if s not in missing], missing
+
+
+def shipped_best_baselines(env_id: str) -> tuple[dict[str, str], str | None]:
+    """({preset: best tuned baseline} of `env_id`'s shipped benchmark, its file name), or
+    ({}, None) where the version ships none."""
+    import json
+
+    from .env_versions import env_version
+    from .policies import PRETRAINED_DIR
+
+    path = PRETRAINED_DIR / f"benchmark_v{env_version(env_id)}.json"
+    if not path.is_file():
+        return {}, None
+    presets = json.loads(path.read_text())["presets"]
+    return {preset: entry["best_baseline"] for preset, entry in presets.items()}, path.name
 
 
 def demo_env_ids() -> list[str]:
@@ -200,12 +218,21 @@ def run_demo(
             "   (first run after install: Numba compiles the simulator's kernels first, about "
             "30 s of CPU, once; later runs load them from its cache)"
         )
+    best, benchmark = shipped_best_baselines(env_id)
     evaluations: dict[str, Any] = {}
     for preset in presets:
         t0 = time.perf_counter()
+        reference = {}
+        if preset in best:
+            reference = {
+                "reference": best[preset],
+                "reference_rule": f"the best tuned baseline of {preset!r} on the benchmark's "
+                f"evaluation robots, {benchmark}",
+            }
         report, per_policy = run_evaluation(
-            specs, episodes, preset, seed, laps=laps, progress=progress, env_id=env_id
-        )
+            specs, episodes, preset, seed, laps=laps, progress=progress, env_id=env_id,
+            **reference,
+        )  # fmt: skip
         traces = _reference_trace(report, env_id, preset, seed, laps)
         print()
         print(format_table(report))

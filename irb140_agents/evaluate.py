@@ -191,6 +191,7 @@ def run_evaluation(
     tuned_file: str | Path | None = None,
     batch: bool = True,
     reference: str | None = BEST_TUNED,
+    reference_rule: str = "given",
 ) -> tuple[dict[str, Any], dict[str, list[EpisodeMetrics]]]:
     """Evaluate every SPEC on the robots `reset(seed=seed + i)`, i < episodes, of
     `env_id` (see `resolve_policies`), as one batch per policy where its base controller
@@ -201,7 +202,8 @@ def run_evaluation(
     `reference`: `BEST_TUNED` (default) — on v1 and later the preset's best tuned
     baseline: every baseline of `reference_candidates` is evaluated on the same robots
     and the one of lowest mean score is the reference; on v0 (few tuned baselines), and
-    where none builds, orbital PD+. Another SPEC: that policy. None: no reference.
+    where none builds, orbital PD+. Another SPEC: that policy, `reference_rule` saying
+    why (the report's `reference.rule`). None: no reference.
     A reference not among `specs` is evaluated too, its entry kept in
     `report["reference"]["entry"]` (`report["policies"]` holds the specs' alone, in
     their order) and printed first by `format_table`; every candidate's mean score,
@@ -238,7 +240,7 @@ def run_evaluation(
                 " (no tuned baseline builds)" if tuned.is_file() else ""
             )
     elif reference is not None:
-        candidates, rule = [reference], "given"
+        candidates, rule = [reference], reference_rule
     extra = [name for name in candidates if name not in specs]
     if extra:
         _, more = resolve_policies(extra, env_id, randomization, tuned_file)

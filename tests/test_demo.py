@@ -10,8 +10,14 @@ import sys
 import pytest
 
 from irb140_agents.baselines import TUNED_BASELINES
-from irb140_agents.demo import DEMO_POLICIES, default_demo_env_id, demo_env_ids, preset_figure
-from irb140_agents.policies import pretrained_agents
+from irb140_agents.demo import (
+    DEMO_POLICIES,
+    default_demo_env_id,
+    demo_env_ids,
+    preset_figure,
+    shipped_best_baselines,
+)
+from irb140_agents.policies import PRETRAINED_DIR, pretrained_agents
 from irb140_env.cli import main
 from tests.cli_helpers import run_cli
 
@@ -54,19 +60,24 @@ def test_demo_runs_its_version_on_paper_and_industrial_by_default(default_demo):
 
 
 def test_each_preset_is_compared_with_its_best_tuned_baseline(default_demo):
+    """The reference is the tuned baseline that the version's shipped benchmark ranks
+    first on the preset's 50 evaluation robots (the demo's robots are the first of
+    those), evaluated on the demo's robots beside the agents."""
     out, report, _ = default_demo
+    best, benchmark = shipped_best_baselines(DEFAULT)
+    shipped = json.loads((PRETRAINED_DIR / benchmark).read_text())["presets"]
     for preset, evaluation in report["presets"].items():
         reference = evaluation["reference"]
-        candidates = reference["candidates"]
-        assert set(candidates) == set(TUNED_BASELINES) - {"oracle"}
-        best = min(candidates, key=lambda name: candidates[name]["score_mm_mean"])
-        assert reference["policy"] == best
+        assert reference["policy"] == best[preset] == shipped[preset]["best_baseline"]
+        assert best[preset] in TUNED_BASELINES
+        assert list(reference["candidates"]) == [best[preset]]
         assert f"the best tuned baseline of {preset!r}" in reference["rule"]
+        assert benchmark in reference["rule"] and benchmark in out
         assert reference["entry"]["ratio_to_reference"] == 1.0
         for entry in evaluation["policies"]:
             ratio = entry["score_mm_mean"] / reference["score_mm_mean"]
             assert entry["ratio_to_reference"] == pytest.approx(ratio)
-        assert f"{best} *" in out  # the reference's row in the preset's table
+        assert f"{best[preset]} *" in out  # the reference's row in the preset's table
     assert "Score / the preset's reference" in out  # the summary over the presets
 
 
