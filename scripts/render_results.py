@@ -5,7 +5,8 @@
 
 Inputs (read, never written): the evaluation reports and model-card data under
 `irb140_agents/pretrained/` (`benchmark_v<N>.json`, `evaluation_v1_<preset>.json`,
-`evaluation_<agent>.json`, `evaluation_{paper,wide}.json` (v0), `feasibility_v<N>.json`),
+`evaluation_<agent>.json`, `evaluation_{paper,wide}.json` (v0), `feasibility_v<N>.json`,
+`robustness_v<N>.json`),
 the tuned baselines `irb140_agents/configs/baselines_v<N>.yaml`, the sweep configs
 `irb140_agents/configs/sweep_*.yaml` and v2's tuning runs `results/tuning_v2/*.yaml`.
 
@@ -73,6 +74,7 @@ class Inputs:
     tuned: dict[int, dict[str, Any]]
     sweeps: dict[str, dict[str, Any]]
     tuning_v2: dict[str, dict[str, Any]]
+    robustness: dict[int, dict[str, Any]]
     readme: str
     bar: str
     sources: dict[str, str] = field(default_factory=dict)
@@ -122,6 +124,11 @@ def load_inputs(root: Path = ROOT) -> Inputs:
         path.stem: _yaml(root, path.relative_to(root))
         for path in sorted((root / TUNING_V2).glob("*.yaml"))
     }
+    robustness = {
+        version: _json(root, PRETRAINED / f"robustness_v{version}.json", sources, f"r{version}")
+        for version in BAR_VERSIONS
+        if (root / PRETRAINED / f"robustness_v{version}.json").is_file()
+    }
     return Inputs(
         benchmarks={
             v: _json(root, PRETRAINED / f"benchmark_v{v}.json", sources, f"benchmark-v{v}")
@@ -134,6 +141,7 @@ def load_inputs(root: Path = ROOT) -> Inputs:
         tuned={v: _yaml(root, CONFIGS / f"baselines_v{v}.yaml") for v in BAR_VERSIONS},
         sweeps=sweeps,
         tuning_v2=tuning_v2,
+        robustness=robustness,
         readme=(root / "README.md").read_text(encoding="utf-8"),
         bar=(root / "docs" / "bar.md").read_text(encoding="utf-8"),
         sources=sources,
@@ -436,6 +444,12 @@ def index_page(inputs: Inputs) -> str:
         "| [Sweeps](sweeps.md) | the shipped sweep configurations | `sweep_*.yaml` |",
         "| [v2 tuning](tuning-v2.md) | each v2 baseline's tuning run per preset | "
         "`results/tuning_v2/*.yaml` |",
+        *(
+            f"| [Robustness alternatives, v{v}](robustness-v{v}.md) | the agent alone, under "
+            "the safety layer and other candidates on validation robots, and which is "
+            f"shipped | `robustness_v{v}.json` |"
+            for v in sorted(inputs.robustness, reverse=True)
+        ),
         "",
         "How to regenerate each of them, and how long that took: "
         "[Reproduce the results](../reproduce.md).",
@@ -863,6 +877,71 @@ def tuning_v2_page(inputs: Inputs) -> str:
     )
 
 
+def robustness_page(inputs: Inputs, version: int) -> str:
+    """docs/results/robustness-v<N>.md: the agent's robustness alternatives on validation
+    robots (`scripts/compare_robustness.py`)."""
+    report = inputs.robustness[version]
+    presets = report["presets"]
+    envelope = report["envelope"]
+    low, high = report["validation_seeds"]
+    c_low, c_high = report["calibration_seeds"]
+    candidates = ", ".join(f"`{k}` = `{v}`" for k, v in report["candidates"].items()) or "none"
+    body = [
+        *_provenance(
+            [
+                ("file", f"`{inputs.sources[f'r{version}']}` (`scripts/compare_robustness.py`)"),
+                ("agent", f"`{report['agent']}`; other candidates: {candidates}"),
+                (
+                    "robots",
+                    f"validation: reset seeds {low}-{high} of {', '.join(presets)} each; "
+                    f"the layer's calibration: seeds {c_low}-{c_high} of the same presets; "
+                    f"{report['laps']} laps; `held-out` not run",
+                ),
+                ("wall time", _minutes(report["wall_time_s"])),
+                ("commit", _commit(report)),
+                ("machine", _recorded_machine(report)),
+            ]
+        ),
+        f"Score: {report['score_rule']}. Mixture: the mean over the presets weighted "
+        + ", ".join(f"{p} {w:g}" for p, w in report["mixture"].items())
+        + ". Winning: "
+        + report["rule"]
+        + ".",
+        "",
+        "Safety layer (`irb140_agents.shield`): the base controller takes over while the "
+        "observed sync error leaves |y_j| <= "
+        + ", ".join(f"{1e3 * b:.3f}" for b in envelope["sync_error_rad"])
+        + f" mrad (joints 1-3) and for {envelope['hold_steps']} control periods after; "
+        f"the bound is {envelope['source']}.",
+        "",
+        "| policy | " + " | ".join(f"{p} [mm]" for p in presets) + " | mixture [mm] | "
+        "terminated | base in control | − agent [mm] (95 % CI) |",
+        "|---|" + "---:|" * (len(presets) + 4),
+    ]
+    for row in report["results"]:
+        shielded = row.get("shielded_share")
+        share = " / ".join(f"{shielded[p]:.1%}" for p in presets) if shielded else "-"
+        terminated = " / ".join(f"{row['termination_rate'][p]:.0%}" for p in presets)
+        difference = row["difference_to_agent_mm"]
+        ci_low, ci_high = difference["ci95"]
+        body.append(
+            f"| `{row['policy']}` | "
+            + " | ".join(f"{row['score_mm'][p]:.3f}" for p in presets)
+            + f" | {row['mixture_score_mm']:.3f} | {terminated} | {share} | "
+            + f"{difference['mean']:+.3f} ({ci_low:+.3f}, {ci_high:+.3f}) |"
+        )
+    body += ["", f"Chosen: `{report['chosen']}`."]
+    return _page(
+        f"Robustness alternatives, v{version}",
+        [
+            "Which robustness alternative the shipped agent uses is chosen here, on "
+            "validation robots that no training, tuning or evaluation touched; the "
+            "evaluation robots and `held-out` decide nothing."
+        ],
+        body,
+    )
+
+
 def reproduce_page(inputs: Inputs) -> str:
     """docs/reproduce.md: per shipped figure and table, the command and its wall time."""
     tuned = inputs.tuned[1]
@@ -1029,6 +1108,10 @@ def render_all(inputs: Inputs) -> dict[str, str]:
         "docs/results/feasibility.md": feasibility_page(inputs),
         "docs/results/sweeps.md": sweeps_page(inputs),
         "docs/results/tuning-v2.md": tuning_v2_page(inputs),
+        **{
+            f"docs/results/robustness-v{v}.md": robustness_page(inputs, v)
+            for v in inputs.robustness
+        },
         "docs/reproduce.md": reproduce_page(inputs),
         **{
             f"docs/figures/benchmark_v{v}.svg": benchmark_figure(inputs.benchmarks[v])[0]

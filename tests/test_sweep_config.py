@@ -65,6 +65,7 @@ def test_shipped_sweeps_by_name_and_apart_from_the_training_configs():
     assert shipped_sweeps() == [
         "sweep_seeds_gains",
         "sweep_seeds_gains_residual_v2",
+        "sweep_seeds_gains_residual_v2_union",
         "sweep_seeds_gains_v2",
         "sweep_seeds_residual_v2",
         "sweep_smoke",
@@ -72,7 +73,7 @@ def test_shipped_sweeps_by_name_and_apart_from_the_training_configs():
     assert not set(shipped_sweeps()) & set(shipped_configs())
     assert load_sweep("sweep_smoke").to_dict() == load_sweep(CONFIGS / "sweep_smoke.yaml").to_dict()
     with pytest.raises(
-        ValueError, match="sweep_seeds_gains, sweep_seeds_gains_residual_v2, sweep_seeds_gains_v2"
+        ValueError, match="sweep_seeds_gains, sweep_seeds_gains_residual_v2, sweep_seeds_gains_res"
     ):
         load_sweep("sweep_smok")
 
