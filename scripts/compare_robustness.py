@@ -78,7 +78,8 @@ def compare(
     agent = resolve_policy(agent_spec)
     env_id = policy_env_id(agent)
     action_size = make_env({**agent.env_kwargs, "laps": 1}, env_id=env_id).action_space.shape[0]
-    base = ConstantPolicy("base", np.zeros(action_size), agent.env_kwargs, env_id)
+    base_name = f"base ({agent.env_kwargs.get('base_controller', 'the env default')} alone)"
+    base = ConstantPolicy(base_name, np.zeros(action_size), agent.env_kwargs, env_id)
     calibration = list(range(CALIBRATION_SEED, CALIBRATION_SEED + calibration_episodes))
     envelope = calibrate_envelope(
         base, calibration, list(MIXTURE), env_id=env_id, laps=laps, margin=margin,
@@ -87,7 +88,7 @@ def compare(
     log(f"envelope: |y| <= {np.round(envelope.sync_error_rad, 5).tolist()} rad")
     score = env_score(agent.env_kwargs, env_id)
     seeds = list(range(VALIDATION_SEED, VALIDATION_SEED + episodes))
-    policies: dict[str, Any] = {"base": base, agent_spec: agent}
+    policies: dict[str, Any] = {base_name: base, agent_spec: agent}
     for name, spec in candidates.items():
         policy = resolve_policy(spec)
         if policy_env_id(policy) != env_id or policy.env_kwargs != agent.env_kwargs:
@@ -96,7 +97,7 @@ def compare(
                 "the comparison needs the same base controller and env"
             )
         policies[name] = policy
-    for name in [n for n in policies if n != "base"]:
+    for name in [n for n in policies if n != base_name]:
         policies[f"{name}+shield"] = ShieldedPolicy(policies[name], envelope)
     weights = np.array(list(MIXTURE.values()), dtype=float)
     rows, per_robot = [], {}
@@ -135,11 +136,12 @@ def compare(
             "mean": float(difference.mean()),
             "ci95": [low, high],
         }
-    candidates_rows = [r for r in rows if r["policy"] not in ("base", agent_spec)]
+    agent_row = next(r for r in rows if r["policy"] == agent_spec)
+    candidates_rows = [r for r in rows if r["policy"] not in (base_name, agent_spec)]
     winners = [
         r
         for r in candidates_rows
-        if r["mixture_score_mm"] < rows[1]["mixture_score_mm"]
+        if r["mixture_score_mm"] < agent_row["mixture_score_mm"]
         and r["difference_to_agent_mm"]["ci95"][1] < 0
     ]
     chosen = min(winners, key=lambda r: r["mixture_score_mm"])["policy"] if winners else agent_spec
