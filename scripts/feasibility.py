@@ -19,6 +19,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import sys
+import time
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -56,6 +57,7 @@ def main(argv: list[str] | None = None) -> int:
         rule = dataclasses.replace(rule, **overrides)
     except ValueError as error:
         parser.error(str(error))
+    started = time.perf_counter()
     plan = feasibility.plan_reference(spec)
     print(f"v{args.version}: {spec.describe()} ({plan.period_s:.4f} s)")
     print(rule.describe())
@@ -72,13 +74,17 @@ def main(argv: list[str] | None = None) -> int:
             f"{row['speed_ratio_max']}"
         )
     if args.json:
+        from irb140_agents.provenance import provenance
+
         payload: dict[str, object] = {
             "speed_ratio": rule.speed_ratio,
             "torque_margin": rule.torque_margin,
             "seed": args.seed,
             "presets": rows,
+            "wall_time_s": round(time.perf_counter() - started, 1),
+            "provenance": provenance(),
         }
-        if args.version != 1:  # v1's file keeps its keys, byte for byte
+        if args.version != 1:  # v1's file keeps v1's keys
             payload = {
                 "version": args.version,
                 "plan": {

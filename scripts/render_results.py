@@ -154,7 +154,10 @@ def _seeds(entry: dict[str, Any]) -> str:
     return f"reset seeds {low}-{high} ({entry['episodes']} robots)"
 
 
-def _minutes(seconds: float) -> str:
+def _minutes(seconds: float | None) -> str:
+    """`seconds` as "N s" or "N.N min"; "" for None (not recorded)."""
+    if seconds is None:
+        return ""
     return f"{seconds:.0f} s" if seconds < 120 else f"{seconds / 60:.1f} min"
 
 
@@ -782,7 +785,7 @@ def feasibility_page(inputs: Inputs) -> str:
                 [
                     ("file", f"`{inputs.sources[f'f{version}']}` (`scripts/feasibility.py`)"),
                     ("robots", f"draw seed {report['seed']}, per preset as in the table"),
-                    ("wall time", NOT_RECORDED),
+                    ("wall time", _minutes(report.get("wall_time_s")) or NOT_RECORDED),
                     ("commit", _commit(report)),
                     ("machine", _recorded_machine(report)),
                 ]
@@ -991,7 +994,10 @@ def reproduce_page(inputs: Inputs) -> str:
             "`python scripts/feasibility.py --json irb140_agents/pretrained/feasibility_v1.json`; "
             "`python scripts/feasibility.py --version 2 --json "
             "irb140_agents/pretrained/feasibility_v2.json`",
-            NOT_RECORDED,
+            "; ".join(
+                f"v{v} {_minutes(r.get('wall_time_s')) or NOT_RECORDED}"
+                for v, r in inputs.feasibility.items()
+            ),
         ),
         (
             "the tuned baselines (`irb140_agents/configs/baselines_v1.yaml`), the budgets table of "
