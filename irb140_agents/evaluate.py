@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import time
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -223,6 +224,7 @@ def run_evaluation(
 
     if episodes < 1:
         raise ValueError(f"--episodes must be >= 1, got {episodes}")
+    started = time.perf_counter()
     specs = list(dict.fromkeys(specs))
     env_id, policies = resolve_policies(specs, env_id, randomization, tuned_file)
     one_torch_thread()
@@ -331,6 +333,7 @@ def run_evaluation(
             "skipped": skipped,
         },
         "policies": [entries[name] for name in specs],
+        "wall_time_s": round(time.perf_counter() - started, 1),
     }
     if orbital is not None:
         report["orbital_path_error_rms_mm_mean"] = orbital

@@ -722,7 +722,13 @@ def v0_page(inputs: Inputs) -> str:
             ),
             ("env", "`IRB140/CircleTracking-v0`"),
             ("robots", f"{_seeds(paper)} per preset, {paper['laps']} laps"),
-            ("wall time", NOT_RECORDED),
+            (
+                "wall time",
+                ", ".join(
+                    f"{name} {_minutes(report.get('wall_time_s')) or NOT_RECORDED}"
+                    for name, report in (("paper", paper), ("wide", wide))
+                ),
+            ),
             ("commit", _commit(paper, wide)),
             ("machine", _recorded_machine(paper, wide)),
         ]
@@ -987,7 +993,10 @@ def reproduce_page(inputs: Inputs) -> str:
             "pretrained:gains --policy pretrained:residual --episodes 50 --seed 100000 "
             "--randomization paper --json irb140_agents/pretrained/evaluation_paper.json` "
             "(and `wide`)",
-            NOT_RECORDED,
+            ", ".join(
+                f"{name} {_minutes(report.get('wall_time_s')) or NOT_RECORDED}"
+                for name, report in inputs.v0.items()
+            ),
         ),
         (
             "[feasible robots](results/feasibility.md)",
