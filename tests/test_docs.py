@@ -166,6 +166,26 @@ def test_a_changed_json_changes_the_pages(tmp_path, outputs):
     assert "12.35 mm" in changed["README.md"]
 
 
+def test_the_robustness_page_renders_the_comparison_file(tmp_path, outputs):
+    """Each policy of robustness_v2.json has its row with its mixture score, and a changed
+    choice or score in the file changes the page."""
+    import json
+
+    page = outputs["docs/results/robustness-v2.md"]
+    report = json.loads((ROOT / "irb140_agents" / "pretrained" / "robustness_v2.json").read_text())
+    for row in report["results"]:
+        assert f"| `{row['policy']}` |" in page
+        assert f"| {row['mixture_score_mm']:.3f} |" in page
+    assert f"Chosen: `{report['chosen']}`." in page
+    root = _copy_inputs(tmp_path)
+    path = root / "irb140_agents" / "pretrained" / "robustness_v2.json"
+    report["results"][1]["mixture_score_mm"] = 9.87654
+    report["chosen"] = "some-candidate"
+    path.write_text(json.dumps(report))
+    changed = render.render_all(render.load_inputs(root))["docs/results/robustness-v2.md"]
+    assert "| 9.877 |" in changed and "Chosen: `some-candidate`." in changed
+
+
 def test_check_mode_names_a_stale_page(tmp_path, capsys):
     root = _copy_inputs(tmp_path)
     for path, text in render.render_all(render.load_inputs(root)).items():
