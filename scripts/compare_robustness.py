@@ -56,6 +56,12 @@ def _paired_interval(difference: np.ndarray, seed: int = 0) -> tuple[float, floa
     return float(result.confidence_interval.low), float(result.confidence_interval.high)
 
 
+def _setup(policy: Any) -> dict[str, Any]:
+    """The env arguments that make two policies comparable: all but the training robots
+    (`randomization`), which the comparison replaces with each preset's."""
+    return {k: v for k, v in policy.env_kwargs.items() if k != "randomization"}
+
+
 def compare(
     agent_spec: str,
     candidates: dict[str, str],
@@ -91,7 +97,7 @@ def compare(
     policies: dict[str, Any] = {base_name: base, agent_spec: agent}
     for name, spec in candidates.items():
         policy = resolve_policy(spec)
-        if policy_env_id(policy) != env_id or policy.env_kwargs != agent.env_kwargs:
+        if policy_env_id(policy) != env_id or _setup(policy) != _setup(agent):
             raise ValueError(
                 f"candidate {name} ({spec}) runs on another env or base than {agent_spec}; "
                 "the comparison needs the same base controller and env"
