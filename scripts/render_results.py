@@ -8,10 +8,12 @@ Inputs (read, never written): the evaluation reports and model-card data under
 `evaluation_<agent>.json`, `evaluation_{paper,wide}.json` (v0), `feasibility_v<N>.json`,
 `robustness_v<N>.json`),
 the tuned baselines `irb140_agents/configs/baselines_v<N>.yaml`, the sweep configs
-`irb140_agents/configs/sweep_*.yaml` and v2's tuning runs `results/tuning_v2/*.yaml`.
+`irb140_agents/configs/sweep_*.yaml`, v2's tuning runs `results/tuning_v2/*.yaml` and the
+planners compared, `results/planning/planners.json`.
 
 Outputs: `docs/results/*.md`, `docs/reproduce.md`, `docs/figures/*.svg`, the marked
-sections of `docs/bar.md` (through `irb140_agents.bar_tables`) and the section of `README.md`
+sections of `docs/bar.md` (through `irb140_agents.bar_tables`) and `docs/planning.md`, and the
+section of `README.md`
 between `<!-- begin headline -->` and `<!-- end headline -->`. Every number on them is read
 from an input; what an input does not record (the commit and machine, which the tools
 record in a report's `provenance` since `irb140_agents.provenance`, are missing from older files) is
@@ -47,6 +49,15 @@ __all__ = [
 PRETRAINED = Path("irb140_agents/pretrained")
 CONFIGS = Path("irb140_agents/configs")
 TUNING_V2 = Path("results/tuning_v2")
+PLANNERS_FILE = Path("results/planning/planners.json")
+PLANNER_ROWS = {
+    "velocity-bound": ("`velocity-bound` (eq. 10)", "speed"),
+    "bezier": ("`bezier` (order 10, optimal)", "speed"),
+    "topp-speed": ("`topp --constraints velocity`", "speed"),
+    "topp": ("`topp` (default)", "speed + torque, margin {margin:g}"),
+    "topp-payload-6": ("`topp --payload 6`", "speed + torque, margin {margin:g}, for 6 kg"),
+}
+"""The planners table's rows (`scripts/planners_table.py`'s ids): label, limits."""
 AGENTS_V1 = ("gains-v1", "residual-v1", "gains-residual-v1")
 AGENTS_BY_VERSION = {1: AGENTS_V1, 2: ("gains-residual-v2",)}
 """Each version's agents whose report (`evaluation_<name>.json`) the pages render, where
@@ -75,8 +86,10 @@ class Inputs:
     sweeps: dict[str, dict[str, Any]]
     tuning_v2: dict[str, dict[str, Any]]
     robustness: dict[int, dict[str, Any]]
+    planners: dict[str, Any]
     readme: str
     bar: str
+    planning: str
     sources: dict[str, str] = field(default_factory=dict)
 
 
@@ -142,7 +155,9 @@ def load_inputs(root: Path = ROOT) -> Inputs:
         sweeps=sweeps,
         tuning_v2=tuning_v2,
         robustness=robustness,
+        planners=_json(root, PLANNERS_FILE, sources, "planners"),
         readme=(root / "README.md").read_text(encoding="utf-8"),
+        planning=(root / "docs" / "planning.md").read_text(encoding="utf-8"),
         bar=(root / "docs" / "bar.md").read_text(encoding="utf-8"),
         sources=sources,
     )
@@ -951,6 +966,47 @@ def robustness_page(inputs: Inputs, version: int) -> str:
     )
 
 
+def planners_section(inputs: Inputs) -> str:
+    """docs/planning.md's planners table and its first remarks, from
+    results/planning/planners.json (`scripts/planners_table.py`)."""
+    data = inputs.planners
+    rows = data["rows"]
+    lines = [
+        f"From `{inputs.sources['planners']}` (`python scripts/planners_table.py`: one "
+        f"`irb140 plan ... --json` a row, the paper's circle, nominal robot; commit "
+        f"{_commit(data)}). Ratios are worst cases over the lap resampled 10x finer; the "
+        "torque ratio is with friction, for the robot the profile was planned for and with "
+        "6 kg at the flange in all.",
+        "",
+        "| planner | limits | lap [s] | max speed ratio | max torque ratio (as planned / 6 kg) |",
+        "|---|---|---|---|---|",
+    ]
+    for key, (label, limits) in PLANNER_ROWS.items():
+        row = rows[key]
+        lap = f"{row['period_s']:.4f}"
+        if row["constraints"] == "velocity+torque":
+            lap = f"**{lap}**"
+        lines.append(
+            f"| {label} | {limits.format(margin=row.get('torque_margin') or 0)} | {lap} | "
+            f"{row['max_velocity_ratio']:.4f} | {row['max_torque_ratio']:.2f} / "
+            f"{row['max_torque_ratio_6kg']:.2f} |"
+        )
+    bezier, speed, topp = rows["bezier"], rows["velocity-bound"], rows["topp"]
+    payload = rows["topp-payload-6"]
+    lines += [
+        "",
+        f"- The paper reported 0.915 s for its (sub-optimal) Bezier profile; the best "
+        f"order-10 Bezier profile below the bound is {bezier['period_s']:.3f} s; the "
+        f"physical limit under speed limits alone is {speed['period_s']:.4f} s (eq. 10's "
+        f"bound: it jumps in speed where the limiting joint switches, so its torque ratio of "
+        f"{speed['max_torque_ratio']:.1f} makes it undrivable), and with the assumed torque "
+        f"limits the fastest drivable lap is {topp['period_s']:.3f} s "
+        f"({payload['period_s']:.3f} s planned for a 6 kg payload).",
+        "",
+    ]
+    return "\n".join(lines)
+
+
 def reproduce_page(inputs: Inputs) -> str:
     """docs/reproduce.md: per shipped figure and table, the command and its wall time."""
     tuned = inputs.tuned[1]
@@ -997,6 +1053,12 @@ def reproduce_page(inputs: Inputs) -> str:
                 f"{name} {_minutes(report.get('wall_time_s')) or NOT_RECORDED}"
                 for name, report in inputs.v0.items()
             ),
+        ),
+        (
+            "[the planners compared](planning.md)",
+            "`python scripts/planners_table.py`",
+            f"{_minutes(inputs.planners.get('wall_time_s')) or NOT_RECORDED}; machine: "
+            f"{_recorded_machine(inputs.planners)}",
         ),
         (
             "[feasible robots](results/feasibility.md)",
@@ -1137,6 +1199,7 @@ def render_all(inputs: Inputs) -> dict[str, str]:
             for v in inputs.agents
         },
         "docs/bar.md": bar,
+        "docs/planning.md": _replace_marked(inputs.planning, "planners", planners_section(inputs)),
         "README.md": _replace_marked(inputs.readme, "headline", readme_headline(inputs.benchmarks)),
     }
 

@@ -139,10 +139,16 @@ def test_figures_carry_the_data_they_plot(outputs):
 
 
 def _copy_inputs(tmp_path: Path) -> Path:
-    for folder in ("irb140_agents/pretrained", "irb140_agents/configs", "results/tuning_v2"):
+    for folder in (
+        "irb140_agents/pretrained",
+        "irb140_agents/configs",
+        "results/tuning_v2",
+        "results/planning",
+    ):
         shutil.copytree(ROOT / folder, tmp_path / folder, ignore=shutil.ignore_patterns("*.zip"))
     (tmp_path / "docs").mkdir()
-    shutil.copy(ROOT / "docs" / "bar.md", tmp_path / "docs" / "bar.md")
+    for page in ("bar.md", "planning.md"):
+        shutil.copy(ROOT / "docs" / page, tmp_path / "docs" / page)
     shutil.copy(README, tmp_path / "README.md")
     return tmp_path
 
@@ -184,6 +190,22 @@ def test_the_robustness_page_renders_the_comparison_file(tmp_path, outputs):
     path.write_text(json.dumps(report))
     changed = render.render_all(render.load_inputs(root))["docs/results/robustness-v2.md"]
     assert "| 9.877 |" in changed and "Chosen: `some-candidate`." in changed
+
+
+def test_the_planners_table_is_rendered_from_its_json(tmp_path, outputs):
+    """docs/planning.md's planners table comes from results/planning/planners.json: each
+    row's lap, and a changed lap in the file changes the page."""
+    import json
+
+    page = outputs["docs/planning.md"]
+    data = json.loads((ROOT / "results" / "planning" / "planners.json").read_text())
+    for row in data["rows"].values():
+        assert f"{row['period_s']:.4f}" in page
+    root = _copy_inputs(tmp_path)
+    data["rows"]["bezier"]["period_s"] = 0.987654
+    (root / "results" / "planning" / "planners.json").write_text(json.dumps(data))
+    changed = render.render_all(render.load_inputs(root))["docs/planning.md"]
+    assert "| 0.9877 |" in changed and "below the bound is 0.988 s" in changed
 
 
 def test_check_mode_names_a_stale_page(tmp_path, capsys):
