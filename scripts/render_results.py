@@ -8,11 +8,13 @@ Inputs (read, never written): the evaluation reports and model-card data under
 `evaluation_<agent>.json`, `evaluation_{paper,wide}.json` (v0), `feasibility_v<N>.json`,
 `robustness_v<N>.json`),
 the tuned baselines `irb140_agents/configs/baselines_v<N>.yaml`, the sweep configs
-`irb140_agents/configs/sweep_*.yaml`, v2's tuning runs `results/tuning_v2/*.yaml` and the
-planners compared, `results/planning/planners.json`.
+`irb140_agents/configs/sweep_*.yaml`, v2's tuning runs `results/tuning_v2/*.yaml`, the
+planners compared, `results/planning/planners.json`, and the paper's study on the rigid
+plant, `results/paper/results.json`.
 
 Outputs: `docs/results/*.md`, `docs/reproduce.md`, `docs/figures/*.svg`, the marked
-sections of `docs/bar.md` (through `irb140_agents.bar_tables`) and `docs/planning.md`, and the
+sections of `docs/bar.md` (through `irb140_agents.bar_tables`), `docs/planning.md` and
+`docs/control.md`, and the
 section of `README.md`
 between `<!-- begin headline -->` and `<!-- end headline -->`. Every number on them is read
 from an input; what an input does not record (the commit and machine, which the tools
@@ -50,6 +52,7 @@ PRETRAINED = Path("irb140_agents/pretrained")
 CONFIGS = Path("irb140_agents/configs")
 TUNING_V2 = Path("results/tuning_v2")
 PLANNERS_FILE = Path("results/planning/planners.json")
+PAPER_FILE = Path("results/paper/results.json")
 PLANNER_ROWS = {
     "velocity-bound": ("`velocity-bound` (eq. 10)", "speed"),
     "bezier": ("`bezier` (order 10, optimal)", "speed"),
@@ -87,9 +90,11 @@ class Inputs:
     tuning_v2: dict[str, dict[str, Any]]
     robustness: dict[int, dict[str, Any]]
     planners: dict[str, Any]
+    paper: dict[str, Any]
     readme: str
     bar: str
     planning: str
+    control: str
     sources: dict[str, str] = field(default_factory=dict)
 
 
@@ -156,8 +161,10 @@ def load_inputs(root: Path = ROOT) -> Inputs:
         tuning_v2=tuning_v2,
         robustness=robustness,
         planners=_json(root, PLANNERS_FILE, sources, "planners"),
+        paper=_json(root, PAPER_FILE, sources, "paper"),
         readme=(root / "README.md").read_text(encoding="utf-8"),
         planning=(root / "docs" / "planning.md").read_text(encoding="utf-8"),
+        control=(root / "docs" / "control.md").read_text(encoding="utf-8"),
         bar=(root / "docs" / "bar.md").read_text(encoding="utf-8"),
         sources=sources,
     )
@@ -1007,6 +1014,68 @@ def planners_section(inputs: Inputs) -> str:
     return "\n".join(lines)
 
 
+def paper_section(inputs: Inputs) -> str:
+    """docs/control.md's table of the paper's study on the rigid plant, from
+    results/paper/results.json (`scripts/reproduce_paper.py`)."""
+    data = inputs.paper
+    lap = data["nominal/orbital/0.001"]["planned_lap_period_s"]
+    controllers = ("pdplus", "orbital")
+
+    def cells(key: str, field: str, unit: str, digits: int, bold_least: bool = False) -> list:
+        values = [data[key.format(c=c)][field] for c in controllers]
+        text = [f"{v:.{digits}f} {unit}" for v in values]
+        if bold_least:
+            best = min(range(2), key=lambda i: values[i])
+            text[best] = f"**{text[best]}**"
+        return text
+
+    def pair(key: str) -> list[str]:
+        return [
+            f"{data[key.format(c=c, v='-0.10')]['path_error_max_mm']:.1f} / "
+            f"{data[key.format(c=c, v='+0.10')]['path_error_max_mm']:.1f} mm"
+            for c in controllers
+        ]
+
+    rows = [
+        (
+            "nominal, control period = physics step (1 ms): steady max path error",
+            cells("nominal/{c}/0.001", "path_error_max_mm", "mm", 3),
+        ),
+        (
+            "nominal, 4 ms hold: steady max path error",
+            cells("nominal/{c}/0.004", "path_error_max_mm", "mm", 3),
+        ),
+        (
+            "feed-forward alone (perfect model, Kp = Kd = 0, 1 ms), one lap",
+            cells("feedforward/{c}", "path_error_max_mm", "mm", 3),
+        ),
+        (
+            "initial error ε₁ = (0.05, 0.05, −0.05) rad, q̇(0) = 0: convergence to 1 mm",
+            cells("initial-error/{c}", "convergence_time_s", "s", 3, bold_least=True),
+        ),
+        ("link-3 mass ±10 % on the plant: steady max path error", pair("link3-mass/{c}/{v}")),
+        ("link-3 COM ±10 %: steady max path error", pair("link3-com/{c}/{v}")),
+        (
+            "push 150 N down for 50 ms in lap 2: back within 1 mm after it",
+            cells("push/{c}", "push_recovery_s", "s", 2, bold_least=True),
+        ),
+    ]
+    lines = [
+        f"From `{inputs.sources['paper']}` (`python scripts/reproduce_paper.py --plant rigid "
+        f"--json {PAPER_FILE}`; commit {_commit(data)}, "
+        f"{_minutes(data.get('wall_time_s')) or NOT_RECORDED}): the time-optimal lap "
+        f"{lap:.4f} s, the paper's gains Kp = 250, Kd = 50, the rigid plant. Every table of "
+        "the study is in the script's `results.md`; `scripts/benchmark_sim.py` measures the "
+        "real-time factor on the machine it runs on.",
+        "",
+        "| item | PD+ (11) | orbital PD+ (16) |",
+        "|---|---|---|",
+        *(f"| {label} | {a} | {b} |" for label, (a, b) in rows),
+        "",
+    ]
+    return "\n".join(lines)
+
+
 def reproduce_page(inputs: Inputs) -> str:
     """docs/reproduce.md: per shipped figure and table, the command and its wall time."""
     tuned = inputs.tuned[1]
@@ -1053,6 +1122,12 @@ def reproduce_page(inputs: Inputs) -> str:
                 f"{name} {_minutes(report.get('wall_time_s')) or NOT_RECORDED}"
                 for name, report in inputs.v0.items()
             ),
+        ),
+        (
+            "[the paper's study on the rigid plant](control.md)",
+            f"`python scripts/reproduce_paper.py --plant rigid --json {PAPER_FILE}`",
+            f"{_minutes(inputs.paper.get('wall_time_s')) or NOT_RECORDED}; machine: "
+            f"{_recorded_machine(inputs.paper)}",
         ),
         (
             "[the planners compared](planning.md)",
@@ -1200,6 +1275,7 @@ def render_all(inputs: Inputs) -> dict[str, str]:
         },
         "docs/bar.md": bar,
         "docs/planning.md": _replace_marked(inputs.planning, "planners", planners_section(inputs)),
+        "docs/control.md": _replace_marked(inputs.control, "paper", paper_section(inputs)),
         "README.md": _replace_marked(inputs.readme, "headline", readme_headline(inputs.benchmarks)),
     }
 

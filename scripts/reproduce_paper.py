@@ -17,8 +17,10 @@ the same controllers, which keep the rigid nominal model.
 
 Writes into --out (default out/paper): results.md (the rigid plant's tables),
 results_flexible.md (the flexible plant's), results.json (every metric, the flexible
-plant's keys prefixed "flexible/"), and PNG figures (the flexible plant's suffixed
-"_flexible"). Run: python scripts/reproduce_paper.py [--out DIR] [--laps N] [--plant P]
+plant's keys prefixed "flexible/", with the run's wall time and provenance; also to
+--json FILE), and PNG figures (the flexible plant's suffixed
+"_flexible"). Run:
+python scripts/reproduce_paper.py [--out DIR] [--laps N] [--plant P] [--json FILE]
 """
 
 from __future__ import annotations
@@ -73,7 +75,14 @@ def main() -> int:
     parser.add_argument(
         "--plant", choices=("rigid", "flexible", "both"), default="both", help="default both"
     )
+    parser.add_argument(
+        "--json",
+        default=None,
+        metavar="FILE",
+        help="also write results.json here (results/paper/results.json: docs/control.md's table)",
+    )
     args = parser.parse_args()
+    started = time.perf_counter()
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     reference = make_reference(args.planner)
@@ -88,7 +97,14 @@ def main() -> int:
         name = "results.md" if plant == "rigid" else f"results_{plant}.md"
         write_text(out / name, "\n".join(md) + "\n")
         print("\n".join(md))
+    from irb140_agents.provenance import provenance
+
+    results["wall_time_s"] = round(time.perf_counter() - started, 1)
+    results["provenance"] = provenance()
     write_json(out / "results.json", results)
+    if args.json:
+        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+        write_json(args.json, results)
     print(f"wrote {out}/results*.md, results.json and the figures")
     return 0
 

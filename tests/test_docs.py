@@ -144,10 +144,11 @@ def _copy_inputs(tmp_path: Path) -> Path:
         "irb140_agents/configs",
         "results/tuning_v2",
         "results/planning",
+        "results/paper",
     ):
         shutil.copytree(ROOT / folder, tmp_path / folder, ignore=shutil.ignore_patterns("*.zip"))
     (tmp_path / "docs").mkdir()
-    for page in ("bar.md", "planning.md"):
+    for page in ("bar.md", "planning.md", "control.md"):
         shutil.copy(ROOT / "docs" / page, tmp_path / "docs" / page)
     shutil.copy(README, tmp_path / "README.md")
     return tmp_path
