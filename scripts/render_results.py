@@ -161,7 +161,7 @@ def load_inputs(root: Path = ROOT) -> Inputs:
         tuning_v2=tuning_v2,
         robustness=robustness,
         planners=_json(root, PLANNERS_FILE, sources, "planners"),
-        paper=_json(root, PAPER_FILE, sources, "paper"),
+        paper=_json(root, PAPER_FILE, sources, "paper-study"),
         readme=(root / "README.md").read_text(encoding="utf-8"),
         planning=(root / "docs" / "planning.md").read_text(encoding="utf-8"),
         control=(root / "docs" / "control.md").read_text(encoding="utf-8"),
@@ -1061,7 +1061,7 @@ def paper_section(inputs: Inputs) -> str:
         ),
     ]
     lines = [
-        f"From `{inputs.sources['paper']}` (`python scripts/reproduce_paper.py --plant rigid "
+        f"From `{inputs.sources['paper-study']}` (`python scripts/reproduce_paper.py --plant rigid "
         f"--json {PAPER_FILE}`; commit {_commit(data)}, "
         f"{_minutes(data.get('wall_time_s')) or NOT_RECORDED}): the time-optimal lap "
         f"{lap:.4f} s, the paper's gains Kp = 250, Kd = 50, the rigid plant. Every table of "

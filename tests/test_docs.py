@@ -209,6 +209,21 @@ def test_the_planners_table_is_rendered_from_its_json(tmp_path, outputs):
     assert "| 0.9877 |" in changed and "below the bound is 0.988 s" in changed
 
 
+def test_the_paper_study_table_is_rendered_from_its_json(tmp_path, outputs):
+    """docs/control.md's table of the paper's study comes from results/paper/results.json:
+    a changed convergence time in the file changes the page."""
+    import json
+
+    page = outputs["docs/control.md"]
+    data = json.loads((ROOT / "results" / "paper" / "results.json").read_text())
+    assert f"{data['initial-error/orbital']['convergence_time_s']:.3f} s" in page
+    root = _copy_inputs(tmp_path)
+    data["initial-error/orbital"]["convergence_time_s"] = 1.23456
+    (root / "results" / "paper" / "results.json").write_text(json.dumps(data))
+    changed = render.render_all(render.load_inputs(root))["docs/control.md"]
+    assert "1.235 s" in changed
+
+
 def test_check_mode_names_a_stale_page(tmp_path, capsys):
     root = _copy_inputs(tmp_path)
     for path, text in render.render_all(render.load_inputs(root)).items():
