@@ -1,7 +1,9 @@
 """Learning baselines for the IRB 140 circle-tracking env: analytic baselines as policies,
 a Stable-Baselines3 factory driven by YAML configs, training, evaluation and the demo.
 
-`load_pretrained(name) -> (model, env)` runs a shipped agent (`irb140_agents.loading`).
+`load_pretrained(name) -> (model, env)` runs a shipped agent (`irb140_agents.loading`);
+`ShieldedPolicy(policy, envelope)` puts the safety layer over any policy
+(`irb140_agents.shield`).
 
 Importing `irb140_agents` imports neither torch nor Stable-Baselines3; `irb140_agents.factory`,
 `irb140_agents.train`, trained policies and `load_pretrained` do.
@@ -10,6 +12,7 @@ Importing `irb140_agents` imports neither torch nor Stable-Baselines3; `irb140_a
 from .baselines import BASELINES, ConstantPolicy, make_baseline
 from .config import ALGORITHMS, TrainConfig, load_config
 from .loading import load_pretrained
+from .shield import Envelope, ShieldedPolicy, calibrate_envelope
 
 __all__ = [
     "BASELINES",
@@ -19,4 +22,7 @@ __all__ = [
     "TrainConfig",
     "load_config",
     "load_pretrained",
+    "Envelope",
+    "ShieldedPolicy",
+    "calibrate_envelope",
 ]
