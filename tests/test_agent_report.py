@@ -25,6 +25,7 @@ from irb140_agents.agent_report import (  # noqa: E402
 )
 from irb140_agents.config import TrainConfig, load_config  # noqa: E402
 from irb140_agents.resources import CONFIGS, shipped_file  # noqa: E402
+from tests.shared import built_once  # noqa: E402
 
 SEEDS = (0, 1, 2)
 EVAL_SEED = 100_000
@@ -98,15 +99,16 @@ def write_baselines(folder: Path, seed: int = EVAL_SEED, laps: int = 1) -> Path:
 
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory) -> list[Path]:
+    """One tiny training a seed, once per test run (`tests.shared.built_once`)."""
     from irb140_agents.train import train
 
-    root = tmp_path_factory.mktemp("runs")
-    config = TrainConfig.from_dict(tiny_config())
-    folders = []
-    for seed in SEEDS:
-        train(config, root / f"seed{seed}", seed=seed, progress_bar=False)
-        folders.append(root / f"seed{seed}")
-    return folders
+    def build(root: Path) -> None:
+        config = TrainConfig.from_dict(tiny_config())
+        for seed in SEEDS:
+            train(config, root / f"seed{seed}", seed=seed, progress_bar=False)
+
+    root = built_once(tmp_path_factory, "agent-report-runs", build)
+    return [root / f"seed{seed}" for seed in SEEDS]
 
 
 def cli(runs, baselines: Path, *extra: str) -> list[str]:

@@ -20,6 +20,7 @@ from irb140_agents.demo import (
 from irb140_agents.policies import PRETRAINED_DIR, pretrained_agents
 from irb140_env.cli import main
 from tests.cli_helpers import run_cli
+from tests.shared import built_once
 
 V1 = "IRB140/CircleTracking-v1"
 DEFAULT = default_demo_env_id()  # v1 until v2's agents ship
@@ -27,19 +28,21 @@ DEFAULT = default_demo_env_id()  # v1 until v2's agents ship
 
 @pytest.fixture(scope="module")
 def default_demo(tmp_path_factory):
-    """`irb140 demo --episodes 1` with the defaults: (stdout, report, folder)."""
-    folder = tmp_path_factory.mktemp("demo")
-    capture = pytest.MonkeyPatch()
+    """`irb140 demo --episodes 1` with the defaults, once per test run
+    (`tests.shared.built_once`): (stdout, report, folder)."""
+    import contextlib
     import io
 
-    out = io.StringIO()
-    capture.setattr(sys, "stdout", out)
-    try:
-        code = main(["demo", "--episodes", "1", "--out", str(folder), "--no-progress"])
-    finally:
-        capture.undo()
-    assert code == 0
-    return out.getvalue(), json.loads((folder / "report.json").read_text()), folder
+    def build(folder):
+        out = io.StringIO()
+        with contextlib.redirect_stdout(out):
+            code = main(["demo", "--episodes", "1", "--out", str(folder), "--no-progress"])
+        assert code == 0
+        (folder / "stdout.txt").write_text(out.getvalue())
+
+    folder = built_once(tmp_path_factory, "demo", build)
+    stdout = (folder / "stdout.txt").read_text()
+    return stdout, json.loads((folder / "report.json").read_text()), folder
 
 
 def test_demo_runs_its_version_on_paper_and_industrial_by_default(default_demo):

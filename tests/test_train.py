@@ -20,6 +20,7 @@ from irb140_agents.evaluate import run_evaluation  # noqa: E402
 from irb140_agents.telemetry import TASK_TAGS  # noqa: E402
 from irb140_agents.train import EVAL_COLUMNS, find_checkpoint, learning_curve_figure, train  # noqa: E402
 from irb140_env.cli import main  # noqa: E402
+from tests.shared import built_once  # noqa: E402
 
 PPO_STEPS = 4096  # 8 rollouts of 2 envs x 256 steps
 
@@ -61,15 +62,17 @@ def write_config(folder: Path, algorithm: str, action_mode: str = "gains") -> Pa
 
 @pytest.fixture(scope="module")
 def trained(tmp_path_factory):
-    """PPO (4 096 steps) and SAC (2 000 steps), trained through the CLI."""
-    root = tmp_path_factory.mktemp("train")
-    outs = {}
-    for algorithm in ("PPO", "SAC"):
-        out = root / algorithm
-        argv = ["train", "--config", str(write_config(root, algorithm)), "--out", str(out)]
-        assert main([*argv, "--no-progress"]) == 0
-        outs[algorithm] = out
-    return outs
+    """PPO (4 096 steps) and SAC (2 000 steps), trained through the CLI, once per test
+    run (`tests.shared.built_once`: the tests read these folders, never change them)."""
+
+    def build(root: Path) -> None:
+        for algorithm in ("PPO", "SAC"):
+            out = root / algorithm
+            argv = ["train", "--config", str(write_config(root, algorithm)), "--out", str(out)]
+            assert main([*argv, "--no-progress"]) == 0
+
+    root = built_once(tmp_path_factory, "train-ppo-sac", build)
+    return {algorithm: root / algorithm for algorithm in ("PPO", "SAC")}
 
 
 @pytest.mark.parametrize("algorithm", ["PPO", "SAC"])
