@@ -16,7 +16,7 @@ paired 95 % bootstrap interval of the per-robot difference (candidate − agent,
 validation robots) lies below zero; otherwise the agent stays.
 
 Run: python scripts/compare_robustness.py [--agent SPEC] [--candidate NAME=SPEC ...]
-     [--episodes N] [--margin M] [--hold-steps K] [--json FILE]
+     [--episodes N] [--calibration-episodes N] [--margin M] [--hold-steps K] [--json FILE]
 """
 
 from __future__ import annotations
@@ -187,15 +187,23 @@ def main(argv: list[str] | None = None) -> int:
         "--candidate", type=_candidate, action="append", default=[], metavar="NAME=SPEC"
     )
     parser.add_argument("--episodes", type=int, default=50, help="validation robots a preset")
+    parser.add_argument(
+        "--calibration-episodes", type=int, default=30, help="calibration robots a preset"
+    )
     parser.add_argument("--margin", type=float, default=1.0, help="envelope x base's peak")
     parser.add_argument("--hold-steps", type=int, default=25, help="control periods")
     parser.add_argument("--json", default=None, metavar="FILE", help="write the report")
     args = parser.parse_args(argv)
     if not 1 <= args.episodes <= 10_000:
         parser.error(f"--episodes {args.episodes}: need 1-10000 (seeds 30000-39999)")
+    if not 1 <= args.calibration_episodes <= 10_000:
+        parser.error(
+            f"--calibration-episodes {args.calibration_episodes}: need 1-10000 (seeds 20000-29999)"
+        )
     try:
         report = compare(
-            args.agent, dict(args.candidate), episodes=args.episodes, margin=args.margin,
+            args.agent, dict(args.candidate), episodes=args.episodes,
+            calibration_episodes=args.calibration_episodes, margin=args.margin,
             hold_steps=args.hold_steps,
         )  # fmt: skip
     except ValueError as error:

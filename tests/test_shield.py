@@ -81,3 +81,43 @@ def test_an_envelope_from_the_base_leaves_the_base_alone_on_its_calibration_robo
     tight = ShieldedPolicy(base, Envelope(tuple(b / 2 for b in envelope.sync_error_rad)))
     evaluate_policy(tight, seeds, "paper", laps=1, env_id=env_id)
     assert tight.shielded_steps > 0
+
+
+@pytest.mark.slow
+def test_compare_robustness_keeps_the_agent_against_its_own_copy(tmp_path):
+    """scripts/compare_robustness.py end to end on few robots: the agent, a candidate that
+    is the same agent, each with and without the layer, and the base. An identical
+    candidate differs by exactly 0 on every robot, so it cannot win; a candidate on
+    another base is refused in one line, exit 2."""
+    import json
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    script = Path(__file__).resolve().parents[1] / "scripts" / "compare_robustness.py"
+    out = tmp_path / "robustness.json"
+    argv = [sys.executable, str(script), "--episodes", "2", "--calibration-episodes", "2"]
+    done = subprocess.run(
+        [*argv, "--candidate", "same=pretrained:gains-residual-v2", "--json", str(out)],
+        capture_output=True, text=True, timeout=600,
+    )  # fmt: skip
+    assert done.returncode == 0, done.stderr[-2000:]
+    report = json.loads(out.read_text())
+    names = [row["policy"] for row in report["results"]]
+    assert names[1:] == [
+        "pretrained:gains-residual-v2",
+        "same",
+        "pretrained:gains-residual-v2+shield",
+        "same+shield",
+    ]
+    same = next(row for row in report["results"] if row["policy"] == "same")
+    assert same["difference_to_agent_mm"] == {"mean": 0.0, "ci95": [0.0, 0.0]}
+    assert report["chosen"] == "pretrained:gains-residual-v2"
+    assert report["validation_seeds"] == [30000, 30001]
+    assert report["calibration_seeds"] == [20000, 20001]
+    refused = subprocess.run(
+        [*argv, "--candidate", "v1=pretrained:gains-residual-v1"],
+        capture_output=True, text=True, timeout=600,
+    )  # fmt: skip
+    assert refused.returncode == 2
+    assert "runs on another env or base" in refused.stderr.strip().splitlines()[-1]
