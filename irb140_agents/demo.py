@@ -13,8 +13,9 @@
 
    The best tuned baseline of a preset is the one the version's shipped benchmark
    (`irb140_agents/pretrained/benchmark_v<N>.json`, `irb140 benchmark` on the 50
-   evaluation robots 100000-100049 a preset) ranks first; the demo's robots are the
-   first of those. A version without that file falls back on `irb140 evaluate`'s way
+   evaluation robots 100000-100049 a preset) ranks first; at the default seed the demo's
+   robots are the first of those. A version or preset without that file's entry falls
+   back on `irb140 evaluate`'s way
    (`irb140_agents.evaluate.run_evaluation`): every tuned baseline but the oracle runs on
    the demo's robots and the one of lowest mean score is the reference.
 3. Prints one table per preset (each policy's score and its ratio to the reference) and
