@@ -176,3 +176,13 @@ def test_a_missing_extra_is_one_line_naming_it(tmp_path):
         'pip install torch==2.13.0 && pip install "irb140-env[demo]"'
     ], result.stderr
     assert not (tmp_path / "d").exists()
+
+
+def test_the_shipped_benchmark_names_each_presets_reference():
+    """v2's demo references come from benchmark_v2.json (every benchmark preset, each a
+    tuned baseline); v0 ships no benchmark, so its demo keeps evaluate's own reference."""
+    best, benchmark = shipped_best_baselines("IRB140/CircleTracking-v2")
+    assert benchmark == "benchmark_v2.json"
+    assert set(best) == {"paper", "wide", "industrial", "held-out"}
+    assert set(best.values()) <= set(TUNED_BASELINES)
+    assert shipped_best_baselines("IRB140/CircleTracking-v0") == ({}, None)
