@@ -12,8 +12,8 @@ Robots, all disjoint from training (reset seeds 0-), tuning (0-), periodic evalu
   (`VALIDATION_SEED`): each candidate with and without the layer, and the base.
 
 A candidate wins over the agent where its mixture-weighted mean score is lower and the
-paired 95 % bootstrap interval of the per-robot difference (candidate − agent, over all
-validation robots) lies below zero; otherwise the agent stays.
+95 % interval of that mixture-weighted difference (candidate − agent, paired on the same
+robots, bootstrapped within each preset) lies below zero; otherwise the agent stays.
 
 Run: python scripts/compare_robustness.py [--agent SPEC] [--candidate NAME=SPEC ...]
      [--episodes N] [--calibration-episodes N] [--margin M] [--hold-steps K] [--json FILE]
@@ -39,21 +39,23 @@ MIXTURE = {"paper": 2.0, "wide": 1.0, "industrial": 1.0}
 RESAMPLES = 10_000
 
 
-def _paired_interval(difference: np.ndarray, seed: int = 0) -> tuple[float, float]:
-    """95 % percentile-bootstrap interval of the mean of `difference` (robots,)."""
-    from scipy.stats import bootstrap
-
-    if np.allclose(difference, difference[0]):
-        return float(difference[0]), float(difference[0])
-    result = bootstrap(
-        (difference,),
-        np.mean,
-        n_resamples=RESAMPLES,
-        confidence_level=0.95,
-        method="percentile",
-        rng=np.random.default_rng(seed),
-    )
-    return float(result.confidence_interval.low), float(result.confidence_interval.high)
+def _paired_interval(
+    difference: np.ndarray, weights: np.ndarray, seed: int = 0
+) -> tuple[float, float, float]:
+    """(the mixture-weighted mean of `difference` (presets, robots), and its 95 %
+    percentile interval by a bootstrap stratified by preset: each resample draws every
+    preset's robots with replacement and weights the preset means by `weights`, as the
+    mixture score does)."""
+    weights = np.asarray(weights, dtype=float) / np.sum(weights)
+    mean = float(weights @ difference.mean(axis=1))
+    if np.allclose(difference, difference.flat[0]):
+        return mean, mean, mean
+    rng = np.random.default_rng(seed)
+    presets, robots = difference.shape
+    draws = rng.integers(robots, size=(RESAMPLES, presets, robots))
+    resampled = np.take_along_axis(difference[None], draws, axis=2).mean(axis=2) @ weights
+    low, high = np.percentile(resampled, [2.5, 97.5])
+    return mean, float(low), float(high)
 
 
 def _setup(policy: Any) -> dict[str, Any]:
@@ -118,7 +120,7 @@ def compare(
             if isinstance(policy, ShieldedPolicy):
                 shielded[preset] = round(policy.shielded_share, 6)
                 policy.robot_steps = policy.shielded_steps = 0
-        per_robot[name] = np.concatenate(all_scores)
+        per_robot[name] = np.array(all_scores)  # (presets, robots)
         mixture_score = float(np.dot(weights, list(scores.values())) / weights.sum())
         rows.append(
             {
@@ -137,11 +139,8 @@ def compare(
         )
     for row in rows:
         difference = per_robot[row["policy"]] - per_robot[agent_spec]
-        low, high = _paired_interval(difference)
-        row["difference_to_agent_mm"] = {
-            "mean": float(difference.mean()),
-            "ci95": [low, high],
-        }
+        mean, low, high = _paired_interval(difference, weights)
+        row["difference_to_agent_mm"] = {"mean": mean, "ci95": [low, high]}
     agent_row = next(r for r in rows if r["policy"] == agent_spec)
     candidates_rows = [r for r in rows if r["policy"] not in (base_name, agent_spec)]
     winners = [
@@ -163,8 +162,9 @@ def compare(
         "envelope": envelope.to_dict(),
         "score_rule": score.statement(),
         "rule": (
-            "a candidate wins where its mixture score is below the agent's and the paired "
-            "95 % bootstrap interval of its per-robot difference to the agent lies below 0"
+            "a candidate wins where its mixture score is below the agent's and the 95 % "
+            "interval of that mixture-weighted difference, paired on the same robots and "
+            "bootstrapped within each preset, lies below 0"
         ),
         "results": rows,
         "chosen": chosen,

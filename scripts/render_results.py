@@ -946,7 +946,7 @@ def robustness_page(inputs: Inputs, version: int) -> str:
         f"the bound is {envelope['source']}.",
         "",
         "| policy | " + " | ".join(f"{p} [mm]" for p in presets) + " | mixture [mm] | "
-        "terminated | base in control | vs the agent [mm] (paired 95 % CI) |",
+        "terminated | base in control | mixture − the agent's [mm] (paired 95 % CI) |",
         "|---|" + "---:|" * (len(presets) + 4),
     ]
     for row in report["results"]:
