@@ -18,6 +18,7 @@ import irb140_env  # noqa: E402
 from irb140_agents.evaluate import run_evaluation  # noqa: E402
 from irb140_agents.policies import resolve_policy  # noqa: E402
 from irb140_agents.zoo import ZOO_FILES, hyperparams, is_zoo_run, main, zoo_run_members  # noqa: E402
+from tests.shared import built_once  # noqa: E402
 
 ENV_ID = "IRB140/CircleTracking-v0"
 V1_ID = "IRB140/CircleTrackingGainsResidual-v1"
@@ -75,10 +76,14 @@ def test_shipped_hyperparameters_cover_every_id_with_valid_keys(algo):
 
 @pytest.fixture(scope="module")
 def ppo_run(tmp_path_factory):
-    """A 4 096-step PPO trained by rl-zoo3 with the shipped PPO settings (2 envs)."""
-    folder = tmp_path_factory.mktemp("zoo")
-    result = zoo(*train_args("ppo", "logs", 4096, "--hyperparams", "n_envs:2"), cwd=folder)
-    assert result.returncode == 0, result.stderr[-3000:]
+    """A 4 096-step PPO trained by rl-zoo3 with the shipped PPO settings (2 envs), once
+    per test run (`tests.shared.built_once`: the tests read it, never write into it)."""
+
+    def build(folder):
+        result = zoo(*train_args("ppo", "logs", 4096, "--hyperparams", "n_envs:2"), cwd=folder)
+        assert result.returncode == 0, result.stderr[-3000:]
+
+    folder = built_once(tmp_path_factory, "zoo-ppo", build)
     (run,) = (folder / "logs" / "ppo").glob("IRB140-CircleTracking-v0_*")
     return folder, run
 
@@ -129,14 +134,14 @@ def test_launcher_rejects_bad_commands(capsys):
 
 
 @pytest.mark.slow
-def test_record_video_at_the_env_frame_rate(ppo_run):
+def test_record_video_at_the_env_frame_rate(ppo_run, tmp_path):
     import imageio_ffmpeg
 
     folder, _ = ppo_run
     args = ["record_video", "--algo", "ppo", "--env", ENV_ID, "-f", "logs", "-n", "100"]
-    result = zoo(*args, "-o", "videos", cwd=folder)
+    result = zoo(*args, "-o", str(tmp_path / "videos"), cwd=folder)  # not into the shared run
     assert result.returncode == 0, result.stderr[-3000:]
-    (video,) = (folder / "videos").glob("*.mp4")
+    (video,) = (tmp_path / "videos").glob("*.mp4")
     reader = imageio_ffmpeg.read_frames(str(video))
     meta = next(reader)
     assert meta["fps"] == pytest.approx(250)  # real time: 1 / 0.004 s
@@ -232,11 +237,14 @@ def test_shipped_files_are_in_rl_zoo3_format():
 def raw_zoo_run(tmp_path_factory):
     """rl-zoo3's own train on the shipped PPO file, untouched (64 robots, one 4 096-step
     rollout): the v1 gains+residual agent's env and settings."""
-    folder = tmp_path_factory.mktemp("raw_zoo")
     args = ["--algo", "ppo", "--env", V1_ID, "--gym-packages", "irb140_env"]
     args += ["--conf-file", str(ZOO_FILES["ppo"]), "-n", "2048", "-f", "logs", "--seed", "0"]
-    result = zoo(*args, "--num-threads", "1", cwd=folder, module="rl_zoo3.train")
-    assert result.returncode == 0, result.stderr[-3000:]
+
+    def build(folder):
+        result = zoo(*args, "--num-threads", "1", cwd=folder, module="rl_zoo3.train")
+        assert result.returncode == 0, result.stderr[-3000:]
+
+    folder = built_once(tmp_path_factory, "zoo-raw", build)
     (run,) = (folder / "logs" / "ppo").glob("IRB140-CircleTrackingGainsResidual-v1_*")
     return folder, run
 
