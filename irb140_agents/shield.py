@@ -181,7 +181,7 @@ def calibrate_envelope(
         peak = np.maximum(peak, recorder.peak_rad.max(axis=0))
     bound = tuple(float(v) for v in peak * margin)
     source = (
-        f"{getattr(base, 'name', 'base')} alone on reset seeds {seeds[0]}-{seeds[-1]} of "
+        f"{getattr(base, 'name', 'the base controller')} on reset seeds {seeds[0]}-{seeds[-1]} of "
         f"{', '.join(presets)} ({laps} laps): the largest |y_j| a joint showed x {margin:g}"
     )
     return Envelope(bound, hold_steps, source)  # type: ignore[arg-type]
