@@ -30,12 +30,18 @@ from typing import Any
 
 import numpy as np
 
-from irb140_env.envs.episode import Y_SCALE_RAD
-
 __all__ = ["Envelope", "ShieldedPolicy", "calibrate_envelope", "SYNC_ERROR_INDEX"]
 
 SYNC_ERROR_INDEX = slice(3, 6)
 """Where the observation holds y / `Y_SCALE_RAD` (every version's observation table)."""
+
+
+def _y_scale_rad() -> float:
+    # Imported on use: `irb140_env.envs` loads the simulator, and importing
+    # `irb140_agents` (hence this module) must stay light for `irb140_agents.explain`.
+    from irb140_env.envs.episode import Y_SCALE_RAD
+
+    return Y_SCALE_RAD
 
 
 @dataclass(frozen=True)
@@ -64,7 +70,7 @@ class Envelope:
 
     def outside(self, observation: np.ndarray) -> np.ndarray:
         """(N,) bool: which rows of the (N, obs) observation are outside the bound."""
-        sync_error = np.abs(observation[:, SYNC_ERROR_INDEX]) * Y_SCALE_RAD
+        sync_error = np.abs(observation[:, SYNC_ERROR_INDEX]) * _y_scale_rad()
         return np.any(sync_error > np.asarray(self.sync_error_rad), axis=1)
 
     def to_dict(self) -> dict[str, Any]:
@@ -140,7 +146,7 @@ class _PeakSyncError:
 
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
         batch = np.asarray(observation).reshape(-1, np.asarray(observation).shape[-1])
-        sync_error = np.abs(batch[:, SYNC_ERROR_INDEX]) * Y_SCALE_RAD
+        sync_error = np.abs(batch[:, SYNC_ERROR_INDEX]) * _y_scale_rad()
         self.peak_rad = (
             sync_error if self.peak_rad is None else np.maximum(self.peak_rad, sync_error)
         )
