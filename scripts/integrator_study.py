@@ -32,10 +32,11 @@ A setting passes when, on every scenario and preset, its path-error RMS lies wit
 max(2 %, 0.05 mm) of the reference's, its lap period / speed ratio within 2 %, its drive
 speed ratio max no more than 0.5 % above the limit where the reference's is not, and the
 policies' ranking is the reference's. The recommendation is the cheapest passing
-setting. The table goes to stdout and, with --markdown PATH, to a Markdown file (written
-atomically).
+setting. Every figure goes to a JSON file (default results/physics/integrator.json,
+written atomically, with the commit and machine), which `scripts/render_results.py`
+renders into docs/physics.md; stdout gets each setting's verdict.
 
-Run: nice python scripts/integrator_study.py [--robots N] [--laps L] [--markdown PATH]
+Run: nice python scripts/integrator_study.py [--robots N] [--laps L] [--json FILE]
 """
 
 from __future__ import annotations
@@ -50,6 +51,7 @@ import math  # noqa: E402
 import sys  # noqa: E402
 import time  # noqa: E402
 from dataclasses import dataclass, field, replace  # noqa: E402
+from pathlib import Path  # noqa: E402
 from typing import Any  # noqa: E402
 
 import mujoco  # noqa: E402
@@ -58,7 +60,7 @@ import numpy as np  # noqa: E402
 from irb140_env.control import make_reference  # noqa: E402
 from irb140_env.envs.task import Episodes  # noqa: E402
 from irb140_env.experiments import Experiment, run_experiment  # noqa: E402
-from irb140_env.files import write_text  # noqa: E402
+from irb140_env.files import write_json  # noqa: E402
 from irb140_env.robot import RobotParams, build_model  # noqa: E402
 from irb140_env.robot.model import INTEGRATORS  # noqa: E402
 from irb140_env.robot.model_layout import plant_indices  # noqa: E402
@@ -69,6 +71,7 @@ from irb140_env.sim.drive import drive_params  # noqa: E402
 from irb140_env.sim.physics import Physics  # noqa: E402
 
 ENV_ID = "IRB140/CircleTracking-v1"
+DEFAULT_JSON = Path("results/physics/integrator.json")
 PRESETS = ("paper", "wide", "industrial")
 POLICIES = ("spong-adaptive", "best-fixed-gains", "pretrained:gains-residual-v1")
 SCENARIOS = ("nominal", "initial-error", "link3-mass")
@@ -340,6 +343,10 @@ def servo_limits(integrator: str, timestep_s: float = 1e-3) -> list[tuple[float,
 
 
 # ----------------------------------------------------------------------------- verdict
+def _f(value: float | None, digits: int) -> str:
+    return "—" if value is None else f"{value:.{digits}f}"
+
+
 def within(value: float | None, ref: float | None, absolute: float = 0.0) -> bool:
     if value is None or ref is None:
         return value is None and ref is None
@@ -387,20 +394,19 @@ def verdict(result: Result, ref: Result) -> list[str]:
     return fails
 
 
-# ----------------------------------------------------------------------------- tables
-def _f(value: float | None, digits: int) -> str:
-    return "—" if value is None else f"{value:.{digits}f}"
+# ----------------------------------------------------------------------------- report
+def _rounded(value: float | None, digits: int) -> float | None:
+    return None if value is None else round(float(value), digits)
 
 
-def tables(results: list[Result], ref: Result) -> str:
-    lines = []
-    lines.append("### Paper scenarios (orbital PD+, paper gains)\n")
-    lines.append(
-        "| setting | plant | scenario | path RMS [mm] | Δ RMS [mm] | RMS of Δe(t) [mm] "
-        "| lap [s] | drive speed ratio max |"
-    )
-    lines.append("|---|---|---|---:|---:|---:|---:|---:|")
+def report(results: list[Result], ref: Result) -> dict[str, Any]:
+    """Every figure of the study as JSON (what `scripts/render_results.py` renders into
+    docs/physics.md): per setting its scenario rows, preset rows, ranking per preset,
+    energy drift, physics cost and verdict; the servo rows; the cheapest passing setting."""
+    today = next(r for r in results if r.setting == TODAY)
+    settings = []
     for result in [ref, *results]:
+        scenarios = []
         for (plant, scenario), s in result.scenarios.items():
             r = ref.scenarios[plant, scenario]
             n = min(len(s["error_mm"]), len(r["error_mm"]))
@@ -408,87 +414,81 @@ def tables(results: list[Result], ref: Result) -> str:
             delta = (
                 None if s["rms_mm"] is None or r["rms_mm"] is None else s["rms_mm"] - r["rms_mm"]
             )
-            lines.append(
-                f"| {result.setting.name} | {plant} | {scenario} | {_f(s['rms_mm'], 4)} "
-                f"| {_f(delta, 4)} | {diff:.4f} | {_f(s['lap_s'], 5)} "
-                f"| {_f(s['speed_ratio'], 4)} |"
+            scenarios.append(
+                {
+                    "plant": plant,
+                    "scenario": scenario,
+                    "path_error_rms_mm": _rounded(s["rms_mm"], 6),
+                    "delta_rms_mm": _rounded(delta, 6),
+                    "error_difference_rms_mm": round(diff, 6),
+                    "lap_period_s": _rounded(s["lap_s"], 7),
+                    "drive_speed_ratio_max": _rounded(s["speed_ratio"], 6),
+                }
             )
-    if ref.presets:
-        lines.append("\n### CircleTracking-v1 presets (flexible plant, drives' speed clamp on)\n")
-        lines.append(
-            "| setting | preset | policy | path RMS [mm] | Δ RMS [mm] | worst robot Δ [mm] "
-            "| speed/plan | terminated | score [mm] | drive speed ratio max |"
+        presets = []
+        for (preset, name), s in result.presets.items():
+            r = ref.presets[preset, name]
+            presets.append(
+                {
+                    "preset": preset,
+                    "policy": name,
+                    "path_error_rms_mm_mean": round(float(s["rms_mm"].mean()), 6),
+                    "delta_rms_mm": round(float(s["rms_mm"].mean() - r["rms_mm"].mean()), 6),
+                    "worst_robot_delta_mm": round(
+                        float(np.max(np.abs(s["rms_mm"] - r["rms_mm"]))), 6
+                    ),
+                    "path_speed_ratio_mean": round(float(s["speed"].mean()), 7),
+                    "terminated": s["terminated"],
+                    "score_mm": round(s["score_mm"], 6),
+                    "drive_speed_ratio_max": round(s["speed_ratio"], 6),
+                }
+            )
+        settings.append(
+            {
+                "setting": result.setting.name,
+                "integrator": result.setting.integrator,
+                "timestep_s": result.setting.timestep_s,
+                "scenarios": scenarios,
+                "presets": presets,
+                "ranking": {
+                    p: ranking(result, p) for p in PRESETS if (p, POLICIES[0]) in result.presets
+                },
+                "energy_drift_j": {p: float(f"{result.drift_j[p]:.4e}") for p in PLANTS},
+                "physics_cost_us": {p: round(result.cost_us[p], 2) for p in PLANTS},
+                "cost_ratio_to_rk4_1ms": {
+                    p: round(result.cost_us[p] / today.cost_us[p], 4) for p in PLANTS
+                },
+                "fails": None if result is ref else verdict(result, ref),
+            }
         )
-        lines.append("|---|---|---|---:|---:|---:|---:|---:|---:|---:|")
-        for result in [ref, *results]:
-            for (preset, name), s in result.presets.items():
-                r = ref.presets[preset, name]
-                delta = float(s["rms_mm"].mean() - r["rms_mm"].mean())
-                worst = float(np.max(np.abs(s["rms_mm"] - r["rms_mm"])))
-                lines.append(
-                    f"| {result.setting.name} | {preset} | {name} | {s['rms_mm'].mean():.4f} "
-                    f"| {delta:+.4f} | {worst:.4f} | {s['speed'].mean():.5f} | {s['terminated']} "
-                    f"| {s['score_mm']:.4f} | {s['speed_ratio']:.4f} |"
-                )
-        lines.append("\nRanking by score (best first):\n")
-        for result in [ref, *results]:
-            ranks = "; ".join(
-                f"{p}: {' < '.join(ranking(result, p))}"
-                for p in PRESETS
-                if (p, POLICIES[0]) in result.presets
-            )
-            lines.append(f"- {result.setting.name}: {ranks}")
-    lines.append(
-        "\n### Energy drift of free motion and raw physics cost per 4 ms period "
-        "(CPU time, best of interleaved rounds)\n"
-    )
-    lines.append(
-        "| setting | rigid drift [J] | flexible drift [J] | rigid cost [µs] | flexible cost [µs] "
-        "| cost / RK4 1 ms (rigid, flexible) | verdict |"
-    )
-    lines.append("|---|---:|---:|---:|---:|---:|---|")
-    today = next(r for r in results if r.setting == TODAY)
-    for result in [ref, *results]:
-        fails = [] if result is ref else verdict(result, ref)
-        word = "reference" if result is ref else ("pass" if not fails else f"FAIL ({len(fails)})")
-        ratio = ", ".join(f"{result.cost_us[p] / today.cost_us[p]:.2f}" for p in PLANTS)
-        lines.append(
-            f"| {result.setting.name} | {result.drift_j['rigid']:.2e} | "
-            f"{result.drift_j['flexible']:.2e} | {result.cost_us['rigid']:.1f} | "
-            f"{result.cost_us['flexible']:.1f} | {ratio} | {word} |"
-        )
-    scale = ", ".join(f"{p} {ref.energy_scale_j[p]:.1f} J" for p in PLANTS)
-    lines.append(f"\nKinetic energy scale of the free motion (max over the run): {scale}.")
-    lines.append(
-        "\nA setting passes when every figure of the rigid and flexible plants' scenarios "
-        "and of every preset stays within the tolerances of the module docstring "
-        "(the flexible plant without the clamp is a diagnostic only)."
-    )
-    lines.append("\n### Why each failing setting fails\n")
-    for result in results:
-        fails = verdict(result, ref)
-        if fails:
-            shown = "; ".join(fails[:6]) + (
-                f"; … ({len(fails) - 6} more)" if len(fails) > 6 else ""
-            )
-            lines.append(f"- {result.setting.name}: {shown}")
-    lines.append("\n### The speed limit by MuJoCo's own actuators (one flexible axis)\n")
-    lines.append(
-        "Two one-sided velocity actuators at ±q̇_max instead of the deadbeat clamp; the "
-        "motor pushes at +τ_max against a 100 N m load from 0.9 q̇_max, 1 ms steps.\n"
-    )
-    lines.append("| integrator | k_v dt / J | peak speed / limit | held speed / limit |")
-    lines.append("|---|---:|---:|---:|")
-    for integrator in ("rk4", "implicitfast"):
-        for ratio, peak, held in servo_limits(integrator):
-            lines.append(f"| {integrator} | {ratio:g} | {peak:.4f} | {held:.4f} |")
     passing = [r for r in results if not verdict(r, ref)]
-    if passing:
-        best = min(passing, key=lambda r: r.cost_us["flexible"] + r.cost_us["rigid"])
-        lines.append(f"\nCheapest passing setting: **{best.setting.name}**.")
-    else:
-        lines.append("\nNo candidate passes.")
-    return "\n".join(lines) + "\n"
+    cheapest = (
+        min(passing, key=lambda r: r.cost_us["flexible"] + r.cost_us["rigid"]).setting.name
+        if passing
+        else None
+    )
+    servo = [
+        {
+            "integrator": integrator,
+            "kv_dt_over_j": ratio,
+            "peak": round(peak, 6),
+            "held": round(held, 6),
+        }
+        for integrator in ("rk4", "implicitfast")
+        for ratio, peak, held in servo_limits(integrator)
+    ]
+    return {
+        "reference": ref.setting.name,
+        "settings": settings,
+        "energy_scale_j": {p: round(ref.energy_scale_j[p], 3) for p in PLANTS},
+        "servo": servo,
+        "cheapest_passing": cheapest,
+        "tolerances": {
+            "relative": RELATIVE_TOLERANCE,
+            "absolute_mm": ABSOLUTE_TOLERANCE_MM,
+            "speed": SPEED_TOLERANCE,
+        },
+    }
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -497,8 +497,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--laps", type=float, default=2.0, help="laps of the paper scenarios")
     parser.add_argument("--preset-laps", type=int, default=1, help="laps of a v1 episode")
     parser.add_argument("--no-presets", action="store_true", help="skip the v1 presets")
-    parser.add_argument("--markdown", help="also write the tables to this Markdown file")
+    parser.add_argument(
+        "--json", default=str(DEFAULT_JSON), metavar="FILE", help=f"default {DEFAULT_JSON}"
+    )
     args = parser.parse_args(argv)
+    from irb140_agents.provenance import provenance
+
+    started = time.perf_counter()
     policies = None if args.no_presets else load_policies()
     results = []
     for setting in (REFERENCE, *CANDIDATES):
@@ -513,14 +518,27 @@ def main(argv: list[str] | None = None) -> int:
         print(f"{setting.name}: {time.perf_counter() - start:.0f} s", file=sys.stderr, flush=True)
     measure_costs(results)
     ref, candidates = results[0], results[1:]
-    text = tables(candidates, ref)
+    data = report(candidates, ref)
+    for row in data["settings"][1:]:
+        word = "pass" if not row["fails"] else f"FAIL ({len(row['fails'])})"
+        print(f"{row['setting']:<18} {word}")
+    print(f"cheapest passing setting: {data['cheapest_passing']}")
     command = "python scripts/integrator_study.py " + " ".join(
         argv if argv is not None else sys.argv[1:]
     )
-    text = f"Made by `{command.strip()}`.\n\n{text}"
-    print(text)
-    if args.markdown:
-        write_text(args.markdown, text)
+    Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+    write_json(
+        args.json,
+        {
+            "command": command.strip(),
+            "robots": args.robots,
+            "laps": args.laps,
+            "preset_laps": args.preset_laps,
+            **data,
+            "wall_time_s": round(time.perf_counter() - started, 1),
+            "provenance": provenance(),
+        },
+    )
     return 0
 
 
