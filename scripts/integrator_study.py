@@ -395,8 +395,8 @@ def verdict(result: Result, ref: Result) -> list[str]:
 
 
 # ----------------------------------------------------------------------------- report
-def _rounded(value: float | None, digits: int) -> float | None:
-    return None if value is None else round(float(value), digits)
+def _number(value: float | None) -> float | None:
+    return None if value is None else float(value)
 
 
 def report(results: list[Result], ref: Result) -> dict[str, Any]:
@@ -418,11 +418,11 @@ def report(results: list[Result], ref: Result) -> dict[str, Any]:
                 {
                     "plant": plant,
                     "scenario": scenario,
-                    "path_error_rms_mm": _rounded(s["rms_mm"], 6),
-                    "delta_rms_mm": _rounded(delta, 6),
-                    "error_difference_rms_mm": round(diff, 6),
-                    "lap_period_s": _rounded(s["lap_s"], 7),
-                    "drive_speed_ratio_max": _rounded(s["speed_ratio"], 6),
+                    "path_error_rms_mm": _number(s["rms_mm"]),
+                    "delta_rms_mm": _number(delta),
+                    "error_difference_rms_mm": diff,
+                    "lap_period_s": _number(s["lap_s"]),
+                    "drive_speed_ratio_max": _number(s["speed_ratio"]),
                 }
             )
         presets = []
@@ -432,15 +432,13 @@ def report(results: list[Result], ref: Result) -> dict[str, Any]:
                 {
                     "preset": preset,
                     "policy": name,
-                    "path_error_rms_mm_mean": round(float(s["rms_mm"].mean()), 6),
-                    "delta_rms_mm": round(float(s["rms_mm"].mean() - r["rms_mm"].mean()), 6),
-                    "worst_robot_delta_mm": round(
-                        float(np.max(np.abs(s["rms_mm"] - r["rms_mm"]))), 6
-                    ),
-                    "path_speed_ratio_mean": round(float(s["speed"].mean()), 7),
+                    "path_error_rms_mm_mean": float(s["rms_mm"].mean()),
+                    "delta_rms_mm": float(s["rms_mm"].mean() - r["rms_mm"].mean()),
+                    "worst_robot_delta_mm": float(np.max(np.abs(s["rms_mm"] - r["rms_mm"]))),
+                    "path_speed_ratio_mean": float(s["speed"].mean()),
                     "terminated": s["terminated"],
-                    "score_mm": round(s["score_mm"], 6),
-                    "drive_speed_ratio_max": round(s["speed_ratio"], 6),
+                    "score_mm": s["score_mm"],
+                    "drive_speed_ratio_max": s["speed_ratio"],
                 }
             )
         settings.append(
@@ -453,11 +451,9 @@ def report(results: list[Result], ref: Result) -> dict[str, Any]:
                 "ranking": {
                     p: ranking(result, p) for p in PRESETS if (p, POLICIES[0]) in result.presets
                 },
-                "energy_drift_j": {p: float(f"{result.drift_j[p]:.4e}") for p in PLANTS},
-                "physics_cost_us": {p: round(result.cost_us[p], 2) for p in PLANTS},
-                "cost_ratio_to_rk4_1ms": {
-                    p: round(result.cost_us[p] / today.cost_us[p], 4) for p in PLANTS
-                },
+                "energy_drift_j": dict(result.drift_j),
+                "physics_cost_us": dict(result.cost_us),
+                "cost_ratio_to_rk4_1ms": {p: result.cost_us[p] / today.cost_us[p] for p in PLANTS},
                 "fails": None if result is ref else verdict(result, ref),
             }
         )
@@ -471,8 +467,8 @@ def report(results: list[Result], ref: Result) -> dict[str, Any]:
         {
             "integrator": integrator,
             "kv_dt_over_j": ratio,
-            "peak": round(peak, 6),
-            "held": round(held, 6),
+            "peak": peak,
+            "held": held,
         }
         for integrator in ("rk4", "implicitfast")
         for ratio, peak, held in servo_limits(integrator)
@@ -480,7 +476,7 @@ def report(results: list[Result], ref: Result) -> dict[str, Any]:
     return {
         "reference": ref.setting.name,
         "settings": settings,
-        "energy_scale_j": {p: round(ref.energy_scale_j[p], 3) for p in PLANTS},
+        "energy_scale_j": dict(ref.energy_scale_j),
         "servo": servo,
         "cheapest_passing": cheapest,
         "tolerances": {
@@ -503,7 +499,7 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     from irb140_agents.provenance import provenance
 
-    started = time.perf_counter()
+    started, load_at_start = time.perf_counter(), os.getloadavg()[0]
     policies = None if args.no_presets else load_policies()
     results = []
     for setting in (REFERENCE, *CANDIDATES):
@@ -536,6 +532,7 @@ def main(argv: list[str] | None = None) -> int:
             "preset_laps": args.preset_laps,
             **data,
             "wall_time_s": round(time.perf_counter() - started, 1),
+            "load_average_1min": [round(load_at_start, 2), round(os.getloadavg()[0], 2)],
             "provenance": provenance(),
         },
     )
