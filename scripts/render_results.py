@@ -9,12 +9,13 @@ Inputs (read, never written): the evaluation reports and model-card data under
 `robustness_v<N>.json`),
 the tuned baselines `irb140_agents/configs/baselines_v<N>.yaml`, the sweep configs
 `irb140_agents/configs/sweep_*.yaml`, v2's tuning runs `results/tuning_v2/*.yaml`, the
-planners compared, `results/planning/planners.json`, and the paper's study on the rigid
-plant, `results/paper/results.json`.
+planners compared, `results/planning/planners.json`, the paper's study on the rigid
+plant, `results/paper/results.json`, and the integrator study,
+`results/physics/integrator.json`.
 
 Outputs: `docs/results/*.md`, `docs/reproduce.md`, `docs/figures/*.svg`, the marked
 sections of `docs/bar.md` (through `irb140_agents.bar_tables`), `docs/planning.md` and
-`docs/control.md`, and the
+`docs/control.md` and `docs/physics.md`, and the
 section of `README.md`
 between `<!-- begin headline -->` and `<!-- end headline -->`. Every number on them is read
 from an input; what an input does not record (the commit and machine, which the tools
@@ -53,6 +54,9 @@ CONFIGS = Path("irb140_agents/configs")
 TUNING_V2 = Path("results/tuning_v2")
 PLANNERS_FILE = Path("results/planning/planners.json")
 PAPER_FILE = Path("results/paper/results.json")
+INTEGRATOR_FILE = Path("results/physics/integrator.json")
+ZERO_ACTION = Path("results/benchmark")
+"""`zero_action_v<N>.json` of each version (`scripts/check_env.py --version N`)."""
 PLANNER_ROWS = {
     "velocity-bound": ("`velocity-bound` (eq. 10)", "speed"),
     "bezier": ("`bezier` (order 10, optimal)", "speed"),
@@ -91,10 +95,14 @@ class Inputs:
     robustness: dict[int, dict[str, Any]]
     planners: dict[str, Any]
     paper: dict[str, Any]
+    integrator: dict[str, Any]
+    zero_action: dict[int, dict[str, Any]]
     readme: str
     bar: str
     planning: str
     control: str
+    physics: str
+    benchmark: str
     sources: dict[str, str] = field(default_factory=dict)
 
 
@@ -162,9 +170,19 @@ def load_inputs(root: Path = ROOT) -> Inputs:
         robustness=robustness,
         planners=_json(root, PLANNERS_FILE, sources, "planners"),
         paper=_json(root, PAPER_FILE, sources, "paper-study"),
+        integrator=_json(root, INTEGRATOR_FILE, sources, "integrator-study"),
+        zero_action={
+            version: _json(
+                root, ZERO_ACTION / f"zero_action_v{version}.json", sources, f"z{version}"
+            )
+            for version in BAR_VERSIONS
+            if (root / ZERO_ACTION / f"zero_action_v{version}.json").is_file()
+        },
         readme=(root / "README.md").read_text(encoding="utf-8"),
         planning=(root / "docs" / "planning.md").read_text(encoding="utf-8"),
         control=(root / "docs" / "control.md").read_text(encoding="utf-8"),
+        physics=(root / "docs" / "physics.md").read_text(encoding="utf-8"),
+        benchmark=(root / "docs" / "benchmark.md").read_text(encoding="utf-8"),
         bar=(root / "docs" / "bar.md").read_text(encoding="utf-8"),
         sources=sources,
     )
@@ -1076,6 +1094,181 @@ def paper_section(inputs: Inputs) -> str:
     return "\n".join(lines)
 
 
+def _figure(value: float | None, digits: int, sign: bool = False) -> str:
+    if value is None:
+        return "—"
+    return f"{value:+.{digits}f}" if sign else f"{value:.{digits}f}"
+
+
+def _load(report: dict[str, Any]) -> str:
+    load = report.get("load_average_1min")
+    return "" if not load else f", load average {load[0]:g} at the start, {load[1]:g} at the end"
+
+
+def zero_action_section(inputs: Inputs) -> str:
+    """docs/benchmark.md's tables of each version's base controller at the zero action,
+    from results/benchmark/zero_action_v<N>.json (`scripts/check_env.py`), newest first."""
+    lines = []
+    for version in sorted(inputs.zero_action, reverse=True):
+        data = inputs.zero_action[version]
+        low, high = data["seeds"]
+        rate = data["steps_per_s"]
+        lines += [
+            f"**`{data['env_id']}`**, its default base controller `{data['base_controller']}`, "
+            f"{data['robots']} robots a preset (reset seeds {low}–{high}); from "
+            f"`{inputs.sources[f'z{version}']}` (`{data['command']}`; commit {_commit(data)}, "
+            f"{_minutes(data.get('wall_time_s')) or NOT_RECORDED}, machine: "
+            f"{_recorded_machine(data)}{_load(data)}):",
+            "",
+            f"| preset | terminated (path error > {data['path_error_limit_mm']:g} mm) "
+            "| RMS path error [mm], mean ± std (worst) | bound lifted: stopped as divergent "
+            "| bound lifted: RMS [mm] | final lag [mm] |",
+            "|---|---|---|---|---|---|",
+        ]
+        for preset, row in data["presets"].items():
+            lifted = row["bound_lifted"]
+            reasons = ", ".join(f"{k} {v}" for k, v in lifted["termination_reasons"].items())
+            lines.append(
+                f"| `{preset}` | {row['termination_rate']:.0%} "
+                f"| {row['path_error_rms_mm_mean']:.1f} ± {row['path_error_rms_mm_std']:.1f} "
+                f"({row['path_error_rms_mm_worst']:.1f}) "
+                f"| {lifted['termination_rate']:.0%}{f' ({reasons})' if reasons else ''} "
+                f"| {lifted['path_error_rms_mm_mean']:.1f} ± {lifted['path_error_rms_mm_std']:.1f} "
+                f"| {row['final_lag_mm_mean']:.0f} |"
+            )
+        slow = data["speed_scale"]
+        lines += [
+            "",
+            f"Driving 5 % slower than the plan (`speed_scale=0.95`, `paper` robots): RMS path "
+            f"error {slow['0.95']['path_error_rms_mm_mean']:.2f} mm against "
+            f"{slow['1.0']['path_error_rms_mm_mean']:.2f} mm, return "
+            f"{slow['0.95']['return_mean']:.1f} against {slow['1.0']['return_mean']:.1f}. "
+            f"Single env, same run (gains mode, `paper` robots, zero action): "
+            f"v{version} {rate['version']:.0f} steps/s, v0 {rate['v0']:.0f} "
+            f"(v{version} / v0 = {rate['version'] / rate['v0']:.2f}), v{version} on the rigid "
+            f"plant {rate['version_rigid']:.0f} ({rate['version_rigid'] / rate['v0']:.2f} of "
+            f"v0); one v{version} episode ({data['episode_steps']} steps) takes "
+            f"{data['episode_wall_s_mean']:.2f} s.",
+            "",
+        ]
+    return "\n".join(lines)
+
+
+def integrator_section(inputs: Inputs) -> str:
+    """docs/physics.md's integrator study, from results/physics/integrator.json
+    (`scripts/integrator_study.py`)."""
+    data = inputs.integrator
+    settings = data["settings"]
+    lines = [
+        f"From `{inputs.sources['integrator-study']}` (`{data['command']}`; commit "
+        f"{_commit(data)}, {_minutes(data.get('wall_time_s')) or NOT_RECORDED}, machine: "
+        f"{_recorded_machine(data)}{_load(data)}). The reference is {data['reference']}; "
+        "the cost columns are CPU time compared within that run (best of interleaved "
+        "rounds, so that load moves them less), every other figure is deterministic.",
+        "",
+        "### Paper scenarios (orbital PD+, paper gains)",
+        "",
+        "| setting | plant | scenario | path RMS [mm] | Δ RMS [mm] | RMS of Δe(t) [mm] "
+        "| lap [s] | drive speed ratio max |",
+        "|---|---|---|---:|---:|---:|---:|---:|",
+    ]
+    for setting in settings:
+        for row in setting["scenarios"]:
+            lines.append(
+                f"| {setting['setting']} | {row['plant']} | {row['scenario']} "
+                f"| {_figure(row['path_error_rms_mm'], 4)} | {_figure(row['delta_rms_mm'], 4)} "
+                f"| {row['error_difference_rms_mm']:.4f} | {_figure(row['lap_period_s'], 5)} "
+                f"| {_figure(row['drive_speed_ratio_max'], 4)} |"
+            )
+    if settings[0]["presets"]:
+        lines += [
+            "",
+            f"### CircleTracking-v1 presets (flexible plant, drives' speed clamp on; "
+            f"{data['robots']} robots a preset, {data['preset_laps']}-lap episodes)",
+            "",
+            "| setting | preset | policy | path RMS [mm] | Δ RMS [mm] | worst robot Δ [mm] "
+            "| speed/plan | terminated | score [mm] | drive speed ratio max |",
+            "|---|---|---|---:|---:|---:|---:|---:|---:|---:|",
+        ]
+        for setting in settings:
+            for row in setting["presets"]:
+                lines.append(
+                    f"| {setting['setting']} | {row['preset']} | {row['policy']} "
+                    f"| {row['path_error_rms_mm_mean']:.4f} | {row['delta_rms_mm']:+.4f} "
+                    f"| {row['worst_robot_delta_mm']:.4f} | {row['path_speed_ratio_mean']:.5f} "
+                    f"| {row['terminated']} | {row['score_mm']:.4f} "
+                    f"| {row['drive_speed_ratio_max']:.4f} |"
+                )
+        lines += ["", "Ranking by score (best first):", ""]
+        for setting in settings:
+            ranks = "; ".join(
+                f"{preset}: {' < '.join(names)}" for preset, names in setting["ranking"].items()
+            )
+            lines.append(f"- {setting['setting']}: {ranks}")
+    lines += [
+        "",
+        "### Energy drift of free motion and raw physics cost per 4 ms period "
+        "(CPU time, best of interleaved rounds)",
+        "",
+        "| setting | rigid drift [J] | flexible drift [J] | rigid cost [µs] | flexible cost [µs] "
+        "| cost / RK4 1 ms (rigid, flexible) | verdict |",
+        "|---|---:|---:|---:|---:|---:|---|",
+    ]
+    for setting in settings:
+        fails = setting["fails"]
+        word = "reference" if fails is None else ("pass" if not fails else f"FAIL ({len(fails)})")
+        drift, cost = setting["energy_drift_j"], setting["physics_cost_us"]
+        ratio = ", ".join(f"{v:.2f}" for v in setting["cost_ratio_to_rk4_1ms"].values())
+        lines.append(
+            f"| {setting['setting']} | {drift['rigid']:.2e} | {drift['flexible']:.2e} "
+            f"| {cost['rigid']:.1f} | {cost['flexible']:.1f} | {ratio} | {word} |"
+        )
+    scale = ", ".join(f"{plant} {value:.1f} J" for plant, value in data["energy_scale_j"].items())
+    tolerance = data["tolerances"]
+    lines += [
+        "",
+        f"Kinetic energy scale of the free motion (max over the run): {scale}.",
+        "",
+        "A setting passes when every figure of the rigid and flexible plants' scenarios and "
+        f"of every preset stays within max({tolerance['relative']:.0%}, "
+        f"{tolerance['absolute_mm']:g} mm) of the reference's path RMS, "
+        f"{tolerance['relative']:.0%} of its lap period and speed ratio, the drive speed "
+        f"ratio within {tolerance['speed']:.1%} above the limit, and the policies' ranking "
+        "is the reference's (the flexible plant without the clamp is a diagnostic only).",
+        "",
+        "### Why each failing setting fails",
+        "",
+    ]
+    for setting in settings[1:]:
+        fails = setting["fails"]
+        if fails:
+            more = f"; … ({len(fails) - 6} more)" if len(fails) > 6 else ""
+            lines.append(f"- {setting['setting']}: {'; '.join(fails[:6])}{more}")
+    lines += [
+        "",
+        "### The speed limit by MuJoCo's own actuators (one flexible axis)",
+        "",
+        "Two one-sided velocity actuators at ±q̇_max instead of the deadbeat clamp; the "
+        "motor pushes at +τ_max against a 100 N m load from 0.9 q̇_max, 1 ms steps.",
+        "",
+        "| integrator | k_v dt / J | peak speed / limit | held speed / limit |",
+        "|---|---:|---:|---:|",
+        *(
+            f"| {row['integrator']} | {row['kv_dt_over_j']:g} | {row['peak']:.4f} "
+            f"| {row['held']:.4f} |"
+            for row in data["servo"]
+        ),
+        "",
+        (
+            f"Cheapest passing setting: **{data['cheapest_passing']}**."
+            if data["cheapest_passing"]
+            else "No candidate passes."
+        ),
+        "",
+    ]
+    return "\n".join(lines)
+
+
 def reproduce_page(inputs: Inputs) -> str:
     """docs/reproduce.md: per shipped figure and table, the command and its wall time."""
     tuned = inputs.tuned[1]
@@ -1134,6 +1327,20 @@ def reproduce_page(inputs: Inputs) -> str:
             "`python scripts/planners_table.py`",
             f"{_minutes(inputs.planners.get('wall_time_s')) or NOT_RECORDED}; machine: "
             f"{_recorded_machine(inputs.planners)}",
+        ),
+        (
+            "[the base controller at the zero action](benchmark.md)",
+            "; ".join(f"`{d['command']}`" for d in inputs.zero_action.values()),
+            "; ".join(
+                f"v{v} {_minutes(d.get('wall_time_s')) or NOT_RECORDED}"
+                for v, d in inputs.zero_action.items()
+            ),
+        ),
+        (
+            "[the integrator study](physics.md)",
+            f"`{inputs.integrator['command']}`",
+            f"{_minutes(inputs.integrator.get('wall_time_s')) or NOT_RECORDED}; machine: "
+            f"{_recorded_machine(inputs.integrator)}",
         ),
         (
             "[feasible robots](results/feasibility.md)",
@@ -1276,6 +1483,12 @@ def render_all(inputs: Inputs) -> dict[str, str]:
         "docs/bar.md": bar,
         "docs/planning.md": _replace_marked(inputs.planning, "planners", planners_section(inputs)),
         "docs/control.md": _replace_marked(inputs.control, "paper", paper_section(inputs)),
+        "docs/benchmark.md": _replace_marked(
+            inputs.benchmark, "zero-action", zero_action_section(inputs)
+        ),
+        "docs/physics.md": _replace_marked(
+            inputs.physics, "integrators", integrator_section(inputs)
+        ),
         "README.md": _replace_marked(inputs.readme, "headline", readme_headline(inputs.benchmarks)),
     }
 

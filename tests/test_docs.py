@@ -145,10 +145,11 @@ def _copy_inputs(tmp_path: Path) -> Path:
         "results/tuning_v2",
         "results/planning",
         "results/paper",
+        "results/physics",
     ):
         shutil.copytree(ROOT / folder, tmp_path / folder, ignore=shutil.ignore_patterns("*.zip"))
     (tmp_path / "docs").mkdir()
-    for page in ("bar.md", "planning.md", "control.md"):
+    for page in ("bar.md", "planning.md", "control.md", "physics.md", "benchmark.md"):
         shutil.copy(ROOT / "docs" / page, tmp_path / "docs" / page)
     shutil.copy(README, tmp_path / "README.md")
     return tmp_path
@@ -222,6 +223,26 @@ def test_the_paper_study_table_is_rendered_from_its_json(tmp_path, outputs):
     (root / "results" / "paper" / "results.json").write_text(json.dumps(data))
     changed = render.render_all(render.load_inputs(root))["docs/control.md"]
     assert "1.235 s" in changed
+
+
+def test_the_integrator_study_is_rendered_from_its_json(tmp_path, outputs):
+    """docs/physics.md's integrator tables come from results/physics/integrator.json:
+    every setting has its verdict row, and a changed figure or verdict changes the page."""
+    import json
+
+    page = outputs["docs/physics.md"]
+    data = json.loads((ROOT / "results" / "physics" / "integrator.json").read_text())
+    for setting in data["settings"]:
+        assert f"| {setting['setting']} | {setting['energy_drift_j']['rigid']:.2e} |" in page
+    root = _copy_inputs(tmp_path)
+    data["settings"][1]["scenarios"][0]["path_error_rms_mm"] = 9.87654
+    data["settings"][1]["fails"] = []
+    data["cheapest_passing"] = data["settings"][1]["setting"]
+    (root / "results" / "physics" / "integrator.json").write_text(json.dumps(data))
+    changed = render.render_all(render.load_inputs(root))["docs/physics.md"]
+    first = data["settings"][1]
+    assert f"| {first['setting']} | rigid | nominal | 9.8765 |" in changed
+    assert f"Cheapest passing setting: **{first['setting']}**." in changed
 
 
 def test_check_mode_names_a_stale_page(tmp_path, capsys):
