@@ -55,6 +55,9 @@ TUNING_V2 = Path("results/tuning_v2")
 PLANNERS_FILE = Path("results/planning/planners.json")
 PAPER_FILE = Path("results/paper/results.json")
 INTEGRATOR_FILE = Path("results/physics/integrator.json")
+CANDIDATES = "results/agents_v{version}/candidates"
+"""Reports (`scripts/agent_report.py --json`) of agents trained by a shipped recipe that
+do not ship, per version."""
 ZERO_ACTION = Path("results/benchmark")
 """`zero_action_v<N>.json` of each version (`scripts/check_env.py --version N`)."""
 PLANNER_ROWS = {
@@ -97,6 +100,7 @@ class Inputs:
     paper: dict[str, Any]
     integrator: dict[str, Any]
     zero_action: dict[int, dict[str, Any]]
+    candidates: dict[int, dict[str, dict[str, Any]]]
     readme: str
     bar: str
     planning: str
@@ -171,6 +175,14 @@ def load_inputs(root: Path = ROOT) -> Inputs:
         planners=_json(root, PLANNERS_FILE, sources, "planners"),
         paper=_json(root, PAPER_FILE, sources, "paper-study"),
         integrator=_json(root, INTEGRATOR_FILE, sources, "integrator-study"),
+        candidates={
+            version: {
+                path.stem: _json(root, path.relative_to(root), sources, f"candidate-{path.stem}")
+                for path in found
+            }
+            for version in BAR_VERSIONS
+            if (found := sorted((root / CANDIDATES.format(version=version)).glob("*.json")))
+        },
         zero_action={
             version: _json(
                 root, ZERO_ACTION / f"zero_action_v{version}.json", sources, f"z{version}"
@@ -488,6 +500,12 @@ def index_page(inputs: Inputs) -> str:
         "| [v2 tuning](tuning-v2.md) | each v2 baseline's tuning run per preset | "
         "`results/tuning_v2/*.yaml` |",
         *(
+            f"| [Agents not shipped, v{v}](candidates-v{v}.md) | agents trained by a shipped "
+            "recipe over 5 seeds and evaluated like the shipped ones, that miss the bar, and "
+            f"where | `{CANDIDATES.format(version=v)}/*.json` |"
+            for v in sorted(inputs.candidates, reverse=True)
+        ),
+        *(
             f"| [Robustness alternatives, v{v}](robustness-v{v}.md) | the agent alone, under "
             "the safety layer and other candidates on validation robots, and which is "
             f"shipped | `robustness_v{v}.json` |"
@@ -682,6 +700,73 @@ def agents_page(inputs: Inputs, version: int = 1) -> str:
         [
             AGENTS_INTRO[version]
             + "Rendered with `irb140_agents.agent_report.format_table`, the model cards' own table."
+        ],
+        body,
+    )
+
+
+def candidates_page(inputs: Inputs, version: int) -> str:
+    """docs/results/candidates-v<N>.md: agents of a shipped recipe that do not ship, with
+    their reports against the best baseline and the presets where they lose to it."""
+    from irb140_agents.agent_report import format_table
+
+    body = []
+    for name, report in inputs.candidates[version].items():
+        ev, runs, median = report["evaluation"], report["runs"], report["median_run"]
+        presets = report["presets"]
+        worse = [p for p, row in presets.items() if row["agent"]["ratio"] > 1.0]
+        missed = [p for p, row in presets.items() if not row["bar"]["holds"]]
+        verdict = (
+            f"Misses the bar on {', '.join(f'`{p}`' for p in missed)}"
+            + (
+                f" and scores worse than the best baseline on {', '.join(f'`{p}`' for p in worse)}"
+                if worse
+                else ""
+            )
+            + ": not shipped."
+            if missed
+            else "Meets the bar on every preset."
+        )
+        body += [
+            f"## `{name}`",
+            "",
+            report["config"].get("description", ""),
+            "",
+            verdict,
+            "",
+            *_provenance(
+                [
+                    (
+                        "file",
+                        f"`{inputs.sources[f'candidate-{name}']}` (`scripts/agent_report.py`)",
+                    ),
+                    (
+                        "training",
+                        f"`{report['config']['algorithm']}`, "
+                        f"{report['config']['timesteps']} steps a seed, seeds "
+                        + ", ".join(str(r["seed"]) for r in runs),
+                    ),
+                    (
+                        "robots",
+                        f"reset seeds {ev['seeds'][0]}-{ev['seeds'][1]} ({ev['episodes']} "
+                        f"per preset), {ev['laps']} laps",
+                    ),
+                    ("median seed", f"{median['seed']} ({median['rule']})"),
+                    ("machine", _machine(report)),
+                    ("commit", _commit(report)),
+                ]
+            ),
+            format_table(report),
+            "",
+        ]
+    return _page(
+        f"Agents not shipped (v{version})",
+        [
+            "Agents trained by a shipped recipe (`irb140 sweep` over its 5 training seeds) and "
+            "evaluated exactly as the shipped agents are (`scripts/agent_report.py` against the "
+            f"best baselines of `benchmark_v{version}.json`, on the same evaluation robots), "
+            "that do not ship because they miss the bar. Their reports stay so that the "
+            "figures can be checked and the recipes improved.",
         ],
         body,
     )
@@ -1134,7 +1219,7 @@ def zero_action_section(inputs: Inputs) -> str:
                 f"({row['path_error_rms_mm_worst']:.1f}) "
                 f"| {lifted['termination_rate']:.0%}{f' ({reasons})' if reasons else ''} "
                 f"| {lifted['path_error_rms_mm_mean']:.1f} ± {lifted['path_error_rms_mm_std']:.1f} "
-                f"| {row['final_lag_mm_mean']:.0f} |"
+                f"| {round(row['final_lag_mm_mean']):d} |"
             )
         slow = data["speed_scale"]
         lines += [
@@ -1467,6 +1552,10 @@ def render_all(inputs: Inputs) -> dict[str, str]:
         "docs/results/feasibility.md": feasibility_page(inputs),
         "docs/results/sweeps.md": sweeps_page(inputs),
         "docs/results/tuning-v2.md": tuning_v2_page(inputs),
+        **{
+            f"docs/results/candidates-v{v}.md": candidates_page(inputs, v)
+            for v in inputs.candidates
+        },
         **{
             f"docs/results/robustness-v{v}.md": robustness_page(inputs, v)
             for v in inputs.robustness

@@ -146,6 +146,8 @@ def _copy_inputs(tmp_path: Path) -> Path:
         "results/planning",
         "results/paper",
         "results/physics",
+        "results/benchmark",
+        "results/agents_v2",
     ):
         shutil.copytree(ROOT / folder, tmp_path / folder, ignore=shutil.ignore_patterns("*.zip"))
     (tmp_path / "docs").mkdir()
@@ -243,6 +245,47 @@ def test_the_integrator_study_is_rendered_from_its_json(tmp_path, outputs):
     first = data["settings"][1]
     assert f"| {first['setting']} | rigid | nominal | 9.8765 |" in changed
     assert f"Cheapest passing setting: **{first['setting']}**." in changed
+
+
+@pytest.mark.parametrize("version", [1, 2])
+def test_the_zero_action_tables_are_rendered_from_their_json(tmp_path, outputs, version):
+    """docs/benchmark.md's zero-action table of each version comes from
+    results/benchmark/zero_action_v<N>.json: every preset's row, and a changed figure in
+    the file changes the page."""
+    import json
+
+    page = outputs["docs/benchmark.md"]
+    path = Path("results") / "benchmark" / f"zero_action_v{version}.json"
+    data = json.loads((ROOT / path).read_text())
+    assert f"**`{data['env_id']}`**" in page
+    for preset, row in data["presets"].items():
+        assert f"| `{preset}` | {row['termination_rate']:.0%} " in page
+    root = _copy_inputs(tmp_path)
+    preset = next(iter(data["presets"]))
+    data["presets"][preset]["path_error_rms_mm_mean"] = 98.765
+    (root / path).write_text(json.dumps(data))
+    changed = render.render_all(render.load_inputs(root))["docs/benchmark.md"]
+    assert f"| `{preset}` | " in changed and "| 98.8 ± " in changed
+
+
+def test_an_agent_that_misses_the_bar_has_its_page_and_verdict(tmp_path, outputs):
+    """Each report under results/agents_v2/candidates/ gets its section on
+    docs/results/candidates-v2.md, with the presets where it misses the bar; a report
+    that holds the bar everywhere reads so."""
+    import json
+
+    page = outputs["docs/results/candidates-v2.md"]
+    path = Path("results") / "agents_v2" / "candidates" / "gains-v2.json"
+    report = json.loads((ROOT / path).read_text())
+    assert "## `gains-v2`" in page
+    missed = [p for p, row in report["presets"].items() if not row["bar"]["holds"]]
+    assert f"Misses the bar on {', '.join(f'`{p}`' for p in missed)}" in page
+    root = _copy_inputs(tmp_path)
+    for row in report["presets"].values():
+        row["bar"]["holds"] = True
+    (root / path).write_text(json.dumps(report))
+    changed = render.render_all(render.load_inputs(root))["docs/results/candidates-v2.md"]
+    assert "Meets the bar on every preset." in changed
 
 
 def test_check_mode_names_a_stale_page(tmp_path, capsys):
