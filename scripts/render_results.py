@@ -642,6 +642,23 @@ AGENTS_INTRO = {
 }
 
 
+def _training_row(report: dict[str, Any]) -> tuple[str, str]:
+    """An agent report's training: algorithm, steps and seeds."""
+    seeds = ", ".join(str(run["seed"]) for run in report["runs"])
+    config = report["config"]
+    return (
+        "training",
+        f"`{config['algorithm']}`, {config['timesteps']} steps a seed, seeds {seeds}",
+    )
+
+
+def _robots_row(report: dict[str, Any]) -> tuple[str, str]:
+    """An agent report's evaluation robots."""
+    ev = report["evaluation"]
+    low, high = ev["seeds"]
+    return ("robots", f"reset seeds {low}-{high} ({ev['episodes']} per preset), {ev['laps']} laps")
+
+
 def agents_page(inputs: Inputs, version: int = 1) -> str:
     """docs/results/agents[-v<N>].md: each shipped agent of `version` against the best
     baseline."""
@@ -650,7 +667,7 @@ def agents_page(inputs: Inputs, version: int = 1) -> str:
     figure = f"../figures/agents_v{version}_ratio.svg"
     body = [f"![Agents against the best baseline]({figure})", ""]
     for name, report in inputs.agents[version].items():
-        ev, runs = report["evaluation"], report["runs"]
+        runs = report["runs"]
         walls = ", ".join(f"seed {r['seed']} {_minutes(r['wall_time_s'])}" for r in runs)
         eval_walls = [
             row.get("wall_time_s")
@@ -674,19 +691,10 @@ def agents_page(inputs: Inputs, version: int = 1) -> str:
                 [
                     ("file", f"`{inputs.sources[name]}` (`scripts/agent_report.py`)"),
                     ("model card", f"`{PRETRAINED / (name + '.md')}`"),
-                    (
-                        "training",
-                        f"`{report['config']['algorithm']}`, "
-                        f"{report['config']['timesteps']} steps a seed, seeds "
-                        + ", ".join(str(r["seed"]) for r in runs),
-                    ),
+                    _training_row(report),
                     ("training wall time", walls),
                     ("evaluation wall time", eval_text),
-                    (
-                        "robots",
-                        f"reset seeds {ev['seeds'][0]}-{ev['seeds'][1]} ({ev['episodes']} "
-                        f"per preset), {ev['laps']} laps",
-                    ),
+                    _robots_row(report),
                     ("shipped seed", f"{median['seed']} (the median: {median['rule']})"),
                     ("machine", _machine(report)),
                     ("commit", _commit(report)),
@@ -712,7 +720,7 @@ def candidates_page(inputs: Inputs, version: int) -> str:
 
     body = []
     for name, report in inputs.candidates[version].items():
-        ev, runs, median = report["evaluation"], report["runs"], report["median_run"]
+        median = report["median_run"]
         presets = report["presets"]
         worse = [p for p, row in presets.items() if row["agent"]["ratio"] > 1.0]
         missed = [p for p, row in presets.items() if not row["bar"]["holds"]]
@@ -740,17 +748,8 @@ def candidates_page(inputs: Inputs, version: int) -> str:
                         "file",
                         f"`{inputs.sources[f'candidate-{name}']}` (`scripts/agent_report.py`)",
                     ),
-                    (
-                        "training",
-                        f"`{report['config']['algorithm']}`, "
-                        f"{report['config']['timesteps']} steps a seed, seeds "
-                        + ", ".join(str(r["seed"]) for r in runs),
-                    ),
-                    (
-                        "robots",
-                        f"reset seeds {ev['seeds'][0]}-{ev['seeds'][1]} ({ev['episodes']} "
-                        f"per preset), {ev['laps']} laps",
-                    ),
+                    _training_row(report),
+                    _robots_row(report),
                     ("median seed", f"{median['seed']} ({median['rule']})"),
                     ("machine", _machine(report)),
                     ("commit", _commit(report)),
