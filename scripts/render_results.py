@@ -58,6 +58,7 @@ INTEGRATOR_FILE = Path("results/physics/integrator.json")
 CANDIDATES = "results/agents_v{version}/candidates"
 """Reports (`scripts/agent_report.py --json`) of agents trained by a shipped recipe that
 do not ship, per version."""
+BASELINE_CONTROLLERS_FILE = Path("results/control/baseline_controllers.json")
 ZERO_ACTION = Path("results/benchmark")
 """`zero_action_v<N>.json` of each version (`scripts/check_env.py --version N`)."""
 PLANNER_ROWS = {
@@ -100,6 +101,7 @@ class Inputs:
     paper: dict[str, Any]
     integrator: dict[str, Any]
     zero_action: dict[int, dict[str, Any]]
+    baseline_controllers: dict[str, Any]
     candidates: dict[int, dict[str, dict[str, Any]]]
     readme: str
     bar: str
@@ -183,6 +185,9 @@ def load_inputs(root: Path = ROOT) -> Inputs:
             for version in BAR_VERSIONS
             if (found := sorted((root / CANDIDATES.format(version=version)).glob("*.json")))
         },
+        baseline_controllers=_json(
+            root, BASELINE_CONTROLLERS_FILE, sources, "baseline-controllers"
+        ),
         zero_action={
             version: _json(
                 root, ZERO_ACTION / f"zero_action_v{version}.json", sources, f"z{version}"
@@ -1189,6 +1194,49 @@ def _load(report: dict[str, Any]) -> str:
     return "" if not load else f", load average {load[0]:g} at the start, {load[1]:g} at the end"
 
 
+def baseline_controllers_section(inputs: Inputs) -> str:
+    """docs/control.md's table of the analytic controllers on the v1 plant, from
+    results/control/baseline_controllers.json (`scripts/baseline_controllers.py`)."""
+    data = inputs.baseline_controllers
+    low, high = data["seeds"]
+    labels = {
+        "orbital": "orbital PD+",
+        "pdplus": "PD+",
+        "orbital (true model: oracle)": "orbital PD+ with each robot's true rigid model (oracle)",
+        "orbital-adaptive {'form': 'slotine-li'}": '`orbital-adaptive`, `form="slotine-li"`',
+    }
+    lines = [
+        f"Measured on the v1 plant ({data['plant']}, one-sample delay, motor-side encoders, "
+        f"drive limits; {data['robots']} `paper` robots, seeds {low}-{high}; the paper's gains "
+        f"Kp {data['kp']:g}, Kd {data['kd']:g}; 3 laps from the orbit), from "
+        f"`{inputs.sources['baseline-controllers']}` (`{data['command'].strip()}`; commit "
+        f"{_commit(data)}, {_minutes(data.get('wall_time_s')) or NOT_RECORDED}):",
+        "",
+        "| controller | mean RMS path error | vs orbital PD+ (paired mean) | stopped |",
+        "|---|---|---|---|",
+    ]
+    for row in data["rows"]:
+        name = labels.get(row["controller"], f"`{row['controller']}`")
+        change = (
+            "—" if row["controller"] == "orbital" else f"{row['change_vs_orbital_percent']:+.0f} %"
+        )
+        lines.append(
+            f"| {name} | {row['path_error_rms_mm_mean']:.1f} mm | {change} | {row['stopped']} |"
+        )
+    nominal = data["link3_mass_kg"]["nominal"]
+    moved = "; ".join(
+        f"{labels.get(label, f'`{label}`')} {estimate['toward_truth']} of {data['robots']}"
+        for label, estimate in data["estimates"].items()
+    )
+    lines += [
+        "",
+        f"The link-3 mass estimate (from the nominal {nominal:.2f} kg) moves toward each "
+        f"robot's true mass on: {moved}.",
+        "",
+    ]
+    return "\n".join(lines)
+
+
 def zero_action_section(inputs: Inputs) -> str:
     """docs/benchmark.md's tables of each version's base controller at the zero action,
     from results/benchmark/zero_action_v<N>.json (`scripts/check_env.py`), newest first."""
@@ -1421,6 +1469,11 @@ def reproduce_page(inputs: Inputs) -> str:
             ),
         ),
         (
+            "[the controllers on the v1 plant](control.md)",
+            f"`{inputs.baseline_controllers['command'].strip()}`",
+            f"{_minutes(inputs.baseline_controllers.get('wall_time_s')) or NOT_RECORDED}",
+        ),
+        (
             "[the integrator study](physics.md)",
             f"`{inputs.integrator['command']}`",
             f"{_minutes(inputs.integrator.get('wall_time_s')) or NOT_RECORDED}; machine: "
@@ -1570,7 +1623,11 @@ def render_all(inputs: Inputs) -> dict[str, str]:
         },
         "docs/bar.md": bar,
         "docs/planning.md": _replace_marked(inputs.planning, "planners", planners_section(inputs)),
-        "docs/control.md": _replace_marked(inputs.control, "paper", paper_section(inputs)),
+        "docs/control.md": _replace_marked(
+            _replace_marked(inputs.control, "paper", paper_section(inputs)),
+            "baseline-controllers",
+            baseline_controllers_section(inputs),
+        ),
         "docs/benchmark.md": _replace_marked(
             inputs.benchmark, "zero-action", zero_action_section(inputs)
         ),

@@ -148,6 +148,7 @@ def _copy_inputs(tmp_path: Path) -> Path:
         "results/physics",
         "results/benchmark",
         "results/agents_v2",
+        "results/control",
     ):
         shutil.copytree(ROOT / folder, tmp_path / folder, ignore=shutil.ignore_patterns("*.zip"))
     (tmp_path / "docs").mkdir()
@@ -286,6 +287,24 @@ def test_an_agent_that_misses_the_bar_has_its_page_and_verdict(tmp_path, outputs
     (root / path).write_text(json.dumps(report))
     changed = render.render_all(render.load_inputs(root))["docs/results/candidates-v2.md"]
     assert "Meets the bar on every preset." in changed
+
+
+def test_the_controllers_table_is_rendered_from_its_json(tmp_path, outputs):
+    """docs/control.md's table of the analytic controllers on the v1 plant comes from
+    results/control/baseline_controllers.json: every controller's row, and a changed
+    figure changes the page."""
+    import json
+
+    page = outputs["docs/control.md"]
+    path = Path("results") / "control" / "baseline_controllers.json"
+    data = json.loads((ROOT / path).read_text())
+    for row in data["rows"]:
+        assert f"| {row['path_error_rms_mm_mean']:.1f} mm |" in page
+    root = _copy_inputs(tmp_path)
+    data["rows"][-1]["path_error_rms_mm_mean"] = 87.654
+    (root / path).write_text(json.dumps(data))
+    changed = render.render_all(render.load_inputs(root))["docs/control.md"]
+    assert "| 87.7 mm |" in changed
 
 
 def test_check_mode_names_a_stale_page(tmp_path, capsys):
