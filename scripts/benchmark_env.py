@@ -24,14 +24,21 @@ same run, and against the previous drawing of ours (72 capsules for the circle, 
 on). Headless: MUJOCO_GL=egl (the default here; Mesa's software EGL on a CPU machine)
 or osmesa.
 
+Every rate also goes to a JSON file (default results/speed/benchmark_env.json, written
+atomically, with the commit, machine, load and wall time), which
+`scripts/render_results.py` renders into docs/benchmark.md.
+
 Run: python scripts/benchmark_env.py [--steps N] [--threads T] [--rounds R] [--no-render]
+    [--json FILE]
 """
 
 from __future__ import annotations
 
 import argparse
 import os
+import sys
 import time
+from pathlib import Path
 
 os.environ.setdefault("MUJOCO_GL", "egl")  # read when MuJoCo creates its GL context
 
@@ -41,6 +48,7 @@ import numpy as np
 from mujoco import rollout as mj_rollout
 
 import irb140_env  # noqa: F401  (registers the ids)
+from irb140_env.files import write_json
 from irb140_env.sim.batch import BatchedLoop
 
 VERSIONS = {
@@ -249,14 +257,21 @@ def _reference(label: str) -> str:
     return ""
 
 
-def main() -> None:
+DEFAULT_JSON = Path("results/speed/benchmark_env.json")
+
+
+def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=20000, help="robot-steps per entry")
     parser.add_argument("--threads", type=int, default=None, help="physics threads")
     parser.add_argument("--rounds", type=int, default=3, help="interleaved rounds (best kept)")
     parser.add_argument("--frames", type=int, default=200, help="frames per render timing")
     parser.add_argument("--no-render", action="store_true", help="skip the rendering timing")
-    args = parser.parse_args()
+    parser.add_argument("--json", default=str(DEFAULT_JSON), metavar="FILE")
+    args = parser.parse_args(argv)
+    from irb140_agents.provenance import provenance
+
+    started, load_at_start = time.perf_counter(), os.getloadavg()[0]
     steps, threads = args.steps, args.threads
     cores = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
     entries = {
@@ -309,7 +324,28 @@ def main() -> None:
         )
     if not args.no_render:
         render_benchmark(args.frames)
+    Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+    write_json(
+        args.json,
+        {
+            "command": "python scripts/benchmark_env.py "
+            + " ".join(argv if argv is not None else sys.argv[1:]),
+            "cores": cores,
+            "steps": steps,
+            "rounds": args.rounds,
+            "robot_steps_per_s": rates,
+            "references": {
+                label: _reference(label) for label in rates if _reference(label) in rates
+            },
+            "targets": {"single_over_physics": 0.8, "batched_64_over_ceiling": 0.9},
+            "wall_time_s": round(time.perf_counter() - started, 1),
+            "load_average_1min": [round(load_at_start, 2), round(os.getloadavg()[0], 2)],
+            "provenance": provenance(),
+        },
+    )
+    print(f"wrote {args.json}")
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

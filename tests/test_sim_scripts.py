@@ -1,5 +1,6 @@
 """The simulation scripts run end to end (slow: run with pytest -m slow)."""
 
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -57,10 +58,12 @@ def test_benchmark_reports_real_time_factors():
 
 
 @pytest.mark.slow
-def test_env_benchmark_prints_each_versions_ratios_to_its_own_physics():
+def test_env_benchmark_prints_each_versions_ratios_to_its_own_physics(tmp_path):
     """scripts/benchmark_env.py runs every entry (v0, v1, v2: raw physics, rollout
-    ceiling, our physics, single and batched envs) and prints the ratios the env's speed
-    targets are stated in; the ratios' values are the machine's, not a test's."""
+    ceiling, our physics, single and batched envs), prints the ratios the env's speed
+    targets are stated in and writes every rate to its JSON file; the ratios' values are
+    the machine's, not a test's."""
+    report = tmp_path / "benchmark_env.json"
     result = subprocess.run(
         [
             sys.executable,
@@ -70,6 +73,8 @@ def test_env_benchmark_prints_each_versions_ratios_to_its_own_physics():
             "--rounds",
             "1",
             "--no-render",
+            "--json",
+            str(report),
         ],
         capture_output=True,
         text=True,
@@ -80,3 +85,5 @@ def test_env_benchmark_prints_each_versions_ratios_to_its_own_physics():
         assert f"  {version}: single " in result.stdout
         assert f"{version} our physics of 1 plants" in result.stdout
     assert "x its physics" in result.stdout and "x ceiling" in result.stdout
+    rates = json.loads(report.read_text())["robot_steps_per_s"]
+    assert rates["v2 single env"] > 0 and rates["Reacher-v5 single env"] > 0
