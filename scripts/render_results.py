@@ -59,6 +59,7 @@ CANDIDATES = "results/agents_v{version}/candidates"
 """Reports (`scripts/agent_report.py --json`) of agents trained by a shipped recipe that
 do not ship, per version."""
 BASELINE_CONTROLLERS_FILE = Path("results/control/baseline_controllers.json")
+SPEED_FILE = Path("results/speed/benchmark_env.json")
 ZERO_ACTION = Path("results/benchmark")
 """`zero_action_v<N>.json` of each version (`scripts/check_env.py --version N`)."""
 PLANNER_ROWS = {
@@ -102,6 +103,7 @@ class Inputs:
     integrator: dict[str, Any]
     zero_action: dict[int, dict[str, Any]]
     baseline_controllers: dict[str, Any]
+    speed: dict[str, Any]
     candidates: dict[int, dict[str, dict[str, Any]]]
     readme: str
     bar: str
@@ -188,6 +190,7 @@ def load_inputs(root: Path = ROOT) -> Inputs:
         baseline_controllers=_json(
             root, BASELINE_CONTROLLERS_FILE, sources, "baseline-controllers"
         ),
+        speed=_json(root, SPEED_FILE, sources, "speed"),
         zero_action={
             version: _json(
                 root, ZERO_ACTION / f"zero_action_v{version}.json", sources, f"z{version}"
@@ -1237,6 +1240,85 @@ def baseline_controllers_section(inputs: Inputs) -> str:
     return "\n".join(lines)
 
 
+SPEED_ROWS = (
+    ("raw mj_step(nstep=4), {plant} plant", "raw `mj_step(nstep=4)` of one plant"),
+    ("ceiling: mujoco.rollout of 64 plants", "ceiling: `mujoco.rollout` of 64 plants"),
+    ("ceiling: mujoco.rollout of 256 plants", "ceiling: `mujoco.rollout` of 256 plants"),
+    ("our physics of 1 plants", "our physics (`sim.physics`) of 1 plant"),
+    ("our physics of 64 plants", "our physics of 64 plants"),
+    ("our physics of 256 plants", "our physics of 256 plants"),
+    ("single env", "single env"),
+    ("batched env, N = 1", "batched env, N = 1"),
+    ("batched env, N = 8", "batched env, N = 8"),
+    ("batched env, N = 64", "batched env, N = 64"),
+    ("batched env, N = 256", "batched env, N = 256"),
+)
+"""`scripts/benchmark_env.py`'s entries per version (without the version prefix) and
+their labels on the page."""
+SPEED_PLANTS = {"v0": "rigid", "v1": "flexible", "v2": "flexible"}
+REACHER_ASYNC = 'make_vec("Reacher-v5", 2, "async")'
+CEILING_64 = "ceiling: mujoco.rollout of 64 plants"
+
+
+def _ratio(
+    rates: dict[str, float], label: str, reference: str = "our physics of 1 plants"
+) -> float:
+    """An entry's rate over its version's `reference` entry."""
+    return rates[label] / rates[f"{label.split()[0]} {reference}"]
+
+
+def speed_section(inputs: Inputs) -> str:
+    """docs/benchmark.md's speed table, from results/speed/benchmark_env.json
+    (`scripts/benchmark_env.py`)."""
+    data = inputs.speed
+    rates, references = data["robot_steps_per_s"], data["references"]
+    reacher = rates["Reacher-v5 single env"]
+    versions = [v for v in SPEED_PLANTS if f"{v} single env" in rates]
+
+    def cell(label: str) -> str:
+        if label not in rates:
+            return ""
+        text = f"{rates[label]:,.0f} ({rates[label] / reacher:.2f})".replace(",", " ")
+        if references.get(label) in rates:
+            text += f", **{rates[label] / rates[references[label]]:.2f}**"
+        return text
+
+    lines = [
+        f"From `{inputs.sources['speed']}` (`{data['command'].strip()}`; commit "
+        f"{_commit(data)}, {_minutes(data.get('wall_time_s')) or NOT_RECORDED}, machine: "
+        f"{_recorded_machine(data)}{_load(data)}): robot-steps/s, best of {data['rounds']} "
+        f"interleaved rounds of {data['steps']} steps an entry; in brackets the ratio to "
+        "Reacher-v5's single env, in bold the ratio to the entry's own reference (a single "
+        "env to our physics of one plant; our physics or a batched env of N robots to the "
+        "`mujoco.rollout` ceiling of N plants).",
+        "",
+        f"Reacher-v5: single env {cell('Reacher-v5 single env')}; "
+        f'`make_vec("Reacher-v5", 2, "async")` '
+        f"{cell(REACHER_ASYNC)}.",
+        "",
+        "| entry | " + " | ".join(f"{v} ({SPEED_PLANTS[v]} plant)" for v in versions) + " |",
+        "|---|" + "---|" * len(versions),
+    ]
+    for key, label in SPEED_ROWS:
+        cells = [cell(f"{v} {key.format(plant=SPEED_PLANTS[v])}") for v in versions]
+        lines.append(f"| {label} | " + " | ".join(cells) + " |")
+    targets = data["targets"]
+    lines += [
+        "",
+        f"Targets: a single env ≥ {targets['single_over_physics']:g}× our physics of one "
+        f"plant, the batched env at N = 64 ≥ {targets['batched_64_over_ceiling']:g}× the "
+        "ceiling of 64 plants. In this run: "
+        + "; ".join(
+            f"{v} {_ratio(rates, f'{v} single env'):.2f}× and "
+            f"{_ratio(rates, f'{v} batched env, N = 64', CEILING_64):.2f}×"
+            for v in versions
+        )
+        + ".",
+        "",
+    ]
+    return "\n".join(lines)
+
+
 def zero_action_section(inputs: Inputs) -> str:
     """docs/benchmark.md's tables of each version's base controller at the zero action,
     from results/benchmark/zero_action_v<N>.json (`scripts/check_env.py`), newest first."""
@@ -1474,6 +1556,12 @@ def reproduce_page(inputs: Inputs) -> str:
             f"{_minutes(inputs.baseline_controllers.get('wall_time_s')) or NOT_RECORDED}",
         ),
         (
+            "[the env's speed](benchmark.md)",
+            f"`{inputs.speed['command'].strip()}`",
+            f"{_minutes(inputs.speed.get('wall_time_s')) or NOT_RECORDED}; machine: "
+            f"{_recorded_machine(inputs.speed)}",
+        ),
+        (
             "[the integrator study](physics.md)",
             f"`{inputs.integrator['command']}`",
             f"{_minutes(inputs.integrator.get('wall_time_s')) or NOT_RECORDED}; machine: "
@@ -1629,7 +1717,9 @@ def render_all(inputs: Inputs) -> dict[str, str]:
             baseline_controllers_section(inputs),
         ),
         "docs/benchmark.md": _replace_marked(
-            inputs.benchmark, "zero-action", zero_action_section(inputs)
+            _replace_marked(inputs.benchmark, "zero-action", zero_action_section(inputs)),
+            "speed",
+            speed_section(inputs),
         ),
         "docs/physics.md": _replace_marked(
             inputs.physics, "integrators", integrator_section(inputs)

@@ -149,6 +149,7 @@ def _copy_inputs(tmp_path: Path) -> Path:
         "results/benchmark",
         "results/agents_v2",
         "results/control",
+        "results/speed",
     ):
         shutil.copytree(ROOT / folder, tmp_path / folder, ignore=shutil.ignore_patterns("*.zip"))
     (tmp_path / "docs").mkdir()
@@ -305,6 +306,26 @@ def test_the_controllers_table_is_rendered_from_its_json(tmp_path, outputs):
     (root / path).write_text(json.dumps(data))
     changed = render.render_all(render.load_inputs(root))["docs/control.md"]
     assert "| 87.7 mm |" in changed
+
+
+def test_the_speed_table_is_rendered_from_its_json(tmp_path, outputs):
+    """docs/benchmark.md's speed table comes from results/speed/benchmark_env.json: each
+    version's single env and its ratio to its own physics, and a changed rate changes
+    the page."""
+    import json
+
+    page = outputs["docs/benchmark.md"]
+    path = Path("results") / "speed" / "benchmark_env.json"
+    data = json.loads((ROOT / path).read_text())
+    rates = data["robot_steps_per_s"]
+    for version in ("v0", "v1", "v2"):
+        single = rates[f"{version} single env"] / rates[f"{version} our physics of 1 plants"]
+        assert f", **{single:.2f}**" in page
+    root = _copy_inputs(tmp_path)
+    data["robot_steps_per_s"]["v2 single env"] = 1234567.0
+    (root / path).write_text(json.dumps(data))
+    changed = render.render_all(render.load_inputs(root))["docs/benchmark.md"]
+    assert "1 234 567 (" in changed
 
 
 def test_check_mode_names_a_stale_page(tmp_path, capsys):
