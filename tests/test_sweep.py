@@ -121,6 +121,7 @@ def ray_local():
     ray.shutdown()
 
 
+@pytest.mark.slow  # a Ray sweep with a fault and a resume (90-140 s on 2 cores)
 def test_failed_trial_is_retried_from_its_checkpoint(tmp_path, ray_local):
     """The trial raises in its first attempt after its first evaluation (768 steps); Tune
     retries it (max_failures 1) and the retry continues from the latest checkpoint to the
@@ -170,6 +171,7 @@ def _results(tune_trial: Path) -> list[dict]:
     return [json.loads(line) for line in (tune_trial / "result.json").read_text().splitlines()]
 
 
+@pytest.mark.slow  # a Ray sweep with a fault and a resume (90-140 s on 2 cores)
 def test_interrupted_sweep_resumes_without_rerunning_finished_trials(tmp_path, ray_local):
     """Ctrl-C (SIGINT) once the first of 3 sequential trials has finished: the command
     exits 130 naming the resume command; `--resume` runs the rest, and the finished

@@ -286,6 +286,7 @@ def test_tune_deleted_mid_sweep_then_resume_keeps_every_result(tmp_path, ray_loc
     assert {_key(p): _stamp(p) for p in folders} == stamps, "a finished trial was trained again"
 
 
+@pytest.mark.slow  # a Ray sweep with a fault and a resume (90-140 s on 2 cores)
 def test_damaged_trial_checkpoints_and_results_fall_back_to_a_complete_checkpoint(
     tmp_path, ray_local
 ):
