@@ -122,20 +122,18 @@ def main(argv: list[str] | None = None) -> int:
         runs = [episode(env, seed) for seed in seeds]
         results["presets"][preset] = {**summary(runs), "runs": runs}
         lifted = gym.make(env_id, randomization=preset, path_error_limit_mm=1e9)
-        results["presets"][preset]["bound_lifted"] = summary([episode(lifted, s) for s in seeds])
-        s = results["presets"][preset]
+        results["presets"][preset]["bound_lifted"] = summary([episode(lifted, i) for i in seeds])
+        row = results["presets"][preset]
         print(
-            f"{preset:<11} terminated {s['termination_rate']:.0%}, RMS "
-            f"{s['path_error_rms_mm_mean']:.1f} mm; bound lifted: stopped "
-            f"{s['bound_lifted']['termination_rate']:.0%}",
+            f"{preset:<11} terminated {row['termination_rate']:.0%}, RMS "
+            f"{row['path_error_rms_mm_mean']:.1f} mm; bound lifted: stopped "
+            f"{row['bound_lifted']['termination_rate']:.0%}",
             flush=True,
         )
-    results["speed_scale"] = {
-        str(scale): summary(
-            [episode(gym.make(env_id, randomization="paper", speed_scale=scale), s) for s in seeds]
-        )
-        for scale in (1.0, 0.95)
-    }
+    results["speed_scale"] = {}
+    for scale in (1.0, 0.95):
+        slow = gym.make(env_id, randomization="paper", speed_scale=scale)
+        results["speed_scale"][str(scale)] = summary([episode(slow, i) for i in seeds])
     envs = {V0: gym.make(V0), env_id: gym.make(env_id), rigid: gym.make(env_id, plant="rigid")}
     walls: dict[str, list[float]] = {k: [] for k in envs}
     steps: dict[str, int] = {k: 0 for k in envs}

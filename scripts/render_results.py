@@ -1186,10 +1186,8 @@ def paper_section(inputs: Inputs) -> str:
     return "\n".join(lines)
 
 
-def _figure(value: float | None, digits: int, sign: bool = False) -> str:
-    if value is None:
-        return "—"
-    return f"{value:+.{digits}f}" if sign else f"{value:.{digits}f}"
+def _or_dash(value: float | None, digits: int) -> str:
+    return "—" if value is None else f"{value:.{digits}f}"
 
 
 def _load(report: dict[str, Any]) -> str:
@@ -1390,9 +1388,9 @@ def integrator_section(inputs: Inputs) -> str:
         for row in setting["scenarios"]:
             lines.append(
                 f"| {setting['setting']} | {row['plant']} | {row['scenario']} "
-                f"| {_figure(row['path_error_rms_mm'], 4)} | {_figure(row['delta_rms_mm'], 4)} "
-                f"| {row['error_difference_rms_mm']:.4f} | {_figure(row['lap_period_s'], 5)} "
-                f"| {_figure(row['drive_speed_ratio_max'], 4)} |"
+                f"| {_or_dash(row['path_error_rms_mm'], 4)} | {_or_dash(row['delta_rms_mm'], 4)} "
+                f"| {row['error_difference_rms_mm']:.4f} | {_or_dash(row['lap_period_s'], 5)} "
+                f"| {_or_dash(row['drive_speed_ratio_max'], 4)} |"
             )
     if settings[0]["presets"]:
         lines += [
