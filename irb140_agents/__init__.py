@@ -5,14 +5,15 @@ a Stable-Baselines3 factory driven by YAML configs, training, evaluation and the
 `ShieldedPolicy(policy, envelope)` puts the safety layer over any policy
 (`irb140_agents.shield`).
 
-Importing `irb140_agents` imports neither torch nor Stable-Baselines3; `irb140_agents.factory`,
-`irb140_agents.train`, trained policies and `load_pretrained` do.
+Importing `irb140_agents` imports neither torch nor Stable-Baselines3;
+`irb140_agents.training.factory`, `irb140_agents.training.train`, trained policies and
+`load_pretrained` do.
 """
 
-from .baselines import BASELINES, ConstantPolicy, make_baseline
-from .config import ALGORITHMS, TrainConfig, load_config
+from .baselines.analytic import BASELINES, ConstantPolicy, make_baseline
 from .loading import load_pretrained
 from .shield import Envelope, ShieldedPolicy, calibrate_envelope
+from .training.config import ALGORITHMS, TrainConfig, load_config
 
 __all__ = [
     "BASELINES",

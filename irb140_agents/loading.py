@@ -65,7 +65,7 @@ def load_pretrained(name: str, **env_kwargs: Any) -> tuple[Any, gym.Env]:
     from .resources import require_extra
 
     require_extra("demo")
-    from .factory import load_trained  # torch and SB3
+    from .training.factory import load_trained  # torch and SB3
 
     bare = name.removeprefix("pretrained:")
     if bare not in PRETRAINED:

@@ -1,6 +1,6 @@
 """Resolve a policy SPEC (as given to `irb140 evaluate --policy`) to a policy object.
 
-SPEC is an analytic baseline (`irb140_agents.baselines`: `orbital`, `pdplus`, `high-gain`,
+SPEC is an analytic baseline (`irb140_agents.baselines.analytic`: `orbital`, `pdplus`, `high-gain`,
 `best-fixed-gains[:<preset>]`, `computed-torque`, `orbital-computed-torque`, `pid`,
 `adaptive`, `orbital-adaptive`), a shipped agent (`pretrained:gains`, `pretrained:residual`
 on v0; `pretrained:gains-v1`, `pretrained:residual-v1`, `pretrained:gains-residual-v1` on
@@ -14,7 +14,7 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from .baselines import FIXED_BASELINES, TUNED_BASELINES, is_baseline, make_baseline
+from .baselines.analytic import FIXED_BASELINES, TUNED_BASELINES, is_baseline, make_baseline
 from .resources import PRETRAINED as PRETRAINED_FOLDER
 from .resources import shipped_folder
 
@@ -76,7 +76,8 @@ def resolve_policy(
     tuned_file: str | Path | None = None,
 ) -> Any:
     """The policy for `spec`; a baseline for `env_id` (default: the latest version) with
-    its tuned values for preset `randomization` (see `irb140_agents.baselines.make_baseline`).
+    its tuned values for preset `randomization` (see
+    `irb140_agents.baselines.analytic.make_baseline`).
 
     Raises:
         ValueError: an unknown name (listing the choices), a missing or corrupted file, or
@@ -84,7 +85,7 @@ def resolve_policy(
     """
     if is_baseline(spec):
         return make_baseline(spec, env_id, randomization, tuned_file)
-    from .factory import load_trained  # torch and SB3 only for trained agents
+    from .training.factory import load_trained  # torch and SB3 only for trained agents
 
     if spec.startswith("pretrained:"):
         name = spec.split(":", 1)[1]

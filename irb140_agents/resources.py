@@ -6,7 +6,7 @@ clone, from `pip install .` and from a wheel:
 | folder | files |
 |---|---|
 | `irb140_agents/configs/` | training configs, sweeps (`sweep_*.yaml`), best-fixed gains, |
-|   | the tuned baselines (`baselines_v<N>.yaml`, `irb140_agents.tuning`), rl-zoo3's |
+|   | the tuned baselines (`baselines_v<N>.yaml`, `irb140_agents.baselines.tuning`), rl-zoo3's |
 |   | `zoo_<algo>.yml` |
 | `irb140_agents/pretrained/` | the shipped agents (`gains.zip`, `residual.zip`) and their |
 |   | evaluations |

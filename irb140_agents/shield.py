@@ -38,7 +38,7 @@ SYNC_ERROR_INDEX = slice(3, 6)
 
 def _y_scale_rad() -> float:
     # Imported on use: `irb140_env.envs` loads the simulator, and importing
-    # `irb140_agents` (hence this module) must stay light for `irb140_agents.explain`.
+    # `irb140_agents` (hence this module) must stay light for `irb140_agents.evaluation.explain`.
     from irb140_env.envs.episode import Y_SCALE_RAD
 
     return Y_SCALE_RAD
@@ -174,7 +174,7 @@ def calibrate_envelope(
     Raises:
         ValueError: margin <= 0, or no seeds or presets.
     """
-    from .evaluation import evaluate_policy
+    from .evaluation.loop import evaluate_policy
 
     if not margin > 0:
         raise ValueError(f"margin {margin!r}: need a number > 0")

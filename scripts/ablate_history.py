@@ -17,7 +17,7 @@ from typing import Any
 
 import numpy as np
 
-from irb140_agents.evaluation import evaluate_policy
+from irb140_agents.evaluation.loop import evaluate_policy
 from irb140_agents.policies import resolve_policy
 from irb140_env.envs.episode import HISTORY_FRAME_SIZE
 

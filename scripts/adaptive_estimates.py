@@ -17,7 +17,7 @@ import argparse
 import numpy as np
 
 import irb140_env
-from irb140_agents.baselines import make_baseline
+from irb140_agents.baselines.analytic import make_baseline
 from irb140_env.robot.regressor import link3_parameters
 
 ENV_ID = "IRB140/CircleTracking-v1"

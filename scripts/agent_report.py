@@ -1,5 +1,5 @@
 """Learned agents of several training seeds against the best tuned analytic baseline, per
-preset (`irb140_agents.agent_report`): evaluates every run's final agent on the baselines'
+preset (`irb140_agents.reports.agent_report`): evaluates every run's final agent on the baselines'
 evaluation robots, prints a markdown table; with --bundle-median ships the median seed's
 bundle with its JSON report and model card.
 
@@ -13,7 +13,7 @@ that overlap the training's, a baseline file of other robots, ...).
 
 from __future__ import annotations
 
-from irb140_agents.agent_report import main
+from irb140_agents.reports.agent_report import main
 
 if __name__ == "__main__":
     raise SystemExit(main())

@@ -39,9 +39,9 @@ def choose(
     """Every candidate's validation scores and their ranking (the report's JSON)."""
     import numpy as np
 
-    from irb140_agents.baselines import make_baseline
+    from irb140_agents.baselines.analytic import make_baseline
     from irb140_agents.env_versions import score_rule_for
-    from irb140_agents.evaluation import evaluate_policy, summary_scores
+    from irb140_agents.evaluation.loop import evaluate_policy, summary_scores
     from irb140_agents.provenance import provenance
 
     rule = score_rule_for(env_id)

@@ -76,8 +76,8 @@ def compare(
     log=print,
 ) -> dict[str, Any]:
     """The comparison's report (the JSON)."""
-    from irb140_agents.baselines import ConstantPolicy
-    from irb140_agents.evaluation import env_score, evaluate_policy, make_env, policy_env_id
+    from irb140_agents.baselines.analytic import ConstantPolicy
+    from irb140_agents.evaluation.loop import env_score, evaluate_policy, make_env, policy_env_id
     from irb140_agents.policies import resolve_policy
     from irb140_agents.provenance import provenance
     from irb140_agents.shield import ShieldedPolicy, calibrate_envelope

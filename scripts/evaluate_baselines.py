@@ -29,8 +29,8 @@ import sys
 import time
 from pathlib import Path
 
-from irb140_agents.bar_tables import evaluation_table
-from irb140_agents.baselines import FIXED_BASELINES, TUNED_BASELINES
+from irb140_agents.baselines.analytic import FIXED_BASELINES, TUNED_BASELINES
+from irb140_agents.reports.bar_tables import evaluation_table
 from irb140_env.files import write_text
 
 BASELINE_ORDER = FIXED_BASELINES + TUNED_BASELINES
@@ -39,7 +39,7 @@ REFERENCE = "best-fixed-gains"
 
 
 def _check_disjoint(tuned_file: Path | None, env_id: str, seeds: list[int]) -> None:
-    from irb140_agents.tuning import load_tuned, tuned_file_for
+    from irb140_agents.baselines.tuning import load_tuned, tuned_file_for
 
     path = tuned_file or tuned_file_for(env_id)
     if not path.is_file():
@@ -56,7 +56,7 @@ def _check_disjoint(tuned_file: Path | None, env_id: str, seeds: list[int]) -> N
 
 def _usable(names, env_id, preset, tuned_file) -> tuple[list[str], dict[str, str]]:
     """The baselines that resolve and whose env builds, and why the others do not."""
-    from irb140_agents.evaluate import usable_policies
+    from irb140_agents.evaluation.evaluate import usable_policies
 
     return usable_policies(names, env_id, preset, tuned_file)
 
@@ -73,8 +73,8 @@ def _penalized(entry: dict, penalty_mm: float) -> list[float]:
 def evaluate_preset(
     env_id: str, preset: str, episodes: int, seed: int, laps: int, tuned_file: Path | None
 ) -> dict:
-    from irb140_agents.evaluate import paired_comparison, run_evaluation
-    from irb140_agents.evaluation import make_env
+    from irb140_agents.evaluation.evaluate import paired_comparison, run_evaluation
+    from irb140_agents.evaluation.loop import make_env
 
     names, skipped = _usable(BASELINE_ORDER, env_id, preset, tuned_file)
     started = time.perf_counter()
@@ -129,7 +129,7 @@ def markdown(reports: dict[str, dict]) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     from irb140_agents.env_versions import check_preset, env_version, latest_env_id, presets_for
-    from irb140_agents.evaluate import write_json
+    from irb140_agents.evaluation.evaluate import write_json
     from irb140_agents.resources import PRETRAINED, shipped_folder
 
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])

@@ -168,8 +168,8 @@ class Watched:
 
 
 def run_presets(setting: Setting, robots: int, laps: int, policies: dict, result: Result) -> None:
-    from irb140_agents.evaluation import make_batch_env, run_batch
-    from irb140_agents.tuning import EVALUATION_SEED_START, episode_score
+    from irb140_agents.baselines.tuning import EVALUATION_SEED_START, episode_score
+    from irb140_agents.evaluation.loop import make_batch_env, run_batch
 
     seeds = list(range(EVALUATION_SEED_START, EVALUATION_SEED_START + robots))
     for preset in PRESETS:

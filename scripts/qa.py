@@ -674,7 +674,7 @@ def _resumable(run: Path) -> str | None:
     """Why `run` can no longer be resumed (or lost evaluation rows), else None."""
     sys.path.insert(0, str(ROOT))
     try:
-        from irb140_agents.train import find_checkpoint
+        from irb140_agents.training.train import find_checkpoint
 
         with contextlib.redirect_stderr(io.StringIO()):
             find_checkpoint(run, normalize=False)
@@ -693,7 +693,7 @@ def _sweep_state_left(sweep: Path) -> str | None:
     if not tune.exists():
         return None
     sys.path.insert(0, str(ROOT))
-    from irb140_agents.sweep_state import _trial_files_problem, _tune_state_problem
+    from irb140_agents.sweeps.state import _trial_files_problem, _tune_state_problem
 
     problem = _tune_state_problem(tune) or _trial_files_problem(tune)
     return None if problem is None else f"Tune's state left cut short: {problem}"
@@ -1012,7 +1012,7 @@ def _sweep_type_cases(work: Path, rng: random.Random, quick: bool) -> list[Verdi
     import yaml
 
     sys.path.insert(0, str(ROOT))
-    from irb140_agents.sweep_config import load_sweep
+    from irb140_agents.sweeps.config import load_sweep
 
     write_text(work / "train.yaml", TRAIN_CONFIG)
     base = yaml.safe_load(SWEEP_CONFIG.format(train="train.yaml"))

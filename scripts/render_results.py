@@ -14,7 +14,7 @@ plant, `results/paper/results.json`, and the integrator study,
 `results/physics/integrator.json`.
 
 Outputs: `docs/results/*.md`, `docs/reproduce.md`, `docs/figures/*.svg`, the marked
-sections of `docs/bar.md` (through `irb140_agents.bar_tables`), `docs/planning.md` and
+sections of `docs/bar.md` (through `irb140_agents.reports.bar_tables`), `docs/planning.md` and
 `docs/control.md` and `docs/physics.md`, and the
 section of `README.md`
 between `<!-- begin headline -->` and `<!-- end headline -->`. Every number on them is read
@@ -539,7 +539,7 @@ def index_page(inputs: Inputs) -> str:
 def best_baselines_page(inputs: Inputs, version: int) -> str:
     """docs/results/best-baselines[-v<N>].md: per preset the best baseline and the
     ranking of version `version`'s benchmark."""
-    from irb140_agents.bar_tables import policy_table
+    from irb140_agents.reports.bar_tables import policy_table
 
     b, tuned = inputs.benchmarks[version], inputs.tuned[version]
     walls = ", ".join(f"{p} {e['wall_time_s']:.0f} s" for p, e in b["presets"].items())
@@ -670,7 +670,7 @@ def _robots_row(report: dict[str, Any]) -> tuple[str, str]:
 def agents_page(inputs: Inputs, version: int = 1) -> str:
     """docs/results/agents[-v<N>].md: each shipped agent of `version` against the best
     baseline."""
-    from irb140_agents.agent_report import format_table
+    from irb140_agents.reports.agent_report import format_table
 
     figure = f"../figures/agents_v{version}_ratio.svg"
     body = [f"![Agents against the best baseline]({figure})", ""]
@@ -715,7 +715,8 @@ def agents_page(inputs: Inputs, version: int = 1) -> str:
         f"Agents against the best baseline (v{version})",
         [
             AGENTS_INTRO[version]
-            + "Rendered with `irb140_agents.agent_report.format_table`, the model cards' own table."
+            + "Rendered with `irb140_agents.reports.agent_report.format_table`, the model cards' "
+            "own table."
         ],
         body,
     )
@@ -724,7 +725,7 @@ def agents_page(inputs: Inputs, version: int = 1) -> str:
 def candidates_page(inputs: Inputs, version: int) -> str:
     """docs/results/candidates-v<N>.md: agents of a shipped recipe that do not ship, with
     their reports against the best baseline and the presets where they lose to it."""
-    from irb140_agents.agent_report import format_table
+    from irb140_agents.reports.agent_report import format_table
 
     body = []
     for name, report in inputs.candidates[version].items():
@@ -781,7 +782,7 @@ def candidates_page(inputs: Inputs, version: int) -> str:
 
 def baselines_v1_page(inputs: Inputs) -> str:
     """docs/results/baselines-v1.md: the v1 evaluation of every rigid-model baseline."""
-    from irb140_agents.bar_tables import evaluation_table
+    from irb140_agents.reports.bar_tables import evaluation_table
 
     body: list[str] = []
     for preset, report in inputs.baselines.items():
@@ -905,7 +906,7 @@ def v0_page(inputs: Inputs) -> str:
 
 def feasibility_page(inputs: Inputs) -> str:
     """docs/results/feasibility.md: the share of feasible robots, v1 and v2."""
-    from irb140_agents.bar_tables import feasibility_rows
+    from irb140_agents.reports.bar_tables import feasibility_rows
 
     body: list[str] = []
     for version, report in inputs.feasibility.items():
@@ -1587,7 +1588,8 @@ def reproduce_page(inputs: Inputs) -> str:
         (
             "[v2 tuning](results/tuning-v2.md), `irb140_agents/configs/baselines_v2.yaml`",
             "the loop of `results/tuning_v2/README.md`, then its entries merged into "
-            "`irb140_agents/configs/baselines_v2.yaml` (`irb140_agents.tuned_store.store_result`)",
+            "`irb140_agents/configs/baselines_v2.yaml` "
+            "(`irb140_agents.baselines.tuned_store.store_result`)",
             "each entry's `wall_time_s` on the page",
         ),
         (
@@ -1667,7 +1669,7 @@ def _replace_marked(page: str, name: str, text: str) -> str:
 
 def render_all(inputs: Inputs) -> dict[str, str]:
     """Every output, relative path -> text."""
-    from irb140_agents.bar_tables import render as render_bar
+    from irb140_agents.reports.bar_tables import render as render_bar
 
     bar = inputs.bar
     for version in BAR_VERSIONS:

@@ -1,9 +1,9 @@
 """Tune the analytic baselines of one env version on each preset's training robots
-(Optuna CMA-ES, `irb140_agents.tuning`) and write the tuned file the baseline names read.
+(Optuna CMA-ES, `irb140_agents.baselines.tuning`) and write the tuned file the baseline names read.
 
 For every preset (default: the version's tuning presets, `irb140_agents.env_versions`) and
-baseline (default: every one in `irb140_agents.tuning.SEARCH_SPACES` whose base controller the
-env has), `--trials` candidates, each `--robots` training robots (reset seeds
+baseline (default: every one in `irb140_agents.baselines.tuning.SEARCH_SPACES` whose base controller
+the env has), `--trials` candidates, each `--robots` training robots (reset seeds
 `--first-seed` ... + robots - 1, below the evaluation seeds >= 100000) of `--laps` laps,
 run as one batch. Each result is merged into `--out` as soon as it is done (default:
 the shipped `irb140_agents/configs/baselines_v<N>.yaml`; several processes, e.g. one a preset,
@@ -34,8 +34,8 @@ import numpy as np
 
 def _supported(env_id: str, baselines: list[str]) -> tuple[list[str], dict[str, str]]:
     """The baselines whose base controller `env_id` has, and why the others are not."""
-    from irb140_agents.evaluation import make_env
-    from irb140_agents.tuning import SEARCH_SPACES
+    from irb140_agents.baselines.tuning import SEARCH_SPACES
+    from irb140_agents.evaluation.loop import make_env
 
     kept, skipped = [], {}
     for name in baselines:
@@ -53,10 +53,10 @@ def _supported(env_id: str, baselines: list[str]) -> tuple[list[str], dict[str, 
 def measure(
     env_id: str, baselines: list[str], robots: int, laps: int, preset: str, repeats: int = 3
 ) -> None:
-    from irb140_agents.baselines import ConstantPolicy
+    from irb140_agents.baselines.analytic import ConstantPolicy
+    from irb140_agents.baselines.tuning import SEARCH_SPACES, training_seeds
     from irb140_agents.env_versions import per_joint_gains
-    from irb140_agents.evaluation import RobotRunner
-    from irb140_agents.tuning import SEARCH_SPACES, training_seeds
+    from irb140_agents.evaluation.loop import RobotRunner
 
     seeds = training_seeds(robots)
     per_joint = per_joint_gains(env_id)
@@ -91,15 +91,20 @@ def measure(
 
 
 def main(argv: list[str] | None = None) -> int:
-    from irb140_agents.env_versions import latest_env_id, tuning_presets_for
-    from irb140_agents.tuning import (
+    from irb140_agents.baselines.tuning import (
         SEARCH_SPACES,
         BoundaryOptimum,
         check_interior,
         store_result,
         tuned_file_for,
     )
-    from irb140_agents.tuning_table import TuningJob, TuningSettings, run_table, stored_entry
+    from irb140_agents.baselines.tuning_table import (
+        TuningJob,
+        TuningSettings,
+        run_table,
+        stored_entry,
+    )
+    from irb140_agents.env_versions import latest_env_id, tuning_presets_for
 
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--env-id", default=None, help="default: the latest version")
@@ -150,7 +155,7 @@ def main(argv: list[str] | None = None) -> int:
         metavar="N",
         help="tunings side by side as Ray tasks of one CPU each, at most N at once (default "
         "1: one after another in this process); a job starts once the tunings its warm "
-        "start reads are done (irb140_agents.tuning_table)",
+        "start reads are done (irb140_agents.baselines.tuning_table)",
     )
     parser.add_argument(
         "--address",

@@ -20,7 +20,7 @@ os.environ.setdefault("MKL_NUM_THREADS", "1")
 # end on one of them running alone. Measured on a fresh clone, 2 cores, the default
 # suite: 577 s in one process, 370 s so; `--dist worksteal` or `load` (chunks of tests a
 # worker) and `loadfile` (a file a worker) 765-787 s. Several tests may start Ray at
-# once, each its own embedded instance (`sweep_ray.connect` never joins another).
+# once, each its own embedded instance (`sweeps.ray_connect.connect` never joins another).
 LONG_FILES = (
     "test_sweep.py",
     "test_sweep_faults.py",

@@ -1,5 +1,5 @@
-"""`scripts/agent_report.py` (`irb140_agents.agent_report`): three tiny training runs of the v1
-gains config evaluated on 3 robots x 1 lap of two presets against small hand-written
+"""`scripts/agent_report.py` (`irb140_agents.reports.agent_report`): three tiny training runs of the
+v1 gains config evaluated on 3 robots x 1 lap of two presets against small hand-written
 baseline files whose best baseline and mean score are known; the statistics on
 synthetic numbers; the refusals."""
 
@@ -15,16 +15,16 @@ from scipy import stats
 
 pytest.importorskip("stable_baselines3")
 
-from irb140_agents import agent_report  # noqa: E402
-from irb140_agents.agent_report import (  # noqa: E402
+from irb140_agents.reports import agent_report  # noqa: E402
+from irb140_agents.reports.agent_report import (  # noqa: E402
     compare_preset,
     main,
     median_run,
     ratio_interval,
     report_scores,
 )
-from irb140_agents.config import TrainConfig, load_config  # noqa: E402
 from irb140_agents.resources import CONFIGS, shipped_file  # noqa: E402
+from irb140_agents.training.config import TrainConfig, load_config  # noqa: E402
 from tests.shared import built_once  # noqa: E402
 
 SEEDS = (0, 1, 2)
@@ -100,7 +100,7 @@ def write_baselines(folder: Path, seed: int = EVAL_SEED, laps: int = 1) -> Path:
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory) -> list[Path]:
     """One tiny training a seed, once per test run (`tests.shared.built_once`)."""
-    from irb140_agents.train import train
+    from irb140_agents.training.train import train
 
     def build(root: Path) -> None:
         config = TrainConfig.from_dict(tiny_config())
@@ -200,7 +200,7 @@ def test_ratio_is_the_agents_mean_score_over_the_baselines(bundled):
 
 
 def test_the_final_agent_is_evaluated_on_the_given_robots(runs, bundled):
-    from irb140_agents.evaluation import evaluate_policy
+    from irb140_agents.evaluation.loop import evaluate_policy
     from irb140_agents.policies import resolve_policy
 
     report, _, _ = bundled
@@ -376,8 +376,8 @@ def test_refuses_bad_folders_and_names(runs, tmp_path, capsys):
 def test_wall_time_and_seed_ranges_from_the_runs_own_records(tmp_path):
     import os
 
-    from irb140_agents.agent_report import TrainingRun
-    from irb140_agents.train import _continuation_seed
+    from irb140_agents.reports.agent_report import TrainingRun
+    from irb140_agents.training.train import _continuation_seed
 
     config = {"seed": 5, "n_envs": 4, "env_id": "IRB140/CircleTracking-v1"}
     config["eval"] = {"seed": 10_000, "episodes": 12}

@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from irb140_agents import BASELINES, ConstantPolicy, TrainConfig, make_baseline
-from irb140_agents.baselines import load_best_fixed_gains
-from irb140_agents.evaluation import evaluate_policy, make_env, run_episode
+from irb140_agents.baselines.analytic import load_best_fixed_gains
+from irb140_agents.evaluation.loop import evaluate_policy, make_env, run_episode
 
 # These are v0 tests (v0's baselines, spaces and the paper preset); v1 has its own.
 V0 = "IRB140/CircleTracking-v0"
@@ -94,8 +94,8 @@ def test_config_validation():
 def test_shipped_configs_load():
     from pathlib import Path
 
-    from irb140_agents.config import load_config
     from irb140_agents.resources import is_training_config
+    from irb140_agents.training.config import load_config
 
     configs = sorted((Path(__file__).parent.parent / "configs").glob("*.yaml"))
     trained = [c for c in configs if is_training_config(c.name)]
@@ -106,8 +106,9 @@ def test_shipped_configs_load():
 
 def test_importing_agents_and_commands_imports_no_torch():
     code = (
-        "import sys, irb140_env, irb140_env.cli, irb140_agents, irb140_agents.commands, "
-        "irb140_agents.evaluate, irb140_agents.demo; irb140_env.cli.build_parser(); "
+        "import sys, irb140_env, irb140_env.cli, irb140_agents, irb140_agents.cli.commands, "
+        "irb140_agents.evaluation.evaluate, irb140_agents.evaluation.demo; "
+        "irb140_env.cli.build_parser(); "
         "assert 'torch' not in sys.modules and 'stable_baselines3' not in sys.modules"
     )
     subprocess.run([sys.executable, "-c", code], check=True)

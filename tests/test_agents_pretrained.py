@@ -8,7 +8,7 @@ import pytest
 
 pytest.importorskip("stable_baselines3")
 
-from irb140_agents.evaluate import run_evaluation  # noqa: E402
+from irb140_agents.evaluation.evaluate import run_evaluation  # noqa: E402
 from irb140_agents.policies import PRETRAINED, PRETRAINED_V0, PRETRAINED_V1, resolve_policy  # noqa: E402
 
 SHIPPED = [f"pretrained:{name}" for name in PRETRAINED_V0 if PRETRAINED[name].is_file()]
@@ -60,8 +60,8 @@ def test_shipped_v1_agents_beat_their_base_on_a_few_unseen_robots():
     `paper` robots those bases track at 6.4-6.9 mm and every shipped v1 agent at
     0.9-2.1 mm on the 50 evaluation robots (model cards): a ratio below 0.35, so 4 other
     robots (seeds no training or tuning used) leave a wide margin at 0.8."""
-    from irb140_agents.baselines import ConstantPolicy
-    from irb140_agents.evaluation import evaluate_policy
+    from irb140_agents.baselines.analytic import ConstantPolicy
+    from irb140_agents.evaluation.loop import evaluate_policy
 
     seeds = range(200_000, 200_004)
     for spec in SHIPPED_V1:
@@ -175,7 +175,7 @@ def test_a_model_whose_schedule_module_is_gone_still_loads(tmp_path, monkeypatch
 
     from stable_baselines3 import PPO
 
-    from irb140_agents.factory import schedule_placeholders
+    from irb140_agents.training.factory import schedule_placeholders
 
     module = types.ModuleType("vanished_schedules")
     exec("def rate(progress):\n    return 3e-4 * progress\n", module.__dict__)

@@ -34,15 +34,15 @@ def no_work(monkeypatch):
     def forbidden(*args, **kwargs):
         raise AssertionError("the work started")
 
-    import irb140_agents.demo
-    import irb140_agents.evaluate
+    import irb140_agents.evaluation.demo
+    import irb140_agents.evaluation.evaluate
     import irb140_env.commands.plan
 
     monkeypatch.setattr(irb140_env.commands.simulate, "make_reference", forbidden)
     monkeypatch.setattr(irb140_env.commands.simulate, "run_experiment", forbidden)
     monkeypatch.setattr(irb140_env.commands.plan, "plan", forbidden)
-    monkeypatch.setattr(irb140_agents.evaluate, "run_evaluation", forbidden)
-    monkeypatch.setattr(irb140_agents.demo, "run_demo", forbidden)
+    monkeypatch.setattr(irb140_agents.evaluation.evaluate, "run_evaluation", forbidden)
+    monkeypatch.setattr(irb140_agents.evaluation.demo, "run_demo", forbidden)
 
 
 # ------------------------------------------------------------------- output paths

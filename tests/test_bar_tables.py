@@ -6,7 +6,7 @@ from __future__ import annotations
 import copy
 from pathlib import Path
 
-from irb140_agents.bar_tables import inputs, render
+from irb140_agents.reports.bar_tables import inputs, render
 
 PAGE = Path(__file__).resolve().parents[1] / "docs" / "bar.md"
 
@@ -14,7 +14,7 @@ PAGE = Path(__file__).resolve().parents[1] / "docs" / "bar.md"
 def test_the_committed_page_is_what_the_shipped_files_render():
     tuned, benchmark, feasibility = inputs()
     page = PAGE.read_text()
-    rerender = "run: python -m irb140_agents.bar_tables"
+    rerender = "run: python -m irb140_agents.reports.bar_tables"
     assert render(page, tuned, benchmark, feasibility) == page, rerender
 
 

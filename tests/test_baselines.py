@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 import yaml
 
-from irb140_agents.baselines import HIGH_GAIN_KD, HIGH_GAIN_KP, is_baseline, make_baseline
-from irb140_agents.evaluation import make_env
+from irb140_agents.baselines.analytic import HIGH_GAIN_KD, HIGH_GAIN_KP, is_baseline, make_baseline
+from irb140_agents.evaluation.loop import make_env
 from irb140_env.cli import main
 
 V0 = "IRB140/CircleTracking-v0"

@@ -7,8 +7,8 @@ import json
 
 import pytest
 
-from irb140_agents.benchmark import _rank, format_benchmark, run_benchmark
-from irb140_agents.evaluation import EnvScore
+from irb140_agents.evaluation.benchmark import _rank, format_benchmark, run_benchmark
+from irb140_agents.evaluation.loop import EnvScore
 from irb140_env.cli import main
 from irb140_env.envs.score import SCORE_V1
 

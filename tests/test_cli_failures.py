@@ -21,13 +21,13 @@ def no_work(monkeypatch):
     def forbidden(*args, **kwargs):
         raise AssertionError("the work started")
 
-    import irb140_agents.evaluate
+    import irb140_agents.evaluation.evaluate
     import irb140_env.commands.plan
 
     monkeypatch.setattr(irb140_env.commands.simulate, "make_reference", forbidden)
     monkeypatch.setattr(irb140_env.commands.simulate, "run_experiment", forbidden)
     monkeypatch.setattr(irb140_env.commands.plan, "JointPath", forbidden)
-    monkeypatch.setattr(irb140_agents.evaluate, "run_evaluation", forbidden)
+    monkeypatch.setattr(irb140_agents.evaluation.evaluate, "run_evaluation", forbidden)
 
 
 def test_ctrl_c_while_the_subcommands_load_is_one_line_and_exit_130(capsys, monkeypatch):
@@ -104,7 +104,7 @@ def test_a_json_that_is_a_broken_link_is_refused_before_the_work(
 def test_a_tuned_file_value_that_is_no_number_names_the_file_and_key(tmp_path, capsys):
     import yaml
 
-    from irb140_agents.tuning import tuned_file_for
+    from irb140_agents.baselines.tuning import tuned_file_for
 
     data = yaml.safe_load(tuned_file_for("IRB140/CircleTracking-v1").read_text())
     data["presets"]["paper"]["best-fixed-gains"]["action"][0] = "abc"
@@ -122,14 +122,16 @@ def test_a_tuned_file_value_that_is_no_number_names_the_file_and_key(tmp_path, c
 
 
 def test_an_agent_is_refused_under_an_id_of_another_action_mode(monkeypatch):
-    import irb140_agents.evaluate
-    from irb140_agents.evaluate import resolve_policies
+    import irb140_agents.evaluation.evaluate
+    from irb140_agents.evaluation.evaluate import resolve_policies
 
     class GainsAgent:  # what load_trained returns, as far as resolve_policies looks
         env_id = "IRB140/CircleTracking-v1"
         env_kwargs = {"action_mode": "gains", "base_controller": "orbital"}
 
-    monkeypatch.setattr(irb140_agents.evaluate, "resolve_policy", lambda spec, *a: GainsAgent())
+    monkeypatch.setattr(
+        irb140_agents.evaluation.evaluate, "resolve_policy", lambda spec, *a: GainsAgent()
+    )
     with pytest.raises(ValueError, match="acts in action_mode 'gains'.*takes 'residual'"):
         resolve_policies(["run/agent.zip"], "IRB140/CircleTrackingResidual-v1")
     for env_id in ("IRB140/CircleTrackingGains-v1", "IRB140/CircleTracking-v1"):
@@ -137,7 +139,7 @@ def test_an_agent_is_refused_under_an_id_of_another_action_mode(monkeypatch):
 
 
 def test_best_model_is_loaded_with_the_statistics_saved_with_it(tmp_path):
-    from irb140_agents.factory import _read_members
+    from irb140_agents.training.factory import _read_members
 
     with zipfile.ZipFile(tmp_path / "best_model.zip", "w") as archive:
         archive.writestr("data", "{}")  # an SB3 model zip, as far as the reader looks

@@ -8,7 +8,7 @@ import yaml
 
 pytest.importorskip("stable_baselines3")
 
-from irb140_agents.config import TrainConfig  # noqa: E402
+from irb140_agents.training.config import TrainConfig  # noqa: E402
 from irb140_env.cli import main  # noqa: E402
 
 
@@ -92,7 +92,7 @@ def test_bad_values_are_refused_in_one_line(data, fragment):
 
 
 def test_lin_schedules_decay_linearly_to_zero_over_the_run():
-    from irb140_agents.factory import build_model
+    from irb140_agents.training.factory import build_model
     from irb140_env import make
 
     config = TrainConfig.from_dict(
@@ -155,7 +155,7 @@ def test_cli_refuses_a_bad_nested_key_in_one_line(tmp_path, capsys):
 
 def test_v1_env_kwargs_are_checked_against_the_v1_signature(tmp_path):
     """A v1 config may use v1's own arguments (speed_scale); v0 refuses them."""
-    from irb140_agents.config import load_config
+    from irb140_agents.training.config import load_config
 
     body = {
         "algorithm": "PPO",

@@ -6,8 +6,8 @@ import pytest
 
 pytest.importorskip("stable_baselines3")
 
-from irb140_agents.config import TrainConfig  # noqa: E402
-from irb140_agents.factory import build_model, make_vec_env  # noqa: E402
+from irb140_agents.training.config import TrainConfig  # noqa: E402
+from irb140_agents.training.factory import build_model, make_vec_env  # noqa: E402
 from irb140_env.cli import main  # noqa: E402
 
 

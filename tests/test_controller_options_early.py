@@ -37,7 +37,7 @@ def test_good_options_pass(name, options):
 def test_a_training_config_refuses_bad_options_before_an_env_exists(monkeypatch):
     pytest.importorskip("stable_baselines3")
     import irb140_env.control.factory as factory
-    from irb140_agents.config import TrainConfig
+    from irb140_agents.training.config import TrainConfig
 
     def no_controller(*args, **kwargs):
         raise AssertionError("a controller was built (after planning) before the check")

@@ -9,8 +9,8 @@ import sys
 
 import pytest
 
-from irb140_agents.baselines import TUNED_BASELINES
-from irb140_agents.demo import (
+from irb140_agents.baselines.analytic import TUNED_BASELINES
+from irb140_agents.evaluation.demo import (
     DEMO_POLICIES,
     default_demo_env_id,
     demo_env_ids,
@@ -120,12 +120,12 @@ def test_demo_env_ids_are_one_a_version():
 
 @pytest.fixture
 def no_demo(monkeypatch):
-    import irb140_agents.demo
+    import irb140_agents.evaluation.demo
 
     def forbidden(*args, **kwargs):
         raise AssertionError("the work started")
 
-    monkeypatch.setattr(irb140_agents.demo, "run_demo", forbidden)
+    monkeypatch.setattr(irb140_agents.evaluation.demo, "run_demo", forbidden)
 
 
 @pytest.mark.parametrize(
@@ -148,10 +148,12 @@ def test_bad_env_id_or_preset_is_one_line_before_any_work(argv, words, capsys, n
 
 
 def test_every_preset_of_the_version_is_accepted(monkeypatch, capsys):
-    import irb140_agents.demo
+    import irb140_agents.evaluation.demo
 
     seen = {}
-    monkeypatch.setattr(irb140_agents.demo, "run_demo", lambda *a, **k: seen.update(args=a, kw=k))
+    monkeypatch.setattr(
+        irb140_agents.evaluation.demo, "run_demo", lambda *a, **k: seen.update(args=a, kw=k)
+    )
     presets = ["nominal", "paper", "wide", "industrial", "held-out"]
     argv = ["demo", *(x for p in presets for x in ("--randomization", p))]
     assert main(argv) == 0

@@ -119,7 +119,7 @@ def test_every_results_page_says_what_produced_it(outputs):
 def test_the_shipped_v2_baselines_are_the_tuning_runs_the_page_shows():
     """Every entry of v2's tuning runs (results/tuning_v2, the page's rows) is the one the
     tools read (configs/baselines_v2.yaml), and the tools read no other."""
-    from irb140_agents.tuned_store import load_tuned
+    from irb140_agents.baselines.tuned_store import load_tuned
 
     shipped = load_tuned(ROOT / "irb140_agents" / "configs" / "baselines_v2.yaml")["presets"]
     runs = {}

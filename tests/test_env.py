@@ -207,7 +207,7 @@ def test_async_vector_env_and_sb3_subproc():
     from stable_baselines3.common.vec_env import SubprocVecEnv
 
     # SB3's SubprocVecEnv starts fresh workers by default (forkserver; `irb140 train`
-    # forks instead, irb140_agents/factory.py): the "module:" prefix makes them import the
+    # forks instead, irb140_agents/training/factory.py): the "module:" prefix makes them import the
     # package, and with it the registration.
     venv = make_vec_env(f"irb140_env:{ENV_ID}", n_envs=2, seed=0, vec_env_cls=SubprocVecEnv)
     venv.reset()

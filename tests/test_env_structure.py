@@ -133,7 +133,13 @@ def test_no_import_cycle_in_agents():
     import irb140_agents
 
     graph = _module_graph(Path(irb140_agents.__file__).resolve().parent, "irb140_agents")
-    assert len(graph) > 20 and "tuned_store" in graph["baselines"]
+    assert len(graph) > 40 and "baselines.tuned_store" in graph["baselines.analytic"]
+    assert "training.train" in graph["sweeps.trial"]  # across subpackages
+    subpackages = {"training", "evaluation", "baselines", "reports", "sweeps", "cli"}
+    assert subpackages <= set(graph)
+    # A subpackage's __init__ imports none of its modules (each loads when first used), so
+    # importing a module through its package adds no edge that the graph leaves out.
+    assert {name: graph[name] for name in subpackages if graph[name]} == {}
     assert _cycles(graph) == []
 
 

@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 import irb140_env
-from irb140_agents.demo import default_demo_env_id
 from irb140_agents.env_versions import latest_env_id, newest_env_id, score_rule_for
+from irb140_agents.evaluation.demo import default_demo_env_id
 from irb140_agents.policies import pretrained_agents
 from irb140_env.envs import PRESETS_V1, PRESETS_V2, CircleTrackingEnvV1, CircleTrackingEnvV2
 from irb140_env.envs.circle_tracking_v2 import KD_V2, KP_V2, OPTIONS_V2, RANDOMIZATION_V2

@@ -81,7 +81,7 @@ def test_evaluate_json_and_plots(tmp_path, capsys):
 
 
 def test_v0_keeps_orbital_as_the_reference_evaluated_when_not_asked():
-    from irb140_agents.evaluate import run_evaluation
+    from irb140_agents.evaluation.evaluate import run_evaluation
 
     report, per_policy = run_evaluation(
         ["pdplus"], episodes=1, laps=1, progress=False, env_id="IRB140/CircleTracking-v0"
@@ -102,8 +102,8 @@ def test_v1_reference_is_the_best_tuned_baseline_by_score_on_the_same_robots():
     """Every tuned baseline of the preset but the oracle runs on the evaluated robots;
     the one of lowest mean benchmark score is the reference, shown, and every /ref is a
     ratio of mean scores (`irb140_env.envs.score.episode_scores`)."""
-    from irb140_agents.baselines import TUNED_BASELINES
-    from irb140_agents.evaluate import reference_candidates, run_evaluation
+    from irb140_agents.baselines.analytic import TUNED_BASELINES
+    from irb140_agents.evaluation.evaluate import reference_candidates, run_evaluation
     from irb140_env.envs.score import episode_scores
 
     env_id = "IRB140/CircleTracking-v1"
@@ -139,7 +139,7 @@ def test_v1_reference_is_the_best_tuned_baseline_by_score_on_the_same_robots():
 
 
 def test_a_given_reference_is_the_only_extra_run():
-    from irb140_agents.evaluate import run_evaluation
+    from irb140_agents.evaluation.evaluate import run_evaluation
 
     report, _ = run_evaluation(
         ["pdplus"], episodes=1, laps=1, progress=False, reference="orbital", traces=0
@@ -150,7 +150,7 @@ def test_a_given_reference_is_the_only_extra_run():
 
 
 def test_the_table_fits_100_columns_with_short_names():
-    from irb140_agents.evaluate import format_table, short_name
+    from irb140_agents.evaluation.evaluate import format_table, short_name
 
     assert short_name("pretrained:gains-v1") == "gains-v1"
     assert short_name("/tmp/runs/ppo_gains_v1") == "ppo_gains_v1"
@@ -229,8 +229,8 @@ def test_bad_counts_exit_2(capsys):
 def residual_agent(tmp_path_factory):
     """An untrained PPO residual agent saved as a training folder (no learning needed)."""
     pytest.importorskip("stable_baselines3")
-    from irb140_agents.config import TrainConfig
-    from irb140_agents.factory import build_model, make_vec_env
+    from irb140_agents.training.config import TrainConfig
+    from irb140_agents.training.factory import build_model, make_vec_env
 
     folder = tmp_path_factory.mktemp("agent")
     config = TrainConfig.from_dict(

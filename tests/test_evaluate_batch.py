@@ -7,8 +7,8 @@ import pytest
 
 import irb140_env
 from irb140_agents import env_versions
-from irb140_agents.baselines import ConstantPolicy
-from irb140_agents.evaluation import RobotRunner, evaluate_policy
+from irb140_agents.baselines.analytic import ConstantPolicy
+from irb140_agents.evaluation.loop import RobotRunner, evaluate_policy
 
 V0 = "IRB140/CircleTracking-v0"
 
@@ -63,7 +63,7 @@ def test_traces_are_the_true_flange_after_each_step():
 
 
 def test_the_tools_default_is_the_newest_version_with_tuned_baselines():
-    from irb140_agents.tuning import tuned_file_for
+    from irb140_agents.baselines.tuning import tuned_file_for
 
     versions = {env_versions.env_version(i) for i in irb140_env.ENV_IDS}
     newest, latest = env_versions.newest_env_id(), env_versions.latest_env_id()

@@ -2,8 +2,8 @@
 
 import pytest
 
-from irb140_agents.baselines import make_baseline
-from irb140_agents.evaluation import make_env, run_episode
+from irb140_agents.baselines.analytic import make_baseline
+from irb140_agents.evaluation.loop import make_env, run_episode
 
 V0 = "IRB140/CircleTracking-v0"  # the rigid plant; on v1 orbital PD+ lags (~0.96)
 

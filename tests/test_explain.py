@@ -8,9 +8,9 @@ import sys
 import numpy as np
 import pytest
 
-from irb140_agents.baselines import ConstantPolicy
-from irb140_agents.evaluation import make_batch_env, run_batch
-from irb140_agents.explain import PARAMETERS, analyse, explain_policy
+from irb140_agents.baselines.analytic import ConstantPolicy
+from irb140_agents.evaluation.explain import PARAMETERS, analyse, explain_policy
+from irb140_agents.evaluation.loop import make_batch_env, run_batch
 from irb140_env.cli import main
 
 V0 = "IRB140/CircleTracking-v0"
@@ -180,7 +180,7 @@ def test_bad_explain_arguments_exit_2_with_one_line(argv, message, capsys):
 
 def test_the_module_imports_numpy_only():
     code = (
-        "import sys, irb140_agents.explain; "
+        "import sys, irb140_agents.evaluation.explain; "
         "print(sorted(m for m in ('torch', 'scipy', 'matplotlib', 'stable_baselines3') "
         "if m in sys.modules))"
     )

@@ -77,7 +77,7 @@ def test_bad_mixture_is_one_line_value_error(spec, message):
 
 
 def test_training_config_refuses_evaluation_only_preset():
-    from irb140_agents.config import TrainConfig
+    from irb140_agents.training.config import TrainConfig
 
     for spec in ("held-out", "industrial+held-out", {"mixture": {"paper": 1, "held-out": 1}}):
         with pytest.raises(ValueError, match="evaluation-only"):

@@ -42,13 +42,13 @@ def test_imports_parser_sees_every_kind_of_import(tmp_path):
     sample.write_text(
         "import torch.nn as nn\nfrom . import x\n"
         "def f():\n    from stable_baselines3 import PPO\n"
-        "    import importlib; importlib.import_module('irb140_agents.train')\n"
+        "    import importlib; importlib.import_module('irb140_agents.training.train')\n"
     )
     assert imported_modules(sample) == {
         "torch.nn",
         "stable_baselines3",
         "importlib",
-        "irb140_agents.train",
+        "irb140_agents.training.train",
     }
 
 

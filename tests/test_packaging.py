@@ -11,11 +11,11 @@ from pathlib import Path
 import pytest
 
 import irb140_env
-from irb140_agents.baselines import BEST_FIXED_GAINS_FILE, load_best_fixed_gains
-from irb140_agents.config import load_config
+from irb140_agents.baselines.analytic import BEST_FIXED_GAINS_FILE, load_best_fixed_gains
 from irb140_agents.policies import PRETRAINED
 from irb140_agents.resources import config_path, shipped_configs
-from irb140_agents.zoo import ZOO_FILES
+from irb140_agents.training.config import load_config
+from irb140_agents.training.zoo import ZOO_FILES
 
 ROOT = Path(__file__).resolve().parent.parent
 SHIPPED_DATA = {
@@ -139,11 +139,15 @@ def test_wheel_holds_the_pretrained_agents_configs_and_entry_points(tmp_path):
             f"irb140_env-{irb140_env.__version__}.dist-info/entry_points.txt"
         ).decode()
     assert SHIPPED_DATA <= names, SHIPPED_DATA - names
-    assert {"irb140_agents/zoo.py", "irb140_agents/resources.py", "irb140_env/making.py"} <= names
+    assert {
+        "irb140_agents/training/zoo.py",
+        "irb140_agents/resources.py",
+        "irb140_env/making.py",
+    } <= names
     assert not any(n.startswith(("configs/", "tests/", "scripts/")) for n in names)
     assert "[irb140.commands]" in entry_points
     for command in ("train", "evaluate", "demo"):
-        assert f"{command} = irb140_agents.commands:add_{command}_parser" in entry_points
+        assert f"{command} = irb140_agents.cli.commands:add_{command}_parser" in entry_points
     assert "irb140 = irb140_launcher:main" in entry_points
     assert "irb140_launcher.py" in names  # the console script's module
 
@@ -321,12 +325,12 @@ def test_a_missing_module_of_an_extra_is_one_line_naming_the_command(monkeypatch
 
 def test_load_pretrained_and_the_zoo_launcher_name_their_missing_extra(monkeypatch, capsys):
     """The two entry points outside the CLI: without torch (`pip install irb140-env`)
-    `load_pretrained` raises one line naming the demo extra, `python -m irb140_agents.zoo` exits 2
-    naming the zoo extra; neither reaches the import that would fail."""
+    `load_pretrained` raises one line naming the demo extra, `python -m irb140_agents.training.zoo`
+    exits 2 naming the zoo extra; neither reaches the import that would fail."""
     import importlib.util
 
     from irb140_agents import load_pretrained
-    from irb140_agents.zoo import main as zoo_main
+    from irb140_agents.training.zoo import main as zoo_main
 
     real = importlib.util.find_spec
     missing = {"torch", "rl_zoo3"}

@@ -34,7 +34,7 @@ def test_a_copy_outside_a_git_work_tree_records_no_commit(tmp_path):
 
 
 def test_an_evaluation_report_carries_it_and_its_page_says_it():
-    from irb140_agents.evaluate import run_evaluation
+    from irb140_agents.evaluation.evaluate import run_evaluation
 
     report, _ = run_evaluation(
         ["orbital"], 1, "paper", 100_000, laps=1, traces=0, progress=False, reference=None

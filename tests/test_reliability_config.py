@@ -15,7 +15,8 @@ import yaml
 
 pytest.importorskip("stable_baselines3")
 
-from irb140_agents.config import (  # noqa: E402
+from irb140_agents.sweeps.config import load_sweep  # noqa: E402
+from irb140_agents.training.config import (  # noqa: E402
     ALGORITHMS,
     HYPERPARAMETER_RANGES,
     NORMALIZE_RANGES,
@@ -24,7 +25,6 @@ from irb140_agents.config import (  # noqa: E402
     algorithm_class,
     hyperparameter_range,
 )
-from irb140_agents.sweep_config import load_sweep  # noqa: E402
 from irb140_env.cli import main  # noqa: E402
 
 TINY = {
@@ -228,12 +228,12 @@ def test_a_sweep_checks_every_env_value_before_ray_or_a_folder(tmp_path, body, m
 
 
 def test_cli_sweep_refusal_is_one_line_and_leaves_no_folder(tmp_path, monkeypatch, capsys):
-    import irb140_agents.sweep
+    import irb140_agents.sweeps.sweep
 
     def forbidden(*args, **kwargs):
         raise AssertionError("Ray was started")
 
-    monkeypatch.setattr(irb140_agents.sweep, "connect", forbidden)
+    monkeypatch.setattr(irb140_agents.sweeps.sweep, "connect", forbidden)
     monkeypatch.chdir(tmp_path)
     _sweep(tmp_path, "grid:\n  env_kwargs.laps: [1, 0]\n")
     assert main(["sweep", "--config", "sweep.yaml", "--out", "out", "--quiet"]) == 2

@@ -20,8 +20,10 @@ pytest.importorskip("stable_baselines3")
 
 from test_sweep import tiny_sweep  # noqa: E402
 
-from irb140_agents import sweep, sweep_disk, sweep_state  # noqa: E402
-from irb140_agents.sweep_config import load_sweep  # noqa: E402
+from irb140_agents.sweeps import disk as sweep_disk  # noqa: E402
+from irb140_agents.sweeps import state as sweep_state  # noqa: E402
+from irb140_agents.sweeps import sweep  # noqa: E402
+from irb140_agents.sweeps.config import load_sweep  # noqa: E402
 from irb140_env.cli import main  # noqa: E402
 from irb140_env.files import WriteError  # noqa: E402
 

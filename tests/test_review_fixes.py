@@ -101,13 +101,15 @@ def test_loop_docstring_gives_the_default_integrator():
 def test_config_docstring_gives_the_grid_search_seeds():
     import yaml
 
-    import irb140_agents.config
+    import irb140_agents.training.config
 
     path = ROOT / "irb140_agents" / "configs" / "best_fixed_gains.yaml"
     stored = yaml.safe_load(path.read_text())
     seeds = stored["search"]["training_seeds"]
     assert seeds == list(range(len(seeds)))
-    assert f"`reset(seed=i)`, i < {len(seeds)}" in " ".join(irb140_agents.config.__doc__.split())
+    assert f"`reset(seed=i)`, i < {len(seeds)}" in " ".join(
+        irb140_agents.training.config.__doc__.split()
+    )
 
 
 # ------------------------------------------------------------------ self-contained docs

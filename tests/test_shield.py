@@ -4,7 +4,7 @@ zero action) outside it and for its hold time after."""
 import numpy as np
 import pytest
 
-from irb140_agents.baselines import ConstantPolicy
+from irb140_agents.baselines.analytic import ConstantPolicy
 from irb140_agents.shield import SYNC_ERROR_INDEX, Envelope, ShieldedPolicy, calibrate_envelope
 from irb140_env.envs.episode import Y_SCALE_RAD
 
@@ -73,7 +73,7 @@ def test_an_envelope_from_the_base_leaves_the_base_alone_on_its_calibration_robo
     envelope = calibrate_envelope(base, seeds, ["paper"], env_id=env_id, laps=1)
     assert all(0 < b < 0.05 for b in envelope.sync_error_rad)  # a tracking lap: < 3 degrees
     assert "20000-20001" in envelope.source
-    from irb140_agents.evaluation import evaluate_policy
+    from irb140_agents.evaluation.loop import evaluate_policy
 
     shielded = ShieldedPolicy(base, envelope)
     evaluate_policy(shielded, seeds, "paper", laps=1, env_id=env_id)

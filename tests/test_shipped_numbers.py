@@ -12,7 +12,7 @@ import pytest
 
 pytest.importorskip("stable_baselines3")
 
-from irb140_agents.evaluate import run_evaluation  # noqa: E402
+from irb140_agents.evaluation.evaluate import run_evaluation  # noqa: E402
 from irb140_agents.resources import PRETRAINED, shipped_file  # noqa: E402
 
 BENCHMARKS = {

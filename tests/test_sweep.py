@@ -17,8 +17,8 @@ pytest.importorskip("ray.tune")
 pytest.importorskip("stable_baselines3")
 
 from irb140_agents.resources import shipped_folder  # noqa: E402
-from irb140_agents.sweep import connect, run_sweep, run_trial  # noqa: E402
-from irb140_agents.sweep_config import load_sweep  # noqa: E402
+from irb140_agents.sweeps.config import load_sweep  # noqa: E402
+from irb140_agents.sweeps.sweep import connect, run_sweep, run_trial  # noqa: E402
 from irb140_env.cli import main  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -64,7 +64,7 @@ def test_search_maps_to_optuna_repeated_over_seeds_and_asha(tmp_path):
     from ray.tune.search.optuna import OptunaSearch
     from ray.tune.search.sample import Categorical, Float, Integer
 
-    from irb140_agents.sweep import _param_space, _tune_config
+    from irb140_agents.sweeps.sweep import _param_space, _tune_config
 
     spec = load_sweep(search_sweep(tmp_path))
     space = _param_space(spec)["values"]
@@ -129,9 +129,9 @@ def test_failed_trial_is_retried_from_its_checkpoint(tmp_path, ray_local):
     marker = tmp_path / "failed_once"
 
     def flaky(config, context):
-        import irb140_agents.train
+        import irb140_agents.training.train
 
-        real_train = irb140_agents.train.train
+        real_train = irb140_agents.training.train.train
 
         def train_failing_once(*args, on_evaluation, **kwargs):
             def report(row):
@@ -142,11 +142,11 @@ def test_failed_trial_is_retried_from_its_checkpoint(tmp_path, ray_local):
 
             return real_train(*args, on_evaluation=report, **kwargs)
 
-        irb140_agents.train.train = train_failing_once
+        irb140_agents.training.train.train = train_failing_once
         try:
             run_trial(config, context)
         finally:
-            irb140_agents.train.train = real_train
+            irb140_agents.training.train.train = real_train
 
     spec = load_sweep(tiny_sweep(tmp_path, seeds=1, max_failures=1))
     run = run_sweep(spec, tmp_path / "retried", verbose=0, trainable=flaky)

@@ -13,14 +13,14 @@ import yaml
 pytest.importorskip("rliable")
 
 from irb140_agents.resources import shipped_folder  # noqa: E402
-from irb140_agents.sweep import SweepRun, TrialRecord  # noqa: E402
-from irb140_agents.sweep_config import METRICS, SEED_STRIDE, apply_overrides, load_sweep  # noqa: E402
-from irb140_agents.sweep_results import (  # noqa: E402
+from irb140_agents.sweeps.config import METRICS, SEED_STRIDE, apply_overrides, load_sweep  # noqa: E402
+from irb140_agents.sweeps.results import (  # noqa: E402
     format_table,
     interval_estimate,
     iqm_per_point,
     summarize,
 )
+from irb140_agents.sweeps.sweep import SweepRun, TrialRecord  # noqa: E402
 from irb140_env.cli import main  # noqa: E402
 
 CONFIGS = shipped_folder("configs")
@@ -82,7 +82,7 @@ def test_sweeps_rank_by_the_benchmarks_one_score_by_default(tmp_path):
     """The periodic evaluation's `score_mm_mean` (the score the tuner, evaluate, benchmark
     and the agent report rank by) is the default metric, and every shipped sweep uses it."""
     from irb140_agents.resources import shipped_sweeps
-    from irb140_agents.run_folder import EVAL_COLUMNS
+    from irb140_agents.training.run_folder import EVAL_COLUMNS
 
     assert load_sweep(write_sweep(tmp_path)).metric == "score_mm_mean" == METRICS[0]
     assert set(METRICS) <= set(EVAL_COLUMNS)

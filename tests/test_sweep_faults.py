@@ -20,9 +20,9 @@ pytest.importorskip("stable_baselines3")
 
 from test_sweep import _stamp, search_sweep, tiny_sweep  # noqa: E402
 
-from irb140_agents import sweep_trial  # noqa: E402
-from irb140_agents.sweep import connect, run_sweep, run_trial  # noqa: E402
-from irb140_agents.sweep_config import load_sweep  # noqa: E402
+from irb140_agents.sweeps import trial as sweep_trial  # noqa: E402
+from irb140_agents.sweeps.config import load_sweep  # noqa: E402
+from irb140_agents.sweeps.sweep import connect, run_sweep, run_trial  # noqa: E402
 from irb140_env.cli import main  # noqa: E402
 
 
@@ -112,7 +112,7 @@ import ray._private.services as services
 def fail(*args, **kwargs):
     raise RuntimeError("node info not available")
 services.get_node = fail
-from irb140_agents.sweep_ray import _child_pids
+from irb140_agents.sweeps.ray_connect import _child_pids
 from irb140_env.cli import main
 rc = main(["sweep", "--config", "sweep_smoke", "--out", {str(tmp_path / "s")!r}, "--quiet"])
 print("LEFT", sorted(_child_pids()))
@@ -297,9 +297,9 @@ def test_damaged_trial_checkpoints_and_results_fall_back_to_a_complete_checkpoin
     marker = tmp_path / "failed_once"
 
     def failing_once(config, context):
-        import irb140_agents.train
+        import irb140_agents.training.train
 
-        real_train = irb140_agents.train.train
+        real_train = irb140_agents.training.train.train
 
         def train(*args, on_evaluation, **kwargs):
             def report(row):
@@ -310,11 +310,11 @@ def test_damaged_trial_checkpoints_and_results_fall_back_to_a_complete_checkpoin
 
             return real_train(*args, on_evaluation=report, **kwargs)
 
-        irb140_agents.train.train = train
+        irb140_agents.training.train.train = train
         try:
             run_trial(config, context)
         finally:
-            irb140_agents.train.train = real_train
+            irb140_agents.training.train.train = real_train
 
     spec = load_sweep(tiny_sweep(tmp_path, seeds=1, max_failures=0))
     out = tmp_path / "sweep"
@@ -341,7 +341,7 @@ def test_damaged_trial_checkpoints_and_results_fall_back_to_a_complete_checkpoin
 
 def test_the_folder_of_another_config_is_not_taken_over(tmp_path):
     """Rebuilding takes over only a folder trained with the trial's own config."""
-    from irb140_agents.config import TrainConfig
+    from irb140_agents.training.config import TrainConfig
 
     spec = load_sweep(tiny_sweep(tmp_path, seeds=1))
     trials = tmp_path / "trials"
@@ -366,7 +366,7 @@ def test_no_ray_process_outlives_a_sweep_command(tmp_path):
     out = tmp_path / "s"
     script = f"""
 import sys
-from irb140_agents.sweep_ray import _child_pids
+from irb140_agents.sweeps.ray_connect import _child_pids
 from irb140_env.cli import main
 rc = main(["sweep", "--config", {str(tiny_sweep(tmp_path, seeds=1))!r}, "--out", {str(out)!r},
            "--quiet", "--timesteps", "256"])

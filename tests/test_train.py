@@ -15,10 +15,10 @@ import yaml
 
 pytest.importorskip("stable_baselines3")
 
-from irb140_agents.config import TrainConfig  # noqa: E402
-from irb140_agents.evaluate import run_evaluation  # noqa: E402
-from irb140_agents.telemetry import TASK_TAGS  # noqa: E402
-from irb140_agents.train import EVAL_COLUMNS, find_checkpoint, learning_curve_figure, train  # noqa: E402
+from irb140_agents.evaluation.evaluate import run_evaluation  # noqa: E402
+from irb140_agents.training.config import TrainConfig  # noqa: E402
+from irb140_agents.training.telemetry import TASK_TAGS  # noqa: E402
+from irb140_agents.training.train import EVAL_COLUMNS, find_checkpoint, learning_curve_figure, train  # noqa: E402
 from irb140_env.cli import main  # noqa: E402
 from tests.shared import built_once  # noqa: E402
 
@@ -267,7 +267,7 @@ def test_a_half_written_checkpoint_is_never_picked(trained, tmp_path):
 
 
 def test_an_interrupted_checkpoint_write_leaves_no_checkpoint(tmp_path):
-    from irb140_agents.train import _save_checkpoint
+    from irb140_agents.training.train import _save_checkpoint
 
     class Model:
         num_timesteps = 512
@@ -354,7 +354,7 @@ def test_training_envs_draw_their_robots_from_streams_seed_to_seed_plus_n(vec_en
     seed + i at construction, and learning starts on that stream's next robot."""
     import gymnasium as gym
 
-    from irb140_agents.factory import make_vec_env
+    from irb140_agents.training.factory import make_vec_env
 
     config = TrainConfig.from_dict(
         {"algorithm": "PPO", "n_envs": 2, "vec_env": vec_env, "seed": 7, "env_kwargs": {"laps": 1}}
@@ -457,7 +457,7 @@ def test_v1_training_logs_lag_reward_terms_and_speed_clamp_share(tmp_path, vec_e
     share of steps at the drives' speed clamp, from the batched env as from single envs."""
     from tensorboard.backend.event_processing.event_accumulator import EventAccumulator
 
-    from irb140_agents.telemetry import OPTIONAL_TAGS
+    from irb140_agents.training.telemetry import OPTIONAL_TAGS
 
     data = {
         **config_dict("PPO"),

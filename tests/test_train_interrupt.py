@@ -23,7 +23,7 @@ pytest.importorskip("stable_baselines3")
 
 from stable_baselines3.common.monitor import load_results  # noqa: E402
 
-from irb140_agents.train import find_checkpoint  # noqa: E402
+from irb140_agents.training.train import find_checkpoint  # noqa: E402
 
 IRB140 = Path(sys.executable).with_name("irb140")
 TIMESTEPS = 2000

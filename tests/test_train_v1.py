@@ -1,6 +1,6 @@
 """CI smoke test of every v1 training path: the shipped v1 configs (gains, residual,
 gains+residual; a preset mixture, the observation history, the batched env) and a
-RecurrentPPO policy, each trained for ~2 000 steps through `irb140_agents.train.train` and
+RecurrentPPO policy, each trained for ~2 000 steps through `irb140_agents.training.train.train` and
 loaded back as a policy that `irb140 evaluate` runs."""
 
 from pathlib import Path
@@ -11,11 +11,11 @@ import pytest
 pytest.importorskip("stable_baselines3")
 pytest.importorskip("sb3_contrib")
 
-from irb140_agents.config import TrainConfig, load_config  # noqa: E402
-from irb140_agents.evaluation import evaluate_policy  # noqa: E402
+from irb140_agents.evaluation.loop import evaluate_policy  # noqa: E402
 from irb140_agents.policies import resolve_policy  # noqa: E402
 from irb140_agents.resources import CONFIGS, shipped_file  # noqa: E402
-from irb140_agents.train import train  # noqa: E402
+from irb140_agents.training.config import TrainConfig, load_config  # noqa: E402
+from irb140_agents.training.train import train  # noqa: E402
 from irb140_env.envs.episode import HISTORY_FRAME_SIZE  # noqa: E402
 
 V1_CONFIGS = ("ppo_gains_v1", "ppo_residual_v1", "ppo_gains_residual_v1")

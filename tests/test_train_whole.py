@@ -14,8 +14,8 @@ import yaml
 
 pytest.importorskip("stable_baselines3")
 
-from irb140_agents.config import TrainConfig  # noqa: E402
-from irb140_agents.train import CheckpointSkipped, find_checkpoint, train  # noqa: E402
+from irb140_agents.training.config import TrainConfig  # noqa: E402
+from irb140_agents.training.train import CheckpointSkipped, find_checkpoint, train  # noqa: E402
 from irb140_env.cli import main  # noqa: E402
 from irb140_env.files import is_temp_file  # noqa: E402
 
@@ -211,12 +211,12 @@ def test_a_full_disk_inside_sb3_names_the_run_folder(tmp_path, capsys, monkeypat
     on a full disk) is reported as one line naming the run folder and how to go on."""
     import errno
 
-    import irb140_agents.train
+    import irb140_agents.training.train
 
     def full_disk(*args, **kwargs):
         raise OSError(errno.ENOSPC, "No space left on device")
 
-    monkeypatch.setattr(irb140_agents.train, "train", full_disk)
+    monkeypatch.setattr(irb140_agents.training.train, "train", full_disk)
     out = tmp_path / "run"
     code, err = _cli(["train", "--config", str(_config_file(tmp_path)), "--out", str(out)], capsys)
     assert code == 2 and len(err) == 1

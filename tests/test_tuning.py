@@ -1,5 +1,5 @@
-"""irb140_agents.tuning: the CMA-ES tuner finds a known optimum, improves a baseline on its
-start on a tiny budget, refuses seeds of the evaluation robots, flags an optimum at a
+"""irb140_agents.baselines.tuning: the CMA-ES tuner finds a known optimum, improves a baseline on
+its start on a tiny budget, refuses seeds of the evaluation robots, flags an optimum at a
 bound, and its tuned file round-trips into the baseline policies."""
 
 import math
@@ -7,8 +7,8 @@ import math
 import numpy as np
 import pytest
 
-from irb140_agents.baselines import make_baseline
-from irb140_agents.tuning import (
+from irb140_agents.baselines.analytic import make_baseline
+from irb140_agents.baselines.tuning import (
     EVALUATION_SEED_START,
     MIN_INTERIOR_MARGIN,
     SEARCH_SPACES,
@@ -69,7 +69,7 @@ def test_driving_slower_than_the_plan_is_penalised():
     """Below 0.99 of the planned speed, each 1 % costs the termination penalty, capped."""
     from types import SimpleNamespace
 
-    from irb140_agents.tuning import episode_score
+    from irb140_agents.baselines.tuning import episode_score
 
     def episode(rms, ratio):
         return SimpleNamespace(path_error_rms_mm=rms, terminated=False, path_speed_ratio=ratio)
@@ -124,8 +124,8 @@ def test_the_tuned_file_round_trips_into_the_policies(tuned_ct, tmp_path):
 
 
 def test_a_tuned_file_is_shipped_beside_the_configs_but_is_not_one():
+    from irb140_agents.baselines.tuning import tuned_file_for
     from irb140_agents.resources import CONFIGS, is_training_config, shipped_file
-    from irb140_agents.tuning import tuned_file_for
 
     path = tuned_file_for(V0)
     assert path == shipped_file(CONFIGS, "baselines_v0.yaml")
@@ -231,7 +231,7 @@ def test_the_scripts_tune_then_evaluate_end_to_end(tmp_path, capsys):
 
 
 def test_the_paired_comparison_of_known_differences():
-    from irb140_agents.evaluate import paired_comparison
+    from irb140_agents.evaluation.evaluate import paired_comparison
 
     rng = np.random.default_rng(0)
     reference = rng.uniform(1.0, 3.0, 40)
@@ -248,7 +248,7 @@ def test_the_paired_comparison_of_known_differences():
 def test_warm_start_is_tried_and_centres_cma_for_pd_plus_family():
     """pid and adaptive search PD+'s kp, kd: the preset's tuned constant gains become
     trial 1 (clipped into the box); a computed-torque space (other units) gets none."""
-    from irb140_agents.tuning import SEARCH_SPACES, _warm_start
+    from irb140_agents.baselines.tuning import SEARCH_SPACES, _warm_start
 
     gains = {"kp": [2641.2, 1159.0, 1e9], "kd": [27.0, 29.9, 10.4]}
     params = _warm_start(SEARCH_SPACES["pid"], True, gains)
@@ -260,7 +260,7 @@ def test_warm_start_is_tried_and_centres_cma_for_pd_plus_family():
 
 
 def test_spong_adaptive_starts_where_tuned_spong_ended():
-    from irb140_agents.tuning import SEARCH_SPACES, _warm_start
+    from irb140_agents.baselines.tuning import SEARCH_SPACES, _warm_start
 
     space = SEARCH_SPACES["spong-adaptive"]
     assert space.warm_from == "spong"
@@ -285,8 +285,8 @@ def test_spong_adaptive_at_its_off_rate_is_spong():
     estimates barely move over an episode, so spong-adaptive tracks as spong does: on this
     wide robot adaptation at rate 1 lowers one lap's RMS error by 17 % (5.68 -> 4.73 mm),
     at the off rate by under 1 % (measured 0.8 %); 2 % tells the two apart."""
-    from irb140_agents.evaluation import make_env, run_episode
-    from irb140_agents.tuning import ADAPTATION_RATE_KEY
+    from irb140_agents.baselines.tuning import ADAPTATION_RATE_KEY
+    from irb140_agents.evaluation.loop import make_env, run_episode
 
     rate = next(
         p for p in SEARCH_SPACES["spong-adaptive"].parameters if p.name == ADAPTATION_RATE_KEY
@@ -317,8 +317,8 @@ def test_the_speed_rule_measures_a_slowed_reference_against_the_plan():
     # speed_scale 0.98 slows the reference the base controller follows; the score's
     # speed/plan compares the robot's progress with the unscaled plan's, so the slower
     # lap costs 100 mm per 1 % below 0.99 (capped at a lost robot's 100 mm).
-    from irb140_agents.baselines import make_baseline
-    from irb140_agents.evaluation import make_env, run_episode
+    from irb140_agents.baselines.analytic import make_baseline
+    from irb140_agents.evaluation.loop import make_env, run_episode
     from irb140_env.envs.score import episode_scores
 
     env_id = "IRB140/CircleTracking-v1"

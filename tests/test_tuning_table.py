@@ -1,13 +1,13 @@
-"""irb140_agents.tuning_table: the table of tunings waits for the results a warm start reads,
-and gives the same tuned entries one after another in this process as side by side as
+"""irb140_agents.baselines.tuning_table: the table of tunings waits for the results a warm start
+reads, and gives the same tuned entries one after another in this process as side by side as
 Ray tasks (the sweep engine's connection)."""
 
 from __future__ import annotations
 
 import pytest
 
-from irb140_agents.tuned_store import load_tuned
-from irb140_agents.tuning_table import (
+from irb140_agents.baselines.tuned_store import load_tuned
+from irb140_agents.baselines.tuning_table import (
     TuningJob,
     TuningSettings,
     dependencies,
@@ -38,7 +38,7 @@ def _run(out, parallel: int) -> dict:
     stored = []
 
     def on_result(job, result):
-        from irb140_agents.tuned_store import store_result
+        from irb140_agents.baselines.tuned_store import store_result
 
         store_result(out, result)
         stored.append(str(job))

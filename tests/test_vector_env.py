@@ -134,8 +134,8 @@ def test_bad_arguments_raise(bad):
 
 
 def test_sb3_adapter_terminal_observations_and_time_limit(tmp_path):
-    from irb140_agents.config import TrainConfig
-    from irb140_agents.factory import make_vec_env
+    from irb140_agents.training.config import TrainConfig
+    from irb140_agents.training.factory import make_vec_env
 
     config = TrainConfig.from_dict(
         {"algorithm": "PPO", "vec_env": "batched", "n_envs": 2, "env_kwargs": {"laps": 1}}

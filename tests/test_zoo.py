@@ -1,7 +1,8 @@
 """rl-zoo3 end to end: the shipped hyperparameter files (rl-zoo3's own per-algorithm
-format), raw `python -m rl_zoo3.train --conf-file` on them, `python -m irb140_agents.zoo train`,
-rl-zoo3's own `enjoy` on the trained runs, the run folders evaluated by `irb140 evaluate`;
-slow: record_video, a small --optimize with sqlite storage, SAC and TD3."""
+format), raw `python -m rl_zoo3.train --conf-file` on them,
+`python -m irb140_agents.training.zoo train`, rl-zoo3's own `enjoy` on the trained runs, the run
+folders evaluated by `irb140 evaluate`; slow: record_video, a small --optimize with sqlite storage,
+SAC and TD3."""
 
 import inspect
 import os
@@ -15,9 +16,9 @@ import yaml
 pytest.importorskip("rl_zoo3")
 
 import irb140_env  # noqa: E402
-from irb140_agents.evaluate import run_evaluation  # noqa: E402
+from irb140_agents.evaluation.evaluate import run_evaluation  # noqa: E402
 from irb140_agents.policies import resolve_policy  # noqa: E402
-from irb140_agents.zoo import ZOO_FILES, hyperparams, is_zoo_run, main, zoo_run_members  # noqa: E402
+from irb140_agents.training.zoo import ZOO_FILES, hyperparams, is_zoo_run, main, zoo_run_members  # noqa: E402
 from tests.shared import built_once  # noqa: E402
 
 ENV_ID = "IRB140/CircleTracking-v0"
@@ -27,7 +28,7 @@ V1_ID = "IRB140/CircleTrackingGainsResidual-v1"
 ZOO_KEYS = {"n_envs", "n_timesteps", "normalize", "noise_type", "noise_std", "env_kwargs"}
 
 
-def zoo(*args, cwd, timeout=600, module="irb140_agents.zoo"):
+def zoo(*args, cwd, timeout=600, module="irb140_agents.training.zoo"):
     env = {**os.environ, "MUJOCO_GL": os.environ.get("MUJOCO_GL", "egl")}
     return subprocess.run(
         [sys.executable, "-m", module, *args],
@@ -199,8 +200,8 @@ def test_zoo_run_for_another_env_is_refused(tmp_path):
 )
 def test_zoo_v1_hyperparameters_are_the_shipped_configs(env_id, config):
     """rl-zoo3 users get the settings and the env the shipped v1 agents were trained with."""
-    from irb140_agents.config import load_config
     from irb140_agents.resources import CONFIGS, shipped_file
+    from irb140_agents.training.config import load_config
 
     zoo = hyperparams("ppo")[env_id]
     shipped = load_config(shipped_file(CONFIGS, f"{config}.yaml"))

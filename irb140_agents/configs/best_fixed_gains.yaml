@@ -1,6 +1,6 @@
 # best-fixed-gains: constant orbital PD+ gain exponents a (multiplier gain_range**a)
 # minimising the mean RMS path error on the training robots (reset seeds listed).
-# Regenerate: python -m irb140_agents.baselines --search --robots 8 --levels 9 --rounds 2
+# Regenerate: python -m irb140_agents.baselines.analytic --search --robots 8 --levels 9 --rounds 2
 action:
 - 1.0
 - 1.0

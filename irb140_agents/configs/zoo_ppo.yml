@@ -4,7 +4,7 @@
 #       --gym-packages irb140_env --conf-file irb140_agents/configs/zoo_ppo.yml
 #   python -m rl_zoo3.enjoy --algo ppo --env IRB140/CircleTrackingGainsResidual-v1 \
 #       --gym-packages irb140_env -f logs --no-render -n 639
-# (`python -m irb140_agents.zoo train --algo ppo ...` passes this file itself.)
+# (`python -m irb140_agents.training.zoo train --algo ppo ...` passes this file itself.)
 # v0: the settings of the shipped v0 agents (configs/ppo_gains_n8.yaml, ppo_residual.yaml).
 # v1: the settings and the env of the shipped v1 agents: Gains-v1 (and the plain v1 id, whose
 # action mode is gains) configs/ppo_gains_v1.yaml, Residual-v1 ppo_residual_v1.yaml,
@@ -12,10 +12,10 @@
 # (base controller and its tuned gains, preset mixture, history, reward scale) is `env_kwargs`.
 # --env-kwargs on rl-zoo3's command line replaces these env_kwargs as a whole. rl-zoo3 2.9.2
 # builds its evaluation env without the file's env_kwargs (only --env-kwargs reach it): for
-# periodic evaluation repeat them with --eval-env-kwargs (python -m irb140_agents.zoo train does),
+# periodic evaluation repeat them with --eval-env-kwargs (python -m irb140_agents.training.zoo train does),
 # or pass --eval-freq -1.
 # rl-zoo3 steps the robots in its DummyVecEnv (--vec-env subproc: SubprocVecEnv); the shipped
-# agents were trained on the batched env (irb140_agents.vec_env), which steps the same robots.
+# agents were trained on the batched env (irb140_agents.training.vec_env), which steps the same robots.
 IRB140/CircleTracking-v0: &ppo
   n_envs: 8
   n_timesteps: !!float 1.2e6

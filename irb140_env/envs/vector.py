@@ -15,7 +15,7 @@ new episode, with reward 0 and terminated = truncated = False. `"same_step"` res
 once and returns the new episode's first observation, the last one in
 `info["final_obs"]` and the last step's info in `info["final_info"]` (masked by
 `info["_final_obs"]`), which is what Stable-Baselines3's `VecEnv` adapter
-(`irb140_agents.vec_env.BatchedVecEnv`) needs.
+(`irb140_agents.training.vec_env.BatchedVecEnv`) needs.
 
 `info` holds arrays over robots: path_error_mm, sync_error, theta, time_s, torque_nm,
 torque_saturation, the reward terms, kp, kd, and termination_reason (masked by

@@ -1,4 +1,4 @@
-# Tuned analytic baselines of IRB140/CircleTracking-v2 (irb140_agents/tuning.py): per preset
+# Tuned analytic baselines of IRB140/CircleTracking-v2 (irb140_agents/baselines/tuning.py): per preset
 # and baseline, the values minimising the benchmark's score (irb140_env.envs.score)
 # on the training robots, at the budget each entry's `search` records.
 # Regenerate: python scripts/tune_baselines.py (docs/bar.md).
