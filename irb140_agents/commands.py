@@ -11,6 +11,7 @@ import json
 import signal
 import sys
 import threading
+import time
 from pathlib import Path
 
 from irb140_env.argtypes import integer, output_dir, output_file
@@ -377,6 +378,7 @@ def _explain(args: argparse.Namespace) -> int:
         check_preset(args.env_id, args.randomization)  # before loading a model
     from .explain import explain_policy, format_explanation, plot_explanation, write_explanation
 
+    began = time.perf_counter()
     report = explain_policy(
         args.explain,
         args.episodes,
@@ -388,6 +390,7 @@ def _explain(args: argparse.Namespace) -> int:
     )
     print(format_explanation(report))
     if args.json:
+        report["wall_time_s"] = round(time.perf_counter() - began, 1)
         write_explanation(report, args.json)
         print(f"wrote {args.json}")
     if args.plot:

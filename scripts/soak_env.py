@@ -1,11 +1,16 @@
 """Soak test of the env: random actions over random presets, modes, controllers and seeds,
-on CircleTracking-v0 and/or v1 (`--version`, default both).
+on CircleTracking-v0, v1 and/or v2 (`--version`, default all).
 
 Checks that no step raises, that observations and rewards are always finite, that v1's
-rewards stay within their documented bounds ([0, 1], the terminating step
+and v2's rewards stay within their documented bounds ([0, 1], the terminating step
 [-termination_penalty, 1]), and that every episode that ends says why (a termination
 with a reason, or the TimeLimit's truncation). Exits non-zero on any violation.
-Run: python scripts/soak_env.py [--steps 100000] [--seed 0] [--version {0,1,both}]
+
+The counts go to a JSON file (`--json`, written atomically with the commit, machine and
+wall time), which `scripts/render_results.py` renders into docs/benchmark.md.
+
+Run: python scripts/soak_env.py [--steps 100000] [--seed 0] [--version {0,1,2,all}]
+    [--json FILE]
 """
 
 from __future__ import annotations
@@ -14,6 +19,7 @@ import argparse
 import collections
 import sys
 import time
+from pathlib import Path
 
 import numpy as np
 from gymnasium.wrappers import TimeLimit
@@ -23,12 +29,15 @@ from irb140_env.envs import (
     BASE_CONTROLLERS,
     PRESETS,
     PRESETS_V1,
+    PRESETS_V2,
     CircleTrackingEnv,
     CircleTrackingEnvV1,
+    CircleTrackingEnvV2,
 )
+from irb140_env.files import write_json
 
-CLASSES = {0: CircleTrackingEnv, 1: CircleTrackingEnvV1}
-VERSION_PRESETS = {0: tuple(PRESETS), 1: tuple(PRESETS_V1)}
+CLASSES = {0: CircleTrackingEnv, 1: CircleTrackingEnvV1, 2: CircleTrackingEnvV2}
+VERSION_PRESETS = {0: tuple(PRESETS), 1: tuple(PRESETS_V1), 2: tuple(PRESETS_V2)}
 
 
 def make_env(version: int, **kwargs) -> TimeLimit:
@@ -38,7 +47,7 @@ def make_env(version: int, **kwargs) -> TimeLimit:
 
 
 def reward_problem(env, reward: float, terminated: bool) -> str | None:
-    """v1's documented bounds; None when the reward keeps them (v0 has none)."""
+    """v1's and v2's documented bounds; None when the reward keeps them (v0 has none)."""
     if env.unwrapped.version == 0:
         return None
     low = -env.unwrapped.termination_penalty if terminated else 0.0
@@ -47,19 +56,20 @@ def reward_problem(env, reward: float, terminated: bool) -> str | None:
     return None
 
 
-def main() -> int:
+def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--steps", type=int, default=100_000)
     parser.add_argument("--seed", type=int, default=0)
-    parser.add_argument("--version", choices=("0", "1", "both"), default="both")
+    parser.add_argument("--version", choices=("0", "1", "2", "all"), default="all")
     parser.add_argument(
         "--episode-steps",
         type=int,
         default=2000,
         help="steps before switching to another configuration",
     )
-    args = parser.parse_args()
-    versions = (0, 1) if args.version == "both" else (int(args.version),)
+    parser.add_argument("--json", help="write the counts here (e.g. results/benchmark/soak.json)")
+    args = parser.parse_args(argv)
+    versions = tuple(CLASSES) if args.version == "all" else (int(args.version),)
     rng = np.random.default_rng(args.seed)
     envs: dict[tuple, TimeLimit] = {}
     reasons: collections.Counter = collections.Counter()
@@ -127,6 +137,30 @@ def main() -> int:
     for problem in problems[:20]:
         print("PROBLEM:", problem)
     print("OK" if not problems else f"{len(problems)} problems")
+    if args.json:
+        from irb140_agents.provenance import provenance
+
+        Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+        write_json(
+            args.json,
+            {
+                "command": "python scripts/soak_env.py "
+                + " ".join(argv if argv is not None else sys.argv[1:]),
+                "versions": list(versions),
+                "seed": args.seed,
+                "steps": steps,
+                "episodes": episodes,
+                "configurations": len(envs),
+                "ended_by": [
+                    {"version": version, "reason": reason, "episodes": count}
+                    for (version, reason), count in sorted(reasons.items())
+                ],
+                "problems": problems,
+                "wall_time_s": round(elapsed, 1),
+                "provenance": provenance(),
+            },
+        )
+        print(f"wrote {args.json}")
     return 1 if problems else 0
 
 

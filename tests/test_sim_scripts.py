@@ -87,3 +87,30 @@ def test_env_benchmark_prints_each_versions_ratios_to_its_own_physics(tmp_path):
     assert "x its physics" in result.stdout and "x ceiling" in result.stdout
     rates = json.loads(report.read_text())["robot_steps_per_s"]
     assert rates["v2 single env"] > 0 and rates["Reacher-v5 single env"] > 0
+
+
+@pytest.mark.slow
+def test_soak_covers_every_version_and_writes_its_counts(tmp_path):
+    """scripts/soak_env.py over v0, v1 and v2: no problem found in a short soak, every
+    episode's end counted by version and reason in its JSON file."""
+    report = tmp_path / "soak.json"
+    result = subprocess.run(
+        [
+            sys.executable,
+            str(ROOT / "scripts" / "soak_env.py"),
+            "--steps",
+            "1500",
+            "--episode-steps",
+            "300",
+            "--json",
+            str(report),
+        ],
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert result.returncode == 0, result.stdout + result.stderr
+    data = json.loads(report.read_text())
+    assert data["versions"] == [0, 1, 2] and data["problems"] == []
+    assert data["steps"] >= 1500
+    assert sum(row["episodes"] for row in data["ended_by"]) == data["episodes"]
