@@ -61,6 +61,9 @@ do not ship, per version."""
 BASELINE_CONTROLLERS_FILE = Path("results/control/baseline_controllers.json")
 SPEED_FILE = Path("results/speed/benchmark_env.json")
 ZERO_ACTION = Path("results/benchmark")
+AGENT_STUDIES = Path("results/agents")
+HISTORY_ABLATION_FILE = AGENT_STUDIES / "history_ablation.json"
+SOAK_FILE = ZERO_ACTION / "soak.json"
 """`zero_action_v<N>.json` of each version (`scripts/check_env.py --version N`)."""
 PLANNER_ROWS = {
     "velocity-bound": ("`velocity-bound` (eq. 10)", "speed"),
@@ -105,12 +108,16 @@ class Inputs:
     baseline_controllers: dict[str, Any]
     speed: dict[str, Any]
     candidates: dict[int, dict[str, dict[str, Any]]]
+    explanations: dict[str, dict[str, Any]]
+    history_ablation: dict[str, Any]
+    soak: dict[str, Any]
     readme: str
     bar: str
     planning: str
     control: str
     physics: str
     benchmark: str
+    training: str
     sources: dict[str, str] = field(default_factory=dict)
 
 
@@ -191,6 +198,12 @@ def load_inputs(root: Path = ROOT) -> Inputs:
             root, BASELINE_CONTROLLERS_FILE, sources, "baseline-controllers"
         ),
         speed=_json(root, SPEED_FILE, sources, "speed"),
+        explanations={
+            path.stem: _json(root, path.relative_to(root), sources, path.stem)
+            for path in sorted((root / AGENT_STUDIES).glob("explain_*.json"))
+        },
+        history_ablation=_json(root, HISTORY_ABLATION_FILE, sources, "history-ablation"),
+        soak=_json(root, SOAK_FILE, sources, "soak"),
         zero_action={
             version: _json(
                 root, ZERO_ACTION / f"zero_action_v{version}.json", sources, f"z{version}"
@@ -203,6 +216,7 @@ def load_inputs(root: Path = ROOT) -> Inputs:
         control=(root / "docs" / "control.md").read_text(encoding="utf-8"),
         physics=(root / "docs" / "physics.md").read_text(encoding="utf-8"),
         benchmark=(root / "docs" / "benchmark.md").read_text(encoding="utf-8"),
+        training=(root / "docs" / "training.md").read_text(encoding="utf-8"),
         bar=(root / "docs" / "bar.md").read_text(encoding="utf-8"),
         sources=sources,
     )
@@ -1481,6 +1495,117 @@ def integrator_section(inputs: Inputs) -> str:
     return "\n".join(lines)
 
 
+def _joints(values: list[float | None], digits: int = 2) -> str:
+    return ", ".join(_or_dash(v, digits) for v in values)
+
+
+def _explanation_order(item: tuple[str, dict[str, Any]]) -> tuple[str, str]:
+    """Newest version first, then the preset."""
+    report = item[1]
+    return (-int(report["env_id"].rsplit("-v", 1)[1]), report["randomization"])
+
+
+def soak_section(inputs: Inputs) -> str:
+    """docs/benchmark.md's soak sentence, from results/benchmark/soak.json
+    (`scripts/soak_env.py --json`)."""
+    data = inputs.soak
+    ends = "; ".join(
+        f"v{version}: "
+        + ", ".join(
+            f"{row['episodes']} by {row['reason']}"
+            for row in data["ended_by"]
+            if row["version"] == version
+        )
+        for version in data["versions"]
+    )
+    found = (
+        "no exception, NaN or reward outside its bounds, and every episode ended with a reason"
+        if not data["problems"]
+        else f"{len(data['problems'])} problems, the first: {data['problems'][0]}"
+    )
+    return (
+        f"`{data['command'].strip()}`: {data['steps']} steps of random actions, each "
+        f"episode on a preset, action mode, base controller and start drawn at random, on "
+        f"{', '.join(f'v{v}' for v in data['versions'])} ({data['configurations']} "
+        f"configurations, {data['episodes']} episodes, {_minutes(data['wall_time_s'])}; "
+        f"`{inputs.sources['soak']}`, commit {_commit(data)}): {found}. Episodes ended "
+        f"{ends}.\n"
+    )
+
+
+def explain_section(inputs: Inputs) -> str:
+    """docs/training.md's `--explain` table, from results/agents/explain_*.json (`irb140
+    evaluate --explain ... --json`)."""
+    from irb140_agents.explain import _COLUMNS
+
+    lines = [
+        "Measured (`irb140 evaluate --explain SPEC --env-id ID --randomization PRESET "
+        "--episodes N --json FILE`; ln m is the log of the multiplier applied / base gain, "
+        "per joint 1, 2, 3; the largest |r| with its p value and that p times the number of "
+        "defined tests):",
+        "",
+        "| agent | env, preset, robots (seeds) | ended early | within-lap spread of ln Kp "
+        "| of ln Kd | between-robot std of ln Kp | of ln Kd | largest \\|r\\| | file (commit) |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for stem, report in sorted(inputs.explanations.items(), key=_explanation_order):
+        within, between = report["within_lap"], report["between_robots"]
+        largest = report.get("largest_correlation")
+        if largest is None:
+            strongest = "none defined"
+        else:
+            strongest = (
+                f"{largest['gain'].capitalize()}{largest['joint']} vs "
+                f"{_COLUMNS[largest['parameter']]}, r = {largest['r']:+.2f}, "
+                f"p = {largest['p']:.2g} (× {largest['tests']}: {largest['p_bonferroni']:.2g})"
+            )
+        low, high = report["seeds"]
+        lines.append(
+            f"| `{report['policy']}` | {report['env_id'].split('/')[1]}, "
+            f"`{report['randomization']}`, {report['n']} ({low}-{high}) "
+            f"| {report['terminated']} of {report['n']} "
+            f"| {_joints(within['kp_spread_log'])} | {_joints(within['kd_spread_log'])} "
+            f"| {_joints(between['log_kp_std'])} | {_joints(between['log_kd_std'])} "
+            f"| {strongest} | `{inputs.sources[stem]}` ({_commit(report)}) |"
+        )
+    lines += [
+        "",
+        "A spread s means the gains typically sit a factor e^s off their lap mean as the "
+        "arm goes round; a between-robot std the same factor between robots. A scheduler "
+        "that adapts to the robot shows a between-robot std and correlations with the "
+        "robot's parameters; one that schedules on the lap position alone, a spread only.",
+        "",
+    ]
+    return "\n".join(lines)
+
+
+def history_ablation_section(inputs: Inputs) -> str:
+    """docs/training.md's history ablation, from results/agents/history_ablation.json
+    (`scripts/ablate_history.py`)."""
+    data = inputs.history_ablation
+    low, high = data["seeds"]
+    lines = [
+        f"Mean RMS path error [mm] (termination rate) on {data['episodes']} evaluation robots "
+        f"a preset (seeds {low}-{high}, {data['laps']} laps), from "
+        f"`{inputs.sources['history-ablation']}` (commit {_commit(data)}, "
+        f"{_minutes(data.get('wall_time_s')) or NOT_RECORDED}):",
+        "",
+        "| agent | env | preset | history frames | as trained | history removed | × |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for row in data["rows"]:
+        full, cut = row["with_history"], row["history_removed"]
+        full_mm, cut_mm = full["path_error_rms_mm_mean"], cut["path_error_rms_mm_mean"]
+        lines.append(
+            f"| `{row['agent']}` | {row['env_id'].split('/')[1]} | `{row['preset']}` "
+            f"| {row['history_steps']} "
+            f"| {full_mm:.2f} ({full['termination_rate']:.0%}) "
+            f"| {cut_mm:.2f} ({cut['termination_rate']:.0%}) | {cut_mm / full_mm:.1f} |"
+        )
+    lines.append("")
+    return "\n".join(lines)
+
+
 def reproduce_page(inputs: Inputs) -> str:
     """docs/reproduce.md: per shipped figure and table, the command and its wall time."""
     tuned = inputs.tuned[1]
@@ -1564,6 +1689,32 @@ def reproduce_page(inputs: Inputs) -> str:
             f"`{inputs.integrator['command']}`",
             f"{_minutes(inputs.integrator.get('wall_time_s')) or NOT_RECORDED}; machine: "
             f"{_recorded_machine(inputs.integrator)}",
+        ),
+        (
+            "[does a scheduler schedule?](training.md) (the `--explain` table)",
+            "; ".join(
+                f"`irb140 evaluate --explain {r['policy']} --env-id {r['env_id']} "
+                f"--randomization {r['randomization']} --episodes {r['episodes']} --json "
+                f"{inputs.sources[stem]}`"
+                for stem, r in sorted(inputs.explanations.items(), key=_explanation_order)
+            ),
+            "; ".join(
+                f"{r['policy'].split(':')[-1]} on {r['randomization']} "
+                f"{_minutes(r.get('wall_time_s')) or NOT_RECORDED}"
+                for _, r in sorted(inputs.explanations.items(), key=_explanation_order)
+            ),
+        ),
+        (
+            "[the soak test](benchmark.md)",
+            f"`{inputs.soak['command'].strip()}`",
+            f"{_minutes(inputs.soak.get('wall_time_s')) or NOT_RECORDED}; machine: "
+            f"{_recorded_machine(inputs.soak)}",
+        ),
+        (
+            "[the history ablation](training.md)",
+            f"`{inputs.history_ablation['command'].strip()}`",
+            f"{_minutes(inputs.history_ablation.get('wall_time_s')) or NOT_RECORDED}; "
+            f"machine: {_recorded_machine(inputs.history_ablation)}",
         ),
         (
             "[feasible robots](results/feasibility.md)",
@@ -1715,12 +1866,21 @@ def render_all(inputs: Inputs) -> dict[str, str]:
             baseline_controllers_section(inputs),
         ),
         "docs/benchmark.md": _replace_marked(
-            _replace_marked(inputs.benchmark, "zero-action", zero_action_section(inputs)),
-            "speed",
-            speed_section(inputs),
+            _replace_marked(
+                _replace_marked(inputs.benchmark, "zero-action", zero_action_section(inputs)),
+                "speed",
+                speed_section(inputs),
+            ),
+            "soak",
+            soak_section(inputs),
         ),
         "docs/physics.md": _replace_marked(
             inputs.physics, "integrators", integrator_section(inputs)
+        ),
+        "docs/training.md": _replace_marked(
+            _replace_marked(inputs.training, "explain", explain_section(inputs)),
+            "history-ablation",
+            history_ablation_section(inputs),
         ),
         "README.md": _replace_marked(inputs.readme, "headline", readme_headline(inputs.benchmarks)),
     }

@@ -150,10 +150,12 @@ def _copy_inputs(tmp_path: Path) -> Path:
         "results/agents_v2",
         "results/control",
         "results/speed",
+        "results/agents",
     ):
         shutil.copytree(ROOT / folder, tmp_path / folder, ignore=shutil.ignore_patterns("*.zip"))
     (tmp_path / "docs").mkdir()
-    for page in ("bar.md", "planning.md", "control.md", "physics.md", "benchmark.md"):
+    pages = ("bar.md", "planning.md", "control.md", "physics.md", "benchmark.md", "training.md")
+    for page in pages:
         shutil.copy(ROOT / "docs" / page, tmp_path / "docs" / page)
     shutil.copy(README, tmp_path / "README.md")
     return tmp_path
@@ -306,6 +308,31 @@ def test_the_controllers_table_is_rendered_from_its_json(tmp_path, outputs):
     (root / path).write_text(json.dumps(data))
     changed = render.render_all(render.load_inputs(root))["docs/control.md"]
     assert "| 87.7 mm |" in changed
+
+
+def test_the_agent_studies_are_rendered_from_their_json(tmp_path, outputs):
+    """docs/training.md's `--explain` and history-ablation tables come from
+    results/agents/: a row per explanation file and per ablated agent and preset, and a
+    changed figure changes the page."""
+    import json
+
+    page = outputs["docs/training.md"]
+    folder = ROOT / "results" / "agents"
+    explanations = sorted(folder.glob("explain_*.json"))
+    assert explanations
+    for path in explanations:
+        report = json.loads(path.read_text())
+        assert f"`results/agents/{path.name}`" in page
+        assert f"r = {report['largest_correlation']['r']:+.2f}" in page
+    ablation = json.loads((folder / "history_ablation.json").read_text())
+    for row in ablation["rows"]:
+        mm = row["history_removed"]["path_error_rms_mm_mean"]
+        assert f"| `{row['agent']}` |" in page and f"| {mm:.2f} (" in page
+    root = _copy_inputs(tmp_path)
+    ablation["rows"][0]["history_removed"]["path_error_rms_mm_mean"] = 76.543
+    (root / "results" / "agents" / "history_ablation.json").write_text(json.dumps(ablation))
+    changed = render.render_all(render.load_inputs(root))["docs/training.md"]
+    assert "| 76.54 (" in changed
 
 
 def test_the_speed_table_is_rendered_from_its_json(tmp_path, outputs):
