@@ -107,7 +107,25 @@ def summarise(runs: list[dict], multipliers: np.ndarray) -> dict:
     return summary
 
 
-def _fmt_multiplier(value: float | None) -> str:
+def sweep(
+    laps: float = 2.0, points_per_octave: int = 2, reference=None
+) -> tuple[np.ndarray, list[dict], dict]:
+    """The whole study: (the multipliers, every run as `run`'s dict, `summarise`'s
+    summary), on the nominal flexible plant with a one-sample delay (`reference`: the
+    time-optimal profile if None)."""
+    reference = reference if reference is not None else make_reference("topp")
+    loop = LoopConfig(plant="flexible", measurement=MeasurementConfig(delay_steps=1))
+    multipliers = grid(points_per_octave)
+    runs = [
+        run(robot, joint, float(m), laps, reference, loop)
+        for robot in ROBOTS
+        for joint in range(3)
+        for m in multipliers
+    ]
+    return multipliers, runs, summarise(runs, multipliers)
+
+
+def format_multiplier(value: float | None) -> str:
     if value is None:
         return "—"
     return f"{value:.3g}×" if value >= 1 else f"1/{1 / value:.3g}×"
@@ -122,15 +140,7 @@ def main() -> int:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
-    reference = make_reference("topp")
-    loop = LoopConfig(plant="flexible", measurement=MeasurementConfig(delay_steps=1))
-    multipliers = grid(args.points_per_octave)
-    runs = []
-    for robot in ROBOTS:
-        for joint in range(3):
-            for m in multipliers:
-                runs.append(run(robot, joint, float(m), args.laps, reference, loop))
-    summary = summarise(runs, multipliers)
+    multipliers, runs, summary = sweep(args.laps, args.points_per_octave)
 
     md = [
         "# Gain limits of orbital PD+ on the flexible plant (one-sample delay)",
@@ -147,13 +157,13 @@ def main() -> int:
     for key, s in summary.items():
         robot, joint = key.rsplit("/", 1)
         md.append(
-            f"| {robot} | {joint} | {_fmt_multiplier(s['largest_stable'])} | "
-            f"{s['first_unstable_reason'] or '—'} | {_fmt_multiplier(s['best'])} | "
+            f"| {robot} | {joint} | {format_multiplier(s['largest_stable'])} | "
+            f"{s['first_unstable_reason'] or '—'} | {format_multiplier(s['best'])} | "
             + (f"{s['best_path_error_rms_mm']:.3f}" if s["best"] is not None else "—")
             + f" | {'yes' if s['best_inside_grid'] else 'no'} |"
         )
     md += ["", "## Path error [mm] along the grid", ""]
-    header = "| robot | joint | " + " | ".join(_fmt_multiplier(m) for m in multipliers) + " |"
+    header = "| robot | joint | " + " | ".join(format_multiplier(m) for m in multipliers) + " |"
     md += [header, "|---|---|" + "---|" * multipliers.size]
     for robot in ROBOTS:
         for joint in (1, 2, 3):

@@ -109,6 +109,20 @@ def main() -> int:
     return 0
 
 
+def feedforward_error_mm(controller: str, reference, plant: str) -> float:
+    """Feed-forward alone: `controller` with perfect nominal estimates and Kp = Kd = 0, the
+    control period the physics step (1 ms), one lap on `plant` from the orbit: the
+    largest path error over the lap [mm]."""
+    nominal = RobotParams.nominal()
+    ctrl = make_controller(controller, reference, 0.001, "simulator", nominal)
+    loop = ClosedLoop(
+        ctrl, reference.joint_path.path, nominal, LoopConfig(control_period_s=0.001, plant=plant)
+    )
+    s = reference.at_time(0.0)
+    result = simulate(loop, reference, s.q, s.qd, 1.0, 0.0, 0.0, qdd0=s.qdd)
+    return float(result.log.path_error_mm.max())
+
+
 def study(plant: str, reference, args, out: Path, all_results: dict) -> list[str]:
     """The study on one plant: its Markdown lines; metrics go into all_results."""
     prefix = "" if plant == "rigid" else f"{plant}/"
@@ -166,18 +180,8 @@ def study(plant: str, reference, args, out: Path, all_results: dict) -> list[str
 
     # 2. feed-forward alone ---------------------------------------------------------------
     rows = []
-    nominal = RobotParams.nominal()
     for controller in CONTROLLERS:
-        ctrl = make_controller(controller, reference, 0.001, "simulator", nominal)
-        loop = ClosedLoop(
-            ctrl,
-            reference.joint_path.path,
-            nominal,
-            LoopConfig(control_period_s=0.001, plant=plant),
-        )
-        s = reference.at_time(0.0)
-        result = simulate(loop, reference, s.q, s.qd, 1.0, 0.0, 0.0, qdd0=s.qdd)
-        worst = float(result.log.path_error_mm.max())
+        worst = feedforward_error_mm(controller, reference, plant)
         results[f"feedforward/{controller}"] = {"path_error_max_mm": worst}
         rows.append([NAMES[controller], _fmt(worst, 4)])
     md += ["## Feed-forward alone (perfect estimates, Kp = Kd = 0, 1 ms), one lap", ""]
