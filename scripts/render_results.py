@@ -59,6 +59,7 @@ CANDIDATES = "results/agents_v{version}/candidates"
 """Reports (`scripts/agent_report.py --json`) of agents trained by a shipped recipe that
 do not ship, per version."""
 BASELINE_CONTROLLERS_FILE = Path("results/control/baseline_controllers.json")
+FLEXIBLE_PLANT_FILE = Path("results/control/flexible_plant.json")
 SPEED_FILE = Path("results/speed/benchmark_env.json")
 ZERO_ACTION = Path("results/benchmark")
 AGENT_STUDIES = Path("results/agents")
@@ -111,6 +112,7 @@ class Inputs:
     explanations: dict[str, dict[str, Any]]
     history_ablation: dict[str, Any]
     soak: dict[str, Any]
+    flexible_plant: dict[str, Any]
     readme: str
     bar: str
     planning: str
@@ -204,6 +206,7 @@ def load_inputs(root: Path = ROOT) -> Inputs:
         },
         history_ablation=_json(root, HISTORY_ABLATION_FILE, sources, "history-ablation"),
         soak=_json(root, SOAK_FILE, sources, "soak"),
+        flexible_plant=_json(root, FLEXIBLE_PLANT_FILE, sources, "flexible-plant"),
         zero_action={
             version: _json(
                 root, ZERO_ACTION / f"zero_action_v{version}.json", sources, f"z{version}"
@@ -1505,6 +1508,37 @@ def _explanation_order(item: tuple[str, dict[str, Any]]) -> tuple[str, str]:
     return (-int(report["env_id"].rsplit("-v", 1)[1]), report["randomization"])
 
 
+def _script(name: str) -> Any:
+    """The module of scripts/<name>.py (a script's own formatter, so that a table is
+    written once: by the script that prints it)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(name, ROOT / "scripts" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def flexible_plant_section(inputs: Inputs) -> str:
+    """docs/control.md's checks of the flexible plant, from
+    results/control/flexible_plant.json (`scripts/flexible_plant_checks.py`, whose own
+    `table` formats them)."""
+    data = inputs.flexible_plant
+    settings = data["settings"]
+    limits = data["checks"]["gain_limits"]
+    lines = [
+        f"Measured on the flexible plant (orbital PD+ at the paper's gains Kp "
+        f"{settings['kp']:g}, Kd {settings['kd']:g} unless stated, {settings['laps']:g} laps "
+        f"from the orbit; the gain-limit study {limits['settings']['laps']:g} laps), from "
+        f"`{inputs.sources['flexible-plant']}` (`{data['command'].strip()}`; commit "
+        f"{_commit(data)}, {_minutes(data.get('wall_time_s')) or NOT_RECORDED}):",
+        "",
+        *_script("flexible_plant_checks").table(data["checks"]),
+        "",
+    ]
+    return "\n".join(lines)
+
+
 def soak_section(inputs: Inputs) -> str:
     """docs/benchmark.md's soak sentence, from results/benchmark/soak.json
     (`scripts/soak_env.py --json`)."""
@@ -1672,6 +1706,12 @@ def reproduce_page(inputs: Inputs) -> str:
                 f"v{v} {_minutes(d.get('wall_time_s')) or NOT_RECORDED}"
                 for v, d in inputs.zero_action.items()
             ),
+        ),
+        (
+            "[the checks of the flexible plant](control.md)",
+            f"`{inputs.flexible_plant['command'].strip()}`",
+            f"{_minutes(inputs.flexible_plant.get('wall_time_s')) or NOT_RECORDED}; machine: "
+            f"{_recorded_machine(inputs.flexible_plant)}",
         ),
         (
             "[the controllers on the v1 plant](control.md)",
@@ -1861,9 +1901,13 @@ def render_all(inputs: Inputs) -> dict[str, str]:
         "docs/bar.md": bar,
         "docs/planning.md": _replace_marked(inputs.planning, "planners", planners_section(inputs)),
         "docs/control.md": _replace_marked(
-            _replace_marked(inputs.control, "paper", paper_section(inputs)),
-            "baseline-controllers",
-            baseline_controllers_section(inputs),
+            _replace_marked(
+                _replace_marked(inputs.control, "paper", paper_section(inputs)),
+                "baseline-controllers",
+                baseline_controllers_section(inputs),
+            ),
+            "flexible-plant",
+            flexible_plant_section(inputs),
         ),
         "docs/benchmark.md": _replace_marked(
             _replace_marked(

@@ -335,6 +335,24 @@ def test_the_agent_studies_are_rendered_from_their_json(tmp_path, outputs):
     assert "| 76.54 (" in changed
 
 
+def test_the_flexible_plant_checks_are_rendered_from_their_json(tmp_path, outputs):
+    """docs/control.md's checks of the flexible plant come from
+    results/control/flexible_plant.json: a row per link-3 case, and a changed figure
+    changes the page."""
+    import json
+
+    page = outputs["docs/control.md"]
+    path = Path("results") / "control" / "flexible_plant.json"
+    data = json.loads((ROOT / path).read_text())
+    for case in data["checks"]["link3_scenarios"]:
+        assert f"peak motor speed / limit {case['drive_speed_ratio_max']:.4f}" in page
+    root = _copy_inputs(tmp_path)
+    data["checks"]["stiff_gears"]["path_error_max_diff_mm"] = 0.98765
+    (root / path).write_text(json.dumps(data))
+    changed = render.render_all(render.load_inputs(root))["docs/control.md"]
+    assert "largest path-error difference 0.9877 mm" in changed
+
+
 def test_the_speed_table_is_rendered_from_its_json(tmp_path, outputs):
     """docs/benchmark.md's speed table comes from results/speed/benchmark_env.json: each
     version's single env and its ratio to its own physics, and a changed rate changes
