@@ -1579,9 +1579,10 @@ def explain_section(inputs: Inputs) -> str:
         "defined tests):",
         "",
         "| agent | env, preset, robots (seeds) | ended early | within-lap spread of ln Kp "
-        "| of ln Kd | between-robot std of ln Kp | of ln Kd | largest \\|r\\| | file (commit) |",
-        "|---|---|---|---|---|---|---|---|---|",
+        "| of ln Kd | between-robot std of ln Kp | of ln Kd | largest \\|r\\| |",
+        "|---|---|---|---|---|---|---|---|",
     ]
+    files = []
     for stem, report in sorted(inputs.explanations.items(), key=_explanation_order):
         within, between = report["within_lap"], report["between_robots"]
         largest = report.get("largest_correlation")
@@ -1600,9 +1601,12 @@ def explain_section(inputs: Inputs) -> str:
             f"| {report['terminated']} of {report['n']} "
             f"| {_joints(within['kp_spread_log'])} | {_joints(within['kd_spread_log'])} "
             f"| {_joints(between['log_kp_std'])} | {_joints(between['log_kd_std'])} "
-            f"| {strongest} | `{inputs.sources[stem]}` ({_commit(report)}) |"
+            f"| {strongest} |"
         )
+        files.append(f"`{inputs.sources[stem]}` ({_commit(report)})")
     lines += [
+        "",
+        f"From {', '.join(files)}.",
         "",
         "A spread s means the gains typically sit a factor e^s off their lap mean as the "
         "arm goes round; a between-robot std the same factor between robots. A scheduler "
