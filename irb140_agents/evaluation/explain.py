@@ -461,7 +461,7 @@ def _jsonable(value: Any) -> Any:
 def write_explanation(report: dict[str, Any], path: str | Path) -> None:
     """The whole report as JSON (NaN written as null), with its provenance (the commit,
     the machine and the time)."""
-    from .provenance import provenance
+    from ..provenance import provenance
 
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
