@@ -7,13 +7,17 @@ until the shipped files are regenerated (`irb140 benchmark`, then
 `scripts/render_results.py`)."""
 
 import json
+import re
+from pathlib import Path
 
+import numpy as np
 import pytest
 
 pytest.importorskip("stable_baselines3")
 
 from irb140_agents.evaluation.evaluate import run_evaluation  # noqa: E402
 from irb140_agents.resources import PRETRAINED, shipped_file  # noqa: E402
+from irb140_env.envs.circle_tracking_v2 import RANDOMIZATION_V2  # noqa: E402
 
 BENCHMARKS = {
     version: json.loads(shipped_file(PRETRAINED, f"benchmark_v{version}.json").read_text())
@@ -69,3 +73,59 @@ def test_a_shipped_agent_reproduces_on_the_whole_preset():
 
 def test_the_shipped_v2_agent_reproduces_on_the_whole_preset():
     _reproduce(2, "paper", ["pretrained:gains-residual-v2"], robots=BENCHMARKS[2]["episodes"])
+
+
+@pytest.mark.slow
+def test_gym_make_and_the_shipped_agent_give_the_published_figure():
+    """A user's own script: `gym.make` of the benchmark's id with the preset to evaluate
+    on and only what the agent's card states as its deviations from the id's defaults
+    (its action mode, and the base controller's gains that were chosen for it on
+    validation robots); every other argument (history, reward scale, gain range,
+    training mixture, plant) is the default. One episode per evaluation robot with the
+    shipped agent from `load_pretrained`: each robot's path-error RMS is the shipped one
+    within 1e-3 mm, a tenth of the README's last printed digit (the single env runs the
+    agent's float32 network on a batch of one: the last bits of its actions differ, see
+    above, and 678 closed-loop steps carry that to at most 1.3e-4 mm on these 50
+    robots), and the mean is the README's headline figure to its printed digits."""
+    import gymnasium as gym
+
+    from irb140_agents.loading import load_pretrained
+
+    benchmark = BENCHMARKS[2]
+    shipped = {e["policy"]: e for e in benchmark["presets"]["paper"]["policies"]}
+    published = shipped["pretrained:gains-residual-v2"]
+    model, _ = load_pretrained("gains-residual-v2")
+    defaults = gym.make(benchmark["env_id"]).unwrapped
+    deviations = {
+        key: value
+        for key, value in model.env_kwargs.items()
+        if key != "randomization" and not _equal(getattr(defaults, key), value)
+    }
+    assert set(deviations) == {"action_mode", "kp", "kd", "controller_options", "speed_scale"}
+    assert model.env_kwargs["randomization"] == RANDOMIZATION_V2
+    env = gym.make(benchmark["env_id"], randomization="paper", **deviations)
+    first, last = benchmark["seeds"]
+    rms_mm = []
+    for seed in range(first, last + 1):
+        observation, _ = env.reset(seed=seed)
+        errors_mm, done = [], False
+        while not done:
+            action, _ = model.predict(observation)
+            observation, _, terminated, truncated, info = env.step(action)
+            errors_mm.append(info["path_error_mm"])
+            done = terminated or truncated
+        assert not terminated, seed
+        rms_mm.append(float(np.sqrt(np.mean(np.square(errors_mm)))))
+    np.testing.assert_allclose(rms_mm, published["path_error_rms_mm_per_episode"], atol=1e-3)
+    readme = (Path(__file__).parents[1] / "README.md").read_text()
+    printed = re.search(r"\| `paper` \|.*`pretrained:gains-residual-v2` (\d+\.(\d+)) mm", readme)
+    assert printed, "the README's headline table has no paper row for gains-residual-v2"
+    assert f"{np.mean(rms_mm):.{len(printed[2])}f}" == printed[1]
+
+
+def _equal(default, value) -> bool:
+    if isinstance(default, dict):
+        return set(default) == set(value) and all(_equal(default[k], value[k]) for k in default)
+    if isinstance(default, str) or isinstance(value, str):
+        return default == value
+    return bool(np.allclose(np.asarray(default, dtype=float), np.asarray(value, dtype=float)))
