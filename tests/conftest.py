@@ -8,9 +8,20 @@ be set before anything imports torch, hence here, at collection.
 """
 
 import os
+import sys
 
 os.environ["OMP_NUM_THREADS"] = "1"
 os.environ.setdefault("MKL_NUM_THREADS", "1")
+
+# Bytecode is written for the test run, whatever the environment says: the venv is
+# installed with `pip --no-compile` (the README's commands: it saves minutes of install),
+# so under PYTHONDONTWRITEBYTECODE=1 (set on some CI machines) every subprocess of the
+# suite (the CLI, rl-zoo3, `irb140 train`, Ray's trials, vector-env workers) would
+# compile torch, SciPy and the rest from source again (`import torch, stable_baselines3`:
+# 8.5 s from source, 2.9 s from the cache, on 2 cores). Written once, each module's cache
+# serves every later process (the workers and subprocesses inherit the environment).
+os.environ.pop("PYTHONDONTWRITEBYTECODE", None)
+sys.dont_write_bytecode = False
 
 
 # The suites run on pytest-xdist's workers (pyproject's addopts: `-n auto --dist

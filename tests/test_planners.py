@@ -15,7 +15,7 @@ from irb140_env.planning import (
     transcription_profile,
     velocity_bound,
 )
-from irb140_env.planning.topp import _ToppraPath
+from irb140_env.planning.toppra_problem import _ToppraPath
 
 PAPER = JointPath(Circle())
 OTHERS = [JointPath(Circle(0.15, (0.6, 0.1, 0.45))), JointPath(Circle(0.1, (0.5, -0.2, 0.6)))]

@@ -9,8 +9,6 @@ solution of a small convex program, solved here with SLSQP from a feasible start
 from __future__ import annotations
 
 import numpy as np
-from scipy.optimize import minimize
-from scipy.special import comb
 
 from .joint_path import JointPath
 from .profiles import VelocityProfile, _wrap, velocity_bound
@@ -22,6 +20,8 @@ BEZIER_ORDER = 10
 
 def _bernstein(s: np.ndarray, order: int) -> np.ndarray:
     """Bernstein basis B_k,order(s), shape (..., order + 1)."""
+    from scipy.special import comb  # scipy loads only when a Bezier profile is used
+
     s = np.asarray(s, dtype=float)[..., None]
     k = np.arange(order + 1)
     return comb(order, k) * s**k * (1 - s) ** (order - k)
@@ -107,6 +107,8 @@ def bezier_profile(
     Returns:
         The optimal `BezierProfile`.
     """
+    from scipy.optimize import minimize  # ~1.5 s to import: only when planning
+
     if order < 3:
         raise ValueError(f"order must be >= 3, got {order}")
     if grid_points < 10 * order:

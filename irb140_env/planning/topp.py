@@ -24,16 +24,11 @@ back to itself over one lap; v is found by bisection on toppra's controllable se
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
-import toppra
-from toppra.constraint import DiscretizationType, JointVelocityConstraint, LinearConstraint
-from toppra.interpolator import AbstractGeometricPath
 
-from ..robot.dynamics import Dynamics
 from ..robot.params import RobotParams
 from .joint_path import JointPath
+from .path_torque import PathTorqueCoefficients, path_torque_coefficients
 from .profiles import SampledProfile, velocity_bound
 
 __all__ = [
@@ -50,102 +45,6 @@ CONSTRAINTS = ("velocity", "velocity+torque")
 # Plan against 90 % of the torque limits: the feedback keeps 10 % headroom for model
 # errors (randomised links, payload) and disturbances. See the README.
 DEFAULT_TORQUE_MARGIN = 0.9
-
-toppra.setup_logging("ERROR")  # toppra warns on every infeasible bisection probe
-
-
-class _ToppraPath(AbstractGeometricPath):
-    """Φ(θ) as a toppra geometric path over θ ∈ [−π, π]."""
-
-    def __init__(self, joint_path: JointPath) -> None:
-        self._joint_path = joint_path
-
-    def __call__(self, path_positions, order: int = 0):
-        return self._joint_path.derivatives(np.asarray(path_positions, dtype=float))[order]
-
-    @property
-    def dof(self) -> int:
-        return 3
-
-    @property
-    def path_interval(self):
-        return np.array([-np.pi, np.pi])
-
-
-@dataclass(frozen=True)
-class PathTorqueCoefficients:
-    """τ = a u + b x + c + f with f ∈ [friction_low, friction_high]; all (N + 1, 3) [N m]
-    (a in N m s², b in N m s²/rad... per unit of u = θ̈ and x = θ̇²)."""
-
-    a: np.ndarray
-    b: np.ndarray
-    c: np.ndarray
-    friction_low: np.ndarray
-    friction_high: np.ndarray
-
-
-def path_torque_coefficients(
-    joint_path: JointPath, theta: np.ndarray, params: RobotParams, speed_margin: float = 0.0
-) -> PathTorqueCoefficients:
-    """Coefficients of the joint torque along the path at the grid θ (N + 1,); the viscous
-    friction interval ends at the speed bound × (1 − `speed_margin`)."""
-    dynamics = Dynamics(params)
-    q, dq, ddq = joint_path.derivatives(theta)
-    mass = dynamics.mass_matrix(q)
-    a = np.einsum("nij,nj->ni", mass, dq)
-    b = np.einsum("nij,nj->ni", mass, ddq) + np.einsum(
-        "nij,nj->ni", dynamics.coriolis_matrix(q, dq), dq
-    )
-    c = dynamics.gravity(q)
-    direction = np.sign(dq)
-    # Where Φ′_i changes sign between neighbours the joint reverses: Coulomb friction can
-    # take any value in [−F, F] there.
-    reverses = np.zeros_like(direction, dtype=bool)
-    flips = direction[1:] != direction[:-1]
-    reverses[1:] |= flips
-    reverses[:-1] |= flips
-    coulomb = params.coulomb_nm * direction
-    bound = (1.0 - speed_margin) * velocity_bound(joint_path, theta)
-    viscous_max = params.viscous_nm_s_rad * dq * bound[:, None]
-    low = np.minimum(coulomb, coulomb + viscous_max)
-    high = np.maximum(coulomb, coulomb + viscous_max)
-    widest = params.coulomb_nm + np.abs(viscous_max)
-    low = np.where(reverses, -widest, low)
-    high = np.where(reverses, widest, high)
-    return PathTorqueCoefficients(a, b, c, low, high)
-
-
-class _PathTorqueConstraint(LinearConstraint):
-    """−margin τ_max ≤ a u + b x + c + f ≤ margin τ_max for every f in the friction interval,
-    vectorised over the grid (toppra's JointTorqueConstraint calls the dynamics per point)."""
-
-    def __init__(
-        self,
-        joint_path: JointPath,
-        params: RobotParams,
-        torque_margin: float,
-        speed_margin: float = 0.0,
-    ) -> None:
-        super().__init__()
-        self._joint_path, self._params, self._margin = joint_path, params, torque_margin
-        self._speed_margin = speed_margin
-        self.dof = 3
-        self.identical = False
-        self.set_discretization_type(DiscretizationType.Interpolation)
-
-    def compute_constraint_params(self, path, gridpoints, *args, **kwargs):
-        k = path_torque_coefficients(
-            self._joint_path, np.asarray(gridpoints), self._params, self._speed_margin
-        )
-        limit = self._margin * self._params.tau_max_nm
-        n = len(gridpoints)
-        f_matrix = np.broadcast_to(np.vstack([np.eye(3), -np.eye(3)]), (n, 6, 3)).copy()
-        g = np.hstack([limit - k.friction_high, limit + k.friction_low])
-        if self.discretization_type == DiscretizationType.Collocation:
-            return k.a, k.b, k.c, f_matrix, g, None, None
-        return toppra.constraint.canlinear_colloc_to_interpolate(
-            k.a, k.b, k.c, f_matrix, g, None, None, np.asarray(gridpoints), identical=False
-        )
 
 
 MAX_SPEED_MARGIN = 0.5
@@ -198,21 +97,13 @@ def topp_on_grid(
     params = params or joint_path.params
     if payload_kg:
         params = params.with_payload(payload_kg)
+    from .toppra_problem import toppra_algorithm  # toppra imports matplotlib: ~2 s
+
     theta = np.linspace(-np.pi, np.pi, grid_points + 1)
-    path = _ToppraPath(joint_path)
     qd_max = (1.0 - speed_margin) * params.qd_max_rad_s
-    velocity = JointVelocityConstraint(np.column_stack([-qd_max, qd_max]))
-    constraint_list = [velocity]
-    if constraints == "velocity+torque":
-        constraint_list.append(
-            _PathTorqueConstraint(joint_path, params, torque_margin, speed_margin)
-        )
-    algorithm = toppra.algorithm.TOPPRA(
-        constraint_list,
-        path,
-        gridpoints=theta,
-        solver_wrapper="seidel",
-        parametrizer="ParametrizeConstAccel",
+    torque_margin_or_none = torque_margin if constraints == "velocity+torque" else None
+    algorithm = toppra_algorithm(
+        joint_path, theta, params, qd_max, torque_margin_or_none, speed_margin
     )
 
     def returns_to_itself(speed: float) -> bool:

@@ -12,13 +12,12 @@ confirms the toppra optimum.
 from __future__ import annotations
 
 import numpy as np
-from scipy import sparse
-from scipy.optimize import LinearConstraint, linprog, minimize
 
 from ..robot.params import RobotParams
 from .joint_path import JointPath
+from .path_torque import path_torque_coefficients
 from .profiles import SampledProfile, velocity_bound
-from .topp import DEFAULT_TORQUE_MARGIN, _validate, path_torque_coefficients
+from .topp import DEFAULT_TORQUE_MARGIN, _validate
 
 __all__ = ["transcription_profile"]
 
@@ -32,6 +31,9 @@ def transcription_profile(
     torque_margin: float = DEFAULT_TORQUE_MARGIN,
 ) -> SampledProfile:
     """Periodic minimum-time profile by direct transcription (arguments as `topp_on_grid`)."""
+    from scipy import sparse  # ~1.5 s to import: only when this check runs
+    from scipy.optimize import LinearConstraint, linprog, minimize
+
     _validate(constraints, torque_margin, payload_kg)
     params = params or joint_path.params
     if payload_kg:
