@@ -131,7 +131,10 @@ def _json(root: Path, path: Path, sources: dict[str, str], key: str) -> dict[str
 def _yaml(root: Path, path: Path) -> dict[str, Any]:
     import yaml
 
-    return yaml.safe_load((root / path).read_text(encoding="utf-8"))
+    # libyaml's parser where PyYAML has it (the same safe constructor, the same values):
+    # the tuned-baseline files are ~10x faster to read than with the pure-Python one
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    return yaml.load((root / path).read_text(encoding="utf-8"), Loader=loader)
 
 
 def load_inputs(root: Path = ROOT) -> Inputs:
@@ -373,7 +376,21 @@ def readme_headline(benchmarks: dict[int, dict[str, Any]]) -> str:
 
 
 # ----------------------------------------------------------------------------- figures
+_SVG_CACHE: dict[tuple[str, str, str], str] = {}
+
+
 def _svg(draw: Callable[[Any], None], data: Any, title: str) -> str:
+    """The figure `draw` makes of `data`, as SVG text. A figure's picture is a function
+    of its drawing function, its data (everything it plots, the title's figures included)
+    and its title, so a figure drawn once in this process is not drawn again (the tests
+    render every page many times over)."""
+    key = (draw.__qualname__, title, json.dumps(data))
+    if key not in _SVG_CACHE:
+        _SVG_CACHE[key] = _draw_svg(draw, data, title)
+    return _SVG_CACHE[key]
+
+
+def _draw_svg(draw: Callable[[Any], None], data: Any, title: str) -> str:
     import io
 
     import matplotlib
@@ -424,7 +441,12 @@ def benchmark_figure(benchmark: dict[str, Any]) -> tuple[str, Any]:
         )
         oracle = entry.get("oracle_score_mm")
         series["oracle"].append(round(oracle, 6) if oracle is not None else float("nan"))
-    data = {"env_id": benchmark["env_id"], "presets": presets, "score_mm": series}
+    data = {
+        "env_id": benchmark["env_id"],
+        "episodes": benchmark["episodes"],
+        "presets": presets,
+        "score_mm": series,
+    }
 
     def draw(ax: Any) -> None:
         width = 0.8 / len(series)
@@ -436,7 +458,7 @@ def benchmark_figure(benchmark: dict[str, Any]) -> tuple[str, Any]:
         ax.set_yscale("log")
         ax.set_xticks(range(len(presets)), presets)
         ax.set_ylabel("score [mm] (log)")
-        ax.set_title(f"{benchmark['env_id']}: {benchmark['episodes']} unseen robots a preset")
+        ax.set_title(f"{data['env_id']}: {data['episodes']} unseen robots a preset")
         ax.legend(fontsize=8, ncols=2, loc="upper left")
         ax.grid(axis="y", which="both", alpha=0.3)
 
