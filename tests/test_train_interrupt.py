@@ -63,18 +63,24 @@ def _monitor_rows(folder: Path) -> dict[str, list[str]]:
 
 
 @pytest.fixture(scope="module")
-def tiny_config(tmp_path_factory):
+def tiny_config(tmp_path_factory) -> Path:
     if not IRB140.is_file():
         pytest.skip("the irb140 console script is not installed beside this Python")
     path = tmp_path_factory.mktemp("interrupt") / "tiny.yaml"
     path.write_text(yaml.safe_dump(TINY))
-    # The time of a run from its start (config.yaml written) to its end, to spread the
-    # signals over it whatever the interpreter's start-up costs on a loaded machine.
-    out = path.parent / "reference"
-    process = _start(path, out)
+    return path
+
+
+@pytest.fixture(scope="module")
+def run_s(tiny_config) -> float:
+    """The time of a whole run from its start (config.yaml written) to its end, to spread
+    the random signals over it whatever the interpreter's start-up costs on a loaded
+    machine."""
+    out = tiny_config.parent / "reference"
+    process = _start(tiny_config, out)
     started = _wait_for_start(process, out)
     assert process.wait(timeout=300) == 0
-    return path, time.perf_counter() - started
+    return time.perf_counter() - started
 
 
 def _start(config: Path, out: Path) -> subprocess.Popen:
@@ -164,8 +170,7 @@ def _trial(config: Path, out: Path, delay_s: float, signum: int, after_steps: in
     return "interrupted and resumed"
 
 
-def _run_trials(tiny_config, tmp_path, trials: int) -> list[str]:
-    config, run_s = tiny_config
+def _run_trials(config: Path, run_s: float, tmp_path: Path, trials: int) -> list[str]:
     rng = random.Random(14)
     outcomes = []
     for index in range(trials):
@@ -185,17 +190,16 @@ def _run_trials(tiny_config, tmp_path, trials: int) -> list[str]:
 
 
 def test_interrupt_mid_run_then_resume_keeps_the_whole_history(tiny_config, tmp_path):
-    config, _ = tiny_config
     after_steps = 2 * EPISODE_STEPS * N_ENVS  # two rounds of episodes: past the first
-    outcome = _trial(config, tmp_path / "mid_run", 0.0, signal.SIGINT, after_steps)
+    outcome = _trial(tiny_config, tmp_path / "mid_run", 0.0, signal.SIGINT, after_steps)
     assert outcome == "interrupted and resumed"
 
 
 @pytest.mark.slow
-def test_interrupt_then_resume_at_random_moments(tiny_config, tmp_path):
+def test_interrupt_then_resume_at_random_moments(tiny_config, run_s, tmp_path):
     """8 trials (~40 s each on a loaded 2-core machine): SIGTERM in trials 3 and 7, the
     start-up in trial 4, else SIGINT mid-run; the QA script adds its own random moments."""
-    _run_trials(tiny_config, tmp_path, 8)
+    _run_trials(tiny_config, run_s, tmp_path, 8)
 
 
 def test_a_second_signal_stops_at_once(tiny_config, tmp_path):
@@ -203,9 +207,8 @@ def test_a_second_signal_stops_at_once(tiny_config, tmp_path):
     resuming would pick is complete (its statistics beside it, a loadable model)."""
     from stable_baselines3 import PPO
 
-    config, _ = tiny_config
     out = tmp_path / "twice"
-    process = _start(config, out)
+    process = _start(tiny_config, out)
     deadline = time.monotonic() + 120
     while not list((out / "checkpoints").glob("rl_model_*_steps.zip")):
         assert time.monotonic() < deadline and process.poll() is None

@@ -24,6 +24,11 @@ back to itself over one lap; v is found by bisection on toppra's controllable se
 
 from __future__ import annotations
 
+import dataclasses
+import hashlib
+from pathlib import Path
+from typing import Any
+
 import numpy as np
 
 from ..robot.params import RobotParams
@@ -36,6 +41,8 @@ __all__ = [
     "DEFAULT_TORQUE_MARGIN",
     "MAX_SPEED_MARGIN",
     "PathTorqueCoefficients",
+    "SHIPPED_LAPS",
+    "lap_key",
     "path_torque_coefficients",
     "topp_profile",
     "topp_on_grid",
@@ -135,6 +142,19 @@ def topp_on_grid(
         raise RuntimeError("toppra failed to parameterise the path")
     speed = np.asarray(speed, dtype=float)
     speed[-1] = speed[0]
+    return _profile(joint_path, speed, constraints, payload_kg, torque_margin, speed_margin)
+
+
+def _profile(
+    joint_path: JointPath,
+    speed: np.ndarray,
+    constraints: str,
+    payload_kg: float,
+    torque_margin: float,
+    speed_margin: float,
+) -> SampledProfile:
+    """The planned profile: `speed` (N + 1,) [rad/s] on the uniform grid of N segments."""
+    theta = np.linspace(-np.pi, np.pi, len(speed))
     profile = SampledProfile(joint_path, theta, speed, name="topp")
     profile.constraints = constraints
     profile.torque_margin = torque_margin if constraints == "velocity+torque" else None
@@ -153,15 +173,27 @@ def topp_profile(
     tolerance: float = 1e-3,
     max_grid_points: int = 8000,
     speed_margin: float = 0.0,
+    shipped: bool = True,
 ) -> SampledProfile:
     """The periodic time-optimal profile, refining the grid (doubling from 250 segments)
     until the period changes by less than `tolerance` (relative), unless `grid_points`
-    fixes the grid. Other arguments as in `topp_on_grid`."""
+    fixes the grid. Other arguments as in `topp_on_grid`.
+
+    `shipped`: take the profile from the package's planned laps (`SHIPPED_LAPS`: the
+    envs' own laps, planned by `scripts/ship_laps.py`) when one was planned from exactly
+    these arguments, the same numbers bit for bit without importing toppra (~1 s) and
+    planning (~0.5 s) in every new process; any other lap is planned here."""
     args = (constraints, params, payload_kg, torque_margin, speed_margin)
     if grid_points is not None:
         return topp_on_grid(joint_path, grid_points, *args)
     if not 0 < tolerance < 0.1:
         raise ValueError(f"tolerance must be in (0, 0.1), got {tolerance}")
+    path = SHIPPED_LAPS / f"{lap_key(joint_path, *args, tolerance, max_grid_points)}.npz"
+    if shipped and path.is_file():
+        with np.load(path) as lap:
+            profile = _profile(joint_path, lap["speed"], *_profile_args(*args))
+            profile.grid_change = float(lap["grid_change"])
+        return profile
     points = 250
     previous = topp_on_grid(joint_path, points, *args)
     while True:
@@ -172,3 +204,75 @@ def topp_profile(
             current.grid_change = change
             return current
         previous = current
+
+
+SHIPPED_LAPS = Path(__file__).with_name("laps")
+"""The planned laps shipped with the package: `<lap_key>.npz`, each holding the profile's
+`speed` (N + 1,) [rad/s] on its uniform grid and its `grid_change`."""
+
+
+def lap_key(
+    joint_path: JointPath,
+    constraints: str,
+    params: RobotParams | None,
+    payload_kg: float,
+    torque_margin: float,
+    speed_margin: float,
+    tolerance: float,
+    max_grid_points: int,
+) -> str:
+    """The name of the shipped lap that `topp_profile` plans from these arguments: a
+    digest of all of them (the path's class and fields, both robots' parameters)."""
+    inputs = (
+        type(joint_path.path).__qualname__,
+        vars(joint_path.path),
+        joint_path.params,
+        constraints,
+        params,
+        float(payload_kg),
+        float(torque_margin),
+        float(speed_margin),
+        float(tolerance),
+        int(max_grid_points),
+    )
+    digest = hashlib.sha256()
+    _digest(inputs, digest)
+    return digest.hexdigest()[:24]
+
+
+def _digest(value: Any, digest: Any) -> None:
+    """Feed `value`'s content into `digest`, the same for equal values however they were
+    built (pickle's bytes are not: they record which arrays an object shares)."""
+    if isinstance(value, np.ndarray):
+        array = np.ascontiguousarray(value)
+        digest.update(f"array {array.dtype.str} {array.shape};".encode())
+        digest.update(array.tobytes())
+    elif value is None or isinstance(value, bool | int | float | str | np.generic):
+        digest.update(f"{type(value).__name__} {value!r};".encode())
+    elif isinstance(value, tuple | list):
+        digest.update(f"{type(value).__name__} {len(value)};".encode())
+        for item in value:
+            _digest(item, digest)
+    elif isinstance(value, dict):
+        digest.update(f"dict {len(value)};".encode())
+        for item_key in sorted(value):
+            _digest(item_key, digest)
+            _digest(value[item_key], digest)
+    elif dataclasses.is_dataclass(value):
+        digest.update(f"{type(value).__qualname__};".encode())
+        _digest({f.name: getattr(value, f.name) for f in dataclasses.fields(value)}, digest)
+    elif hasattr(value, "__dict__"):
+        digest.update(f"{type(value).__qualname__};".encode())
+        _digest(vars(value), digest)
+    else:
+        raise TypeError(f"cannot digest a {type(value).__name__}")
+
+
+def _profile_args(
+    constraints: str,
+    params: RobotParams | None,
+    payload_kg: float,
+    torque_margin: float,
+    speed_margin: float,
+) -> tuple[str, float, float, float]:
+    return constraints, payload_kg, torque_margin, speed_margin
