@@ -222,3 +222,25 @@ def test_a_second_signal_stops_at_once(tiny_config, tmp_path):
     checkpoint = find_checkpoint(out)
     assert checkpoint.vecnormalize.is_file()
     assert PPO.load(checkpoint.model, device="cpu").num_timesteps == checkpoint.steps
+
+
+@pytest.mark.parametrize(
+    "signum, what", [(signal.SIGINT, "interrupted"), (signal.SIGTERM, "terminated")]
+)
+def test_a_signal_before_training_names_itself_in_words(signum, what, monkeypatch, capsys):
+    """The CLI turns a signal that arrives while `train` still loads torch or its config
+    into `Interrupted`, whose text is the signal's name: the line must say what happened
+    ("irb140 train: SIGINT" was the line once the start-up got fast enough for the
+    random-moments trials to land there)."""
+    from irb140_agents.cli import commands
+    from irb140_env.cli import Interrupted
+
+    def interrupted(args):
+        raise Interrupted(signum)
+
+    monkeypatch.setattr(commands, "_train_or_raise", interrupted)
+    monkeypatch.setattr(commands, "_ignore_signals", lambda: None)
+    assert commands._train(None) == 130
+    assert (
+        capsys.readouterr().err == f"irb140 train: {what} before training started; nothing saved\n"
+    )

@@ -116,7 +116,17 @@ def _train(args: argparse.Namespace) -> int:
         return _train_or_raise(args)
     except KeyboardInterrupt as interrupt:  # TrainingInterrupted, or one before training
         _ignore_signals()
-        message = str(interrupt) or "interrupted before training started; nothing saved"
+        from ..training.interrupts import TrainingInterrupted
+
+        if isinstance(interrupt, TrainingInterrupted):
+            message = str(interrupt)
+        else:  # the CLI's `Interrupted` (its text is the signal's name) or a Ctrl-C
+            what = (
+                "terminated"
+                if getattr(interrupt, "signum", None) == signal.SIGTERM
+                else "interrupted"
+            )
+            message = f"{what} before training started; nothing saved"
         print(f"irb140 train: {message}", file=sys.stderr)
         return 130
 
