@@ -188,12 +188,15 @@ def topp_profile(
         return topp_on_grid(joint_path, grid_points, *args)
     if not 0 < tolerance < 0.1:
         raise ValueError(f"tolerance must be in (0, 0.1), got {tolerance}")
-    path = SHIPPED_LAPS / f"{lap_key(joint_path, *args, tolerance, max_grid_points)}.npz"
-    if shipped and path.is_file():
-        with np.load(path) as lap:
-            profile = _profile(joint_path, lap["speed"], *_profile_args(*args))
-            profile.grid_change = float(lap["grid_change"])
-        return profile
+    if shipped:
+        path = SHIPPED_LAPS / f"{lap_key(joint_path, *args, tolerance, max_grid_points)}.npz"
+        if path.is_file():
+            with np.load(path) as lap:
+                profile = _profile(
+                    joint_path, lap["speed"], constraints, payload_kg, torque_margin, speed_margin
+                )
+                profile.grid_change = float(lap["grid_change"])
+            return profile
     points = 250
     previous = topp_on_grid(joint_path, points, *args)
     while True:
@@ -266,13 +269,3 @@ def _digest(value: Any, digest: Any) -> None:
         _digest(vars(value), digest)
     else:
         raise TypeError(f"cannot digest a {type(value).__name__}")
-
-
-def _profile_args(
-    constraints: str,
-    params: RobotParams | None,
-    payload_kg: float,
-    torque_margin: float,
-    speed_margin: float,
-) -> tuple[str, float, float, float]:
-    return constraints, payload_kg, torque_margin, speed_margin
