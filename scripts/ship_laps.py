@@ -24,9 +24,6 @@ from irb140_env.planning import PLAN_V1, PLAN_V2, Circle, JointPath
 from irb140_env.planning.topp import DEFAULT_TORQUE_MARGIN, SHIPPED_LAPS, lap_key, topp_profile
 from irb140_env.robot import RobotParams
 
-TOLERANCE, MAX_GRID_POINTS = 1e-3, 8000
-"""`topp_profile`'s defaults, which the envs plan with."""
-
 
 def laps() -> Iterator[tuple[str, dict[str, Any]]]:
     """(which envs plan it, `topp_profile`'s arguments) for every lap the envs plan with
@@ -56,20 +53,6 @@ def laps() -> Iterator[tuple[str, dict[str, Any]]]:
         )
 
 
-def key(arguments: dict[str, Any]) -> str:
-    a = arguments
-    return lap_key(
-        a["joint_path"],
-        a["constraints"],
-        a["params"],
-        a["payload_kg"],
-        a["torque_margin"],
-        a["speed_margin"],
-        TOLERANCE,
-        MAX_GRID_POINTS,
-    )
-
-
 def main() -> int:
     SHIPPED_LAPS.mkdir(exist_ok=True)
     written = set()
@@ -77,7 +60,7 @@ def main() -> int:
         profile = topp_profile(**arguments, shipped=False)
         buffer = io.BytesIO()
         np.savez(buffer, speed=profile.speed_knots, grid_change=profile.grid_change)
-        path = SHIPPED_LAPS / f"{key(arguments)}.npz"
+        path = SHIPPED_LAPS / f"{lap_key(**arguments)}.npz"
         write_bytes(path, buffer.getvalue())
         written.add(path.name)
         print(f"{name}: period {profile.period_s:.6f} s, {len(profile.speed_knots) - 1} segments")

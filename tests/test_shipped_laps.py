@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from irb140_env.planning.topp import SHIPPED_LAPS, topp_profile
+from irb140_env.planning.topp import SHIPPED_LAPS, lap_key, topp_profile
 
 ROOT = Path(__file__).resolve().parents[1]
 _spec = importlib.util.spec_from_file_location("ship_laps", ROOT / "scripts" / "ship_laps.py")
@@ -26,7 +26,7 @@ def test_a_shipped_lap_is_the_lap_the_planner_plans(name):
     arguments = LAPS[name]
     planned = topp_profile(**arguments, shipped=False)
     shipped = topp_profile(**arguments)
-    with np.load(SHIPPED_LAPS / f"{ship_laps.key(arguments)}.npz") as lap:
+    with np.load(SHIPPED_LAPS / f"{lap_key(**arguments)}.npz") as lap:
         np.testing.assert_array_equal(lap["speed"], planned.speed_knots)
     np.testing.assert_array_equal(shipped.speed_knots, planned.speed_knots)
     np.testing.assert_array_equal(shipped.grid_theta, planned.grid_theta)
@@ -36,7 +36,7 @@ def test_a_shipped_lap_is_the_lap_the_planner_plans(name):
 
 
 def test_only_the_envs_laps_are_shipped():
-    expected = {f"{ship_laps.key(arguments)}.npz" for arguments in LAPS.values()}
+    expected = {f"{lap_key(**arguments)}.npz" for arguments in LAPS.values()}
     assert {path.name for path in SHIPPED_LAPS.glob("*.npz")} == expected
 
 

@@ -52,6 +52,8 @@ CONSTRAINTS = ("velocity", "velocity+torque")
 # Plan against 90 % of the torque limits: the feedback keeps 10 % headroom for model
 # errors (randomised links, payload) and disturbances. See the README.
 DEFAULT_TORQUE_MARGIN = 0.9
+DEFAULT_TOLERANCE, DEFAULT_MAX_GRID_POINTS = 1e-3, 8000
+"""`topp_profile`'s grid refinement: until the period changes by < 0.1 %, or 8 000 segments."""
 
 
 MAX_SPEED_MARGIN = 0.5
@@ -170,8 +172,8 @@ def topp_profile(
     payload_kg: float = 0.0,
     torque_margin: float = DEFAULT_TORQUE_MARGIN,
     grid_points: int | None = None,
-    tolerance: float = 1e-3,
-    max_grid_points: int = 8000,
+    tolerance: float = DEFAULT_TOLERANCE,
+    max_grid_points: int = DEFAULT_MAX_GRID_POINTS,
     speed_margin: float = 0.0,
     shipped: bool = True,
 ) -> SampledProfile:
@@ -221,11 +223,12 @@ def lap_key(
     payload_kg: float,
     torque_margin: float,
     speed_margin: float,
-    tolerance: float,
-    max_grid_points: int,
+    tolerance: float = DEFAULT_TOLERANCE,
+    max_grid_points: int = DEFAULT_MAX_GRID_POINTS,
 ) -> str:
-    """The name of the shipped lap that `topp_profile` plans from these arguments: a
-    digest of all of them (the path's class and fields, both robots' parameters)."""
+    """The name of the shipped lap that `topp_profile` plans from these arguments (the
+    same names and defaults): a digest of all of them (the path's class and fields, both
+    robots' parameters)."""
     inputs = (
         type(joint_path.path).__qualname__,
         vars(joint_path.path),
