@@ -76,6 +76,7 @@ def test_shipped_config_names_and_repository_paths_name_the_same_file():
         "ppo_residual",
         "ppo_residual_v1",
         "ppo_residual_v2",
+        "ppo_residual_v2_1mm",
     ]
     for name in shipped_configs():
         by_name = load_config(name)

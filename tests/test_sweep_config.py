@@ -68,6 +68,7 @@ def test_shipped_sweeps_by_name_and_apart_from_the_training_configs():
         "sweep_seeds_gains_residual_v2_union",
         "sweep_seeds_gains_v2",
         "sweep_seeds_residual_v2",
+        "sweep_seeds_residual_v2_1mm",
         "sweep_smoke",
     ]
     assert not set(shipped_sweeps()) & set(shipped_configs())
