@@ -4,6 +4,7 @@ arguments, and a new process builds every env without planning (toppra is never
 imported). A change to the planner or to the nominal robot fails here until the script
 is rerun."""
 
+import hashlib
 import importlib.util
 import subprocess
 import sys
@@ -12,7 +13,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from irb140_env.planning.topp import SHIPPED_LAPS, lap_key, topp_profile
+from irb140_env.planning.topp import SHIPPED_LAPS, _digest, lap_key, topp_profile
 
 ROOT = Path(__file__).resolve().parents[1]
 _spec = importlib.util.spec_from_file_location("ship_laps", ROOT / "scripts" / "ship_laps.py")
@@ -33,6 +34,24 @@ def test_a_shipped_lap_is_the_lap_the_planner_plans(name):
     assert shipped.period_s == planned.period_s and shipped.grid_change == planned.grid_change
     for attribute in ("constraints", "torque_margin", "payload_kg", "speed_margin", "name"):
         assert getattr(shipped, attribute) == getattr(planned, attribute), attribute
+
+
+def test_a_laps_key_is_the_same_under_numpy_1s_scalar_repr():
+    """NumPy 2 prints a scalar as np.float64(0.1), NumPy 1 as 0.1 (`legacy="1.25"` brings
+    that back): the key digests a NumPy scalar by value, so a NumPy 1 install finds the
+    same shipped laps; a float32 or a Python float of that value stays another input."""
+
+    def digest_of(value):
+        digest = hashlib.sha256()
+        _digest(value, digest)
+        return digest.hexdigest()
+
+    values = (np.float64(0.1), np.float32(0.1), 0.1, {"mass": np.float64(0.1)})
+    keys = [digest_of(value) for value in values]
+    with np.printoptions(legacy="1.25"):
+        assert repr(np.float64(0.1)) == "0.1"
+        assert [digest_of(value) for value in values] == keys
+    assert len(set(keys)) == 4
 
 
 def test_only_the_envs_laps_are_shipped():

@@ -253,7 +253,10 @@ def _digest(value: Any, digest: Any) -> None:
         array = np.ascontiguousarray(value)
         digest.update(f"array {array.dtype.str} {array.shape};".encode())
         digest.update(array.tobytes())
-    elif value is None or isinstance(value, bool | int | float | str | np.generic):
+    elif isinstance(value, np.generic):
+        # by value, not repr: NumPy 2 writes np.float64(0.1) where NumPy 1 wrote 0.1
+        digest.update(f"{value.dtype.str} {value.item()!r};".encode())
+    elif value is None or isinstance(value, bool | int | float | str):
         digest.update(f"{type(value).__name__} {value!r};".encode())
     elif isinstance(value, tuple | list):
         digest.update(f"{type(value).__name__} {len(value)};".encode())
