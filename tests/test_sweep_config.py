@@ -63,6 +63,7 @@ def test_shipped_sweeps_by_name_and_apart_from_the_training_configs():
     from irb140_agents.resources import shipped_configs, shipped_sweeps
 
     assert shipped_sweeps() == [
+        "sweep_gains_v2_pilot",
         "sweep_seeds_gains",
         "sweep_seeds_gains_residual_v2",
         "sweep_seeds_gains_residual_v2_union",
