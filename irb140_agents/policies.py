@@ -36,7 +36,7 @@ PRETRAINED_V0 = ("gains", "residual")
 PRETRAINED_V1 = ("gains-v1", "residual-v1", "gains-residual-v1")
 """The shipped agents of `IRB140/CircleTracking-v1` (computed-torque or PID base, preset
 mixture, history); each with its model card `<name>.md` and evaluation `evaluation_<name>.json`."""
-PRETRAINED_V2 = ("gains-residual-v2",)
+PRETRAINED_V2 = ("gains-residual-v2", "residual-v2")
 """The shipped agents of `IRB140/CircleTracking-v2` (over tuned spong-adaptive, the 2:1:1
 preset mixture, encoder-derived velocity); model card `<name>.md`, evaluation
 `evaluation_<name>.json` against the v2 benchmark's baselines."""

@@ -136,27 +136,40 @@ def test_load_pretrained_overrides_env_arguments_and_refuses_bad_ones():
         load_pretrained("gains-v1", history_steps=0)
 
 
-def test_shipped_v2_agent_over_the_v2_bar():
-    """The v2 agent: gains and residual over spong-adaptive with its tuned v2 values (the
-    validation robots' choice), its card and evaluation against benchmark_v2.json."""
+def test_the_shipped_v2_agents_list():
+    from irb140_agents.policies import PRETRAINED_V2
+
+    assert PRETRAINED_V2 == ("gains-residual-v2", "residual-v2")
+
+
+@pytest.mark.parametrize(
+    ("name", "action_mode", "path_scale_mm"),
+    [("gains-residual-v2", "gains+residual", 5.0), ("residual-v2", "residual", 1.0)],
+)
+def test_shipped_v2_agent_over_the_v2_bar(name, action_mode, path_scale_mm):
+    """The v2 agents: gains and residual, or the residual alone, over spong-adaptive with
+    its tuned v2 values (the validation robots' choice); each card and evaluation against
+    benchmark_v2.json, over at least 5 training seeds, holding the bar on every preset."""
     import json
 
     from irb140_agents import load_pretrained
-    from irb140_agents.policies import PRETRAINED_V2
 
-    assert PRETRAINED_V2 == ("gains-residual-v2",)
-    policy = resolve_policy("pretrained:gains-residual-v2")
+    policy = resolve_policy(f"pretrained:{name}")
     assert policy.config.env_id == "IRB140/CircleTracking-v2"
-    assert policy.env_kwargs["action_mode"] == "gains+residual"
+    assert policy.env_kwargs["action_mode"] == action_mode
     assert policy.env_kwargs["base_controller"] == "spong-adaptive"
-    evaluation = json.loads(
-        (PRETRAINED["gains-residual-v2"].parent / "evaluation_gains-residual-v2.json").read_text()
-    )
+    assert policy.env_kwargs["path_error_scale_mm"] == path_scale_mm
+    evaluation = json.loads((PRETRAINED[name].parent / f"evaluation_{name}.json").read_text())
     assert set(evaluation["evaluation"]["baseline_files"].values()) == {
         "irb140_agents/pretrained/benchmark_v2.json"
     }
     assert len(evaluation["runs"]) >= 5
-    model, env = load_pretrained("gains-residual-v2")
+    for preset, figures in evaluation["presets"].items():
+        agent = figures["agent"]
+        assert agent["ratio"] <= 0.75, preset
+        assert agent["termination_rate"] <= figures["best_baseline"]["termination_rate"], preset
+        assert agent["path_speed_ratio_mean"] >= 0.99, preset
+    model, env = load_pretrained(name)
     assert env.spec.max_episode_steps == 678  # 3 laps of v2's 0.9030 s at 4 ms
     obs, _ = env.reset(seed=100_000)
     action, _ = model.predict(obs)

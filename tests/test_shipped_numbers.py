@@ -71,39 +71,54 @@ def test_a_shipped_agent_reproduces_on_the_whole_preset():
     _reproduce(1, "industrial", ["pretrained:gains-v1"], robots=BENCHMARKS[1]["episodes"])
 
 
-def test_the_shipped_v2_agent_reproduces_on_the_whole_preset():
-    _reproduce(2, "paper", ["pretrained:gains-residual-v2"], robots=BENCHMARKS[2]["episodes"])
+def test_the_shipped_v2_agents_reproduce_on_the_whole_preset():
+    agents = ["pretrained:gains-residual-v2", "pretrained:residual-v2"]
+    _reproduce(2, "paper", agents, robots=BENCHMARKS[2]["episodes"])
+
+
+BASE_GAINS = {"action_mode", "kp", "kd", "controller_options", "speed_scale"}
+"""What every v2 agent's card states as its deviations from v2's defaults: its action mode
+and the base controller's gains chosen for it on validation robots."""
 
 
 @pytest.mark.slow
-def test_gym_make_and_the_shipped_agent_give_the_published_figure():
+@pytest.mark.parametrize(
+    "name, deviations",
+    [
+        ("gains-residual-v2", BASE_GAINS),
+        ("residual-v2", BASE_GAINS | {"path_error_scale_mm"}),
+    ],
+)
+def test_gym_make_and_a_shipped_agent_give_the_published_figure(name, deviations):
     """A user's own script: `gym.make` of the benchmark's id with the preset to evaluate
     on and only what the agent's card states as its deviations from the id's defaults
-    (its action mode, and the base controller's gains that were chosen for it on
-    validation robots); every other argument (history, reward scale, gain range,
-    training mixture, plant) is the default. One episode per evaluation robot with the
-    shipped agent from `load_pretrained`: each robot's path-error RMS is the shipped one
-    within 1e-3 mm, a tenth of the README's last printed digit (the single env runs the
-    agent's float32 network on a batch of one: the last bits of its actions differ, see
-    above, and 678 closed-loop steps carry that to at most 1.3e-4 mm on these 50
-    robots), and the mean is the README's headline figure to its printed digits."""
+    (`deviations`: its action mode, the base controller's gains that were chosen for it
+    on validation robots, and for `residual-v2` its reward's path scale, which moves no
+    path error); every other argument (history, gain range, training mixture, plant) is
+    the default. One episode per evaluation robot with the shipped agent from
+    `load_pretrained`: each robot's path-error RMS is the shipped one within 1e-3 mm, a
+    tenth of the README's last printed digit (the single env runs the agent's float32
+    network on a batch of one: the last bits of its actions differ, see above, and 678
+    closed-loop steps carry that to at most 1.3e-4 mm on these 50 robots), and where the
+    README's headline names the agent on `paper`, the mean is its figure to its printed
+    digits."""
     import gymnasium as gym
 
     from irb140_agents.loading import load_pretrained
 
     benchmark = BENCHMARKS[2]
     shipped = {e["policy"]: e for e in benchmark["presets"]["paper"]["policies"]}
-    published = shipped["pretrained:gains-residual-v2"]
-    model, _ = load_pretrained("gains-residual-v2")
+    published = shipped[f"pretrained:{name}"]
+    model, _ = load_pretrained(name)
     defaults = gym.make(benchmark["env_id"]).unwrapped
-    deviations = {
+    stated = {
         key: value
         for key, value in model.env_kwargs.items()
         if key != "randomization" and not _equal(getattr(defaults, key), value)
     }
-    assert set(deviations) == {"action_mode", "kp", "kd", "controller_options", "speed_scale"}
+    assert set(stated) == deviations
     assert model.env_kwargs["randomization"] == RANDOMIZATION_V2
-    env = gym.make(benchmark["env_id"], randomization="paper", **deviations)
+    env = gym.make(benchmark["env_id"], randomization="paper", **stated)
     first, last = benchmark["seeds"]
     rms_mm = []
     for seed in range(first, last + 1):
@@ -118,9 +133,12 @@ def test_gym_make_and_the_shipped_agent_give_the_published_figure():
         rms_mm.append(float(np.sqrt(np.mean(np.square(errors_mm)))))
     np.testing.assert_allclose(rms_mm, published["path_error_rms_mm_per_episode"], atol=1e-3)
     readme = (Path(__file__).parents[1] / "README.md").read_text()
-    printed = re.search(r"\| `paper` \|.*`pretrained:gains-residual-v2` (\d+\.(\d+)) mm", readme)
-    assert printed, "the README's headline table has no paper row for gains-residual-v2"
-    assert f"{np.mean(rms_mm):.{len(printed[2])}f}" == printed[1]
+    headline = readme.split("<!-- begin headline -->")[1].split("<!-- end headline -->")[0]
+    rows = re.findall(r"\| `paper` \|.*`pretrained:([\w-]+)` (\d+\.(\d+)) mm", headline)
+    assert rows, "the README's headline tables have no paper row"
+    for agent, figure, decimals in rows:
+        if agent == name:
+            assert f"{np.mean(rms_mm):.{len(decimals)}f}" == figure
 
 
 def _equal(default, value) -> bool:
