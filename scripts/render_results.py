@@ -75,7 +75,7 @@ PLANNER_ROWS = {
 }
 """The planners table's rows (`scripts/planners_table.py`'s ids): label, limits."""
 AGENTS_V1 = ("gains-v1", "residual-v1", "gains-residual-v1")
-AGENTS_BY_VERSION = {1: AGENTS_V1, 2: ("gains-residual-v2",)}
+AGENTS_BY_VERSION = {1: AGENTS_V1, 2: ("gains-residual-v2", "residual-v2")}
 """Each version's agents whose report (`evaluation_<name>.json`) the pages render, where
 the file ships (v1's always do)."""
 PRESETS_V1 = ("nominal", "paper", "wide", "industrial", "held-out")
@@ -531,9 +531,9 @@ def index_page(inputs: Inputs) -> str:
         "| [Best baseline per preset, v1](best-baselines.md) | every tuned baseline, the "
         "oracle and the agents on v1's evaluation robots, the tuning budgets | "
         "`benchmark_v1.json`, `baselines_v1.yaml` |",
-        "| [Agents against the best baseline, v2](agents-v2.md) | the shipped v2 agent over "
-        "its 5 training seeds against v2's benchmark baselines, ratios with 95 % CIs, the "
-        "gap to the oracle | `evaluation_gains-residual-v2.json` |",
+        "| [Agents against the best baseline, v2](agents-v2.md) | the shipped v2 agents over "
+        "their 5 training seeds against v2's benchmark baselines, ratios with 95 % CIs, the "
+        "gap to the oracle | `evaluation_<agent>.json` |",
         "| [Agents against the best baseline, v1](agents.md) | the three shipped v1 agents over "
         "their training seeds, ratios with 95 % CIs | `evaluation_<agent>.json` |",
         "| [v1 evaluation of the rigid-model baselines](baselines-v1.md) | per preset every "
