@@ -100,6 +100,7 @@ class Inputs:
     feasibility: dict[int, dict[str, Any]]
     tuned: dict[int, dict[str, Any]]
     sweeps: dict[str, dict[str, Any]]
+    training_configs: dict[str, dict[str, Any]]
     tuning_v2: dict[str, dict[str, Any]]
     robustness: dict[int, dict[str, Any]]
     planners: dict[str, Any]
@@ -166,6 +167,10 @@ def load_inputs(root: Path = ROOT) -> Inputs:
         path.stem: _yaml(root, path.relative_to(root))
         for path in sorted((root / CONFIGS).glob("sweep_*.yaml"))
     }
+    training_configs = {
+        path.stem: _yaml(root, path.relative_to(root))
+        for path in sorted((root / CONFIGS).glob("ppo_*.yaml"))
+    }
     tuning_v2 = {
         path.stem: _yaml(root, path.relative_to(root))
         for path in sorted((root / TUNING_V2).glob("*.yaml"))
@@ -186,6 +191,7 @@ def load_inputs(root: Path = ROOT) -> Inputs:
         feasibility=feasibility,
         tuned={v: _yaml(root, CONFIGS / f"baselines_v{v}.yaml") for v in BAR_VERSIONS},
         sweeps=sweeps,
+        training_configs=training_configs,
         tuning_v2=tuning_v2,
         robustness=robustness,
         planners=_json(root, PLANNERS_FILE, sources, "planners"),
@@ -1834,9 +1840,16 @@ def _best_baselines_file(version: int) -> str:
     return "best-baselines.md" if version == 1 else f"best-baselines-v{version}.md"
 
 
-def _agent_config(report: dict[str, Any], version: int = 1) -> str:
-    """The shipped training config of an agent report, by its action mode and version
+def _agent_config(inputs: Inputs, report: dict[str, Any], version: int = 1) -> str:
+    """The shipped training config of an agent report: the one whose description and env
+    arguments the report's config records, else by its action mode and version
     (`ppo_<mode>_v<N>.yaml`)."""
+    trained = report["config"]
+    for stem, config in inputs.training_configs.items():
+        if config.get("description", "").split() == trained.get("description", "").split() and (
+            config.get("env_kwargs") == trained.get("env_kwargs")
+        ):
+            return f"{stem}.yaml"
     mode = report["env_kwargs"]["action_mode"].replace("+", "_")
     return f"ppo_{mode}_v{version}.yaml"
 
@@ -1846,7 +1859,7 @@ def _agent_reproduction(
 ) -> tuple[str, str, str]:
     """The reproduce page's row of one shipped agent: its seeds trained by the sweep that
     runs its config (where one ships) or one `irb140 train` a seed, then the report."""
-    config = _agent_config(report, version)
+    config = _agent_config(inputs, report, version)
     runs = report["runs"]
     train = sum(r["wall_time_s"] for r in runs)
     sweep = next(
