@@ -65,6 +65,7 @@ def test_shipped_sweeps_by_name_and_apart_from_the_training_configs():
     assert shipped_sweeps() == [
         "sweep_gains_v2_pilot",
         "sweep_gains_v2_pilot_industrial",
+        "sweep_gains_v2_pilot_kd",
         "sweep_seeds_gains",
         "sweep_seeds_gains_residual_v2",
         "sweep_seeds_gains_residual_v2_union",
