@@ -58,6 +58,10 @@ INTEGRATOR_FILE = Path("results/physics/integrator.json")
 CANDIDATES = "results/agents_v{version}/candidates"
 """Reports (`scripts/agent_report.py --json`) of agents trained by a shipped recipe that
 do not ship, per version."""
+VALIDATION = "results/agents_v{version}/validation"
+"""Recipes compared on validation robots (`scripts/validate_recipes.py --json`), per version."""
+HEADROOM = "results/agents_v{version}/gain_headroom.json"
+"""The best constant gains per robot (`scripts/gain_headroom.py --json`), per version."""
 BASELINE_CONTROLLERS_FILE = Path("results/control/baseline_controllers.json")
 FLEXIBLE_PLANT_FILE = Path("results/control/flexible_plant.json")
 SPEED_FILE = Path("results/speed/benchmark_env.json")
@@ -110,6 +114,8 @@ class Inputs:
     baseline_controllers: dict[str, Any]
     speed: dict[str, Any]
     candidates: dict[int, dict[str, dict[str, Any]]]
+    validation: dict[int, dict[str, dict[str, Any]]]
+    headroom: dict[int, dict[str, Any]]
     explanations: dict[str, dict[str, Any]]
     history_ablation: dict[str, Any]
     soak: dict[str, Any]
@@ -204,6 +210,19 @@ def load_inputs(root: Path = ROOT) -> Inputs:
             }
             for version in BAR_VERSIONS
             if (found := sorted((root / CANDIDATES.format(version=version)).glob("*.json")))
+        },
+        validation={
+            version: {
+                path.stem: _json(root, path.relative_to(root), sources, f"validation-{path.stem}")
+                for path in found
+            }
+            for version in BAR_VERSIONS
+            if (found := sorted((root / VALIDATION.format(version=version)).glob("*.json")))
+        },
+        headroom={
+            version: _json(root, Path(HEADROOM.format(version=version)), sources, f"h{version}")
+            for version in BAR_VERSIONS
+            if (root / HEADROOM.format(version=version)).is_file()
         },
         baseline_controllers=_json(
             root, BASELINE_CONTROLLERS_FILE, sources, "baseline-controllers"
@@ -812,6 +831,7 @@ def candidates_page(inputs: Inputs, version: int) -> str:
             format_table(report),
             "",
         ]
+    body += _validation_sections(inputs, version) + _headroom_section(inputs, version)
     return _page(
         f"Agents not shipped (v{version})",
         [
@@ -823,6 +843,106 @@ def candidates_page(inputs: Inputs, version: int) -> str:
         ],
         body,
     )
+
+
+def _params(params: dict[str, Any]) -> str:
+    return ", ".join(f"`{key.split('.')[-1]}` {value}" for key, value in params.items()) or "-"
+
+
+def _validation_sections(inputs: Inputs, version: int) -> list[str]:
+    """The recipes compared on validation robots (`scripts/validate_recipes.py`)."""
+    lines: list[str] = []
+    for name, report in inputs.validation.get(version, {}).items():
+        baselines = report["baselines"]
+        presets = list(baselines)
+        low, high = report["seeds"]
+        lines += [
+            f"## Recipes compared on validation robots: `{name}`",
+            "",
+            f"Every finished trial of each sweep, its final model on the validation robots "
+            f"(reset seeds {low}-{high} of each training preset, {report['laps']} laps; never "
+            "the evaluation robots), as the ratio of its mean score to the best baseline's "
+            f"of `{Path(report['benchmark']).name}` on the same robots: "
+            + ", ".join(
+                f"`{p}` {b['policy']} tuned on `{b['tuned_on']}` {b['score_mm']:.3f} mm"
+                for p, b in baselines.items()
+            )
+            + ". The periodic IQM is the sweep's (its 24 periodic-evaluation robots, the "
+            "training mixture's presets).",
+            "",
+            *_provenance(
+                [
+                    (
+                        "file",
+                        f"`{inputs.sources[f'validation-{name}']}` (`scripts/validate_recipes.py`)",
+                    ),
+                    ("machine", _recorded_machine(report)),
+                    ("commit", _commit(report)),
+                ]
+            ),
+            "| sweep | config | changes | periodic IQM [mm] (95 % CI) | seed | "
+            + " | ".join(f"`{p}`" for p in presets)
+            + " |",
+            "|---|---|---|---|---|" + "---|" * len(presets),
+        ]
+        for recipe in report["recipes"]:
+            low_ci, high_ci = recipe["periodic_ci95_mm"]
+            for trial in recipe["trials"]:
+                lines.append(
+                    f"| `{recipe['sweep']}` | {recipe['config']} | {_params(recipe['params'])} | "
+                    f"{recipe['periodic_iqm_mm']:.3f} [{low_ci:.3f}, {high_ci:.3f}] | "
+                    f"{trial['seed']} | "
+                    + " | ".join(f"{trial['presets'][p]['ratio']:.3f}" for p in presets)
+                    + " |"
+                )
+        lines += ["", "What each sweep changes:", ""]
+        seen = set()
+        for recipe in report["recipes"]:
+            if recipe["sweep"] not in seen:
+                seen.add(recipe["sweep"])
+                lines.append(f"- `{recipe['sweep']}`: {recipe['description']}")
+        lines.append("")
+    return lines
+
+
+def _headroom_section(inputs: Inputs, version: int) -> list[str]:
+    """What a gain schedule can gain over its base (`scripts/gain_headroom.py`)."""
+    report = inputs.headroom.get(version)
+    if report is None:
+        return []
+    low, high = report["seeds"]
+    lines = [
+        "## What a gain schedule can gain",
+        "",
+        f"The gains agents' base (`{report['base_controller']}` with the gains of "
+        f"`{report['config']}`) with constant multipliers of every joint's Kp "
+        f"({', '.join(f'{m:g}' for m in report['kp_grid'])}) and Kd "
+        f"({', '.join(f'{m:g}' for m in report['kd_grid'])}) on validation robots "
+        f"(reset seeds {low}-{high}, {report['laps']} laps): the base itself, the best single "
+        "pair for all robots, and the best pair per robot (a schedule that knew each robot "
+        "and held its best uniform gains; one that varies its gains along the lap or per "
+        "joint can do better). `held-out` was run as a diagnostic only: no recipe was "
+        "chosen by it.",
+        "",
+        *_provenance(
+            [
+                ("file", f"`{inputs.sources[f'h{version}']}` (`scripts/gain_headroom.py`)"),
+                ("machine", _recorded_machine(report)),
+                ("commit", _commit(report)),
+            ]
+        ),
+        "| preset | base [mm] | best pair (Kp x, Kd x) | its score [mm] (/ base) | "
+        "best pair per robot [mm] (/ base) |",
+        "|---|---|---|---|---|",
+    ]
+    for preset, entry in report["presets"].items():
+        kp_m, kd_m = entry["best_pair"]
+        lines.append(
+            f"| `{preset}` | {entry['base_score_mm']:.3f} | {kp_m:g}, {kd_m:g} | "
+            f"{entry['best_pair_score_mm']:.3f} ({entry['best_pair_ratio']:.3f}) | "
+            f"{entry['oracle_score_mm']:.3f} ({entry['oracle_ratio']:.3f}) |"
+        )
+    return [*lines, ""]
 
 
 def baselines_v1_page(inputs: Inputs) -> str:
