@@ -144,6 +144,21 @@ def _yaml(root: Path, path: Path) -> dict[str, Any]:
     return yaml.load((root / path).read_text(encoding="utf-8"), Loader=loader)
 
 
+def _reports_by_version(
+    root: Path, folder: str, sources: dict[str, str], key: str
+) -> dict[int, dict[str, dict[str, Any]]]:
+    """Every JSON report in `folder` (formatted with the version) of each version that has
+    one, by file stem; each recorded in `sources` as `<key>-<stem>`."""
+    return {
+        version: {
+            path.stem: _json(root, path.relative_to(root), sources, f"{key}-{path.stem}")
+            for path in found
+        }
+        for version in BAR_VERSIONS
+        if (found := sorted((root / folder.format(version=version)).glob("*.json")))
+    }
+
+
 def load_inputs(root: Path = ROOT) -> Inputs:
     """Read every input under `root` (a checkout, or a copy with changed files)."""
     sources: dict[str, str] = {}
@@ -203,22 +218,8 @@ def load_inputs(root: Path = ROOT) -> Inputs:
         planners=_json(root, PLANNERS_FILE, sources, "planners"),
         paper=_json(root, PAPER_FILE, sources, "paper-study"),
         integrator=_json(root, INTEGRATOR_FILE, sources, "integrator-study"),
-        candidates={
-            version: {
-                path.stem: _json(root, path.relative_to(root), sources, f"candidate-{path.stem}")
-                for path in found
-            }
-            for version in BAR_VERSIONS
-            if (found := sorted((root / CANDIDATES.format(version=version)).glob("*.json")))
-        },
-        validation={
-            version: {
-                path.stem: _json(root, path.relative_to(root), sources, f"validation-{path.stem}")
-                for path in found
-            }
-            for version in BAR_VERSIONS
-            if (found := sorted((root / VALIDATION.format(version=version)).glob("*.json")))
-        },
+        candidates=_reports_by_version(root, CANDIDATES, sources, "candidate"),
+        validation=_reports_by_version(root, VALIDATION, sources, "validation"),
         headroom={
             version: _json(root, Path(HEADROOM.format(version=version)), sources, f"h{version}")
             for version in BAR_VERSIONS
