@@ -292,6 +292,45 @@ def test_an_agent_that_misses_the_bar_has_its_page_and_verdict(tmp_path, outputs
     assert "Meets the bar on every preset." in changed
 
 
+def test_recipe_validations_and_the_gain_headroom_are_rendered(tmp_path, outputs):
+    """docs/results/candidates-v2.md renders results/agents_v2/gain_headroom.json (a row a
+    preset) and every results/agents_v2/validation/*.json (a row a trial, its ratios)."""
+    import json
+
+    page = outputs["docs/results/candidates-v2.md"]
+    headroom = json.loads((ROOT / "results" / "agents_v2" / "gain_headroom.json").read_text())
+    for preset, entry in headroom["presets"].items():
+        assert f"| `{preset}` | {entry['base_score_mm']:.3f} |" in page
+        assert f"{entry['oracle_score_mm']:.3f} ({entry['oracle_ratio']:.3f})" in page
+    root = _copy_inputs(tmp_path)
+    baseline = {"policy": "spong", "tuned_on": "paper", "score_mm": 1.0}
+    trial = {
+        "seed": 700,
+        "trial": "c0_seed700",
+        "periodic_score_mm": 2.0,
+        "wall_time_s": 1.0,
+        "presets": {"paper": {"score_mm": 0.6789, "ratio": 0.6789}},
+    }
+    report = {
+        "env_id": "IRB140/CircleTracking-v2", "seeds": [20000, 20029], "episodes": 30,
+        "laps": 3, "score_rule": "", "baselines": {"paper": baseline},
+        "benchmark": "irb140_agents/pretrained/benchmark_v2.json", "provenance": {},
+        "recipes": [{"sweep": "sweep_x", "config": "c0", "description": "Some recipe.",
+                     "train_config": "", "params": {"env_kwargs.gain_range": [0.25, 1.25]},
+                     "periodic_iqm_mm": 2.0, "periodic_ci95_mm": [1.9, 2.1],
+                     "trials": [trial]}],
+    }  # fmt: skip
+    (root / "results" / "agents_v2" / "validation").mkdir(exist_ok=True)
+    (root / "results" / "agents_v2" / "validation" / "made-up.json").write_text(json.dumps(report))
+    changed = render.render_all(render.load_inputs(root))["docs/results/candidates-v2.md"]
+    assert "## Recipes compared on validation robots: `made-up`" in changed
+    assert (
+        "| `sweep_x` | c0 | `gain_range` [0.25, 1.25] | 2.000 [1.900, 2.100] | 700 | 0.679 |"
+        in changed
+    )
+    assert "- `sweep_x`: Some recipe." in changed
+
+
 def test_the_controllers_table_is_rendered_from_its_json(tmp_path, outputs):
     """docs/control.md's table of the analytic controllers on the v1 plant comes from
     results/control/baseline_controllers.json: every controller's row, and a changed
