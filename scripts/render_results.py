@@ -850,6 +850,15 @@ def _params(params: dict[str, Any]) -> str:
     return ", ".join(f"`{key.split('.')[-1]}` {value}" for key, value in params.items()) or "-"
 
 
+def _changes(recipe: dict[str, Any]) -> str:
+    """A recipe's training config and what its sweep sets on it (overrides, grid values)."""
+    config = f"`{recipe['train_config_file']}`" if recipe.get("train_config_file") else ""
+    values = {**recipe.get("overrides", {}), **recipe["params"]}
+    if not config:
+        return _params(values)
+    return f"{config}: {_params(values)}" if values else f"{config} as it is"
+
+
 def _validation_sections(inputs: Inputs, version: int) -> list[str]:
     """The recipes compared on validation robots (`scripts/validate_recipes.py`)."""
     lines: list[str] = []
@@ -890,7 +899,8 @@ def _validation_sections(inputs: Inputs, version: int) -> list[str]:
             low_ci, high_ci = recipe["periodic_ci95_mm"]
             for trial in recipe["trials"]:
                 lines.append(
-                    f"| `{recipe['sweep']}` | {recipe['config']} | {_params(recipe['params'])} | "
+                    f"| `{recipe['sweep']}` | {recipe['config']} | "
+                    f"{_changes(recipe)} | "
                     f"{recipe['periodic_iqm_mm']:.3f} [{low_ci:.3f}, {high_ci:.3f}] | "
                     f"{trial['seed']} | "
                     + " | ".join(f"{trial['presets'][p]['ratio']:.3f}" for p in presets)

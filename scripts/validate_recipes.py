@@ -47,6 +47,17 @@ def _sweep(folder: Path) -> tuple[dict[str, Any], dict[str, Any]]:
     )
 
 
+def _shipped_sweep(name: str) -> dict[str, Any]:
+    """The shipped sweep YAML of that name (its `train_config` and `overrides`), or {}."""
+    import yaml
+
+    from irb140_agents.resources import shipped_file, shipped_sweeps
+
+    if name not in shipped_sweeps():
+        return {}
+    return yaml.safe_load(shipped_file("configs", f"{name}.yaml").read_text(encoding="utf-8"))
+
+
 def validate(
     sweeps: list[Path],
     benchmark_file: Path = BENCHMARK,
@@ -119,6 +130,8 @@ def validate(
                     "config": row["config"],
                     "description": spec["description"],
                     "train_config": spec["base"].get("description", ""),
+                    "train_config_file": _shipped_sweep(spec["name"]).get("train_config"),
+                    "overrides": _shipped_sweep(spec["name"]).get("overrides", {}),
                     "params": row["params"],
                     "periodic_iqm_mm": row["iqm"],
                     "periodic_ci95_mm": row["ci95"],
