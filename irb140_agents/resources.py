@@ -21,8 +21,10 @@ In a clone, the repository's `configs` is a link to `irb140_agents/configs`, so 
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from importlib.resources import files
 from pathlib import Path
+from typing import Any
 
 __all__ = [
     "shipped_folder",
@@ -31,6 +33,8 @@ __all__ = [
     "is_training_config",
     "shipped_sweeps",
     "config_path",
+    "same_recipe",
+    "shipped_config_for",
     "CONFIGS",
     "PRETRAINED",
     "EXTRAS",
@@ -92,6 +96,26 @@ def shipped_configs() -> list[str]:
         if is_training_config(entry.name)
     ]
     return sorted(names)
+
+
+def same_recipe(config: Mapping[str, Any], other: Mapping[str, Any]) -> bool:
+    """Whether two training configs (parsed YAML) are the same recipe: the same
+    description (up to line breaks and spacing) and the same env arguments."""
+    return config.get("description", "").split() == other.get("description", "").split() and (
+        config.get("env_kwargs") == other.get("env_kwargs")
+    )
+
+
+def shipped_config_for(config: Mapping[str, Any]) -> str | None:
+    """The name of the shipped training config that `config` (a run's `config.yaml`, parsed)
+    was made from (`same_recipe`), or None."""
+    import yaml
+
+    for name in shipped_configs():
+        shipped = yaml.safe_load(shipped_file(CONFIGS, f"{name}.yaml").read_text(encoding="utf-8"))
+        if isinstance(shipped, dict) and same_recipe(shipped, config):
+            return name
+    return None
 
 
 def config_path(spec: str | Path) -> Path:

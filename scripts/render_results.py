@@ -1975,11 +1975,10 @@ def _agent_config(inputs: Inputs, report: dict[str, Any], version: int = 1) -> s
     """The shipped training config of an agent report: the one whose description and env
     arguments the report's config records, else by its action mode and version
     (`ppo_<mode>_v<N>.yaml`)."""
-    trained = report["config"]
+    from irb140_agents.resources import same_recipe
+
     for stem, config in inputs.training_configs.items():
-        if config.get("description", "").split() == trained.get("description", "").split() and (
-            config.get("env_kwargs") == trained.get("env_kwargs")
-        ):
+        if same_recipe(config, report["config"]):
             return f"{stem}.yaml"
     mode = report["env_kwargs"]["action_mode"].replace("+", "_")
     return f"ppo_{mode}_v{version}.yaml"

@@ -469,3 +469,26 @@ def test_a_benchmark_report_serves_as_the_baselines(tmp_path):
         agent_report.load_baseline_report(path, env_id, "industrial", seeds, 1)
     with pytest.raises(ValueError, match="seeds"):
         agent_report.load_baseline_report(path, env_id, "paper", [s + 1 for s in seeds], 1)
+
+
+@pytest.mark.parametrize(
+    "agent, config",
+    [("gains-residual-v2", "ppo_gains_residual_v2"), ("residual-v2", "ppo_residual_v2_1mm")],
+)
+def test_a_card_names_the_shipped_config_its_recipe_came_from(agent, config):
+    """A shipped agent's report records its training config; the card names the shipped
+    file with that description and those env arguments, and a changed env argument
+    matches no shipped config."""
+    import copy
+    import json
+
+    from irb140_agents.policies import PRETRAINED_DIR
+    from irb140_agents.reports.tables import model_card
+    from irb140_agents.resources import shipped_config_for
+
+    report = json.loads((Path(PRETRAINED_DIR) / f"evaluation_{agent}.json").read_text())
+    assert shipped_config_for(report["config"]) == config
+    assert f"Training config: `configs/{config}.yaml`" in model_card(report)
+    changed = copy.deepcopy(report["config"])
+    changed["env_kwargs"]["history_steps"] = 3
+    assert shipped_config_for(changed) is None
