@@ -19,8 +19,8 @@ import sys
 import time
 from typing import Any
 
-VALIDATION_SEED = 20_000
-"""The first validation robot's reset seed (the agents' recipe choices use 20000-20029)."""
+from irb140_agents.training.config_schema import VALIDATION_SEED
+
 CANDIDATES = ("spong-adaptive", "spong", "adaptive", "deflection", "pid")
 """The baselines tried as the base by default: the flexible-joint ones, the best rigid ones."""
 MIXTURE = {"paper": 2.0, "wide": 1.0, "industrial": 1.0}

@@ -30,8 +30,8 @@ from typing import Any
 
 import numpy as np
 
-VALIDATION_SEED = 20_000
-"""The first validation robot's reset seed (the agents' recipe choices use 20000-20029)."""
+from irb140_agents.training.config_schema import VALIDATION_SEED
+
 KP_GRID = (0.5, 0.7, 0.85, 1.0, 1.2, 1.5, 2.0)
 KD_GRID = (0.5, 1.0, 1.5, 2.0, 2.5, 3.0)
 PRESETS = ("paper", "wide", "industrial")

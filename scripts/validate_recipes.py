@@ -29,8 +29,8 @@ import time
 from pathlib import Path
 from typing import Any
 
-VALIDATION_SEED = 20_000
-"""The first validation robot's reset seed (the agents' recipe choices use 20000-20029)."""
+from irb140_agents.training.config_schema import VALIDATION_SEED
+
 PRESETS = ("paper", "wide", "industrial")
 BENCHMARK = Path("irb140_agents/pretrained/benchmark_v2.json")
 
@@ -92,6 +92,7 @@ def validate(
     recipes = []
     for folder, spec, results in loaded:
         records = sorted(results["trial_records"], key=lambda r: r["seed"])
+        shipped = _shipped_sweep(spec["name"])
         for row in results["rows"]:
             trials = []
             for record in records:
@@ -130,8 +131,8 @@ def validate(
                     "config": row["config"],
                     "description": spec["description"],
                     "train_config": spec["base"].get("description", ""),
-                    "train_config_file": _shipped_sweep(spec["name"]).get("train_config"),
-                    "overrides": _shipped_sweep(spec["name"]).get("overrides", {}),
+                    "train_config_file": shipped.get("train_config"),
+                    "overrides": shipped.get("overrides", {}),
                     "params": row["params"],
                     "periodic_iqm_mm": row["iqm"],
                     "periodic_ci95_mm": row["ci95"],

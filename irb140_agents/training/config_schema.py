@@ -20,6 +20,7 @@ __all__ = [
     "MAX_SEED",
     "MAX_TIMESTEPS",
     "PERIODIC_EVAL_SEED",
+    "VALIDATION_SEED",
     "RESUME_KEYS",
     "INT_RANGES",
     "SCHEDULE_PREFIX",
@@ -41,6 +42,9 @@ MAX_SEED = 2**32 - 1
 MAX_TIMESTEPS = 10**10
 """The most env steps a run may ask for: ~60 days at 2 000 steps/s."""
 PERIODIC_EVAL_SEED = 10_000
+VALIDATION_SEED = 20_000
+"""The first validation robot's reset seed: recipe and base choices score robots
+20000-20029, disjoint from training, tuning, periodic evaluation and evaluation."""
 _KEYS = {
     "algorithm",
     "env_id",
