@@ -76,6 +76,7 @@ def test_shipped_config_names_and_repository_paths_name_the_same_file():
         "ppo_gains_v1",
         "ppo_gains_v2",
         "ppo_gains_v2_1mm",
+        "ppo_gains_v2_capped",
         "ppo_gains_v2_kd",
         "ppo_gains_wide",
         "ppo_residual",

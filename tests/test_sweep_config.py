@@ -71,6 +71,7 @@ def test_shipped_sweeps_by_name_and_apart_from_the_training_configs():
         "sweep_seeds_gains_residual_v2_union",
         "sweep_seeds_gains_v2",
         "sweep_seeds_gains_v2_1mm",
+        "sweep_seeds_gains_v2_capped",
         "sweep_seeds_gains_v2_kd",
         "sweep_seeds_residual_v2",
         "sweep_seeds_residual_v2_1mm",
