@@ -1,8 +1,9 @@
 """`sim.physics.Physics`: the period of N robots is MuJoCo's own `mj_step` (bit for bit,
-with every allowed integrator and step), the speed clamp is the one of `drive.clamp_one`
-evaluated before every physics step, threads change nothing, a bad acceleration is
-reported, the loop configuration validates its integrator and step, and the package
-uses no private MuJoCo API."""
+with every allowed integrator and step), for one robot on its own MjData as for several
+through `mujoco.rollout`; the speed clamp is the one of `drive.clamp_one` evaluated
+before every physics step, threads change nothing, a reset of MuJoCo's is reported, the
+loop configuration validates its integrator and step, and the package uses no private
+MuJoCo API."""
 
 import os
 from pathlib import Path
@@ -63,16 +64,18 @@ def started(plant, n, seed, limits_speed, nthread=0):
     return physics, states, command, drive, dyn
 
 
+@pytest.mark.parametrize("n", [1, 5])  # its own MjData; rollout
 @pytest.mark.parametrize("plant", ["rigid", "flexible"])
-def test_one_period_is_mujoco_mj_step_bit_for_bit(plant):
-    models, states, params, command = robots(plant, 5)
+def test_one_period_is_mujoco_mj_step_bit_for_bit(plant, n):
+    models, states, params, command = robots(plant, n)
     index = plant_indices(models[0])
     drive, dyn = rows_of(params, index.flexible)
     physics = Physics(models, index, SUBSTEPS, limits_speed=False)
+    assert physics.uses_rollout == (n > 1)
     for i, (qpos, qvel) in enumerate(states):
         physics.set_state(i, qpos, qvel)
     for _ in range(25):
-        physics.step(command, np.arange(5), drive, dyn)
+        physics.step(command, np.arange(n), drive, dyn)
     for i, (qpos, qvel) in enumerate(states):
         data = mujoco.MjData(models[i])
         data.qpos[:], data.qvel[:] = qpos, qvel
@@ -85,17 +88,18 @@ def test_one_period_is_mujoco_mj_step_bit_for_bit(plant):
     assert not physics.clamped.any()
 
 
+@pytest.mark.parametrize("n", [1, 6])
 @pytest.mark.parametrize("plant", ["rigid", "flexible"])
-def test_the_clamp_acts_before_every_physics_step(plant):
+def test_the_clamp_acts_before_every_physics_step(plant, n):
     """The same period written out in Python: clamp_one on the state at each physics
     step's start, then mj_step; equal to the bit, and the clamp does act."""
-    models, states, params, command = robots(plant, 6, seed=1)
+    models, states, params, command = robots(plant, n, seed=1 if n > 1 else 0)
     index = plant_indices(models[0])
     drive, dyn = rows_of(params, index.flexible)
     physics = Physics(models, index, SUBSTEPS, limits_speed=True)
     for i, (qpos, qvel) in enumerate(states):
         physics.set_state(i, qpos, qvel)
-    physics.step(command, np.arange(6), drive, dyn)
+    physics.step(command, np.arange(n), drive, dyn)
     dt = models[0].opt.timestep
     for i, (qpos, qvel) in enumerate(states):
         data = mujoco.MjData(models[i])
@@ -130,22 +134,41 @@ def test_threads_step_the_same_robots_to_the_bit():
     np.testing.assert_array_equal(results[0], results[1])
 
 
-def test_only_the_listed_robots_move():
-    physics, _, command, drive, dyn = started("rigid", 4, 3, limits_speed=False)
+@pytest.mark.parametrize("limits_speed", [False, True])
+def test_only_the_listed_robots_move_and_as_if_alone(limits_speed):
+    """Robots 1 and 3 of 4 stepped on their own: the others stay put, and the two move
+    to the bit as they do when all four are stepped."""
+    physics, _, command, drive, dyn = started("flexible", 4, 3, limits_speed)
+    everyone, *_ = started("flexible", 4, 3, limits_speed)
     before = physics.qpos.copy()
-    physics.step(command, np.array([1, 3]), drive, dyn)
+    for _ in range(3):
+        physics.step(command, np.array([1, 3]), drive, dyn)
+        everyone.step(command, np.arange(4), drive, dyn)
     np.testing.assert_array_equal(physics.qpos[[0, 2]], before[[0, 2]])
     assert (physics.qpos[[1, 3]] != before[[1, 3]]).any(axis=1).all()
+    for name in ("qpos", "qvel", "applied_nm", "clamped"):
+        np.testing.assert_array_equal(getattr(physics, name)[[1, 3]],
+                                      getattr(everyone, name)[[1, 3]])  # fmt: skip
 
 
-def test_a_bad_acceleration_is_reported_and_cleared_by_set_state(tmp_path, monkeypatch):
+@pytest.mark.parametrize("n", [1, 2])
+@pytest.mark.parametrize("limits_speed", [False, True])
+def test_a_reset_of_mujoco_is_reported_and_cleared_by_set_state(
+    tmp_path, monkeypatch, n, limits_speed
+):
+    """A robot whose acceleration is out of bounds at its very first physics step (the
+    hardest case for rollout, whose reset shows only in the clock) is flagged, the
+    others not; `set_state` clears the flag."""
     monkeypatch.chdir(tmp_path)  # MuJoCo appends its warning to ./MUJOCO_LOG.TXT
-    physics, states, command, drive, dyn = started("rigid", 2, 4, limits_speed=False)
-    physics.datas[1].qfrc_applied[0] = 1e20  # q̈ > 1e10: MuJoCo resets this robot
-    physics.step(command, np.arange(2), drive, dyn)
-    assert physics.bad_acceleration.tolist() == [False, True]
-    physics.set_state(1, *states[1])
-    assert not physics.bad_acceleration[1]
+    physics, states, command, drive, dyn = started("rigid", n, 4, limits_speed)
+    physics.models[-1].opt.gravity[:] = 1e20  # q̈ > 1e10: MuJoCo resets this robot
+    physics.step(command, np.arange(n), drive, dyn)
+    assert physics.bad_acceleration.tolist() == [False] * (n - 1) + [True]
+    physics.models[-1].opt.gravity[:] = (0.0, 0.0, -9.81)
+    physics.set_state(n - 1, *states[n - 1])
+    assert not physics.bad_acceleration[n - 1]
+    physics.step(command, np.arange(n), drive, dyn)
+    assert not physics.bad_acceleration.any()
 
 
 def test_usable_cores_follow_affinity_and_omp_num_threads(monkeypatch):
@@ -173,33 +196,35 @@ def test_usable_cores_follow_affinity_and_omp_num_threads(monkeypatch):
     assert Plants(Circle(), 8).nthread == 0
 
 
+@pytest.mark.parametrize("n", [1, 2])
 @pytest.mark.parametrize(
     ("integrator", "timestep_s", "substeps"),
     [("implicitfast", 0.002, 2), ("implicit", 0.004, 1), ("rk4", 0.0005, 8)],
 )
 def test_other_integrators_and_steps_are_mujoco_mj_step_bit_for_bit(
-    integrator, timestep_s, substeps
+    integrator, timestep_s, substeps, n
 ):
     """A plant built with any allowed integrator and step is stepped as MuJoCo's own
     loop steps it: a period is `substeps` of its steps, holding the command."""
     robot = RobotParams.nominal()
     model = build_model(robot, timestep_s, integrator, plant="flexible")
     index = plant_indices(model)
-    drive, dyn = rows_of([robot], index.flexible)
+    drive, dyn = rows_of([robot] * n, index.flexible)
     qpos, qvel = plant_state(model, POSE, np.array([0.5, -0.5, 0.5]))
-    command = np.array([[20.0, -50.0, 10.0]])
-    physics = Physics([model], index, substeps, limits_speed=False)
-    physics.set_state(0, qpos, qvel)
+    command = np.tile([20.0, -50.0, 10.0], (n, 1))
+    physics = Physics([model] * n, index, substeps, limits_speed=False)
+    for i in range(n):
+        physics.set_state(i, qpos, qvel)
     for _ in range(10):
-        physics.step(command, np.arange(1), drive, dyn)
+        physics.step(command, np.arange(n), drive, dyn)
     data = mujoco.MjData(model)
     data.qpos[:], data.qvel[:] = qpos, qvel
     mujoco.mj_forward(model, data)
     data.ctrl[:] = command[0]
     mujoco.mj_step(model, data, nstep=10 * substeps)
     assert model.opt.integrator == INTEGRATORS[integrator]
-    np.testing.assert_array_equal(physics.qpos[0], data.qpos)
-    np.testing.assert_array_equal(physics.qvel[0], data.qvel)
+    np.testing.assert_array_equal(physics.qpos[n - 1], data.qpos)
+    np.testing.assert_array_equal(physics.qvel[n - 1], data.qvel)
 
 
 def test_the_loop_config_validates_integrator_and_step():

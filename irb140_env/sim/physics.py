@@ -1,39 +1,62 @@
-"""The physics of N robots for one control period, on MuJoCo's public Python API: each
-robot's own MjModel and persistent MjData, stepped by `mujoco.mj_step`, with the drives'
-speed clamp (`drive.clamp_one`) evaluated before every physics step when it is on.
+"""The physics of N robots for one control period, on MuJoCo's public Python API, with
+the drives' speed clamp (`drive.clamp_one`) evaluated before every physics step when it
+is on.
 
-A period of one robot is, without the clamp, one `mj_step(m, d, nstep=substeps)` call
-holding the command; with it, `substeps` pairs of a compiled clamp call (`_clamp_into`:
-the torque from the state at the step's start, written into `d.ctrl`) and
-`mj_step(m, d)`. Both are the same physics steps as MuJoCo's own loop, bit for bit
-(`tests/test_physics.py`).
+Two ways to step, the same physics steps:
 
-Why not `mujoco.rollout`: the clamp acts per physics step from the state at the step's
-start, so a period is `substeps` decisions, i.e. `substeps` rollout calls, each copying
-every robot's full state in and out and leaving the robots' MjData (which the loops,
-the renderer and the tests read) behind. Measured (docs/physics.md): one rollout call
-per physics step costs 2.2x the earlier compiled kernel (private addresses) for one
-flexible robot and 0.84x for 64; this loop costs 1.03-1.15x of its CPU time per
-robot-period (the flexible plant's clamp the most).
+- **One robot** (the single env and `ClosedLoop`): its own persistent MjData, stepped by
+  `mujoco.mj_step`. Without the clamp a period is one `mj_step(m, d, nstep=substeps)`
+  call holding the command; with it, `substeps` pairs of a compiled clamp call
+  (`_clamp_into`: the torque from the state at the step's start, written into `d.ctrl`)
+  and `mj_step(m, d)`. The robot's MjData stays live for rendering and kinematics.
+- **Several robots** (the batched loops): `mujoco.rollout` on a persistent pool of
+  threads, each robot on its own MjModel, from the robots' states (`state`, MuJoCo's
+  `mjSTATE_FULLPHYSICS` layout). Without the clamp a period is one rollout call of
+  `substeps` steps; with it, `substeps` pairs of one compiled clamp call for all robots
+  (`_clamp_rows`) and one rollout call of one step. The whole period runs in C with the
+  GIL released, where stepping MjData robot by robot from Python held it between every
+  call (measured: 2 threads stepped 64 robots 1.0-1.2x as fast as one, rollout 1.6-1.8x).
 
-Threads: `mujoco.mj_step` releases the GIL (measured: a Python loop keeps running beside
-it), so a pool of threads steps disjoint robots at once (MuJoCo is thread-safe across
-MjData); the Python between the calls runs one thread at a time.
+Both are MuJoCo's own loop bit for bit (`tests/test_physics.py`), with one documented
+exception: rollout starts every call's constraint solver from a zero acceleration
+(MuJoCo's `qacc_warmstart`, which the state does not carry), where persistent stepping
+starts it from the previous step's. The two differ only in a physics step in which a
+joint-limit constraint is active, and a robot that reaches its joint limit ends its
+episode there (`Plants`): the training runs of the shipped agents never reached one.
+
+Why the clamp is still hand-written and not a MuJoCo mechanism: docs/physics.md.
 """
 
 from __future__ import annotations
 
 import os
-from concurrent.futures import ThreadPoolExecutor
 
 import mujoco
 import numpy as np
+from mujoco import rollout as mj_rollout
 from numba import njit
 
 from ..robot.model_layout import PlantIndices
 from .drive import clamp_one
 
 __all__ = ["Physics", "usable_cores"]
+
+_STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
+_CONTROL = int(mujoco.mjtState.mjSTATE_CTRL)
+_RESET_WARNINGS = tuple(
+    int(w)
+    for w in (
+        mujoco.mjtWarning.mjWARN_BADQPOS,
+        mujoco.mjtWarning.mjWARN_BADQVEL,
+        mujoco.mjtWarning.mjWARN_BADQACC,
+    )
+)
+"""The warnings with which MuJoCo resets a simulation (`mj_step`'s checks)."""
+CLOCK_START_S = 1.0
+"""The physics clock of every robot stepped by rollout starts here, not at 0: MuJoCo
+resets a simulation whose position, velocity or acceleration is bad (clock back to 0),
+and the clock running backwards is how a rollout shows that reset (the dynamics do not
+depend on the clock)."""
 
 
 def usable_cores() -> int:
@@ -67,8 +90,33 @@ def _clamp_into(
     return acted
 
 
+@njit(cache=True, nogil=True)
+def _clamp_rows(
+    flexible, drives, bodies, rows, states, qpos_at, qvel_at, nq, nv, link_q, drive_q,
+    link_d, drive_d, command, dt_s, control, totals, acted,
+):  # fmt: skip
+    """The drives' torques of the robots rows (k,) for the physics step starting at
+    their states (k, nstate) (`mjSTATE_FULLPHYSICS`: qpos at qpos_at, qvel at qvel_at):
+    `clamp_one` of their commands (rows of command (N, 3) [N m]) written into control
+    (k, 3), added to their rows of totals (N, 3); acted (N,) set where the clamp changed
+    a torque."""
+    for k in range(rows.size):
+        i = rows[k]
+        qpos = states[k, qpos_at : qpos_at + nq]
+        qvel = states[k, qvel_at : qvel_at + nv]
+        out = control[k]
+        if clamp_one(
+            flexible, drives[i], bodies[i], qpos, qvel, link_q, drive_q, link_d, drive_d,
+            command[i], dt_s, out,
+        ):  # fmt: skip
+            acted[i] = True
+        for j in range(3):
+            totals[i, j] += out[j]
+
+
 class Physics:
-    """The plants of N robots, one persistent MjData each, stepped a period at a time.
+    """The plants of N robots stepped a period at a time (module docstring: one robot on
+    its own MjData, several through `mujoco.rollout`).
 
     Args:
         models: N compiled plants from `robot.model.build_model` (same plant kind); each
@@ -76,12 +124,15 @@ class Physics:
         index: their `PlantIndices`.
         substeps: physics steps per control period.
         limits_speed: the drives' speed clamp on.
-        nthread: threads stepping disjoint robots (<= 1: the calling thread only).
+        nthread: rollout's threads for several robots (<= 1: the calling thread only).
 
-    Attributes: datas (list of MjData), qpos (N, nq), qvel (N, nv) the state after the
-    last `step` of each robot (or its `set_state`), applied_nm (N, 3) the mean torque the
-    drives applied, clamped (N,) the speed clamp acted, bad_acceleration (N,) MuJoCo
-    reset the state for a bad acceleration since the last `set_state`.
+    Attributes: datas (list of MjData: one robot's is its live state; with several
+    robots each holds its robot's state at its last `set_state`, the current one being
+    `state`), state (N, nstate) each robot's `mjSTATE_FULLPHYSICS` state (several robots;
+    None for one), qpos (N, nq), qvel (N, nv) the state after the last `step` of each
+    robot (or its `set_state`), applied_nm (N, 3) the mean torque the drives applied,
+    clamped (N,) the speed clamp acted, bad_acceleration (N,) MuJoCo reset the robot's
+    simulation (bad position, velocity or acceleration) since its last `set_state`.
     """
 
     def __init__(
@@ -98,13 +149,6 @@ class Physics:
         self.substeps = int(substeps)
         self.limits_speed = bool(limits_speed)
         n, nq, nv = len(models), models[0].nq, models[0].nv
-        # The bindings' arrays (and warning records) are views of each MjData's own
-        # buffers, fixed for its life: looked up once, not at every physics step.
-        bad = int(mujoco.mjtWarning.mjWARN_BADQACC)
-        self._robots = [
-            (m, d, d.qpos, d.qvel, d.ctrl, d.warning[bad])
-            for m, d in zip(models, self.datas, strict=True)
-        ]
         self._totals = np.zeros((n, 3))
         self.dt_s = float(models[0].opt.timestep)
         self.qpos = np.zeros((n, nq))
@@ -113,7 +157,28 @@ class Physics:
         self.clamped = np.zeros(n, dtype=bool)
         self.bad_acceleration = np.zeros(n, dtype=bool)
         self.nthread = max(int(nthread), 1)
-        self._pool = ThreadPoolExecutor(self.nthread - 1) if self.nthread > 1 else None
+        self.uses_rollout = n > 1
+        self.state = None
+        self._rollout = None
+        if not self.uses_rollout:
+            # The bindings' arrays (and warning records) are views of the MjData's own
+            # buffers, fixed for its life: looked up once, not at every physics step.
+            data = self.datas[0]
+            self._robot = (models[0], data, data.qpos, data.qvel, data.ctrl, data.warning)
+            return
+        model = models[0]
+        nstate = mujoco.mj_stateSize(model, _STATE)
+        self._qpos_at = mujoco.mj_stateSize(model, mujoco.mjtState.mjSTATE_TIME)
+        self._qvel_at = self._qpos_at + nq
+        self.state = np.zeros((n, nstate))
+        # Rollout's inputs and outputs, allocated once: a period's steps (no clamp), or
+        # one step per call, ping-ponged between two state buffers (clamp).
+        self._period_control = np.zeros((n, self.substeps, model.nu))
+        self._period_states = np.zeros((n, self.substeps, nstate))
+        self._step_control = np.zeros((n, 1, model.nu))
+        self._step_states = (np.zeros((n, 1, nstate)), np.zeros((n, 1, nstate)))
+        self._scratch = [mujoco.MjData(model) for _ in range(self.nthread)]
+        self._rollout = mj_rollout.Rollout(nthread=self.nthread if self.nthread > 1 else 0)
 
     def set_state(self, i: int, qpos: np.ndarray, qvel: np.ndarray) -> None:
         """Start robot i from (qpos, qvel): its MjData reset (warnings cleared), the state
@@ -124,6 +189,9 @@ class Physics:
         mujoco.mj_forward(model, data)
         self.qpos[i], self.qvel[i] = data.qpos, data.qvel
         self.bad_acceleration[i] = False
+        if self.state is not None:
+            mujoco.mj_getState(model, data, self.state[i], _STATE)
+            self.state[i, 0] = CLOCK_START_S
 
     def step(
         self, command_nm: np.ndarray, rows: np.ndarray, drives: np.ndarray, bodies: np.ndarray
@@ -132,48 +200,94 @@ class Physics:
         (N, 3) [N m] (already within the torque limits), with the drives (N,) `DRIVES`
         and true bodies (N,) `BODIES` records of `drive.drive_params` for the clamp;
         other rows untouched."""
-        if self._pool is None or rows.size < 2 * self.nthread:
-            self._step_rows(command_nm, rows, drives, bodies)
+        if rows.size == 0:
             return
-        chunks = np.array_split(rows, self.nthread)
-        futures = [
-            self._pool.submit(self._step_rows, command_nm, c, drives, bodies) for c in chunks[1:]
-        ]
-        self._step_rows(command_nm, chunks[0], drives, bodies)
-        for future in futures:
-            future.result()
+        if self.uses_rollout:
+            self._roll_rows(command_nm, rows, drives, bodies)
+        else:
+            self._step_one(command_nm, drives, bodies)
 
-    def _step_rows(self, command_nm, rows, drives, bodies) -> None:
-        """One control period of each robot of rows, on the calling thread."""
+    def _step_one(self, command_nm, drives, bodies) -> None:
+        """One control period of the one robot, on its own MjData."""
         index, substeps, dt_s = self.index, self.substeps, self.dt_s
-        flexible, limits_speed, totals = index.flexible, self.limits_speed, self._totals
-        link_q, drive_q, link_d, drive_d = (
-            index.link_qpos, index.drive_qpos, index.link_dof, index.drive_dof,
-        )  # fmt: skip
-        step = mujoco.mj_step
-        for i in rows.tolist():
-            model, data, qpos, qvel, ctrl, warning = self._robots[i]
-            command = command_nm[i]
-            acted = False
-            if limits_speed:
-                total = totals[i]
-                total[:] = 0.0
-                for _ in range(substeps):
-                    acted |= _clamp_into(
-                        flexible, drives, bodies, i, qpos, qvel, link_q, drive_q, link_d,
-                        drive_d, command, dt_s, ctrl, total,
-                    )  # fmt: skip
-                    step(model, data)
-            else:
-                ctrl[:] = command
-                step(model, data, nstep=substeps)
+        model, data, qpos, qvel, ctrl, warnings = self._robot
+        command = command_nm[0]
+        acted = False
+        if self.limits_speed:
+            total = self._totals[0]
+            total[:] = 0.0
+            for _ in range(substeps):
+                acted |= _clamp_into(
+                    index.flexible, drives, bodies, 0, qpos, qvel, index.link_qpos,
+                    index.drive_qpos, index.link_dof, index.drive_dof, command, dt_s, ctrl,
+                    total,
+                )  # fmt: skip
+                mujoco.mj_step(model, data)
+        else:
+            ctrl[:] = command
+            mujoco.mj_step(model, data, nstep=substeps)
+        # unclamped: the command itself, not a rounded mean
+        self.applied_nm[0] = self._totals[0] / substeps if acted else command
+        self.clamped[0] = acted
+        self.bad_acceleration[0] = any(warnings[w].number > 0 for w in _RESET_WARNINGS)
+        self.qpos[0], self.qvel[0] = qpos, qvel
+
+    def _roll_rows(self, command_nm, rows, drives, bodies) -> None:
+        """One control period of the robots rows through `mujoco.rollout`."""
+        k, substeps = rows.size, self.substeps
+        every = k == len(self.models)
+        models = self.models if every else [self.models[i] for i in rows.tolist()]
+        start = self.state if every else self.state[rows]
+        reset = np.zeros(k, dtype=bool)
+        if not self.limits_speed:
+            control, states = self._period_control[:k], self._period_states[:k]
+            control[:] = command_nm[rows, None, :]
+            self._roll(models, start, control, substeps, states)
+            reset |= states[:, 0, 0] < start[:, 0]
+            reset |= (np.diff(states[:, :, 0], axis=1) < 0).any(axis=1)
+            end = states[:, -1]
+            self.applied_nm[rows] = command_nm[rows]
+            self.clamped[rows] = False
+        else:
+            index, control = self.index, self._step_control[:k]
+            totals, acted = self._totals, self.clamped
+            totals[rows] = 0.0
+            acted[rows] = False
+            current = start
+            for s in range(substeps):
+                _clamp_rows(
+                    index.flexible, drives, bodies, rows, current, self._qpos_at,
+                    self._qvel_at, self.qpos.shape[1], self.qvel.shape[1], index.link_qpos,
+                    index.drive_qpos, index.link_dof, index.drive_dof, command_nm, self.dt_s,
+                    control[:, 0], totals, acted,
+                )  # fmt: skip
+                following = self._step_states[s % 2][:k]
+                self._roll(models, current, control, 1, following)
+                reset |= following[:, 0, 0] < current[:, 0]
+                current = following[:, 0]
+            end = current
+            clamped = acted[rows]
             # unclamped: the command itself, not a rounded mean
-            self.applied_nm[i] = totals[i] / substeps if acted else command
-            self.clamped[i] = acted
-            self.bad_acceleration[i] = warning.number > 0
-            self.qpos[i], self.qvel[i] = qpos, qvel
+            self.applied_nm[rows] = np.where(
+                clamped[:, None], totals[rows] / substeps, command_nm[rows]
+            )
+        self.state[rows] = end
+        self.qpos[rows] = end[:, self._qpos_at : self._qvel_at]
+        self.qvel[rows] = end[:, self._qvel_at : self._qvel_at + self.qvel.shape[1]]
+        self.bad_acceleration[rows] |= reset
+
+    def _roll(self, models, start, control, nstep, states) -> None:
+        """One rollout call: the robots of models from start (k, nstate) under control
+        (k, nstep, nu), their states after each step written into states (k, nstep,
+        nstate). One chunk of robots per thread: the robots cost the same, and MuJoCo's
+        default (10 chunks a thread) measured 0.7-0.9x as fast at 64 robots."""
+        chunk = -(-len(models) // self.nthread)
+        self._rollout.rollout(
+            models, self._scratch, start, control, nstep=nstep, state=states,
+            control_spec=_CONTROL, skip_checks=True, chunk_size=chunk,
+        )  # fmt: skip
 
     def close(self) -> None:
-        if self._pool is not None:
-            self._pool.shutdown()
-            self._pool = None
+        if self._rollout is not None:
+            self._rollout.close()
+            self._rollout = None

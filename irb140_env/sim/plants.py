@@ -239,7 +239,10 @@ class Plants:
         if status == Status.NOT_FINITE:
             return f"non-finite state at t = {t:.4f} s"
         if status == Status.BAD_ACCELERATION:  # MuJoCo resets the state to the zero pose
-            return f"MuJoCo reported a bad acceleration at t = {t:.4f} s"
+            return (
+                "MuJoCo reset the simulation (bad position, velocity or acceleration) "
+                f"at t = {t:.4f} s"
+            )
         if status == Status.TOO_FAST:
             speed = float(np.abs(self.qvel[i]).max())
             limit = config.max_speed_rad_s
