@@ -258,3 +258,39 @@ def test_the_package_uses_no_private_mujoco_api():
     for path in package.rglob("*.py"):
         text = path.read_text(encoding="utf-8")
         assert "_address" not in text and "ctypes" not in text, path
+
+
+@pytest.mark.parametrize("plant", ["rigid", "flexible"])
+def test_rollout_is_mj_step_to_the_bit_where_a_joint_limit_acts(plant):
+    """Robots driven into joint 2's upper limit, the limit's constraint acting for many
+    steps: rollout (several robots, thread-owned MjData) equals each robot's own MjData
+    stepped by `mj_step`, because the plant's solver runs cold."""
+    robot = RobotParams.nominal()
+    models = [build_model(robot, 0.001, "rk4", plant=plant) for _ in range(3)]
+    index = plant_indices(models[0])
+    assert models[0].jnt_limited[index.link_qpos[1]]
+    q0 = np.array([0.1, robot.q_max_rad[1] - 0.01, 0.3])
+    qpos, qvel = plant_state(models[0], q0, np.array([0.0, 2.0, 0.0]))
+    command = np.tile([0.0, 0.6, 0.0], (3, 1)) * robot.tau_max_nm
+    drive, dyn = rows_of([robot] * 3, index.flexible)
+    physics = Physics(models, index, SUBSTEPS, limits_speed=True, nthread=2)
+    for i in range(3):
+        physics.set_state(i, qpos, qvel)
+    data = mujoco.MjData(models[0])
+    data.qpos[:], data.qvel[:] = qpos, qvel
+    mujoco.mj_forward(models[0], data)
+    applied, constrained = np.zeros(3), 0
+    for _ in range(20):
+        physics.step(command, np.arange(3), drive, dyn)
+        for _ in range(SUBSTEPS):
+            clamp_one(
+                index.flexible, drive[0], dyn[0], data.qpos, data.qvel, index.link_qpos,
+                index.drive_qpos, index.link_dof, index.drive_dof, command[0], 0.001, applied,
+            )  # fmt: skip
+            data.ctrl[:] = applied
+            mujoco.mj_step(models[0], data)
+            constrained += data.nefc > 0
+    assert constrained > 20  # the limit acted in most of the 80 steps
+    for i in range(3):
+        np.testing.assert_array_equal(physics.qpos[i], data.qpos)
+        np.testing.assert_array_equal(physics.qvel[i], data.qvel)

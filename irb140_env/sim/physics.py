@@ -17,12 +17,10 @@ Two ways to step, the same physics steps:
   GIL released, where stepping MjData robot by robot from Python held it between every
   call (measured: 2 threads stepped 64 robots 1.0-1.2x as fast as one, rollout 1.6-1.8x).
 
-Both are MuJoCo's own loop bit for bit (`tests/test_physics.py`), with one documented
-exception: rollout starts every call's constraint solver from a zero acceleration
-(MuJoCo's `qacc_warmstart`, which the state does not carry), where persistent stepping
-starts it from the previous step's. The two differ only in a physics step in which a
-joint-limit constraint is active, and a robot that reaches its joint limit ends its
-episode there (`Plants`): the training runs of the shipped agents never reached one.
+Both are MuJoCo's own loop bit for bit (`tests/test_physics.py`), also where a joint
+limit's constraint acts: the plant's constraint solver runs cold (`build_model` disables
+MuJoCo's warm start), so a step depends on the state and the torque only, not on what
+the MjData that ran it held before, which is what lets a stateless rollout match.
 
 Why the clamp is still hand-written and not a MuJoCo mechanism: docs/physics.md.
 """
@@ -164,7 +162,8 @@ class Physics:
             # The bindings' arrays (and warning records) are views of the MjData's own
             # buffers, fixed for its life: looked up once, not at every physics step.
             data = self.datas[0]
-            self._robot = (models[0], data, data.qpos, data.qvel, data.ctrl, data.warning)
+            resets = tuple(data.warning[w] for w in _RESET_WARNINGS)
+            self._robot = (models[0], data, data.qpos, data.qvel, data.ctrl, resets)
             return
         model = models[0]
         nstate = mujoco.mj_stateSize(model, _STATE)
@@ -210,7 +209,7 @@ class Physics:
     def _step_one(self, command_nm, drives, bodies) -> None:
         """One control period of the one robot, on its own MjData."""
         index, substeps, dt_s = self.index, self.substeps, self.dt_s
-        model, data, qpos, qvel, ctrl, warnings = self._robot
+        model, data, qpos, qvel, ctrl, (bad_qpos, bad_qvel, bad_qacc) = self._robot
         command = command_nm[0]
         acted = False
         if self.limits_speed:
@@ -229,7 +228,7 @@ class Physics:
         # unclamped: the command itself, not a rounded mean
         self.applied_nm[0] = self._totals[0] / substeps if acted else command
         self.clamped[0] = acted
-        self.bad_acceleration[0] = any(warnings[w].number > 0 for w in _RESET_WARNINGS)
+        self.bad_acceleration[0] = bad_qpos.number + bad_qvel.number + bad_qacc.number > 0
         self.qpos[0], self.qvel[0] = qpos, qvel
 
     def _roll_rows(self, command_nm, rows, drives, bodies) -> None:
