@@ -92,6 +92,11 @@ def test_train_writes_every_promised_output(trained, algorithm):
     assert list((out / "tb").iterdir()), "no TensorBoard log"
     summary = json.loads((out / "summary.json").read_text())
     assert summary["algorithm"] == algorithm and summary["timesteps"] >= 2000
+    # Which code made the run: this work tree's commit (and whether it was dirty).
+    from irb140_agents.provenance import provenance
+
+    assert summary["provenance"]["commit"] == provenance()["commit"]
+    assert set(summary["provenance"]) >= {"commit", "dirty", "package_version", "machine"}
     # The summary holds this run's own evaluation of its final model: the last row.
     rows = list(csv.DictReader((out / "evaluations.csv").open()))
     assert summary["final_eval"]["timesteps"] == summary["timesteps"]

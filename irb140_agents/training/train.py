@@ -53,6 +53,7 @@ import numpy as np
 
 from irb140_env.files import write_text
 
+from ..provenance import provenance
 from .checkpoints import (
     CheckpointSkipped,
     _check_resume,
@@ -399,6 +400,7 @@ def _learn_and_finish(
             int(config.eval["seed"]) + int(config.eval["episodes"]) - 1,
         ],
         "torch": torch.__version__,
+        "provenance": provenance(),
     }
     title = f"{config.algorithm} {config.env_kwargs.get('action_mode', '')}"
     _write_final_files(out, model, venv_norm, summary, title, final_checkpoint)
