@@ -237,13 +237,10 @@ class Physics:
         every = k == len(self.models)
         models = self.models if every else [self.models[i] for i in rows.tolist()]
         start = self.state if every else self.state[rows]
-        reset = np.zeros(k, dtype=bool)
         if not self.limits_speed:
             control, states = self._period_control[:k], self._period_states[:k]
             control[:] = command_nm[rows, None, :]
             self._roll(models, start, control, substeps, states)
-            reset |= states[:, 0, 0] < start[:, 0]
-            reset |= (np.diff(states[:, :, 0], axis=1) < 0).any(axis=1)
             end = states[:, -1]
             self.applied_nm[rows] = command_nm[rows]
             self.clamped[rows] = False
@@ -262,7 +259,6 @@ class Physics:
                 )  # fmt: skip
                 following = self._step_states[s % 2][:k]
                 self._roll(models, current, control, 1, following)
-                reset |= following[:, 0, 0] < current[:, 0]
                 current = following[:, 0]
             end = current
             clamped = acted[rows]
@@ -270,10 +266,12 @@ class Physics:
             self.applied_nm[rows] = np.where(
                 clamped[:, None], totals[rows] / substeps, command_nm[rows]
             )
+        # A reset anywhere in the period puts the clock back to within one period of 0,
+        # below its start (>= CLOCK_START_S): one comparison finds it.
+        self.bad_acceleration[rows] |= end[:, 0] < start[:, 0]
         self.state[rows] = end
         self.qpos[rows] = end[:, self._qpos_at : self._qvel_at]
         self.qvel[rows] = end[:, self._qvel_at : self._qvel_at + self.qvel.shape[1]]
-        self.bad_acceleration[rows] |= reset
 
     def _roll(self, models, start, control, nstep, states) -> None:
         """One rollout call: the robots of models from start (k, nstate) under control
