@@ -66,6 +66,7 @@ def test_shipped_sweeps_by_name_and_apart_from_the_training_configs():
         "sweep_gains_v2_pilot",
         "sweep_gains_v2_pilot_industrial",
         "sweep_gains_v2_pilot_kd",
+        "sweep_gains_v2_pilot_kd_8m",
         "sweep_gains_v2_pilot_kd_h16",
         "sweep_seeds_gains",
         "sweep_seeds_gains_residual_v2",
