@@ -854,6 +854,9 @@ def _changes(recipe: dict[str, Any]) -> str:
     """A recipe's training config and what its sweep sets on it (overrides, grid values)."""
     config = f"`{recipe['train_config_file']}`" if recipe.get("train_config_file") else ""
     values = {**recipe.get("overrides", {}), **recipe["params"]}
+    timesteps = recipe.get("timesteps")
+    if timesteps is not None and timesteps != recipe.get("train_config_timesteps"):
+        values["timesteps"] = f"{timesteps:,}".replace(",", " ")  # the sweep's own budget
     if not config:
         return _params(values)
     return f"{config}: {_params(values)}" if values else f"{config} as it is"

@@ -134,6 +134,8 @@ def validate(
                     "train_config_file": shipped.get("train_config"),
                     "overrides": shipped.get("overrides", {}),
                     "params": row["params"],
+                    "timesteps": int(spec["timesteps"]),
+                    "train_config_timesteps": spec["base"].get("timesteps"),
                     "periodic_iqm_mm": row["iqm"],
                     "periodic_ci95_mm": row["ci95"],
                     "trials": trials,

@@ -318,6 +318,11 @@ def test_recipe_validations_and_the_gain_headroom_are_rendered(tmp_path, outputs
         "recipes": [{"sweep": "sweep_x", "config": "c0", "description": "Some recipe.",
                      "train_config": "", "params": {"env_kwargs.gain_range": [0.25, 1.25]},
                      "periodic_iqm_mm": 2.0, "periodic_ci95_mm": [1.9, 2.1],
+                     "trials": [trial]},
+                    {"sweep": "sweep_longer", "config": "c0", "description": "Longer.",
+                     "train_config": "", "train_config_file": "ppo_x.yaml", "params": {},
+                     "timesteps": 8_000_000, "train_config_timesteps": 4_000_000,
+                     "periodic_iqm_mm": 2.0, "periodic_ci95_mm": [1.9, 2.1],
                      "trials": [trial]}],
     }  # fmt: skip
     (root / "results" / "agents_v2" / "validation").mkdir(exist_ok=True)
@@ -329,6 +334,8 @@ def test_recipe_validations_and_the_gain_headroom_are_rendered(tmp_path, outputs
         in changed
     )
     assert "- `sweep_x`: Some recipe." in changed
+    # a sweep that trains longer than its config says so (its own budget, not the config's)
+    assert "| `sweep_longer` | c0 | `ppo_x.yaml`: `timesteps` 8 000 000 |" in changed
 
 
 def test_the_controllers_table_is_rendered_from_its_json(tmp_path, outputs):
